@@ -1,0 +1,240 @@
+//! A chain of links and its step: the head moves, then every link follows the one in front.
+
+use crate::error::Error;
+use crate::link_step::{LinkStepSettings, LinkStepSolver, LinkStepStatus};
+use crate::math::{Point, Real, Vector};
+use crate::scene::Scene;
+
+/// What one chain step did.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepReport {
+    /// Links whose follower point touches an obstacle after the step.
+    pub links_in_contact: u32,
+    /// The smallest clearance `g - 1` of any follower joint over the obstacles near it
+    /// (infinity when no obstacle is near the body).
+    pub min_clearance: Real,
+    /// Newton and bracketing iterations over all links.
+    pub iterations: u32,
+    /// Links solved by the clarabel fallback.
+    pub fallbacks: u32,
+}
+
+/// A body of `n` rigid links joining `n + 1` joints, head (joint 0) first.
+///
+/// ```
+/// # use hypersnake2d::{Chain, Point, Scene, Vector};
+/// let mut chain = Chain::straight(Point::origin(), -Vector::x(), 5.0, 30).unwrap();
+/// let scene = Scene::default();
+/// chain.step(&scene, &Point::new(0.05, 0.0)).unwrap();
+/// assert_eq!(chain.positions().len(), 31);
+/// assert!((chain.positions()[30].x - (-4.95)).abs() < 1e-12);
+/// ```
+#[derive(Clone, Debug)]
+pub struct Chain {
+    positions: Vec<Point>,
+    next_positions: Vec<Point>,
+    lengths: Vec<Real>,
+    link_contacts: Vec<u8>,
+    solver: LinkStepSolver,
+    steps_taken: usize,
+}
+
+fn check_point(field: &'static str, index: usize, point: &Point) -> Result<(), Error> {
+    match point.coords.iter().find(|value| !value.is_finite()) {
+        Some(value) => Err(Error::NonFinite {
+            field,
+            index,
+            value: *value,
+        }),
+        None => Ok(()),
+    }
+}
+
+impl Chain {
+    /// A straight chain of `links` equal links from `head` along `direction` (any non-zero
+    /// length), `total_length` long.
+    pub fn straight(
+        head: Point,
+        direction: Vector,
+        total_length: Real,
+        links: usize,
+    ) -> Result<Self, Error> {
+        check_point("head", 0, &head)?;
+        if links == 0 {
+            return Err(Error::InvalidSize {
+                field: "links",
+                reason: String::from("a chain needs at least one link"),
+            });
+        }
+        if !(total_length > 0.0 && total_length.is_finite()) {
+            return Err(Error::InvalidLinkLength {
+                link: 0,
+                value: total_length,
+            });
+        }
+        let norm = direction.norm();
+        if !(norm > 0.0 && norm.is_finite()) {
+            return Err(Error::InvalidSize {
+                field: "direction",
+                reason: format!("must be finite and non-zero, got norm {norm}"),
+            });
+        }
+        let unit = direction / norm;
+        let length = total_length / links as Real;
+        let points = (0..=links)
+            .map(|k| head + unit * (length * k as Real))
+            .collect();
+        Self::from_points_and_lengths(points, vec![length; links])
+    }
+
+    /// A chain through these joints, head first; each link's length is the distance between
+    /// its joints, which must be positive.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Chain, Point};
+    /// let chain = Chain::from_points(vec![Point::new(0.0, 0.0), Point::new(-1.0, 0.0), Point::new(-1.0, -2.0)]).unwrap();
+    /// assert_eq!(chain.lengths(), &[1.0, 2.0]);
+    /// assert!(Chain::from_points(vec![Point::origin(), Point::origin()]).is_err());
+    /// ```
+    pub fn from_points(points: Vec<Point>) -> Result<Self, Error> {
+        for (index, point) in points.iter().enumerate() {
+            check_point("chain points", index, point)?;
+        }
+        if points.len() < 2 {
+            return Err(Error::InvalidSize {
+                field: "chain points",
+                reason: format!("a chain needs at least 2 points, got {}", points.len()),
+            });
+        }
+        let lengths = points.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
+        Self::from_points_and_lengths(points, lengths)
+    }
+
+    fn from_points_and_lengths(points: Vec<Point>, lengths: Vec<Real>) -> Result<Self, Error> {
+        for (link, &value) in lengths.iter().enumerate() {
+            if !(value > 0.0 && value.is_finite()) {
+                return Err(Error::InvalidLinkLength { link, value });
+            }
+        }
+        Ok(Self {
+            next_positions: points.clone(),
+            link_contacts: vec![0; lengths.len()],
+            positions: points,
+            lengths,
+            solver: LinkStepSolver::new(LinkStepSettings::default())?,
+            steps_taken: 0,
+        })
+    }
+
+    /// The same chain, solving its link steps with these settings.
+    pub fn with_settings(mut self, settings: LinkStepSettings) -> Result<Self, Error> {
+        self.solver = LinkStepSolver::new(settings)?;
+        Ok(self)
+    }
+
+    /// The link-step settings in force.
+    pub fn settings(&self) -> &LinkStepSettings {
+        self.solver.settings()
+    }
+
+    /// The joints, head first.
+    pub fn positions(&self) -> &[Point] {
+        &self.positions
+    }
+
+    /// The link lengths, from the head.
+    pub fn lengths(&self) -> &[Real] {
+        &self.lengths
+    }
+
+    /// The number of links.
+    pub fn links(&self) -> usize {
+        self.lengths.len()
+    }
+
+    /// Steps taken since the chain was made.
+    pub fn steps_taken(&self) -> usize {
+        self.steps_taken
+    }
+
+    /// For the last step, the number of obstacles touching each link's follower point.
+    pub fn link_contacts(&self) -> &[u8] {
+        &self.link_contacts
+    }
+
+    /// Fails with [`Error::JointInsideObstacle`] if any joint lies inside an obstacle.
+    pub fn check_clear(&self, scene: &Scene) -> Result<(), Error> {
+        for (joint, point) in self.positions.iter().enumerate() {
+            if let Some((obstacle, gauge)) = scene.deepest_containing(point) {
+                return Err(Error::JointInsideObstacle {
+                    joint,
+                    obstacle,
+                    gauge,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// Moves the head to `head`, then solves every link in order from the head.
+    ///
+    /// On error the chain is left as it was before the step.
+    pub fn step(&mut self, scene: &Scene, head: &Point) -> Result<StepReport, Error> {
+        let step = self.steps_taken + 1;
+        check_point("head path", step, head)?;
+        if let Some((obstacle, gauge)) = scene.deepest_containing(head) {
+            return Err(Error::HeadInsideObstacle {
+                step,
+                obstacle,
+                gauge,
+            });
+        }
+        let mut report = StepReport {
+            min_clearance: Real::INFINITY,
+            ..StepReport::default()
+        };
+        self.next_positions[0] = *head;
+        for link in 0..self.lengths.len() {
+            let length = self.lengths[link];
+            let anchor = self.next_positions[link];
+            let old_position = self.positions[link + 1];
+            let previous_direction = (old_position - self.positions[link]) / length;
+            let outcome = self.solver.solve_unchecked(
+                scene,
+                &anchor,
+                &old_position,
+                length,
+                &previous_direction,
+            );
+            match outcome.status {
+                LinkStepStatus::Infeasible => {
+                    return Err(Error::InfeasibleLinkStep {
+                        step,
+                        link,
+                        obstacles: self
+                            .solver
+                            .nearby_obstacles()
+                            .iter()
+                            .map(|&j| j as usize)
+                            .collect(),
+                    })
+                }
+                LinkStepStatus::Unconverged => {
+                    return Err(Error::LinkStepUnconverged { step, link })
+                }
+                LinkStepStatus::Fallback => report.fallbacks += 1,
+                LinkStepStatus::Free | LinkStepStatus::Contact => {}
+            }
+            self.next_positions[link + 1] = outcome.position;
+            self.link_contacts[link] = outcome.contacts.len().min(u8::MAX as usize) as u8;
+            if !outcome.contacts.is_empty() {
+                report.links_in_contact += 1;
+            }
+            report.min_clearance = report.min_clearance.min(outcome.clearance);
+            report.iterations += outcome.iterations;
+        }
+        std::mem::swap(&mut self.positions, &mut self.next_positions);
+        self.steps_taken = step;
+        Ok(report)
+    }
+}

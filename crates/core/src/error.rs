@@ -1,0 +1,163 @@
+//! The one error type of the crate: each variant says what was wrong and where.
+
+use crate::trajectory::Trajectory;
+
+/// Everything that can be wrong with an input, or impossible about a prescribed motion.
+///
+/// "Did not converge" is not an error: a link step that needed the fallback solver says so in
+/// its [`LinkStepStatus`](crate::LinkStepStatus). `Err` is for invalid input and for motions
+/// that no body can perform.
+///
+/// ```
+/// # use hypersnake2d::{Error, Superquadric};
+/// let err = Superquadric::superellipse([0.0, 0.0].into(), 0.0, [1.0, 1.0], 1.5).unwrap_err();
+/// assert!(matches!(err, Error::InvalidObstacle { field: "exponents", .. }));
+/// assert!(err.to_string().contains("exponents"));
+/// ```
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum Error {
+    /// An obstacle parameter is out of range (semi-axes must be positive and finite, exponents
+    /// in (0, 1], the pose finite).
+    #[error("{}field `{field}` is {value}, expected {expected}", obstacle_prefix(*.obstacle))]
+    InvalidObstacle {
+        /// Index of the obstacle in its scene, when it is known.
+        obstacle: Option<usize>,
+        /// The offending field.
+        field: &'static str,
+        /// The offending value.
+        value: f64,
+        /// What the field must be.
+        expected: &'static str,
+    },
+    /// A link length is not positive and finite, or two consecutive chain points coincide.
+    #[error("link {link}: length {value} is not positive and finite")]
+    InvalidLinkLength {
+        /// Index of the link, from 0 at the head.
+        link: usize,
+        /// The offending length.
+        value: f64,
+    },
+    /// A value that must be finite is NaN or infinite.
+    #[error("{field}[{index}] is {value}, expected a finite number")]
+    NonFinite {
+        /// The argument or field, e.g. `"head path"` or `"chain points"`.
+        field: &'static str,
+        /// The index of the point (step for a head path, joint for a chain).
+        index: usize,
+        /// The offending value.
+        value: f64,
+    },
+    /// A count or size is out of range (no links, an empty head path, too few points).
+    #[error("{field}: {reason}")]
+    InvalidSize {
+        /// The argument.
+        field: &'static str,
+        /// What is wrong with it.
+        reason: String,
+    },
+    /// A solver setting is out of range.
+    #[error("setting `{field}` is {value}, expected {expected}")]
+    InvalidSetting {
+        /// The setting.
+        field: &'static str,
+        /// The offending value.
+        value: f64,
+        /// What it must be.
+        expected: &'static str,
+    },
+    /// A joint of the initial chain lies inside an obstacle.
+    #[error("initial chain: joint {joint} lies inside obstacle {obstacle} (gauge {gauge:.6} < 1)")]
+    JointInsideObstacle {
+        /// Index of the joint, from 0 at the head.
+        joint: usize,
+        /// Index of the obstacle.
+        obstacle: usize,
+        /// The obstacle's gauge at the joint (< 1 inside).
+        gauge: f64,
+    },
+    /// The prescribed head position lies inside an obstacle: the motion is impossible.
+    #[error("step {step}: the head path point lies inside obstacle {obstacle} (gauge {gauge:.6} < 1)")]
+    HeadInsideObstacle {
+        /// The step, from 1 for the first head-path point.
+        step: usize,
+        /// Index of the obstacle.
+        obstacle: usize,
+        /// The obstacle's gauge at the head (< 1 inside).
+        gauge: f64,
+    },
+    /// Every direction of a link is blocked: the joint in front sits in a pocket smaller than
+    /// the link.
+    #[error(
+        "step {step}, link {link}: every direction is blocked by obstacles {obstacles:?} (the joint in front sits in a pocket smaller than the link)"
+    )]
+    InfeasibleLinkStep {
+        /// The step, from 1 for the first head-path point.
+        step: usize,
+        /// Index of the link, from 0 at the head.
+        link: usize,
+        /// The obstacles that meet the link's sphere of reach.
+        obstacles: Vec<usize>,
+    },
+    /// A link step whose solver and fallback both ran out of iterations (report it: it is a bug
+    /// or a pathological scene).
+    #[error("step {step}, link {link}: the link-step solver did not converge, nor did its fallback")]
+    LinkStepUnconverged {
+        /// The step, from 1 for the first head-path point.
+        step: usize,
+        /// Index of the link, from 0 at the head.
+        link: usize,
+    },
+    /// A scene file could not be read.
+    #[error("scene file: {0}")]
+    SceneFile(String),
+}
+
+fn obstacle_prefix(obstacle: Option<usize>) -> String {
+    match obstacle {
+        Some(index) => format!("obstacle {index}: "),
+        None => String::from("obstacle: "),
+    }
+}
+
+impl Error {
+    /// The same error, now naming the obstacle's index in its scene.
+    pub(crate) fn at_obstacle(self, index: usize) -> Self {
+        match self {
+            Error::InvalidObstacle {
+                field,
+                value,
+                expected,
+                ..
+            } => Error::InvalidObstacle {
+                obstacle: Some(index),
+                field,
+                value,
+                expected,
+            },
+            other => other,
+        }
+    }
+}
+
+/// A simulation that stopped early: the error, and every step completed before it.
+///
+/// ```
+/// # use hypersnake2d::{simulate, Chain, Point, Scene, Superquadric, Vector, Error};
+/// let wall = Superquadric::superellipse([2.0, 0.0].into(), 0.0, [0.5, 0.5], 1.0).unwrap();
+/// let scene = Scene::new(vec![wall]);
+/// let mut chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 4).unwrap();
+/// let path: Vec<Point> = (1..=30).map(|k| Point::new(0.1 * k as f64, 0.0)).collect();
+/// let failure = simulate(&scene, &mut chain, &path).unwrap_err();
+/// assert!(matches!(failure.error, Error::HeadInsideObstacle { step: 16, obstacle: 0, .. }));
+/// assert_eq!(failure.completed.steps(), 15);
+/// ```
+#[derive(Debug, Clone, thiserror::Error)]
+#[error("{error} ({} steps completed)", completed.steps())]
+pub struct SimulationError {
+    /// What went wrong, and where.
+    #[source]
+    pub error: Error,
+    /// The trajectory up to the last completed step.
+    pub completed: Trajectory,
+}

@@ -1,0 +1,673 @@
+//! One link step: the follower point of a link, solved from the point in front of it.
+//!
+//! With `a` the anchor (the point in front, already moved), `q` the follower's old position and
+//! `l` the link length, the step solves (paper eq. 6)
+//!
+//! ```text
+//! minimise |x - q|^2   subject to   |x - a| = l,   g_j(x) >= 1 for every obstacle j.
+//! ```
+//!
+//! Writing `x = a + l u` with `|u| = 1` and `d = (q - a)/|q - a|`, the objective is
+//! `l^2 + |q - a|^2 - 2 l |q - a| u.d`: the answer is the unit direction `u` nearest in angle to
+//! `d` whose point is outside every obstacle. When `d` itself is clear, `x = a + l d`: the
+//! discrete tractrix, in closed form. Otherwise the nearest clear direction lies at the end of
+//! a great-circle arc from `d` that runs through blocked directions only, so the solver
+//!
+//! 1. walks such arcs out of the blocked set (`first_exit`): along an arc, a projected Newton
+//!    step on the most violated constraint `g_j = 1`, safeguarded by a certified step
+//!    (`g_j` is 1/inradius-Lipschitz, so `(1 - g_j) inradius / l` radians never leave
+//!    obstacle `j`) and closed by a bracketed root refinement; the exit must clear every
+//!    obstacle at once, which handles wedges between overlapping obstacles;
+//! 2. in 2D takes the nearer of the two exits (clockwise and counter-clockwise): exact;
+//! 3. in 3D samples `search_directions` arcs around `d`, keeps the shortest exit, and refines
+//!    the arc's direction by a safeguarded secant iteration on the stationarity condition
+//!    `dE/dpsi = 0` of the exit angle `E(psi)` (the Lagrange condition: `d` lies in the plane of
+//!    `u` and the active constraint's gradient), found by implicit differentiation at the
+//!    exit point.
+//!
+//! When an arc walk does not converge within its iteration budget, a sequential second-order
+//! cone program (clarabel) solves the same step from the best point found
+//! ([`LinkStepStatus::Fallback`]).
+
+use crate::error::Error;
+use crate::link_step_socp::solve_link_step_socp;
+use crate::math::{Point, Real, Vector};
+use crate::scene::Scene;
+use crate::superquadric::Superquadric;
+
+/// Settings of the link-step solver: one flat struct, checked by [`LinkStepSettings::validate`]
+/// when a solver is made from it.
+///
+/// ```
+/// # use hypersnake2d::LinkStepSettings;
+/// let settings = LinkStepSettings { search_directions: 16, ..LinkStepSettings::default() };
+/// assert!(settings.validate().is_ok());
+/// assert!(LinkStepSettings { angle_tolerance: 0.0, ..settings }.validate().is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinkStepSettings {
+    /// Width (radians) below which an arc's exit bracket counts as converged. Default 1e-12.
+    pub angle_tolerance: Real,
+    /// Iterations allowed to one arc walk, and to the 3D direction refinement, before the
+    /// fallback solver takes over. Default 200.
+    pub max_iterations: u32,
+    /// 3D only: how many arc directions around `d` the global search samples (at least 4).
+    /// More directions make a far-side minimum less likely to be missed. Default 12.
+    pub search_directions: u32,
+    /// An obstacle whose clearance `g - 1` at the solution is below this counts as a contact.
+    /// Default 1e-9.
+    pub contact_tolerance: Real,
+    /// Whether a walk that does not converge is handed to the clarabel fallback (otherwise the
+    /// step reports [`LinkStepStatus::Unconverged`]). Default true.
+    pub fallback: bool,
+}
+
+impl Default for LinkStepSettings {
+    fn default() -> Self {
+        Self {
+            angle_tolerance: 1e-12,
+            max_iterations: 200,
+            search_directions: 12,
+            contact_tolerance: 1e-9,
+            fallback: true,
+        }
+    }
+}
+
+impl LinkStepSettings {
+    /// Checks every field; the error names the first that is out of range.
+    pub fn validate(&self) -> Result<(), Error> {
+        let invalid = |field, value: Real, expected| {
+            Err(Error::InvalidSetting {
+                field,
+                value,
+                expected,
+            })
+        };
+        if !(self.angle_tolerance > 0.0 && self.angle_tolerance < 1e-3) {
+            return invalid("angle_tolerance", self.angle_tolerance, "a number in (0, 1e-3)");
+        }
+        if self.max_iterations < 10 {
+            return invalid("max_iterations", self.max_iterations as Real, "at least 10");
+        }
+        if self.search_directions < 4 {
+            return invalid("search_directions", self.search_directions as Real, "at least 4");
+        }
+        if !(self.contact_tolerance >= 0.0 && self.contact_tolerance.is_finite()) {
+            return invalid(
+                "contact_tolerance",
+                self.contact_tolerance,
+                "a finite number >= 0",
+            );
+        }
+        Ok(())
+    }
+}
+
+/// What a link step found.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum LinkStepStatus {
+    /// The free (tractrix) point is clear of every obstacle: closed form.
+    Free,
+    /// The free point is blocked; the solution touches one or more obstacles.
+    Contact,
+    /// The arc walk did not converge and the clarabel fallback solved the step.
+    Fallback,
+    /// Every direction is blocked: no point at distance `l` from the anchor is clear.
+    Infeasible,
+    /// Neither the walk nor the fallback converged (the output position is the free point).
+    Unconverged,
+}
+
+/// Up to four obstacles in contact with a link's end point.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Contacts {
+    indices: [u32; 4],
+    count: u8,
+    overflow: u8,
+}
+
+impl Contacts {
+    fn push(&mut self, index: u32) {
+        if (self.count as usize) < self.indices.len() {
+            self.indices[self.count as usize] = index;
+            self.count += 1;
+        } else {
+            self.overflow = self.overflow.saturating_add(1);
+        }
+    }
+
+    /// How many obstacles are in contact (including any beyond the four kept).
+    pub fn len(&self) -> usize {
+        self.count as usize + self.overflow as usize
+    }
+
+    /// Whether no obstacle is in contact.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The indices of (up to four of) the obstacles in contact, ascending.
+    pub fn indices(&self) -> &[u32] {
+        &self.indices[..self.count as usize]
+    }
+}
+
+/// The result of one link step.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinkStepOutcome {
+    /// The follower's new position (`|position - anchor| = length`).
+    pub position: Point,
+    /// What happened.
+    pub status: LinkStepStatus,
+    /// The obstacles whose clearance at `position` is below the contact tolerance.
+    pub contacts: Contacts,
+    /// The smallest clearance `g - 1` over the obstacles near the link (infinity if none).
+    pub clearance: Real,
+    /// Newton and bracketing iterations spent (0 for a free step).
+    pub iterations: u32,
+}
+
+/// The link-step solver: settings plus reusable scratch storage, so that a step allocates
+/// nothing once the storage has grown.
+///
+/// ```
+/// # use hypersnake2d::{LinkStepSolver, LinkStepSettings, LinkStepStatus, Point, Scene, Superquadric, Vector};
+/// let scene = Scene::new(vec![Superquadric::superellipse(Point::new(0.0, -1.0), 0.0, [0.5, 0.5], 1.0).unwrap()]);
+/// let mut solver = LinkStepSolver::new(LinkStepSettings::default()).unwrap();
+/// // The anchor is at the origin, the follower was straight below it: the free point (0, -1)
+/// // is inside the disc, so the follower slides round to its rim.
+/// let outcome = solver
+///     .solve(&scene, &Point::origin(), &Point::new(0.0, -1.2), 1.0, &-Vector::y())
+///     .unwrap();
+/// assert_eq!(outcome.status, LinkStepStatus::Contact);
+/// assert!((outcome.position.coords.norm() - 1.0).abs() < 1e-12);
+/// assert!(scene.obstacles()[0].gauge(&outcome.position) >= 1.0);
+/// ```
+#[derive(Clone, Debug)]
+pub struct LinkStepSolver {
+    settings: LinkStepSettings,
+    candidates: Vec<u32>,
+}
+
+/// A great-circle arc of the link's sphere of reach: `a + l (cos t d + sin t v)`.
+#[derive(Clone, Copy, Debug)]
+struct Arc {
+    anchor: Point,
+    length: Real,
+    start: Vector,
+    turn: Vector,
+}
+
+impl Arc {
+    #[inline]
+    fn direction(&self, t: Real) -> Vector {
+        let (sin, cos) = t.sin_cos();
+        self.start * cos + self.turn * sin
+    }
+
+    #[inline]
+    fn point(&self, t: Real) -> Point {
+        self.anchor + self.direction(t) * self.length
+    }
+
+    #[inline]
+    fn velocity(&self, t: Real) -> Vector {
+        let (sin, cos) = t.sin_cos();
+        (self.turn * cos - self.start * sin) * self.length
+    }
+}
+
+/// Where an arc walk ended.
+#[derive(Clone, Copy, Debug)]
+enum Exit {
+    /// Clear of every obstacle at angle `t`; `obstacle` is the one left last.
+    Clear { t: Real, obstacle: u32 },
+    /// Still blocked at the cut-off angle.
+    Blocked,
+    /// The iteration budget ran out.
+    Unconverged,
+}
+
+/// The most violated candidate at a point: (index, gauge, gradient), or None when clear.
+#[inline]
+fn most_violated(
+    obstacles: &[Superquadric],
+    candidates: &[u32],
+    point: &Point,
+    length: Real,
+) -> Option<(u32, Real, Vector, Real)> {
+    let mut best: Option<(u32, Real, Vector, Real)> = None;
+    for &index in candidates {
+        let obstacle = &obstacles[index as usize];
+        let (gauge, gradient) = obstacle.gauge_and_gradient(point);
+        if gauge < 1.0 {
+            // Certified angular step: obstacle `index` still blocks the arc for this long.
+            let certified = (1.0 - gauge) * obstacle.inradius() / length;
+            if best.is_none_or(|b| certified > b.3) {
+                best = Some((index, gauge, gradient, certified));
+            }
+        }
+    }
+    best
+}
+
+impl LinkStepSolver {
+    /// A solver with these settings, after checking them.
+    pub fn new(settings: LinkStepSettings) -> Result<Self, Error> {
+        settings.validate()?;
+        Ok(Self {
+            settings,
+            candidates: Vec::with_capacity(16),
+        })
+    }
+
+    /// The settings in force.
+    pub fn settings(&self) -> &LinkStepSettings {
+        &self.settings
+    }
+
+    /// The obstacles the last step looked at (those whose bounding box meets the link's ball
+    /// of reach), ascending.
+    pub fn nearby_obstacles(&self) -> &[u32] {
+        &self.candidates
+    }
+
+    /// Solves one link step after checking its input: finite points, a positive finite
+    /// length, and a fallback direction (used when `old_position == anchor`) that is finite
+    /// and non-zero.
+    pub fn solve(
+        &mut self,
+        scene: &Scene,
+        anchor: &Point,
+        old_position: &Point,
+        length: Real,
+        previous_direction: &Vector,
+    ) -> Result<LinkStepOutcome, Error> {
+        let check = |field, values: &[Real]| {
+            for value in values {
+                if !value.is_finite() {
+                    return Err(Error::NonFinite {
+                        field,
+                        index: 0,
+                        value: *value,
+                    });
+                }
+            }
+            Ok(())
+        };
+        check("anchor", anchor.coords.as_slice())?;
+        check("old_position", old_position.coords.as_slice())?;
+        check("previous_direction", previous_direction.as_slice())?;
+        if !(length > 0.0 && length.is_finite()) {
+            return Err(Error::InvalidLinkLength {
+                link: 0,
+                value: length,
+            });
+        }
+        if previous_direction.norm() == 0.0 {
+            return Err(Error::InvalidSize {
+                field: "previous_direction",
+                reason: String::from("must be non-zero"),
+            });
+        }
+        Ok(self.solve_unchecked(scene, anchor, old_position, length, previous_direction))
+    }
+
+    /// [`solve`](Self::solve) without the input checks, for callers that have made them.
+    pub(crate) fn solve_unchecked(
+        &mut self,
+        scene: &Scene,
+        anchor: &Point,
+        old_position: &Point,
+        length: Real,
+        previous_direction: &Vector,
+    ) -> LinkStepOutcome {
+        let offset = old_position - anchor;
+        let distance = offset.norm();
+        // q == a leaves the direction undefined: the link keeps the direction it had.
+        let start = if distance > length * 1e-12 && distance.is_finite() {
+            offset / distance
+        } else {
+            previous_direction.normalize()
+        };
+        let free_point = anchor + start * length;
+        scene.obstacles_near(anchor, length, &mut self.candidates);
+        let obstacles = scene.obstacles();
+        let candidates = &self.candidates[..];
+        if most_violated(obstacles, candidates, &free_point, length).is_none() {
+            return self.outcome(obstacles, free_point, LinkStepStatus::Free, 0);
+        }
+        let mut iterations = 0;
+        let found = self.search(obstacles, anchor, length, &start, &mut iterations);
+        match found {
+            Search::Found(direction) => {
+                let position = anchor + direction * length;
+                self.outcome(obstacles, position, LinkStepStatus::Contact, iterations)
+            }
+            Search::Infeasible => {
+                self.outcome(obstacles, free_point, LinkStepStatus::Infeasible, iterations)
+            }
+            Search::Unconverged(best) => {
+                if self.settings.fallback {
+                    if let Some(position) = solve_link_step_socp(
+                        obstacles,
+                        &self.candidates,
+                        anchor,
+                        length,
+                        &start,
+                        &best.unwrap_or(start),
+                    ) {
+                        return self.outcome(obstacles, position, LinkStepStatus::Fallback, iterations);
+                    }
+                }
+                self.outcome(obstacles, free_point, LinkStepStatus::Unconverged, iterations)
+            }
+        }
+    }
+
+    fn outcome(
+        &self,
+        obstacles: &[Superquadric],
+        position: Point,
+        status: LinkStepStatus,
+        iterations: u32,
+    ) -> LinkStepOutcome {
+        let mut contacts = Contacts::default();
+        let mut clearance = Real::INFINITY;
+        for &index in &self.candidates {
+            let value = obstacles[index as usize].clearance(&position);
+            clearance = clearance.min(value);
+            if value < self.settings.contact_tolerance && status != LinkStepStatus::Free {
+                contacts.push(index);
+            }
+        }
+        LinkStepOutcome {
+            position,
+            status,
+            contacts,
+            clearance,
+            iterations,
+        }
+    }
+
+    /// Walks along `arc` from `t = 0` to the first angle at which the point clears every
+    /// candidate, giving up at `t_max`.
+    fn first_exit(
+        &self,
+        obstacles: &[Superquadric],
+        arc: &Arc,
+        t_max: Real,
+        iterations: &mut u32,
+    ) -> Exit {
+        let candidates = &self.candidates[..];
+        let tolerance = self.settings.angle_tolerance;
+        let mut t = 0.0;
+        let mut last = u32::MAX;
+        for _ in 0..self.settings.max_iterations {
+            *iterations += 1;
+            let point = arc.point(t);
+            let Some((index, gauge, gradient, certified)) =
+                most_violated(obstacles, candidates, &point, arc.length)
+            else {
+                return Exit::Clear { t, obstacle: last };
+            };
+            last = index;
+            let obstacle = &obstacles[index as usize];
+            let mut next = t + certified;
+            let slope = gradient.dot(&arc.velocity(t));
+            if slope > 0.0 {
+                let newton = t + (1.0 - gauge) / slope;
+                if newton > next {
+                    let trial = newton.min(t_max + tolerance);
+                    let (trial_gauge, _) = obstacle.gauge_and_gradient(&arc.point(trial));
+                    next = if trial_gauge >= 1.0 {
+                        self.refine_exit(obstacle, arc, next, trial, iterations)
+                    } else {
+                        trial
+                    };
+                }
+            }
+            if next > t_max {
+                return Exit::Blocked;
+            }
+            // Guarantee progress even where the certified step underflows.
+            t = next.max(t + tolerance);
+        }
+        Exit::Unconverged
+    }
+
+    /// Shrinks a bracket `[inside, outside]` of obstacle `obstacle`'s boundary along the arc by
+    /// Newton steps from the inside end, bisecting when Newton does not halve it; returns the
+    /// outside end (gauge >= 1).
+    fn refine_exit(
+        &self,
+        obstacle: &Superquadric,
+        arc: &Arc,
+        mut inside: Real,
+        mut outside: Real,
+        iterations: &mut u32,
+    ) -> Real {
+        let tolerance = self.settings.angle_tolerance * inside.abs().max(1.0);
+        let (mut gauge, mut gradient) = obstacle.gauge_and_gradient(&arc.point(inside));
+        for _ in 0..self.settings.max_iterations {
+            let width = outside - inside;
+            if width <= tolerance {
+                break;
+            }
+            *iterations += 1;
+            let slope = gradient.dot(&arc.velocity(inside));
+            let mut trial = if slope > 0.0 {
+                inside + (1.0 - gauge) / slope
+            } else {
+                0.5 * (inside + outside)
+            };
+            if !(trial > inside && trial < outside) {
+                trial = 0.5 * (inside + outside);
+            }
+            let (trial_gauge, trial_gradient) = obstacle.gauge_and_gradient(&arc.point(trial));
+            if trial_gauge >= 1.0 {
+                outside = trial;
+                // Newton landed just past the root: step back a hair to close the bracket.
+                if trial - inside > 2.0 * tolerance {
+                    let back = trial - tolerance;
+                    let (back_gauge, back_gradient) =
+                        obstacle.gauge_and_gradient(&arc.point(back));
+                    if back_gauge < 1.0 {
+                        inside = back;
+                        gauge = back_gauge;
+                        gradient = back_gradient;
+                    }
+                }
+            } else {
+                inside = trial;
+                gauge = trial_gauge;
+                gradient = trial_gradient;
+            }
+        }
+        outside
+    }
+}
+
+/// The result of the constrained search for the nearest clear direction.
+enum Search {
+    Found(Vector),
+    Infeasible,
+    /// Not converged; the best clear direction seen, if any.
+    Unconverged(Option<Vector>),
+}
+
+#[cfg(feature = "dim2")]
+impl LinkStepSolver {
+    /// 2D: the two arcs from `d`, counter-clockwise and clockwise; the nearer exit wins. Exact.
+    fn search(
+        &self,
+        obstacles: &[Superquadric],
+        anchor: &Point,
+        length: Real,
+        start: &Vector,
+        iterations: &mut u32,
+    ) -> Search {
+        let perpendicular = Vector::new(-start.y, start.x);
+        let mut best: Option<(Real, Vector)> = None;
+        let mut unconverged = false;
+        for turn in [perpendicular, -perpendicular] {
+            let arc = Arc {
+                anchor: *anchor,
+                length,
+                start: *start,
+                turn,
+            };
+            let t_max = best.map_or(std::f64::consts::PI, |b| b.0);
+            match self.first_exit(obstacles, &arc, t_max, iterations) {
+                Exit::Clear { t, .. } => {
+                    if best.is_none_or(|b| t < b.0) {
+                        best = Some((t, arc.direction(t)));
+                    }
+                }
+                Exit::Blocked => {}
+                Exit::Unconverged => unconverged = true,
+            }
+        }
+        match (best, unconverged) {
+            (Some((_, direction)), false) => Search::Found(direction),
+            (None, false) => Search::Infeasible,
+            (best, true) => Search::Unconverged(best.map(|b| b.1)),
+        }
+    }
+}
+
+#[cfg(feature = "dim3")]
+impl LinkStepSolver {
+    /// 3D: sample arcs around `d`, keep the shortest exit, refine its direction.
+    fn search(
+        &self,
+        obstacles: &[Superquadric],
+        anchor: &Point,
+        length: Real,
+        start: &Vector,
+        iterations: &mut u32,
+    ) -> Search {
+        use std::f64::consts::{PI, TAU};
+        // An orthonormal basis (first, second) of the plane perpendicular to d.
+        let least = start.iamin();
+        let first = start.cross(&Vector::ith(least, 1.0)).normalize();
+        let second = start.cross(&first);
+        let turn_at = |psi: Real| {
+            let (sin, cos) = psi.sin_cos();
+            first * cos + second * sin
+        };
+        let arc_at = |psi: Real| Arc {
+            anchor: *anchor,
+            length,
+            start: *start,
+            turn: turn_at(psi),
+        };
+        // Start the sampling at the steepest way out of the most violated obstacle.
+        let free_point = anchor + start * length;
+        let offset = match most_violated(obstacles, &self.candidates, &free_point, length) {
+            Some((_, _, gradient, _)) => {
+                let tangential = gradient - start * start.dot(&gradient);
+                if tangential.norm() > 1e-12 * gradient.norm() {
+                    tangential.dot(&second).atan2(tangential.dot(&first))
+                } else {
+                    0.0
+                }
+            }
+            None => 0.0,
+        };
+        let mut best: Option<(Real, Real, u32)> = None; // (t, psi, obstacle)
+        let mut unconverged = false;
+        let mut directions = self.settings.search_directions;
+        for _attempt in 0..2 {
+            for k in 0..directions {
+                let psi = offset + TAU * k as Real / directions as Real;
+                let t_max = best.map_or(PI, |b| b.0);
+                match self.first_exit(obstacles, &arc_at(psi), t_max, iterations) {
+                    Exit::Clear { t, obstacle } => {
+                        if best.is_none_or(|b| t < b.0) {
+                            best = Some((t, psi, obstacle));
+                        }
+                    }
+                    Exit::Blocked => {}
+                    Exit::Unconverged => unconverged = true,
+                }
+            }
+            if best.is_some() || unconverged {
+                break;
+            }
+            // Nothing clear: look harder before calling the step infeasible.
+            directions *= 8;
+        }
+        let Some((mut best_t, mut best_psi, mut best_obstacle)) = best else {
+            return if unconverged {
+                Search::Unconverged(None)
+            } else {
+                Search::Infeasible
+            };
+        };
+        // Refine psi: a descent on E(psi) with secant estimates of E'' and step halving.
+        let spacing = TAU / directions as Real;
+        let slope_at = |t: Real, psi: Real, obstacle: u32| -> Real {
+            let arc = arc_at(psi);
+            let point = arc.point(t);
+            let (_, gradient) = obstacles[obstacle as usize].gauge_and_gradient(&point);
+            let (sin_t, _) = t.sin_cos();
+            let (sin_psi, cos_psi) = psi.sin_cos();
+            let sideways = (second * cos_psi - first * sin_psi) * (length * sin_t);
+            let along = gradient.dot(&arc.velocity(t));
+            if along > 0.0 {
+                -gradient.dot(&sideways) / along
+            } else {
+                0.0
+            }
+        };
+        let mut slope = slope_at(best_t, best_psi, best_obstacle);
+        let mut step = -slope.signum() * (spacing * 1e-3).min(1e-3);
+        let mut previous: Option<(Real, Real)> = None; // (psi, slope) for the secant
+        for _ in 0..self.settings.max_iterations {
+            if step.abs() < self.settings.angle_tolerance || slope == 0.0 {
+                break;
+            }
+            *iterations += 1;
+            let psi = best_psi + step;
+            let improved = match self.first_exit(obstacles, &arc_at(psi), best_t, iterations) {
+                Exit::Clear { t, obstacle } if t < best_t => Some((t, obstacle)),
+                // A refinement probe that does not converge is simply not an improvement.
+                _ => None,
+            };
+            match improved {
+                Some((t, obstacle)) => {
+                    previous = Some((best_psi, slope));
+                    best_t = t;
+                    best_psi = psi;
+                    best_obstacle = obstacle;
+                    slope = slope_at(t, psi, obstacle);
+                    // Secant estimate of E'' from the last two accepted points.
+                    let (old_psi, old_slope) = previous.unwrap_or((psi, slope));
+                    let curvature = (slope - old_slope) / (psi - old_psi);
+                    step = if curvature > 0.0 && curvature.is_finite() {
+                        -slope / curvature
+                    } else {
+                        2.0 * step.abs() * -slope.signum()
+                    };
+                    step = step.clamp(-spacing, spacing);
+                }
+                None => {
+                    step *= 0.5;
+                    if previous.is_none() && step.abs() < 1e-9 {
+                        // Not even tiny steps improve: try the other side once.
+                        step = -step * 1e6;
+                        previous = Some((best_psi, slope));
+                    }
+                }
+            }
+        }
+        let direction = arc_at(best_psi).direction(best_t);
+        if unconverged {
+            Search::Unconverged(Some(direction))
+        } else {
+            Search::Found(direction)
+        }
+    }
+}

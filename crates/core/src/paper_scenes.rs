@@ -1,0 +1,114 @@
+//! The paper's two experiments (Menon & Ghosal, Sec. III) as built-in scenes.
+//!
+//! The paper gives no coordinates. These scenes keep its parameters (2D: body length 5, 30
+//! links, 540 head steps of 0.05; 3D: length 30, 40 links, 400 steps of 0.2, 7 superellipsoids
+//! of mixed shapes) and put the obstacles on the inside of the head path's turns, where a body
+//! following the leader cuts the corner: the head stays clear, the body has to bend round.
+
+use crate::chain::Chain;
+use crate::head_path::rounded_polyline;
+use crate::math::{Point, Real, Vector};
+use crate::scene::Scene;
+use crate::superquadric::Superquadric;
+
+/// A built-in experiment: obstacles, the initial chain and the head path.
+#[derive(Clone, Debug)]
+pub struct Experiment {
+    /// A short name, e.g. `"paper-2d"`.
+    pub name: &'static str,
+    /// The obstacles.
+    pub scene: Scene,
+    /// The chain before the first step (straight, head at the path's start).
+    pub chain: Chain,
+    /// The head positions, one per step.
+    pub path: Vec<Point>,
+}
+
+/// The paper's 2D experiment: length 5, 30 links, 540 head steps of 0.05 through five
+/// superellipses.
+///
+/// ```
+/// let experiment = hypersnake2d::paper_experiment();
+/// assert_eq!((experiment.chain.links(), experiment.path.len()), (30, 540));
+/// ```
+#[cfg(feature = "dim2")]
+pub fn paper_experiment() -> Experiment {
+    let corners = [
+        Point::new(0.0, 0.0),
+        Point::new(6.0, 0.0),
+        Point::new(6.0, 6.0),
+        Point::new(12.0, 6.0),
+        Point::new(12.0, 0.0),
+        Point::new(18.0, 0.0),
+    ];
+    let radius = 1.5;
+    let path = rounded_polyline(&corners, radius, 0.05, 540).expect("valid built-in path");
+    let shape = |x: Real, y: Real, angle_degrees: Real, a1: Real, a2: Real, eps: Real| {
+        Superquadric::superellipse(Point::new(x, y), angle_degrees.to_radians(), [a1, a2], eps)
+            .expect("valid built-in obstacle")
+    };
+    let obstacles = vec![
+        // Inside of each turn (turn centres at distance 1.5 from the path).
+        shape(4.5, 1.5, 0.0, 1.0, 1.0, 0.3),
+        shape(7.5, 4.5, 30.0, 1.1, 0.8, 1.0),
+        shape(10.5, 4.5, -20.0, 1.0, 0.7, 0.1),
+        shape(13.5, 1.5, 45.0, 1.05, 0.6, 0.6),
+        // A bar deeper inside the first turn, where the tail cuts across.
+        shape(3.0, 3.2, -45.0, 1.2, 0.35, 0.2),
+    ];
+    Experiment {
+        name: "paper-2d",
+        scene: Scene::new(obstacles),
+        chain: Chain::straight(corners[0], -Vector::x(), 5.0, 30).expect("valid built-in chain"),
+        path,
+    }
+}
+
+/// The paper's 3D experiment: length 30, 40 links, 400 head steps of 0.2 through seven
+/// superellipsoids (sphere, ellipsoid, rounded cube, cylinder, pillow, bar, disc).
+///
+/// ```
+/// let experiment = hypersnake3d::paper_experiment();
+/// assert_eq!((experiment.chain.links(), experiment.path.len()), (40, 400));
+/// assert_eq!(experiment.scene.obstacles().len(), 7);
+/// ```
+#[cfg(feature = "dim3")]
+pub fn paper_experiment() -> Experiment {
+    use crate::math::Rotation;
+    let corners = [
+        Point::new(0.0, 0.0, 0.0),
+        Point::new(18.0, 0.0, 0.0),
+        Point::new(18.0, 18.0, 0.0),
+        Point::new(18.0, 18.0, 18.0),
+        Point::new(0.0, 18.0, 18.0),
+        Point::new(0.0, 0.0, 18.0),
+    ];
+    let radius = 4.0;
+    let path = rounded_polyline(&corners, radius, 0.2, 400).expect("valid built-in path");
+    let shape = |centre: [Real; 3], euler: [Real; 3], axes: [Real; 3], eps: [Real; 2]| {
+        Superquadric::superellipsoid(
+            Point::from(centre),
+            Rotation::from_euler_angles(euler[0], euler[1], euler[2]),
+            axes,
+            eps,
+        )
+        .expect("valid built-in obstacle")
+    };
+    let obstacles = vec![
+        // Turn centres (4 from the path).
+        shape([14.0, 4.0, 0.0], [0.0, 0.0, 0.0], [2.8, 2.8, 2.8], [1.0, 1.0]),
+        shape([18.0, 14.0, 4.0], [0.4, 0.0, 0.3], [2.0, 1.8, 1.8], [0.2, 0.2]),
+        shape([14.0, 18.0, 14.0], [0.0, 0.5, 0.0], [1.5, 1.5, 2.9], [1.0, 0.1]),
+        shape([4.0, 14.0, 18.0], [0.3, 0.2, 0.1], [2.9, 2.0, 1.4], [1.0, 1.0]),
+        // Deeper inside the first three turns, where the trailing body cuts across.
+        shape([11.0, 7.0, 0.0], [0.0, 0.0, 0.785], [3.0, 1.0, 2.0], [0.1, 0.5]),
+        shape([18.0, 11.0, 7.0], [0.785, 0.0, 0.0], [2.5, 2.5, 0.8], [0.5, 1.0]),
+        shape([11.0, 18.0, 11.0], [0.0, 0.6, 0.0], [2.6, 1.2, 1.2], [0.3, 0.3]),
+    ];
+    Experiment {
+        name: "paper-3d",
+        scene: Scene::new(obstacles),
+        chain: Chain::straight(corners[0], -Vector::x(), 30.0, 40).expect("valid built-in chain"),
+        path,
+    }
+}

@@ -1,0 +1,89 @@
+//! The obstacle field and its broad phase: a parry `Bvh` over the obstacles' bounding boxes, so
+//! that a link step looks only at the obstacles that can reach it.
+
+use crate::math::parry::partitioning::{Bvh, BvhBuildStrategy};
+use crate::math::{Aabb, Point, Real, Vector};
+use crate::superquadric::Superquadric;
+
+/// Obstacles and the bounding-volume hierarchy over them.
+///
+/// ```
+/// # use hypersnake2d::{Point, Scene, Superquadric};
+/// let scene = Scene::new(vec![
+///     Superquadric::superellipse(Point::new(2.0, 0.0), 0.0, [0.5, 0.5], 1.0).unwrap(),
+///     Superquadric::superellipse(Point::new(50.0, 0.0), 0.0, [0.5, 0.5], 1.0).unwrap(),
+/// ]);
+/// let mut near = Vec::new();
+/// scene.obstacles_near(&Point::origin(), 2.0, &mut near);
+/// assert_eq!(near, vec![0]);
+/// ```
+#[derive(Clone, Debug)]
+pub struct Scene {
+    obstacles: Vec<Superquadric>,
+    bvh: Bvh,
+}
+
+impl Default for Scene {
+    fn default() -> Self {
+        Self::new(Vec::new())
+    }
+}
+
+impl Scene {
+    /// A scene over these obstacles (already validated by their constructors).
+    pub fn new(obstacles: Vec<Superquadric>) -> Self {
+        let aabbs: Vec<Aabb> = obstacles.iter().map(Superquadric::aabb).collect();
+        let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &aabbs);
+        Self { obstacles, bvh }
+    }
+
+    /// The obstacles, in the order given.
+    pub fn obstacles(&self) -> &[Superquadric] {
+        &self.obstacles
+    }
+
+    /// Replaces `out` by the indices, ascending, of the obstacles whose bounding box meets the
+    /// ball of `radius` about `centre` (a superset of those that meet the ball). Reuses
+    /// `out`'s storage: no allocation once it has grown to the largest answer.
+    pub fn obstacles_near(&self, centre: &Point, radius: Real, out: &mut Vec<u32>) {
+        out.clear();
+        if self.obstacles.is_empty() {
+            return;
+        }
+        let query = Aabb::from_half_extents(*centre, Vector::repeat(radius));
+        out.extend(self.bvh.intersect_aabb(&query));
+        if out.len() > 1 {
+            out.sort_unstable();
+        }
+    }
+
+    /// The obstacle that contains the point most deeply (smallest gauge below 1), if any.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Point, Scene, Superquadric};
+    /// let scene = Scene::new(vec![Superquadric::superellipse(Point::origin(), 0.0, [1.0, 1.0], 1.0).unwrap()]);
+    /// let (index, gauge) = scene.deepest_containing(&Point::new(0.5, 0.0)).unwrap();
+    /// assert_eq!(index, 0);
+    /// assert!((gauge - 0.5).abs() < 1e-12);
+    /// ```
+    pub fn deepest_containing(&self, point: &Point) -> Option<(usize, Real)> {
+        let query = Aabb::new(*point, *point);
+        let mut deepest: Option<(usize, Real)> = None;
+        for index in self.bvh.intersect_aabb(&query) {
+            let index = index as usize;
+            let gauge = self.obstacles[index].gauge(point);
+            if gauge < 1.0 && deepest.is_none_or(|(i, g)| gauge < g || (gauge == g && index < i)) {
+                deepest = Some((index, gauge));
+            }
+        }
+        deepest
+    }
+
+    /// The smallest clearance `g - 1` over all obstacles (infinity for an empty scene).
+    pub fn clearance(&self, point: &Point) -> Real {
+        self.obstacles
+            .iter()
+            .map(|obstacle| obstacle.clearance(point))
+            .fold(Real::INFINITY, Real::min)
+    }
+}

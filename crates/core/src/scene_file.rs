@@ -1,0 +1,1 @@
+//! Scene files (JSON), read by serde so that the same file loads in Rust and Python.

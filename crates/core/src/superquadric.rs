@@ -1,0 +1,450 @@
+//! Superellipses (2D) and superellipsoids (3D): the obstacles of the paper's eq. (8), evaluated
+//! through their gauge.
+//!
+//! In the obstacle's own frame, with semi-axes `a_i` and exponents `eps_i` in (0, 1], the gauge
+//! (Minkowski functional) is
+//!
+//! ```text
+//! 2D:  g(y) = || (y1/a1, y2/a2) ||_p1                      p1 = 2/eps
+//! 3D:  g(y) = || ( ||(y1/a1, y2/a2)||_p1 , y3/a3 ) ||_p2    p1 = 2/eps1, p2 = 2/eps2
+//! ```
+//!
+//! It equals `F^(eps2/2)` for the paper's inside-outside function `F`, so the surface is
+//! `g = 1`, the inside `g < 1`; unlike `F` it is positively homogeneous (`g(λy) = λ g(y)`),
+//! convex, and grows like distance, which keeps every solver step well scaled. Every p-norm is
+//! evaluated scaled by its largest component, so that `|v|^p` with `p = 20` neither overflows
+//! nor underflows.
+
+use crate::error::Error;
+use crate::math::{Aabb, Exponents, Isometry, Point, Real, Vector, DIM};
+use nalgebra::SMatrix;
+
+/// A superellipse (2D) or superellipsoid (3D) obstacle with a pose.
+///
+/// ```
+/// # use hypersnake2d::{Point, Superquadric};
+/// // A rounded square of half-width 1 centred at (3, 0), turned by 30 degrees.
+/// let block = Superquadric::superellipse(
+///     Point::new(3.0, 0.0), 30f64.to_radians(), [1.0, 1.0], 0.2).unwrap();
+/// assert!(block.contains(&Point::new(3.0, 0.5)));
+/// assert!((block.gauge(&Point::new(5.0, 0.0)) - 2.0 * block.gauge(&Point::new(4.0, 0.0))).abs() < 1e-12);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Superquadric {
+    pose: Isometry,
+    semi_axes: Vector,
+    exponents: Exponents,
+    // Derived once at construction: the hot path reads these, never the pose.
+    inverse_axes: Vector,
+    powers: Exponents,
+    rotation_matrix: SMatrix<Real, DIM, DIM>,
+    inradius: Real,
+}
+
+/// `||(u, v)||_p` and its two partial derivatives, scaled so that no power over- or
+/// underflows, defined (as zero) where the norm is not differentiable at the origin.
+#[inline]
+fn scaled_p_norm(u: Real, v: Real, p: Real) -> (Real, Real, Real) {
+    let (abs_u, abs_v) = (u.abs(), v.abs());
+    let largest = abs_u.max(abs_v);
+    if largest == 0.0 {
+        return (0.0, 0.0, 0.0);
+    }
+    if p == 2.0 {
+        let norm = abs_u.hypot(abs_v);
+        return (norm, u / norm, v / norm);
+    }
+    let smallest = abs_u.min(abs_v);
+    let ratio = if largest.is_infinite() {
+        if smallest.is_infinite() {
+            1.0
+        } else {
+            0.0
+        }
+    } else {
+        smallest / largest
+    };
+    let ratio_p = ratio.powf(p);
+    let scale = (1.0 + ratio_p).powf(1.0 / p);
+    let norm = largest * scale;
+    // d norm / d largest = (largest / norm)^(p-1) = scale / (1 + ratio^p);
+    // d norm / d smallest = ratio^(p-1) times that.
+    let weight_largest = scale / (1.0 + ratio_p);
+    let weight_smallest = if ratio > 0.0 {
+        ratio_p / ratio * weight_largest
+    } else {
+        0.0
+    };
+    let (du, dv) = if abs_u >= abs_v {
+        (weight_largest, weight_smallest)
+    } else {
+        (weight_smallest, weight_largest)
+    };
+    (norm, du.copysign(u), dv.copysign(v))
+}
+
+fn check_exponent(value: Real, field: &'static str) -> Result<(), Error> {
+    if value > 0.0 && value <= 1.0 {
+        Ok(())
+    } else {
+        Err(Error::InvalidObstacle {
+            obstacle: None,
+            field,
+            value,
+            expected: "a number in (0, 1]",
+        })
+    }
+}
+
+impl Superquadric {
+    /// An obstacle from its pose, its semi-axes and its exponents (`[eps]` in 2D,
+    /// `[eps1, eps2]` in 3D).
+    ///
+    /// Semi-axes must be positive and finite, exponents in (0, 1] (eps > 1 would not be
+    /// convex), the pose finite; otherwise [`Error::InvalidObstacle`] names the field.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Exponents, Isometry, Superquadric, Vector};
+    /// let ellipse = Superquadric::new(Isometry::translation(1.0, 2.0), Vector::new(2.0, 1.0), [1.0]);
+    /// assert!(ellipse.is_ok());
+    /// ```
+    pub fn new(pose: Isometry, semi_axes: Vector, exponents: Exponents) -> Result<Self, Error> {
+        for value in pose.translation.vector.iter() {
+            if !value.is_finite() {
+                return Err(Error::InvalidObstacle {
+                    obstacle: None,
+                    field: "centre",
+                    value: *value,
+                    expected: "a finite number",
+                });
+            }
+        }
+        let rotation_matrix = pose.rotation.to_rotation_matrix().into_inner();
+        for value in rotation_matrix.iter() {
+            if !value.is_finite() {
+                return Err(Error::InvalidObstacle {
+                    obstacle: None,
+                    field: "rotation",
+                    value: *value,
+                    expected: "a finite rotation",
+                });
+            }
+        }
+        for value in semi_axes.iter() {
+            if !(value.is_finite() && *value > 0.0) {
+                return Err(Error::InvalidObstacle {
+                    obstacle: None,
+                    field: "semi_axes",
+                    value: *value,
+                    expected: "a positive finite number",
+                });
+            }
+        }
+        for value in exponents.iter() {
+            check_exponent(*value, "exponents")?;
+        }
+        let mut powers = exponents;
+        for power in powers.iter_mut() {
+            *power = 2.0 / *power;
+        }
+        Ok(Self {
+            pose,
+            semi_axes,
+            exponents,
+            inverse_axes: semi_axes.map(|a| 1.0 / a),
+            powers,
+            rotation_matrix,
+            // With every exponent <= 1 the body contains the ellipsoid of the same semi-axes,
+            // so it contains the ball of the smallest semi-axis: 1/inradius bounds |grad g|.
+            inradius: semi_axes.min(),
+        })
+    }
+
+    /// The obstacle's pose (rotation, then translation to its centre).
+    pub fn pose(&self) -> &Isometry {
+        &self.pose
+    }
+
+    /// The obstacle's centre.
+    pub fn centre(&self) -> Point {
+        self.pose.translation.vector.into()
+    }
+
+    /// The semi-axes `a_i` in the obstacle's own frame.
+    pub fn semi_axes(&self) -> &Vector {
+        &self.semi_axes
+    }
+
+    /// The exponents: `[eps]` in 2D, `[eps1, eps2]` in 3D.
+    pub fn exponents(&self) -> &Exponents {
+        &self.exponents
+    }
+
+    /// The radius of a ball about the centre that lies inside the obstacle (the smallest
+    /// semi-axis). Its inverse bounds the gauge's gradient.
+    pub fn inradius(&self) -> Real {
+        self.inradius
+    }
+
+    /// An axis-aligned box that contains the obstacle (the rotated box of the semi-axes).
+    ///
+    /// ```
+    /// # use hypersnake2d::{Point, Superquadric};
+    /// let disc = Superquadric::superellipse(Point::new(1.0, 0.0), 0.0, [2.0, 1.0], 1.0).unwrap();
+    /// let aabb = disc.aabb();
+    /// assert_eq!(aabb.mins, Point::new(-1.0, -1.0));
+    /// ```
+    pub fn aabb(&self) -> Aabb {
+        let half_extents = self.rotation_matrix.abs() * self.semi_axes;
+        Aabb::from_half_extents(self.centre(), half_extents)
+    }
+
+    #[inline]
+    fn local_point(&self, point: &Point) -> Vector {
+        self.rotation_matrix
+            .tr_mul(&(point.coords - self.pose.translation.vector))
+    }
+
+    /// The gauge `g` at a point: < 1 inside, 1 on the surface, > 1 outside; homogeneous of
+    /// degree one about the centre.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Point, Superquadric};
+    /// let unit_circle = Superquadric::superellipse(Point::origin(), 0.0, [1.0, 1.0], 1.0).unwrap();
+    /// assert!((unit_circle.gauge(&Point::new(3.0, 4.0)) - 5.0).abs() < 1e-12);
+    /// ```
+    #[inline]
+    pub fn gauge(&self, point: &Point) -> Real {
+        self.gauge_and_gradient(point).0
+    }
+
+    /// The clearance `g - 1` of a point: negative inside, zero on the surface.
+    #[inline]
+    pub fn clearance(&self, point: &Point) -> Real {
+        self.gauge(point) - 1.0
+    }
+
+    /// Whether the point lies strictly inside the obstacle (`g < 1`).
+    #[inline]
+    pub fn contains(&self, point: &Point) -> bool {
+        self.gauge(point) < 1.0
+    }
+
+    /// The gauge and its gradient with respect to the point, in world coordinates. At the
+    /// centre, where the gauge is not differentiable, the gradient is zero (never NaN).
+    ///
+    /// ```
+    /// # use hypersnake2d::{Point, Superquadric};
+    /// let block = Superquadric::superellipse(Point::origin(), 0.0, [2.0, 1.0], 0.1).unwrap();
+    /// let (gauge, gradient) = block.gauge_and_gradient(&Point::new(4.0, 0.0));
+    /// assert!((gauge - 2.0).abs() < 1e-12 && (gradient.x - 0.5).abs() < 1e-12);
+    /// ```
+    #[inline]
+    pub fn gauge_and_gradient(&self, point: &Point) -> (Real, Vector) {
+        let scaled = self.local_point(point).component_mul(&self.inverse_axes);
+        let (gauge, local_gradient) = self.scaled_gauge(&scaled);
+        let gradient = self.rotation_matrix * local_gradient.component_mul(&self.inverse_axes);
+        (gauge, gradient)
+    }
+
+    #[cfg(feature = "dim2")]
+    #[inline]
+    fn scaled_gauge(&self, scaled: &Vector) -> (Real, Vector) {
+        let (norm, d1, d2) = scaled_p_norm(scaled.x, scaled.y, self.powers[0]);
+        (norm, Vector::new(d1, d2))
+    }
+
+    #[cfg(feature = "dim3")]
+    #[inline]
+    fn scaled_gauge(&self, scaled: &Vector) -> (Real, Vector) {
+        let (inner, d1, d2) = scaled_p_norm(scaled.x, scaled.y, self.powers[0]);
+        let (norm, d_inner, d3) = scaled_p_norm(inner, scaled.z, self.powers[1]);
+        (norm, Vector::new(d_inner * d1, d_inner * d2, d3))
+    }
+}
+
+#[cfg(feature = "dim2")]
+impl Superquadric {
+    /// A superellipse: centre, rotation angle (radians), semi-axes `[a1, a2]`, exponent eps.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Point, Superquadric};
+    /// let squircle = Superquadric::superellipse(Point::new(0.0, 2.0), 0.0, [1.0, 0.5], 0.25).unwrap();
+    /// assert!(!squircle.contains(&Point::origin()));
+    /// ```
+    pub fn superellipse(
+        centre: Point,
+        angle: Real,
+        semi_axes: [Real; 2],
+        exponent: Real,
+    ) -> Result<Self, Error> {
+        if !angle.is_finite() {
+            return Err(Error::InvalidObstacle {
+                obstacle: None,
+                field: "angle",
+                value: angle,
+                expected: "a finite number",
+            });
+        }
+        Self::new(
+            Isometry::new(centre.coords, angle),
+            Vector::from(semi_axes),
+            [exponent],
+        )
+    }
+}
+
+#[cfg(feature = "dim3")]
+impl Superquadric {
+    /// A superellipsoid: centre, rotation, semi-axes `[a1, a2, a3]`, exponents `[eps1, eps2]`
+    /// (eps1 shapes the cross-section in the local x-y plane, eps2 the profile along z).
+    ///
+    /// ```
+    /// # use hypersnake3d::{Point, Rotation, Superquadric};
+    /// let cylinder_like = Superquadric::superellipsoid(
+    ///     Point::new(0.0, 0.0, 5.0), Rotation::identity(), [1.0, 1.0, 3.0], [1.0, 0.1]).unwrap();
+    /// assert!(cylinder_like.contains(&Point::new(0.0, 0.9, 7.5)));
+    /// ```
+    pub fn superellipsoid(
+        centre: Point,
+        rotation: crate::math::Rotation,
+        semi_axes: [Real; 3],
+        exponents: [Real; 2],
+    ) -> Result<Self, Error> {
+        Self::new(
+            Isometry::from_parts(centre.coords.into(), rotation),
+            Vector::from(semi_axes),
+            exponents,
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn finite_difference_gradient(obstacle: &Superquadric, point: &Point) -> Vector {
+        let step = 1e-6;
+        Vector::from_fn(|i, _| {
+            let mut plus = *point;
+            let mut minus = *point;
+            plus[i] += step;
+            minus[i] -= step;
+            (obstacle.gauge(&plus) - obstacle.gauge(&minus)) / (2.0 * step)
+        })
+    }
+
+    fn sample_obstacles() -> Vec<Superquadric> {
+        let mut out = Vec::new();
+        for eps in [1.0, 0.5, 0.2, 0.1] {
+            #[cfg(feature = "dim2")]
+            out.push(Superquadric::superellipse(Point::new(0.5, -0.3), 0.7, [1.5, 0.6], eps).unwrap());
+            #[cfg(feature = "dim3")]
+            out.push(
+                Superquadric::superellipsoid(
+                    Point::new(0.5, -0.3, 0.2),
+                    crate::math::Rotation::from_euler_angles(0.3, -0.5, 1.1),
+                    [1.5, 0.6, 0.9],
+                    [eps, 1.1 - eps],
+                )
+                .unwrap(),
+            );
+        }
+        out
+    }
+
+    #[test]
+    fn gradient_matches_finite_differences() {
+        for obstacle in sample_obstacles() {
+            for k in 0..50 {
+                let t = k as Real * 0.37;
+                let point = obstacle.centre() + Vector::from_fn(|i, _| (t * (i + 1) as Real).sin() * 2.0);
+                let (_, gradient) = obstacle.gauge_and_gradient(&point);
+                let reference = finite_difference_gradient(&obstacle, &point);
+                assert!(
+                    (gradient - reference).norm() <= 1e-5 * (1.0 + reference.norm()),
+                    "{gradient:?} vs {reference:?} at {point:?}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn gauge_is_homogeneous_and_finite_everywhere() {
+        for obstacle in sample_obstacles() {
+            let centre = obstacle.centre();
+            let (at_centre, gradient) = obstacle.gauge_and_gradient(&centre);
+            assert_eq!(at_centre, 0.0);
+            assert!(gradient.iter().all(|g| g.is_finite()));
+            let direction = Vector::from_fn(|i, _| 0.3 + i as Real);
+            for scale in [1e-300, 1e-200, 1e-12, 1.0, 1e12, 1e200, 1e300] {
+                let (gauge, gradient) = obstacle.gauge_and_gradient(&(centre + direction * scale));
+                assert!(gauge.is_finite() || scale > 1e299, "gauge {gauge} at scale {scale}");
+                assert!(!gauge.is_nan() && gradient.iter().all(|g| !g.is_nan()));
+            }
+            let unit = obstacle.gauge(&(centre + direction));
+            let double = obstacle.gauge(&(centre + direction * 2.0));
+            assert!((double - 2.0 * unit).abs() <= 1e-12 * double);
+        }
+    }
+
+    #[test]
+    fn gauge_matches_the_papers_inside_outside_function() {
+        // F = g^(2/eps2): compare with eq. (8) written out directly in the local frame.
+        for obstacle in sample_obstacles() {
+            let point = obstacle.centre() + Vector::from_fn(|i, _| 0.4 - 0.25 * i as Real);
+            let y = obstacle.local_point(&point);
+            let a = obstacle.semi_axes();
+            let e = obstacle.exponents();
+            #[cfg(feature = "dim2")]
+            let (paper, outer) = (
+                ((y.x / a.x).powi(2)).powf(1.0 / e[0]) + ((y.y / a.y).powi(2)).powf(1.0 / e[0]),
+                e[0],
+            );
+            #[cfg(feature = "dim3")]
+            let (paper, outer) = (
+                (((y.x / a.x).powi(2)).powf(1.0 / e[0]) + ((y.y / a.y).powi(2)).powf(1.0 / e[0]))
+                    .powf(e[0] / e[1])
+                    + ((y.z / a.z).powi(2)).powf(1.0 / e[1]),
+                e[1],
+            );
+            let gauge = obstacle.gauge(&point);
+            assert!((gauge.powf(2.0 / outer) - paper).abs() < 1e-12 * paper.max(1.0));
+        }
+    }
+
+    #[test]
+    fn aabb_contains_surface_points() {
+        for obstacle in sample_obstacles() {
+            let aabb = obstacle.aabb();
+            for k in 0..200 {
+                let t = k as Real * 0.731;
+                let direction = Vector::from_fn(|i, _| (t * (i as Real + 1.3)).cos());
+                let surface = obstacle.centre() + direction / obstacle.gauge(&(obstacle.centre() + direction));
+                assert!(aabb.contains_local_point(&surface), "{surface:?} outside {aabb:?}");
+            }
+        }
+    }
+
+    #[test]
+    fn rejects_out_of_range_parameters() {
+        let pose = Isometry::identity();
+        let axes = Vector::repeat(1.0);
+        let mut exponents: Exponents = [1.0; DIM - 1];
+        exponents[0] = 0.0;
+        let err = Superquadric::new(pose, axes, exponents).unwrap_err();
+        assert!(matches!(err, Error::InvalidObstacle { field: "exponents", .. }));
+        exponents[0] = 1.0001;
+        assert!(Superquadric::new(pose, axes, exponents).is_err());
+        exponents[0] = Real::NAN;
+        assert!(Superquadric::new(pose, axes, exponents).is_err());
+        let err = Superquadric::new(pose, -axes, [1.0; DIM - 1]).unwrap_err();
+        assert!(err.to_string().contains("semi_axes"), "{err}");
+        let err = Superquadric::new(pose, axes * Real::INFINITY, [1.0; DIM - 1]).unwrap_err();
+        assert!(matches!(err, Error::InvalidObstacle { field: "semi_axes", .. }));
+        let mut moved = Isometry::identity();
+        moved.translation.vector[0] = Real::NAN;
+        let err = Superquadric::new(moved, axes, [1.0; DIM - 1]).unwrap_err();
+        assert!(matches!(err, Error::InvalidObstacle { field: "centre", .. }));
+    }
+}
