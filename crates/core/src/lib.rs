@@ -71,3 +71,4 @@ pub type Superellipse = Superquadric;
 /// The superquadric of this dimension under its usual name.
 #[cfg(feature = "dim3")]
 pub type Superellipsoid = Superquadric;
+pub use scene_file::*;

@@ -1,1 +1,509 @@
 //! Scene files (JSON), read by serde so that the same file loads in Rust and Python.
+//!
+//! A scene file holds the obstacles, the initial chain, the head path and (optionally) the
+//! link-step settings of one simulation:
+//!
+//! ```json
+//! {
+//!   "dim": 2,
+//!   "name": "one block",
+//!   "obstacles": [
+//!     { "centre": [1.5, 1.0], "semi_axes": [0.6, 0.6], "exponents": [0.3], "angle": 0.0 }
+//!   ],
+//!   "chain": { "straight": { "head": [0, 0], "direction": [-1, 0], "length": 3.0, "links": 20 } },
+//!   "path": { "rounded_polyline": { "corners": [[0, 0], [2.1, 0], [2.1, 2]], "radius": 0.3,
+//!                                   "spacing": 0.1, "steps": 40 } },
+//!   "settings": { "search_directions": 16 }
+//! }
+//! ```
+//!
+//! - `dim`: 2 or 3; it must match the crate that reads the file ([`scene_file_dim`] tells
+//!   which crate to use).
+//! - `obstacles[k]`: `centre` (DIM numbers), `semi_axes` (DIM positive numbers), `exponents`
+//!   (`[eps]` in 2D, `[eps1, eps2]` in 3D, each in (0, 1]); the rotation is `angle` (radians,
+//!   2D), or `quaternion` (`[w, x, y, z]`, normalised on reading) or `euler` (`[roll, pitch,
+//!   yaw]` radians, nalgebra's convention) in 3D; none means no rotation.
+//! - `chain`: `{"straight": {"head", "direction", "length", "links"}}` or `{"points": [[..],
+//!   ..]}` (head first).
+//! - `path`: `{"points": [[..], ..]}` (one head position per step) or `{"rounded_polyline":
+//!   {"corners", "radius", "spacing", "steps"}}` (see [`rounded_polyline`]).
+//! - `settings` (optional, every field optional): the fields of [`LinkStepSettings`].
+//!
+//! Unknown fields are rejected, so that a misspelt name does not pass silently. Every error
+//! is an [`Error::SceneFile`] naming the field and what was expected (with serde_json's line
+//! and column for syntax and type errors).
+//!
+//! ```
+//! # #[cfg(feature = "dim2")] {
+//! let text = r#"{"dim": 2,
+//!   "obstacles": [{"centre": [1.5, 1.0], "semi_axes": [0.6, 0.6], "exponents": [0.3]}],
+//!   "chain": {"straight": {"head": [0, 0], "direction": [-1, 0], "length": 3.0, "links": 20}},
+//!   "path": {"points": [[0.1, 0], [0.2, 0]]}}"#;
+//! let loaded = hypersnake2d::parse_scene_file(text).unwrap();
+//! assert_eq!((loaded.chain.links(), loaded.path.len()), (20, 2));
+//! let bad = hypersnake2d::parse_scene_file(&text.replace("semi_axes", "semiaxes")).unwrap_err();
+//! assert!(bad.to_string().contains("semiaxes"));
+//! # }
+//! ```
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+use crate::chain::Chain;
+use crate::error::Error;
+use crate::head_path::rounded_polyline;
+use crate::link_step::LinkStepSettings;
+use crate::math::{Exponents, Point, Real, Vector, DIM};
+use crate::scene::Scene;
+use crate::superquadric::Superquadric;
+
+/// One obstacle of a scene file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObstacleSpec {
+    /// The centre (DIM numbers).
+    pub centre: Vec<Real>,
+    /// The semi-axes (DIM positive numbers).
+    pub semi_axes: Vec<Real>,
+    /// `[eps]` in 2D, `[eps1, eps2]` in 3D.
+    pub exponents: Vec<Real>,
+    /// 2D: rotation angle in radians.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angle: Option<Real>,
+    /// 3D: rotation as a quaternion `[w, x, y, z]` (normalised on reading).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub quaternion: Option<[Real; 4]>,
+    /// 3D: rotation as Euler angles `[roll, pitch, yaw]` in radians.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub euler: Option<[Real; 3]>,
+}
+
+/// The parameters of a straight chain.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StraightChainSpec {
+    /// The head (joint 0).
+    pub head: Vec<Real>,
+    /// The direction from the head to the tail (any non-zero length).
+    pub direction: Vec<Real>,
+    /// The total length of the body.
+    pub length: Real,
+    /// The number of equal links.
+    pub links: usize,
+}
+
+/// The initial chain of a scene file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ChainSpec {
+    /// A straight chain of equal links.
+    Straight(StraightChainSpec),
+    /// A chain through these joints, head first.
+    Points(Vec<Vec<Real>>),
+}
+
+/// The parameters of a rounded-polyline head path.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RoundedPolylineSpec {
+    /// The corners of the polyline (the first is where the head starts).
+    pub corners: Vec<Vec<Real>>,
+    /// The radius of the arcs that round the interior corners.
+    pub radius: Real,
+    /// The arc length between head positions.
+    pub spacing: Real,
+    /// The number of steps (head positions).
+    pub steps: usize,
+}
+
+/// The head path of a scene file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PathSpec {
+    /// One head position per step.
+    Points(Vec<Vec<Real>>),
+    /// A polyline with rounded corners sampled at equal arc length.
+    RoundedPolyline(RoundedPolylineSpec),
+}
+
+/// Link-step settings of a scene file; a missing field takes its default.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SettingsSpec {
+    /// See [`LinkStepSettings::angle_tolerance`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub angle_tolerance: Option<Real>,
+    /// See [`LinkStepSettings::max_iterations`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_iterations: Option<u32>,
+    /// See [`LinkStepSettings::search_directions`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub search_directions: Option<u32>,
+    /// See [`LinkStepSettings::contact_tolerance`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contact_tolerance: Option<Real>,
+    /// See [`LinkStepSettings::fallback`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub fallback: Option<bool>,
+}
+
+/// A whole scene file, as written.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneFile {
+    /// 2 or 3.
+    pub dim: usize,
+    /// A name for the scene (used in reports and file names).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub name: Option<String>,
+    /// The obstacles.
+    #[serde(default)]
+    pub obstacles: Vec<ObstacleSpec>,
+    /// The initial chain.
+    pub chain: ChainSpec,
+    /// The head path.
+    pub path: PathSpec,
+    /// Link-step settings.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub settings: Option<SettingsSpec>,
+}
+
+/// A scene file made ready to simulate.
+#[derive(Clone, Debug)]
+pub struct LoadedScene {
+    /// The scene's name (`"scene"` if the file gives none).
+    pub name: String,
+    /// The obstacles.
+    pub scene: Scene,
+    /// The initial chain, already carrying the file's settings.
+    pub chain: Chain,
+    /// The head positions, one per step.
+    pub path: Vec<Point>,
+    /// The link-step settings (defaults for fields the file leaves out).
+    pub settings: LinkStepSettings,
+}
+
+/// The most links a scene file's straight chain may have.
+const MAX_LINKS: usize = 10_000_000;
+/// The most head positions a scene file's rounded polyline may give.
+const MAX_PATH_POINTS: usize = 100_000_000;
+
+fn file_error(message: String) -> Error {
+    Error::SceneFile(message)
+}
+
+fn point(field: &str, values: &[Real]) -> Result<Point, Error> {
+    if values.len() != DIM {
+        return Err(file_error(format!(
+            "`{field}`: expected {DIM} numbers, got {}",
+            values.len()
+        )));
+    }
+    if let Some(value) = values.iter().find(|v| !v.is_finite()) {
+        return Err(file_error(format!(
+            "`{field}`: {value} is not a finite number"
+        )));
+    }
+    Ok(Point::from_slice(values))
+}
+
+fn points(field: &str, rows: &[Vec<Real>]) -> Result<Vec<Point>, Error> {
+    rows.iter()
+        .enumerate()
+        .map(|(k, row)| point(&format!("{field}[{k}]"), row))
+        .collect()
+}
+
+fn in_field(field: &str, error: Error) -> Error {
+    file_error(format!("`{field}`: {error}"))
+}
+
+impl ObstacleSpec {
+    /// The obstacle this entry describes; `index` is its place in the file (for messages).
+    pub fn to_obstacle(&self, index: usize) -> Result<Superquadric, Error> {
+        let field = |name: &str| format!("obstacles[{index}].{name}");
+        let centre = point(&field("centre"), &self.centre)?;
+        let semi_axes = point(&field("semi_axes"), &self.semi_axes)?.coords;
+        if self.exponents.len() != DIM - 1 {
+            return Err(file_error(format!(
+                "`{}`: expected {} number(s) ({}), got {}",
+                field("exponents"),
+                DIM - 1,
+                if DIM == 2 { "[eps]" } else { "[eps1, eps2]" },
+                self.exponents.len()
+            )));
+        }
+        let mut exponents: Exponents = Default::default();
+        exponents.copy_from_slice(&self.exponents);
+        let obstacle = self.build(index, centre, semi_axes, exponents)?;
+        Ok(obstacle)
+    }
+
+    #[cfg(feature = "dim2")]
+    fn build(
+        &self,
+        index: usize,
+        centre: Point,
+        semi_axes: Vector,
+        exponents: Exponents,
+    ) -> Result<Superquadric, Error> {
+        for (name, given) in [
+            ("quaternion", self.quaternion.is_some()),
+            ("euler", self.euler.is_some()),
+        ] {
+            if given {
+                return Err(file_error(format!(
+                    "`obstacles[{index}].{name}`: a 3D rotation in a 2D scene; use `angle` (radians)"
+                )));
+            }
+        }
+        Superquadric::superellipse(
+            centre,
+            self.angle.unwrap_or(0.0),
+            [semi_axes.x, semi_axes.y],
+            exponents[0],
+        )
+        .map_err(|e| in_field(&format!("obstacles[{index}]"), e))
+    }
+
+    #[cfg(feature = "dim3")]
+    fn build(
+        &self,
+        index: usize,
+        centre: Point,
+        semi_axes: Vector,
+        exponents: Exponents,
+    ) -> Result<Superquadric, Error> {
+        use crate::math::Rotation;
+        if self.angle.is_some() {
+            return Err(file_error(format!(
+                "`obstacles[{index}].angle`: a 2D rotation in a 3D scene; use `quaternion` [w, x, y, z] or `euler` [roll, pitch, yaw]"
+            )));
+        }
+        let rotation = match (self.quaternion, self.euler) {
+            (Some(_), Some(_)) => {
+                return Err(file_error(format!(
+                    "`obstacles[{index}]`: give `quaternion` or `euler`, not both"
+                )))
+            }
+            (Some([w, x, y, z]), None) => {
+                let q = nalgebra::Quaternion::new(w, x, y, z);
+                let norm = q.norm();
+                if !(norm.is_finite() && norm > 1e-12) {
+                    return Err(file_error(format!(
+                        "`obstacles[{index}].quaternion`: expected a finite non-zero quaternion [w, x, y, z], got norm {norm}"
+                    )));
+                }
+                Rotation::from_quaternion(q)
+            }
+            (None, Some([roll, pitch, yaw])) => {
+                if ![roll, pitch, yaw].iter().all(|v| v.is_finite()) {
+                    return Err(file_error(format!(
+                        "`obstacles[{index}].euler`: expected three finite angles"
+                    )));
+                }
+                Rotation::from_euler_angles(roll, pitch, yaw)
+            }
+            (None, None) => Rotation::identity(),
+        };
+        Superquadric::superellipsoid(
+            centre,
+            rotation,
+            [semi_axes.x, semi_axes.y, semi_axes.z],
+            [exponents[0], exponents[1]],
+        )
+        .map_err(|e| in_field(&format!("obstacles[{index}]"), e))
+    }
+}
+
+impl SettingsSpec {
+    /// The settings, defaults filled in, after checking them.
+    pub fn to_settings(&self) -> Result<LinkStepSettings, Error> {
+        let defaults = LinkStepSettings::default();
+        let settings = LinkStepSettings {
+            angle_tolerance: self.angle_tolerance.unwrap_or(defaults.angle_tolerance),
+            max_iterations: self.max_iterations.unwrap_or(defaults.max_iterations),
+            search_directions: self.search_directions.unwrap_or(defaults.search_directions),
+            contact_tolerance: self.contact_tolerance.unwrap_or(defaults.contact_tolerance),
+            fallback: self.fallback.unwrap_or(defaults.fallback),
+        };
+        settings.validate().map_err(|e| in_field("settings", e))?;
+        Ok(settings)
+    }
+}
+
+impl SceneFile {
+    /// Parses the JSON text (no checks beyond its structure).
+    pub fn from_json(text: &str) -> Result<Self, Error> {
+        serde_json::from_str(text).map_err(|e| file_error(e.to_string()))
+    }
+
+    /// The JSON text of this file, pretty-printed.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a scene file always serialises")
+    }
+
+    /// Checks every field and builds the scene, the chain and the head path.
+    pub fn load(&self) -> Result<LoadedScene, Error> {
+        if self.dim != DIM {
+            return Err(file_error(format!(
+                "`dim`: the file is {}D, this reader is {DIM}D (choose the reader by `dim`)",
+                self.dim
+            )));
+        }
+        let obstacles = self
+            .obstacles
+            .iter()
+            .enumerate()
+            .map(|(k, spec)| spec.to_obstacle(k))
+            .collect::<Result<Vec<_>, _>>()?;
+        let settings = self.settings.clone().unwrap_or_default().to_settings()?;
+        let chain = match &self.chain {
+            ChainSpec::Straight(spec) if spec.links > MAX_LINKS => {
+                return Err(file_error(format!(
+                    "`chain.straight.links`: is {}, expected at most {MAX_LINKS}",
+                    spec.links
+                )))
+            }
+            ChainSpec::Straight(spec) => Chain::straight(
+                point("chain.straight.head", &spec.head)?,
+                point("chain.straight.direction", &spec.direction)?.coords,
+                spec.length,
+                spec.links,
+            )
+            .map_err(|e| in_field("chain.straight", e))?,
+            ChainSpec::Points(rows) => Chain::from_points(points("chain.points", rows)?)
+                .map_err(|e| in_field("chain.points", e))?,
+        };
+        let chain = chain
+            .with_settings(settings)
+            .map_err(|e| in_field("settings", e))?;
+        let path = match &self.path {
+            PathSpec::Points(rows) => points("path.points", rows)?,
+            PathSpec::RoundedPolyline(spec) => {
+                let corners = points("path.rounded_polyline.corners", &spec.corners)?;
+                // The rounded curve is no longer than the polyline: bound the samples so that
+                // an absurd `steps` never reaches an allocation.
+                let length: Real = corners.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+                let bound = (length / spec.spacing).floor() + 2.0;
+                let steps = if spec.spacing > 0.0 && bound.is_finite() && bound < spec.steps as Real
+                {
+                    bound as usize
+                } else {
+                    spec.steps
+                };
+                if steps > MAX_PATH_POINTS {
+                    return Err(file_error(format!(
+                        "`path.rounded_polyline.steps`: the curve would give {steps} points, expected at most {MAX_PATH_POINTS}"
+                    )));
+                }
+                rounded_polyline(&corners, spec.radius, spec.spacing, steps)
+                    .map_err(|e| in_field("path.rounded_polyline", e))?
+            }
+        };
+        if path.is_empty() {
+            return Err(file_error(String::from(
+                "`path`: gives no head position (at least one step is needed)",
+            )));
+        }
+        Ok(LoadedScene {
+            name: self.name.clone().unwrap_or_else(|| String::from("scene")),
+            scene: Scene::new(obstacles),
+            chain,
+            path,
+            settings,
+        })
+    }
+}
+
+/// The dimension (`dim` field) a scene file declares, so that a caller can pick the
+/// `hypersnake2d` or `hypersnake3d` reader.
+///
+/// ```
+/// # #[cfg(feature = "dim2")] use hypersnake2d as hs;
+/// # #[cfg(feature = "dim3")] use hypersnake3d as hs;
+/// assert_eq!(hs::scene_file_dim(r#"{"dim": 3, "chain": 0}"#).unwrap(), 3);
+/// assert!(hs::scene_file_dim("{}").is_err());
+/// ```
+pub fn scene_file_dim(text: &str) -> Result<usize, Error> {
+    #[derive(Deserialize)]
+    struct Dim {
+        dim: usize,
+    }
+    let Dim { dim } = serde_json::from_str(text).map_err(|e| file_error(e.to_string()))?;
+    if dim == 2 || dim == 3 {
+        Ok(dim)
+    } else {
+        Err(file_error(format!("`dim`: expected 2 or 3, got {dim}")))
+    }
+}
+
+/// Parses and checks a scene file's JSON text.
+pub fn parse_scene_file(text: &str) -> Result<LoadedScene, Error> {
+    SceneFile::from_json(text)?.load()
+}
+
+/// Reads, parses and checks a scene file.
+pub fn load_scene_file(path: impl AsRef<Path>) -> Result<LoadedScene, Error> {
+    let path = path.as_ref();
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| file_error(format!("cannot read {}: {e}", path.display())))?;
+    parse_scene_file(&text)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[cfg(feature = "dim2")]
+    const GOOD: &str = r#"{"dim": 2, "name": "t",
+      "obstacles": [{"centre": [1.5, 1.0], "semi_axes": [0.6, 0.6], "exponents": [0.3], "angle": 0.5}],
+      "chain": {"straight": {"head": [0, 0], "direction": [-1, 0], "length": 3.0, "links": 20}},
+      "path": {"rounded_polyline": {"corners": [[0, 0], [2.1, 0], [2.1, 2]], "radius": 0.3, "spacing": 0.1, "steps": 40}},
+      "settings": {"max_iterations": 50}}"#;
+    #[cfg(feature = "dim3")]
+    const GOOD: &str = r#"{"dim": 3, "name": "t",
+      "obstacles": [{"centre": [1.5, 1.0, 0], "semi_axes": [0.6, 0.6, 0.6], "exponents": [0.3, 1], "euler": [0.1, 0.2, 0.3]},
+                    {"centre": [5, 1.0, 0], "semi_axes": [0.6, 0.6, 0.6], "exponents": [0.3, 1], "quaternion": [2, 0, 0, 0]}],
+      "chain": {"points": [[0, 0, 0], [-1, 0, 0], [-2, 0, 0]]},
+      "path": {"points": [[0.1, 0, 0], [0.2, 0, 0]]},
+      "settings": {"max_iterations": 50}}"#;
+
+    #[test]
+    fn good_file_loads_and_round_trips() {
+        let file = SceneFile::from_json(GOOD).unwrap();
+        let loaded = file.load().unwrap();
+        assert_eq!(loaded.name, "t");
+        assert_eq!(loaded.settings.max_iterations, 50);
+        assert_eq!(loaded.chain.settings().max_iterations, 50);
+        assert!(!loaded.path.is_empty());
+        let again = SceneFile::from_json(&file.to_json()).unwrap();
+        assert_eq!(again, file);
+        assert_eq!(scene_file_dim(GOOD).unwrap(), DIM);
+    }
+
+    #[test]
+    fn bad_files_name_the_field() {
+        let cases = [
+            (GOOD.replace("semi_axes", "semi_axis"), "semi_axis"),
+            (
+                GOOD.replace("\"exponents\": [0.3", "\"exponents\": [1.3"),
+                "exponents",
+            ),
+            (
+                GOOD.replace("\"max_iterations\": 50", "\"max_iterations\": 5"),
+                "max_iterations",
+            ),
+            (GOOD.replace("\"dim\": ", "\"dim\": 1"), "dim"),
+            (
+                GOOD.replace("\"centre\": [1.5, 1.0", "\"centre\": [1.5"),
+                "centre",
+            ),
+        ];
+        for (text, needle) in cases {
+            let message = parse_scene_file(&text).unwrap_err().to_string();
+            assert!(message.contains(needle), "{message:?} should name {needle}");
+        }
+    }
+}

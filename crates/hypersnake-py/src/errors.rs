@@ -1,0 +1,314 @@
+//! The package's exception classes and the one mapping from the core's `Error` enum to them.
+//!
+//! The classes are made at import time with Python's `type(name, bases, dict)`, because
+//! `InvalidInputError` has two bases (`HypersnakeError` and `ValueError`), which
+//! `create_exception!` cannot express. Every class carries the attributes `step`, `link`,
+//! `obstacle`, `obstacles`, `joint` and `partial` (class defaults `None`), set per instance
+//! when the error is raised.
+
+use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::{PyDict, PyTuple, PyType};
+
+/// Which Python class an error maps to.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Kind {
+    /// Anything not covered below (the core's enum is `#[non_exhaustive]`).
+    Base,
+    /// Invalid input: parameters, shapes, values, scene files.
+    InvalidInput,
+    /// The prescribed head position lies inside an obstacle.
+    HeadInsideObstacle,
+    /// Every direction of a link is blocked.
+    InfeasibleLinkStep,
+    /// The link-step solver and its fallback did not converge.
+    Solver,
+}
+
+/// A core error with the dimension taken out: what class, what message, where.
+#[derive(Clone, Debug)]
+pub struct Failure {
+    pub kind: Kind,
+    pub message: String,
+    pub step: Option<usize>,
+    pub link: Option<usize>,
+    pub obstacle: Option<usize>,
+    pub obstacles: Option<Vec<usize>>,
+    pub joint: Option<usize>,
+}
+
+impl Failure {
+    /// An invalid-input failure with only a message.
+    pub fn invalid(message: impl Into<String>) -> Self {
+        Self {
+            kind: Kind::InvalidInput,
+            message: message.into(),
+            step: None,
+            link: None,
+            obstacle: None,
+            obstacles: None,
+            joint: None,
+        }
+    }
+
+    /// The same failure, its step number shifted by `offset` (a chain restored from a pickle
+    /// counts its steps from where the original had got to).
+    pub fn shifted(mut self, offset: usize) -> Self {
+        if offset > 0 {
+            if let Some(step) = self.step.as_mut() {
+                let old = *step;
+                *step += offset;
+                self.message =
+                    self.message
+                        .replacen(&format!("step {old}"), &format!("step {}", *step), 1);
+            }
+        }
+        self
+    }
+}
+
+/// The one mapping from a core `Error` (of either dimension) to a [`Failure`]: written once,
+/// expanded for `hypersnake2d::Error` and `hypersnake3d::Error`, which are distinct types
+/// compiled from the same source.
+macro_rules! impl_from_core_error {
+    ($core:ident) => {
+        impl From<&$core::Error> for Failure {
+            fn from(error: &$core::Error) -> Self {
+                use $core::Error as E;
+                let mut failure = Failure {
+                    kind: Kind::InvalidInput,
+                    message: error.to_string(),
+                    step: None,
+                    link: None,
+                    obstacle: None,
+                    obstacles: None,
+                    joint: None,
+                };
+                match error {
+                    E::InvalidObstacle { obstacle, .. } => failure.obstacle = *obstacle,
+                    E::InvalidLinkLength { link, .. } => failure.link = Some(*link),
+                    E::NonFinite { .. }
+                    | E::InvalidSize { .. }
+                    | E::InvalidSetting { .. }
+                    | E::SceneFile(_) => {}
+                    E::JointInsideObstacle {
+                        joint, obstacle, ..
+                    } => {
+                        failure.joint = Some(*joint);
+                        failure.obstacle = Some(*obstacle);
+                    }
+                    E::HeadInsideObstacle { step, obstacle, .. } => {
+                        failure.kind = Kind::HeadInsideObstacle;
+                        failure.step = Some(*step);
+                        failure.obstacle = Some(*obstacle);
+                    }
+                    E::InfeasibleLinkStep {
+                        step,
+                        link,
+                        obstacles,
+                    } => {
+                        failure.kind = Kind::InfeasibleLinkStep;
+                        failure.step = Some(*step);
+                        failure.link = Some(*link);
+                        failure.obstacle = obstacles.first().copied();
+                        failure.obstacles = Some(obstacles.clone());
+                    }
+                    E::LinkStepUnconverged { step, link } => {
+                        failure.kind = Kind::Solver;
+                        failure.step = Some(*step);
+                        failure.link = Some(*link);
+                    }
+                    #[allow(unreachable_patterns)]
+                    _ => failure.kind = Kind::Base,
+                }
+                failure
+            }
+        }
+    };
+}
+
+impl_from_core_error!(hypersnake2d);
+impl_from_core_error!(hypersnake3d);
+
+/// The exception classes, made once per interpreter.
+pub struct Classes {
+    pub base: Py<PyType>,
+    pub invalid_input: Py<PyType>,
+    pub head_inside: Py<PyType>,
+    pub infeasible: Py<PyType>,
+    pub solver: Py<PyType>,
+}
+
+static CLASSES: PyOnceLock<Classes> = PyOnceLock::new();
+
+const BASE_DOC: &str = "Base class of every error the package raises.
+
+Attributes (``None`` where they do not apply):
+
+- ``step``: the step (1 for the first head-path point) at which the simulation stopped;
+- ``link``: the link (0 at the head);
+- ``obstacle``: the obstacle involved (the first of ``obstacles`` for an infeasible step);
+- ``obstacles``: all the obstacles involved, for an infeasible link step;
+- ``joint``: the joint (0 at the head) of an initial chain that lies inside an obstacle;
+- ``partial``: the :class:`Trajectory` of the steps completed before the error;
+- ``job``: the index of the failed job, for :func:`simulate_batch`.
+
+>>> import hypersnake as hs
+>>> try:
+...     hs.Superellipse([0, 0], [1, 1], exponent=2.0)
+... except hs.HypersnakeError as error:
+...     print(type(error).__name__, isinstance(error, ValueError))
+InvalidInputError True
+";
+
+const INVALID_DOC: &str =
+    "Invalid input: a parameter out of range, an array of the wrong shape, dtype or
+with non-finite values, an initial chain inside an obstacle, a bad scene file.
+Also a ``ValueError``. The message names the argument and what was expected.
+
+>>> import hypersnake as hs
+>>> try:
+...     hs.Chain.from_points([[0.0, 0.0, 0.0, 0.0]])
+... except hs.InvalidInputError as error:
+...     print('points' in str(error))
+True
+";
+
+const HEAD_DOC: &str =
+    "The prescribed head position of step ``step`` lies inside obstacle ``obstacle``:
+the motion is impossible. ``partial`` holds the steps completed before it.
+
+>>> import hypersnake as hs
+>>> scene = hs.Scene([hs.Superellipse([2, 0], [0.5, 0.5], 1.0)])
+>>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 4)
+>>> try:
+...     hs.simulate(scene, chain, [[0.1 * k, 0] for k in range(1, 31)])
+... except hs.HeadInsideObstacleError as error:
+...     print(error.step, error.obstacle, error.partial.steps)
+16 0 15
+";
+
+const INFEASIBLE_DOC: &str =
+    "Every direction of link ``link`` is blocked at step ``step``: the joint in front
+sits in a pocket smaller than the link. ``obstacles`` lists the obstacles near the
+link (``obstacle`` is the first); ``partial`` holds the steps completed before it.
+
+>>> import hypersnake as hs
+>>> issubclass(hs.InfeasibleLinkStepError, hs.HypersnakeError)
+True
+";
+
+const SOLVER_DOC: &str =
+    "The link-step solver and its fallback both ran out of iterations at step ``step``,
+link ``link`` (a bug or a pathological scene: please report it). ``partial`` holds
+the steps completed before it.
+
+>>> import hypersnake as hs
+>>> issubclass(hs.SolverError, hs.HypersnakeError)
+True
+";
+
+fn make_class<'py>(
+    py: Python<'py>,
+    name: &str,
+    bases: Bound<'py, PyTuple>,
+    doc: &str,
+) -> PyResult<Py<PyType>> {
+    let namespace = PyDict::new(py);
+    namespace.set_item("__module__", "hypersnake._core")?;
+    namespace.set_item("__doc__", doc)?;
+    for attribute in [
+        "step",
+        "link",
+        "obstacle",
+        "obstacles",
+        "joint",
+        "partial",
+        "job",
+    ] {
+        namespace.set_item(attribute, py.None())?;
+    }
+    let class = py
+        .get_type::<PyType>()
+        .call1((name, bases, namespace))?
+        .cast_into::<PyType>()?;
+    Ok(class.unbind())
+}
+
+/// The classes, made on first use.
+pub fn classes(py: Python<'_>) -> PyResult<&'static Classes> {
+    CLASSES.get_or_try_init(py, || {
+        let exception = py.get_type::<pyo3::exceptions::PyException>();
+        let value_error = py.get_type::<pyo3::exceptions::PyValueError>();
+        let base = make_class(
+            py,
+            "HypersnakeError",
+            PyTuple::new(py, [exception])?,
+            BASE_DOC,
+        )?;
+        let base_bound = base.bind(py).clone();
+        let invalid_input = make_class(
+            py,
+            "InvalidInputError",
+            PyTuple::new(py, [base_bound.clone(), value_error])?,
+            INVALID_DOC,
+        )?;
+        let single = |name, doc| make_class(py, name, PyTuple::new(py, [base_bound.clone()])?, doc);
+        Ok(Classes {
+            head_inside: single("HeadInsideObstacleError", HEAD_DOC)?,
+            infeasible: single("InfeasibleLinkStepError", INFEASIBLE_DOC)?,
+            solver: single("SolverError", SOLVER_DOC)?,
+            invalid_input,
+            base,
+        })
+    })
+}
+
+/// Adds the classes to the module.
+pub fn register(module: &Bound<'_, PyModule>) -> PyResult<()> {
+    let py = module.py();
+    let classes = classes(py)?;
+    for class in [
+        &classes.base,
+        &classes.invalid_input,
+        &classes.head_inside,
+        &classes.infeasible,
+        &classes.solver,
+    ] {
+        let class = class.bind(py);
+        module.add(class.name()?, class)?;
+    }
+    Ok(())
+}
+
+/// The Python exception for a failure, carrying `partial` (a `Trajectory`) when there is one.
+pub fn to_py_err(py: Python<'_>, failure: Failure, partial: Option<Py<PyAny>>) -> PyErr {
+    let build = || -> PyResult<PyErr> {
+        let classes = classes(py)?;
+        let class = match failure.kind {
+            Kind::Base => &classes.base,
+            Kind::InvalidInput => &classes.invalid_input,
+            Kind::HeadInsideObstacle => &classes.head_inside,
+            Kind::InfeasibleLinkStep => &classes.infeasible,
+            Kind::Solver => &classes.solver,
+        };
+        let instance = class.bind(py).call1((failure.message.as_str(),))?;
+        instance.setattr("step", failure.step)?;
+        instance.setattr("link", failure.link)?;
+        instance.setattr("obstacle", failure.obstacle)?;
+        let obstacles = match &failure.obstacles {
+            Some(list) => Some(PyTuple::new(py, list)?),
+            None => None,
+        };
+        instance.setattr("obstacles", obstacles)?;
+        instance.setattr("joint", failure.joint)?;
+        instance.setattr("partial", partial)?;
+        Ok(PyErr::from_value(instance))
+    };
+    build().unwrap_or_else(|error| error)
+}
+
+/// Shorthand: an `InvalidInputError` with this message.
+pub fn invalid(py: Python<'_>, message: impl Into<String>) -> PyErr {
+    to_py_err(py, Failure::invalid(message), None)
+}

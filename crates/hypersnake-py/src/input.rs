@@ -1,0 +1,146 @@
+//! Turning Python inputs (any array-like) into checked Rust values, with errors that name the
+//! argument and the shape expected.
+
+use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+use pyo3::sync::PyOnceLock;
+use pyo3::types::PyModule;
+
+use crate::errors::invalid;
+
+static NUMPY: PyOnceLock<Py<PyModule>> = PyOnceLock::new();
+
+fn numpy(py: Python<'_>) -> PyResult<&Bound<'_, PyModule>> {
+    Ok(NUMPY
+        .get_or_try_init(py, || py.import("numpy").map(Bound::unbind))?
+        .bind(py))
+}
+
+/// A real array of any shape, as float64: float64 arrays pass through (no copy), integer and
+/// other float arrays and nested sequences are converted; anything else is an
+/// `InvalidInputError` naming `name` and `expected`.
+pub fn float_array<'py>(
+    value: &Bound<'py, PyAny>,
+    name: &str,
+    expected: &str,
+) -> PyResult<Bound<'py, PyArrayDyn<f64>>> {
+    let py = value.py();
+    if let Ok(array) = value.cast::<PyArrayDyn<f64>>() {
+        return Ok(array.clone());
+    }
+    let np = numpy(py)?;
+    let describe = |detail: String| invalid(py, format!("{name}: expected {expected}, {detail}"));
+    let array = np
+        .call_method1("asarray", (value,))
+        .map_err(|error| describe(format!("could not read it as an array ({error})")))?;
+    let kind: String = array.getattr("dtype")?.getattr("kind")?.extract()?;
+    if !matches!(kind.as_str(), "i" | "u" | "f") {
+        let dtype = array.getattr("dtype")?.str()?.to_string();
+        return Err(describe(format!(
+            "got an array of dtype {dtype} (real numbers are needed)"
+        )));
+    }
+    let converted = array.call_method1("astype", ("float64",))?;
+    Ok(converted.cast_into::<PyArrayDyn<f64>>()?)
+}
+
+fn shape_text(shape: &[usize]) -> String {
+    let parts: Vec<String> = shape.iter().map(usize::to_string).collect();
+    if parts.len() == 1 {
+        format!("({},)", parts[0])
+    } else {
+        format!("({})", parts.join(", "))
+    }
+}
+
+fn check_finite(py: Python<'_>, name: &str, values: &[f64], row: usize) -> PyResult<()> {
+    if let Some((index, value)) = values.iter().enumerate().find(|(_, v)| !v.is_finite()) {
+        let at = match index.checked_div(row) {
+            None => format!("[{index}]"),
+            Some(r) => format!("[{r}, {}]", index % row),
+        };
+        return Err(invalid(
+            py,
+            format!("{name}{at} is {value}: expected finite numbers"),
+        ));
+    }
+    Ok(())
+}
+
+/// A vector of exactly `len` finite numbers (shape `(len,)`).
+pub fn vector(value: &Bound<'_, PyAny>, name: &str, len: usize) -> PyResult<Vec<f64>> {
+    let expected = format!("an array of shape ({len},)");
+    let array = float_array(value, name, &expected)?;
+    let py = value.py();
+    if array.shape() != [len] {
+        return Err(invalid(
+            py,
+            format!(
+                "{name}: expected shape ({len},), got shape {}",
+                shape_text(array.shape())
+            ),
+        ));
+    }
+    let values: Vec<f64> = array.readonly().as_array().iter().copied().collect();
+    check_finite(py, name, &values, 0)?;
+    Ok(values)
+}
+
+/// A vector of 2 or 3 finite numbers (a point of either dimension).
+pub fn any_point(value: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
+    let array = float_array(value, name, "an array of shape (2,) or (3,)")?;
+    let py = value.py();
+    let shape = array.shape();
+    if !(shape == [2] || shape == [3]) {
+        return Err(invalid(
+            py,
+            format!(
+                "{name}: expected shape (2,) or (3,), got shape {}",
+                shape_text(shape)
+            ),
+        ));
+    }
+    let values: Vec<f64> = array.readonly().as_array().iter().copied().collect();
+    check_finite(py, name, &values, 0)?;
+    Ok(values)
+}
+
+/// A matrix of shape `(rows, cols)`, flat in row-major order; `rows = None` takes any
+/// number of rows, `cols = None` takes 2 or 3 columns. Returns the values and the column count.
+pub fn matrix(
+    value: &Bound<'_, PyAny>,
+    name: &str,
+    rows: Option<usize>,
+    cols: Option<usize>,
+) -> PyResult<(Vec<f64>, usize)> {
+    let rows_text = rows.map_or(String::from("n"), |r| r.to_string());
+    let cols_text = cols.map_or(String::from("2 or 3"), |c| c.to_string());
+    let expected = format!("an array of shape ({rows_text}, {cols_text})");
+    let array = float_array(value, name, &expected)?;
+    let py = value.py();
+    let shape = array.shape().to_vec();
+    let ok = shape.len() == 2
+        && rows.is_none_or(|r| shape[0] == r)
+        && match cols {
+            Some(c) => shape[1] == c,
+            None => shape[1] == 2 || shape[1] == 3,
+        };
+    if !ok {
+        return Err(invalid(
+            py,
+            format!(
+                "{name}: expected shape ({rows_text}, {cols_text}), got shape {}",
+                shape_text(&shape)
+            ),
+        ));
+    }
+    let readonly = array.readonly();
+    // `as_slice` also accepts Fortran-ordered memory, whose order is not the logical one:
+    // take the slice only when the array is C-contiguous, else walk it in logical order.
+    let values: Vec<f64> = match readonly.as_slice() {
+        Ok(slice) if array.is_c_contiguous() => slice.to_vec(),
+        _ => readonly.as_array().iter().copied().collect(),
+    };
+    check_finite(py, name, &values, shape[1])?;
+    Ok((values, shape[1]))
+}

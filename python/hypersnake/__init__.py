@@ -1,0 +1,69 @@
+"""hypersnake: obstacle-avoiding follow-the-leader (tractrix) motion of snake robots and ropes.
+
+A body is a chain of joints ``p_0`` (the head) ... ``p_n`` joined by rigid links. The head
+follows a prescribed path; at every step each follower point moves to the point of its
+sphere of reach nearest its old position that is clear of every obstacle (superellipses in
+2D, superellipsoids in 3D), after Menon & Ghosal, *Obstacle avoidance for hyper-redundant
+snake robots and one dimensional flexible bodies using optimization*. The work is done in
+Rust (``hypersnake._core``); this package re-exports it and adds pictures and a command line.
+
+>>> import hypersnake as hs
+>>> scene = hs.Scene([hs.Superellipse(centre=[1.5, 1.0], semi_axes=[0.6, 0.6], exponent=0.3)])
+>>> chain = hs.Chain.straight(head=[0, 0], direction=[-1, 0], length=3.0, links=20)
+>>> path = hs.rounded_polyline([[0, 0], [2.1, 0], [2.1, 2.0]], radius=0.3, spacing=0.1, steps=40)
+>>> result = hs.simulate(scene, chain, path)
+>>> result.positions.shape, bool(result.min_clearance.min() >= -1e-9)
+((40, 21, 2), True)
+"""
+
+from ._core import (
+    Chain,
+    HeadInsideObstacleError,
+    HypersnakeError,
+    InfeasibleLinkStepError,
+    InvalidInputError,
+    LinkStepSettings,
+    Scene,
+    SolverError,
+    StepReport,
+    Superellipse,
+    Superellipsoid,
+    Trajectory,
+    __version__,
+    load_scene_file,
+    paper_experiment_2d,
+    paper_experiment_3d,
+    parse_scene_file,
+    rounded_polyline,
+    simulate,
+    simulate_batch,
+)
+from .metrics import FiguresOfMerit, figures_of_merit
+from .plotting import animate, plot_snapshots
+
+__all__ = [
+    "Chain",
+    "FiguresOfMerit",
+    "HeadInsideObstacleError",
+    "HypersnakeError",
+    "InfeasibleLinkStepError",
+    "InvalidInputError",
+    "LinkStepSettings",
+    "Scene",
+    "SolverError",
+    "StepReport",
+    "Superellipse",
+    "Superellipsoid",
+    "Trajectory",
+    "__version__",
+    "animate",
+    "figures_of_merit",
+    "load_scene_file",
+    "paper_experiment_2d",
+    "paper_experiment_3d",
+    "parse_scene_file",
+    "plot_snapshots",
+    "rounded_polyline",
+    "simulate",
+    "simulate_batch",
+]

@@ -1,0 +1,274 @@
+"""Pictures of a simulation, in the style of the paper's figures (matplotlib, Agg).
+
+- :func:`plot_snapshots`: 2D (Fig. 3-4): the obstacles filled, the head path, and the body at
+  chosen steps in a colour sequence; 3D (Fig. 5-6): the superellipsoid surfaces and the bodies.
+- :func:`animate`: the whole motion as a GIF (Pillow).
+
+Figures are made with :class:`matplotlib.figure.Figure` and drawn on an Agg canvas, so no
+global backend is touched and no display is needed.
+
+>>> import hypersnake as hs
+>>> scene, chain, path = hs.paper_experiment_2d()
+>>> fig = hs.plot_snapshots(scene, hs.simulate(scene, chain, path[:80]))
+>>> len(fig.axes)
+1
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any, Optional, Sequence, Union
+
+import numpy as np
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+from numpy.typing import ArrayLike, NDArray
+
+from ._core import Scene, Superellipse, Superellipsoid, Trajectory
+
+__all__ = [
+    "animate",
+    "plot_snapshots",
+    "snapshot_steps",
+    "superellipse_boundary",
+    "superellipsoid_surface",
+]
+
+PathLike = Union[str, "os.PathLike[str]"]
+
+
+def _signed_power(values: NDArray[np.float64], exponent: float) -> NDArray[np.float64]:
+    return np.sign(values) * np.abs(values) ** exponent
+
+
+def superellipse_boundary(obstacle: Superellipse, samples: int = 256) -> NDArray[np.float64]:
+    """Points on a superellipse's boundary, shape (samples, 2), from the parametric form
+    ``x = a1 sgn(cos t)|cos t|^eps``, ``y = a2 sgn(sin t)|sin t|^eps``, posed in the world.
+
+    >>> import hypersnake as hs
+    >>> points = superellipse_boundary(hs.Superellipse([1, 0], [2, 1], 0.5), 64)
+    >>> points.shape, bool(np.allclose(hs.Superellipse([1, 0], [2, 1], 0.5).gauge(points), 1))
+    ((64, 2), True)
+    """
+    t = np.linspace(0.0, 2.0 * np.pi, samples, endpoint=False)
+    a1, a2 = obstacle.semi_axes
+    eps = obstacle.exponent
+    local = np.stack([a1 * _signed_power(np.cos(t), eps), a2 * _signed_power(np.sin(t), eps)], axis=1)
+    return local @ obstacle.rotation_matrix.T + obstacle.centre
+
+
+def superellipsoid_surface(
+    obstacle: Superellipsoid, samples: int = 32
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Grids ``(X, Y, Z)`` of shape (samples, 2 * samples) on a superellipsoid's surface,
+    from ``x = a1 c(eta)^eps2 c(w)^eps1``, ``y = a2 c(eta)^eps2 s(w)^eps1``,
+    ``z = a3 s(eta)^eps2`` (signed powers), posed in the world.
+
+    >>> import hypersnake as hs
+    >>> body = hs.Superellipsoid([0, 0, 1], [1, 2, 3], [0.5, 0.3])
+    >>> X, Y, Z = superellipsoid_surface(body, 16)
+    >>> bool(np.allclose(body.gauge(np.stack([X.ravel(), Y.ravel(), Z.ravel()], 1)), 1))
+    True
+    """
+    eta = np.linspace(-np.pi / 2, np.pi / 2, samples)[:, None]
+    omega = np.linspace(-np.pi, np.pi, 2 * samples)[None, :]
+    a1, a2, a3 = obstacle.semi_axes
+    eps1, eps2 = obstacle.exponents
+    ce = _signed_power(np.cos(eta), eps2)
+    x = a1 * ce * _signed_power(np.cos(omega), eps1)
+    y = a2 * ce * _signed_power(np.sin(omega), eps1)
+    z = np.broadcast_to(a3 * _signed_power(np.sin(eta), eps2), x.shape)
+    local = np.stack([x, y, z], axis=-1)
+    world = local @ obstacle.rotation_matrix.T + obstacle.centre
+    return world[..., 0], world[..., 1], world[..., 2]
+
+
+def snapshot_steps(steps: int, count: int = 8) -> NDArray[np.int64]:
+    """``count`` steps spread evenly from 0 to ``steps`` (the paper shows 8 snapshots).
+
+    >>> snapshot_steps(540).tolist()
+    [0, 77, 154, 231, 309, 386, 463, 540]
+    """
+    return np.unique(np.linspace(0, steps, max(1, count)).round().astype(np.int64))
+
+
+def _colours(count: int) -> list[Any]:
+    from matplotlib import colormaps
+
+    cmap = colormaps["viridis"]
+    return [cmap(x) for x in np.linspace(0.0, 0.9, max(count, 1))]
+
+
+def _draw_scene_2d(ax: Any, scene: Scene) -> None:
+    for obstacle in scene.obstacles:
+        boundary = superellipse_boundary(obstacle)
+        ax.fill(boundary[:, 0], boundary[:, 1], facecolor="0.72", edgecolor="0.35", linewidth=1.0, zorder=1)
+
+
+def _draw_scene_3d(ax: Any, scene: Scene, samples: int = 24) -> None:
+    for obstacle in scene.obstacles:
+        X, Y, Z = superellipsoid_surface(obstacle, samples)
+        ax.plot_surface(X, Y, Z, color="0.65", alpha=0.35, linewidth=0, antialiased=True, shade=True)
+
+
+def _limits(points: NDArray[np.float64], scene: Scene, margin: float = 0.05) -> NDArray[np.float64]:
+    corners = [points.reshape(-1, points.shape[-1])]
+    for obstacle in scene.obstacles:
+        reach = float(np.max(obstacle.semi_axes))
+        corners.append(np.stack([obstacle.centre - reach, obstacle.centre + reach]))
+    allpoints = np.concatenate(corners)
+    lo, hi = allpoints.min(axis=0), allpoints.max(axis=0)
+    pad = margin * float(np.max(hi - lo))
+    return np.stack([lo - pad, hi + pad])
+
+
+def _equal_3d(ax: Any, limits: NDArray[np.float64]) -> None:
+    centre = limits.mean(axis=0)
+    half = float(np.max(limits[1] - limits[0])) / 2
+    ax.set_xlim(centre[0] - half, centre[0] + half)
+    ax.set_ylim(centre[1] - half, centre[1] + half)
+    ax.set_zlim(centre[2] - half, centre[2] + half)
+    ax.set_box_aspect((1, 1, 1))
+
+
+def plot_snapshots(
+    scene: Scene,
+    result: Trajectory,
+    steps: Optional[Sequence[int]] = None,
+    *,
+    path: Optional[ArrayLike] = None,
+    out: Optional[PathLike] = None,
+    title: Optional[str] = None,
+    figsize: Optional[tuple[float, float]] = None,
+    dpi: int = 120,
+) -> Figure:
+    """The body at chosen steps (default: 8 spread evenly), the head path and the obstacles.
+
+    2D: obstacles filled grey, the head path dashed, each snapshot a polyline with its joints
+    marked, coloured in sequence (as the paper's Fig. 3-4). 3D: the superellipsoid surfaces
+    and the bodies (Fig. 5-6). ``path`` defaults to the head's positions in ``result``.
+    Writes the figure to ``out`` (PNG, or any format matplotlib knows) when given; returns it.
+
+    >>> import hypersnake as hs, tempfile, os
+    >>> scene, chain, path = hs.paper_experiment_3d()
+    >>> result = hs.simulate(scene, chain, path[:40])
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     _ = hs.plot_snapshots(scene, result, [0, 20, 40], out=os.path.join(d, "s.png"))
+    ...     os.path.getsize(os.path.join(d, "s.png")) > 0
+    True
+    """
+    positions = result.positions
+    chosen = snapshot_steps(result.steps) if steps is None else np.asarray(list(steps), dtype=np.int64)
+    if np.any(chosen < 0) or np.any(chosen > result.steps):
+        raise ValueError(f"steps: expected step numbers in [0, {result.steps}], got {chosen.tolist()}")
+    head_path = positions[:, 0, :] if path is None else np.asarray(path, dtype=np.float64)
+    colours = _colours(len(chosen))
+    dim = positions.shape[-1]
+    fig = Figure(figsize=figsize or ((9.0, 6.0) if dim == 2 else (8.0, 7.5)), dpi=dpi)
+    FigureCanvasAgg(fig)
+    if dim == 2:
+        ax = fig.add_subplot(1, 1, 1)
+        _draw_scene_2d(ax, scene)
+        ax.plot(head_path[:, 0], head_path[:, 1], "--", color="0.25", linewidth=1.0, label="head path", zorder=2)
+        for colour, k in zip(colours, chosen):
+            body = positions[k]
+            ax.plot(body[:, 0], body[:, 1], "-o", color=colour, markersize=2.2, linewidth=1.6, label=f"step {k}", zorder=3)
+            ax.plot(body[0, 0], body[0, 1], "o", color=colour, markersize=5, zorder=4)
+        limits = _limits(np.concatenate([positions[chosen].reshape(-1, 2), head_path]), scene)
+        ax.set_xlim(limits[0, 0], limits[1, 0])
+        ax.set_ylim(limits[0, 1], limits[1, 1])
+        ax.set_aspect("equal")
+        ax.set_xlabel("x")
+        ax.set_ylabel("y")
+        ax.grid(True, alpha=0.25)
+        ax.legend(loc="best", fontsize=7, ncol=2)
+    else:
+        ax = fig.add_subplot(1, 1, 1, projection="3d")
+        _draw_scene_3d(ax, scene)
+        ax.plot(head_path[:, 0], head_path[:, 1], head_path[:, 2], "--", color="0.25", linewidth=0.8, label="head path")
+        for colour, k in zip(colours, chosen):
+            body = positions[k]
+            ax.plot(body[:, 0], body[:, 1], body[:, 2], "-o", color=colour, markersize=1.8, linewidth=1.6, label=f"step {k}")
+            ax.scatter([body[0, 0]], [body[0, 1]], [body[0, 2]], color=[colour], s=14)
+        _equal_3d(ax, _limits(np.concatenate([positions[chosen].reshape(-1, 3), head_path]), scene))
+        ax.set_xlabel("x")
+        ax.set_ylabel("y")
+        ax.set_zlabel("z")
+        ax.view_init(elev=24, azim=-58)
+        ax.legend(loc="upper left", fontsize=7, ncol=2)
+    if title:
+        ax.set_title(title)
+    fig.tight_layout()
+    if out is not None:
+        fig.savefig(os.fspath(out))
+    return fig
+
+
+def animate(
+    scene: Scene,
+    result: Trajectory,
+    out: PathLike,
+    *,
+    frames: int = 60,
+    fps: int = 15,
+    title: Optional[str] = None,
+    dpi: int = 72,
+    trail: bool = True,
+) -> str:
+    """Writes the motion as an animated GIF (Pillow) of ``frames`` frames spread over the
+    steps; the obstacles are drawn once and the body redrawn per frame. Returns the path.
+
+    >>> import hypersnake as hs, tempfile, os
+    >>> scene, chain, path = hs.paper_experiment_2d()
+    >>> result = hs.simulate(scene, chain, path[:60])
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     gif = hs.animate(scene, result, os.path.join(d, "a.gif"), frames=5)
+    ...     open(gif, "rb").read(6)
+    b'GIF89a'
+    """
+    from PIL import Image
+
+    positions = result.positions
+    dim = positions.shape[-1]
+    chosen = np.unique(np.linspace(0, result.steps, max(2, frames)).round().astype(np.int64))
+    fig = Figure(figsize=(6.4, 4.8) if dim == 2 else (6.0, 6.0), dpi=dpi)
+    canvas = FigureCanvasAgg(fig)
+    head = positions[:, 0, :]
+    if dim == 2:
+        ax = fig.add_subplot(1, 1, 1)
+        _draw_scene_2d(ax, scene)
+        ax.plot(head[:, 0], head[:, 1], "--", color="0.6", linewidth=0.8)
+        limits = _limits(positions, scene)
+        ax.set_xlim(limits[0, 0], limits[1, 0])
+        ax.set_ylim(limits[0, 1], limits[1, 1])
+        ax.set_aspect("equal")
+        (trace,) = ax.plot([], [], "-", color="tab:orange", linewidth=0.8, alpha=0.7)
+        (body,) = ax.plot([], [], "-o", color="tab:blue", markersize=2.5, linewidth=1.8)
+    else:
+        ax = fig.add_subplot(1, 1, 1, projection="3d")
+        _draw_scene_3d(ax, scene, samples=16)
+        ax.plot(head[:, 0], head[:, 1], head[:, 2], "--", color="0.6", linewidth=0.6)
+        _equal_3d(ax, _limits(positions, scene))
+        ax.view_init(elev=24, azim=-58)
+        (trace,) = ax.plot([], [], [], "-", color="tab:orange", linewidth=0.8, alpha=0.7)
+        (body,) = ax.plot([], [], [], "-o", color="tab:blue", markersize=2.0, linewidth=1.8)
+    label = ax.set_title(title or "")
+    images = []
+    for k in chosen:
+        points = positions[k]
+        tail = positions[: k + 1, -1, :]
+        if dim == 2:
+            body.set_data(points[:, 0], points[:, 1])
+            if trail:
+                trace.set_data(tail[:, 0], tail[:, 1])
+        else:
+            body.set_data_3d(points[:, 0], points[:, 1], points[:, 2])
+            if trail:
+                trace.set_data_3d(tail[:, 0], tail[:, 1], tail[:, 2])
+        label.set_text(f"{title + ': ' if title else ''}step {k} of {result.steps}")
+        canvas.draw()
+        rgba = np.asarray(canvas.buffer_rgba())
+        images.append(Image.fromarray(rgba[..., :3].copy()).convert("P", palette=Image.Palette.ADAPTIVE, colors=128))
+    path = os.fspath(out)
+    images[0].save(path, save_all=True, append_images=images[1:], duration=int(1000 / max(fps, 1)), loop=0, optimize=False)
+    return path

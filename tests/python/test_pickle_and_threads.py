@@ -1,0 +1,186 @@
+"""Pickling (so multiprocessing, Dask and Ray can ship the objects), GIL release, and
+simulate_batch against a loop."""
+
+from __future__ import annotations
+
+import concurrent.futures
+import multiprocessing
+import pickle
+import threading
+import time
+
+import numpy as np
+import pytest
+
+import hypersnake as hs
+
+
+def round_trip(value):
+    return pickle.loads(pickle.dumps(value, protocol=pickle.HIGHEST_PROTOCOL))
+
+
+def test_obstacles_and_scenes_pickle_exactly(paper2d, paper3d):
+    for scene, _, _ in (paper2d, paper3d):
+        again = round_trip(scene)
+        assert again == scene and again.dim == scene.dim
+        for a, b in zip(scene.obstacles, again.obstacles):
+            assert a == b
+            assert a.rotation_matrix.tobytes() == b.rotation_matrix.tobytes()
+    empty = round_trip(hs.Scene(dim=3))
+    assert empty.dim == 3 and len(empty) == 0
+    odd = hs.Superellipsoid([1, 2, 3], [1, 2, 3], [0.3, 0.7], rotation=[0.3, -0.2, 0.9, 0.1])
+    assert round_trip(odd) == odd
+
+
+def test_small_values_pickle():
+    settings = hs.LinkStepSettings(angle_tolerance=1e-10, max_iterations=50, search_directions=8,
+                                   contact_tolerance=1e-8, fallback=False)
+    assert round_trip(settings) == settings
+    report = hs.StepReport(3, 0.25, 17, 1)
+    assert round_trip(report) == report
+
+
+def test_chains_pickle_exactly(paper2d, paper3d):
+    for scene, chain, path in (paper2d, paper3d):
+        again = round_trip(chain)
+        assert again.lengths.tobytes() == chain.lengths.tobytes()
+        assert again.positions.tobytes() == chain.positions.tobytes()
+        assert again.settings == chain.settings
+        a = hs.simulate(scene, chain, path).positions
+        b = hs.simulate(scene, again, path).positions
+        assert a.tobytes() == b.tobytes()
+    bent = hs.Chain.from_points([[0, 0], [-1, 0.3], [-1.7, -2]], settings=hs.LinkStepSettings(max_iterations=40))
+    again = round_trip(bent)
+    assert again.lengths.tobytes() == bent.lengths.tobytes() and again.settings.max_iterations == 40
+
+
+def test_stepped_chain_pickles_with_its_step_count(paper2d):
+    scene, chain, path = paper2d
+    stepper = chain.copy()
+    for head in path[:10]:
+        stepper.step(scene, head)
+    again = round_trip(stepper)
+    assert again.steps_taken == 10
+    assert np.array_equal(again.positions, stepper.positions)
+    assert np.allclose(again.lengths, stepper.lengths, rtol=1e-12)
+    # Step numbers in errors go on from there.
+    inside = scene.obstacles[0].centre
+    with pytest.raises(hs.HeadInsideObstacleError) as info:
+        again.step(scene, inside)
+    assert info.value.step == 11 and "step 11" in str(info.value)
+
+
+def test_trajectory_pickles(paper3d):
+    scene, chain, path = paper3d
+    result = hs.simulate(scene, chain, path[:50])
+    again = round_trip(result)
+    for name in ("positions", "lengths", "links_in_contact", "min_clearance", "iterations",
+                 "fallbacks", "link_contacts"):
+        a, b = getattr(result, name), getattr(again, name)
+        assert a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes(), name
+
+
+def _simulate_in_worker(job):
+    scene, chain, path = job
+    return hs.simulate(scene, chain, path).positions
+
+
+def test_multiprocessing_gives_the_same_answer(paper2d):
+    scene, chain, path = paper2d
+    context = multiprocessing.get_context("spawn")
+    with concurrent.futures.ProcessPoolExecutor(max_workers=1, mp_context=context) as pool:
+        remote = pool.submit(_simulate_in_worker, (scene, chain, path)).result(timeout=120)
+    assert remote.tobytes() == hs.simulate(scene, chain, path).positions.tobytes()
+
+
+def long_path(path, repeats):
+    """The paper's head path there and back, ``repeats`` times (a long simulation)."""
+    there_and_back = np.concatenate([path, path[::-1]])
+    return np.concatenate([there_and_back] * repeats)
+
+
+def count_while(call):
+    """Runs ``call`` in a thread while this thread counts; returns (counts during, seconds)."""
+    counter = 0
+    done = threading.Event()
+
+    def work():
+        try:
+            call()
+        finally:
+            done.set()
+
+    worker = threading.Thread(target=work)
+    start = time.perf_counter()
+    worker.start()
+    while not done.is_set():
+        counter += 1
+    seconds = time.perf_counter() - start
+    worker.join()
+    return counter, seconds
+
+
+def test_gil_is_released_during_simulate(paper3d):
+    scene, chain, path = paper3d
+    path = long_path(path, 3)
+    # Another Python thread must keep making progress while simulate runs. With the GIL held
+    # for the whole call, the counting loop would stall for its whole duration (it could only
+    # run in the few moments before and after the call).
+    counts, seconds = count_while(lambda: hs.simulate(scene, chain, path))
+    rate_alone = _count_rate()
+    assert seconds > 0.02, "the simulation was too short to tell"
+    assert counts > 0.2 * rate_alone * seconds, (counts, seconds, rate_alone)
+
+
+def test_gil_is_released_during_simulate_batch(paper3d):
+    scene, chain, path = paper3d
+    jobs = [(scene, chain, long_path(path, 1))] * 4
+    counts, seconds = count_while(lambda: hs.simulate_batch(jobs))
+    assert counts > 0.2 * _count_rate() * seconds
+
+
+def _count_rate() -> float:
+    counter = 0
+    start = time.perf_counter()
+    while time.perf_counter() - start < 0.05:
+        counter += 1
+    return counter / (time.perf_counter() - start)
+
+
+def test_simulate_batch_equals_a_loop(paper2d, paper3d):
+    scene2, chain2, path2 = paper2d
+    scene3, chain3, path3 = paper3d
+    loose = hs.LinkStepSettings(search_directions=6)
+    jobs = [
+        (scene2, chain2, path2),
+        (scene3, chain3, path3),
+        (scene2, chain2, path2[:100]),
+        (scene3, chain3, path3[:150], loose),
+        [scene2, chain2, path2[::2].tolist(), None],
+        (scene3, chain3, path3[::-1].copy()),
+    ]
+    batch = hs.simulate_batch(jobs)
+    assert len(batch) == len(jobs)
+    for job, result in zip(jobs, batch):
+        alone = hs.simulate(*job)
+        for name in ("positions", "links_in_contact", "min_clearance", "iterations",
+                     "fallbacks", "link_contacts"):
+            assert getattr(alone, name).tobytes() == getattr(result, name).tobytes(), name
+    assert hs.simulate_batch([]) == []
+
+
+def test_simulate_batch_errors(paper2d):
+    scene, chain, path = paper2d
+    inside = np.array([scene.obstacles[0].centre])
+    jobs = [(scene, chain, path[:10]), (scene, chain, inside), (scene, chain, inside)]
+    with pytest.raises(hs.HeadInsideObstacleError) as info:
+        hs.simulate_batch(jobs)
+    assert info.value.job == 1 and info.value.step == 1
+    results = hs.simulate_batch(jobs, return_exceptions=True)
+    assert isinstance(results[0], hs.Trajectory)
+    assert isinstance(results[1], hs.HeadInsideObstacleError) and results[1].job == 1
+    assert results[2].job == 2 and results[2].partial.steps == 0
+    with pytest.raises(hs.InvalidInputError, match=r"jobs\[0\]"):
+        hs.simulate_batch([(scene, chain)])
+    with pytest.raises(hs.InvalidInputError, match=r"jobs\[1\]\.path"):
+        hs.simulate_batch([(scene, chain, path), (scene, chain, np.zeros((3, 3)))])
