@@ -108,7 +108,7 @@ def _draw_scene_2d(ax: Any, scene: Scene) -> None:
 def _draw_scene_3d(ax: Any, scene: Scene, samples: int = 24) -> None:
     for obstacle in scene.obstacles:
         X, Y, Z = superellipsoid_surface(obstacle, samples)
-        ax.plot_surface(X, Y, Z, color="0.65", alpha=0.35, linewidth=0, antialiased=True, shade=True)
+        ax.plot_surface(X, Y, Z, color="tab:gray", alpha=0.5, linewidth=0, antialiased=True, shade=True)
 
 
 def _limits(points: NDArray[np.float64], scene: Scene, margin: float = 0.05) -> NDArray[np.float64]:
@@ -134,7 +134,7 @@ def _equal_3d(ax: Any, limits: NDArray[np.float64]) -> None:
 def plot_snapshots(
     scene: Scene,
     result: Trajectory,
-    steps: Optional[Sequence[int]] = None,
+    steps: Optional[Union[Sequence[int], NDArray[np.integer[Any]]]] = None,
     *,
     path: Optional[ArrayLike] = None,
     out: Optional[PathLike] = None,
@@ -164,9 +164,12 @@ def plot_snapshots(
     head_path = positions[:, 0, :] if path is None else np.asarray(path, dtype=np.float64)
     colours = _colours(len(chosen))
     dim = positions.shape[-1]
-    fig = Figure(figsize=figsize or ((9.0, 6.0) if dim == 2 else (8.0, 7.5)), dpi=dpi)
-    FigureCanvasAgg(fig)
     if dim == 2:
+        limits = _limits(np.concatenate([positions[chosen].reshape(-1, 2), head_path]), scene)
+        width, height = limits[1] - limits[0]
+        aspect = float(np.clip(height / max(width, 1e-12), 0.3, 1.5))
+        fig = Figure(figsize=figsize or (10.0, 10.0 * aspect + 1.0), dpi=dpi)
+        FigureCanvasAgg(fig)
         ax = fig.add_subplot(1, 1, 1)
         _draw_scene_2d(ax, scene)
         ax.plot(head_path[:, 0], head_path[:, 1], "--", color="0.25", linewidth=1.0, label="head path", zorder=2)
@@ -174,7 +177,6 @@ def plot_snapshots(
             body = positions[k]
             ax.plot(body[:, 0], body[:, 1], "-o", color=colour, markersize=2.2, linewidth=1.6, label=f"step {k}", zorder=3)
             ax.plot(body[0, 0], body[0, 1], "o", color=colour, markersize=5, zorder=4)
-        limits = _limits(np.concatenate([positions[chosen].reshape(-1, 2), head_path]), scene)
         ax.set_xlim(limits[0, 0], limits[1, 0])
         ax.set_ylim(limits[0, 1], limits[1, 1])
         ax.set_aspect("equal")
@@ -182,22 +184,36 @@ def plot_snapshots(
         ax.set_ylabel("y")
         ax.grid(True, alpha=0.25)
         ax.legend(loc="best", fontsize=7, ncol=2)
+        axes = [ax]
     else:
-        ax = fig.add_subplot(1, 1, 1, projection="3d")
-        _draw_scene_3d(ax, scene)
-        ax.plot(head_path[:, 0], head_path[:, 1], head_path[:, 2], "--", color="0.25", linewidth=0.8, label="head path")
-        for colour, k in zip(colours, chosen):
-            body = positions[k]
-            ax.plot(body[:, 0], body[:, 1], body[:, 2], "-o", color=colour, markersize=1.8, linewidth=1.6, label=f"step {k}")
-            ax.scatter([body[0, 0]], [body[0, 1]], [body[0, 2]], color=[colour], s=14)
-        _equal_3d(ax, _limits(np.concatenate([positions[chosen].reshape(-1, 3), head_path]), scene))
-        ax.set_xlabel("x")
-        ax.set_ylabel("y")
-        ax.set_zlabel("z")
-        ax.view_init(elev=24, azim=-58)
-        ax.legend(loc="upper left", fontsize=7, ncol=2)
+        # Left: everything; right: a closer look at the obstacles and the head path, where the
+        # body bends round them.
+        fig = Figure(figsize=figsize or (15.0, 7.5), dpi=dpi)
+        FigureCanvasAgg(fig)
+        overview = _limits(np.concatenate([positions[chosen].reshape(-1, 3), head_path]), scene)
+        close = _limits(head_path, scene) if len(scene) else overview
+        axes = []
+        for panel, limits in enumerate((overview, close)):
+            ax = fig.add_subplot(1, 2, panel + 1, projection="3d")
+            _draw_scene_3d(ax, scene)
+            ax.plot(head_path[:, 0], head_path[:, 1], head_path[:, 2], "--", color="0.25", linewidth=0.8, label="head path")
+            for colour, k in zip(colours, chosen):
+                body = positions[k]
+                inside = np.all((body >= limits[0]) & (body <= limits[1]), axis=1)
+                shown = body if panel == 0 else np.where(inside[:, None], body, np.nan)
+                ax.plot(shown[:, 0], shown[:, 1], shown[:, 2], "-o", color=colour, markersize=1.8, linewidth=1.6, label=f"step {k}")
+                ax.scatter([body[0, 0]], [body[0, 1]], [body[0, 2]], color=[colour], s=14)
+            _equal_3d(ax, limits)
+            ax.set_xlabel("x")
+            ax.set_ylabel("y")
+            ax.set_zlabel("z")
+            ax.view_init(elev=24, azim=-58)
+            axes.append(ax)
+        axes[0].legend(loc="upper left", fontsize=7, ncol=2)
+        axes[1].set_title("around the obstacles", fontsize=9)
+        ax = axes[0]
     if title:
-        ax.set_title(title)
+        fig.suptitle(title)
     fig.tight_layout()
     if out is not None:
         fig.savefig(os.fspath(out))
@@ -231,7 +247,7 @@ def animate(
     positions = result.positions
     dim = positions.shape[-1]
     chosen = np.unique(np.linspace(0, result.steps, max(2, frames)).round().astype(np.int64))
-    fig = Figure(figsize=(6.4, 4.8) if dim == 2 else (6.0, 6.0), dpi=dpi)
+    fig = Figure(figsize=(6.4, 4.8) if dim == 2 else (7.0, 7.0), dpi=dpi)
     canvas = FigureCanvasAgg(fig)
     head = positions[:, 0, :]
     if dim == 2:
@@ -254,6 +270,8 @@ def animate(
         (body,) = ax.plot([], [], [], "-o", color="tab:blue", markersize=2.0, linewidth=1.8)
     label = ax.set_title(title or "")
     images = []
+    body_any: Any = body
+    trace_any: Any = trace
     for k in chosen:
         points = positions[k]
         tail = positions[: k + 1, -1, :]
@@ -262,9 +280,9 @@ def animate(
             if trail:
                 trace.set_data(tail[:, 0], tail[:, 1])
         else:
-            body.set_data_3d(points[:, 0], points[:, 1], points[:, 2])
+            body_any.set_data_3d(points[:, 0], points[:, 1], points[:, 2])
             if trail:
-                trace.set_data_3d(tail[:, 0], tail[:, 1], tail[:, 2])
+                trace_any.set_data_3d(tail[:, 0], tail[:, 1], tail[:, 2])
         label.set_text(f"{title + ': ' if title else ''}step {k} of {result.steps}")
         canvas.draw()
         rgba = np.asarray(canvas.buffer_rgba())

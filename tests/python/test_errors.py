@@ -153,11 +153,13 @@ def test_infeasible_link_step():
 
 
 def test_solver_error_when_fallback_is_off(paper3d):
-    """With a tiny iteration budget and no fallback, some link step of the paper's 3D scene
-    runs out of iterations: SolverError, with step, link and the partial trajectory."""
+    """With an unreachable tolerance (or a tiny iteration budget) and no fallback, some link
+    step of the paper's 3D scene runs out of iterations: SolverError, with step, link and the
+    partial trajectory."""
     scene, chain, path = paper3d
-    for budget in (10, 12, 15, 20):
-        settings = hs.LinkStepSettings(max_iterations=budget, fallback=False)
+    attempts = [dict(angle_tolerance=1e-300, max_iterations=10)] + [dict(max_iterations=b) for b in (10, 15)]
+    for attempt in attempts:
+        settings = hs.LinkStepSettings(fallback=False, **attempt)
         try:
             hs.simulate(scene, chain, path, settings)
         except hs.SolverError as error:
@@ -166,7 +168,7 @@ def test_solver_error_when_fallback_is_off(paper3d):
             assert f"step {error.step}, link {error.link}" in str(error)
             break
     else:
-        pytest.skip("the solver converged within every budget tried: SolverError not reachable this way")
+        pytest.fail("the solver converged with every setting tried: SolverError not reached")
 
 
 def test_errors_pickle_with_their_attributes():

@@ -6,7 +6,12 @@ conversion on the way in) and hands back the positions; the Python side builds t
 experiment through the bindings (``paper_experiment_2d/3d`` -> ``Scene``/``Chain`` wrappers, the
 path as a numpy array converted back to Rust points, pickled copies) and calls
 ``hypersnake.simulate``. Both use the same compiled core, so this shows that the bindings add
-no numerical change (bit for bit), not that two different builds agree.
+no numerical change (bit for bit).
+
+``test_python_positions_equal_the_rust_example`` goes further: it builds and runs the Rust
+example ``crates/hypersnake-py/examples/paper_positions.rs`` (a separate binary that links
+only the Rust crates) and compares its output files byte for byte with the Python results.
+It needs cargo, and the installed package built from the same source tree as the example.
 """
 
 from __future__ import annotations
@@ -15,6 +20,7 @@ import doctest
 import importlib
 import inspect
 import pickle
+import shutil
 import subprocess
 import sys
 
@@ -36,6 +42,35 @@ def test_python_positions_are_bit_identical_to_rust(dim):
     # Through pickled copies and a list-of-lists path as well.
     again = hs.simulate(pickle.loads(pickle.dumps(scene)), pickle.loads(pickle.dumps(chain)), path.tolist())
     assert again.positions.tobytes() == rust.tobytes()
+
+
+def test_python_positions_equal_the_rust_example(tmp_path):
+    cargo = shutil.which("cargo")
+    if cargo is None:
+        pytest.skip("cargo is not on PATH: cannot build the Rust example")
+    command = [cargo, "run", "--release", "-q", "-p", "hypersnake-py", "--example",
+               "paper_positions", "--", str(tmp_path)]
+    done = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=1500)
+    assert done.returncode == 0, done.stderr[-3000:]
+    shapes = {}
+    for line in done.stdout.splitlines():
+        name, steps, joints, dim, _ = line.split(maxsplit=4)
+        shapes[name] = (int(steps), int(joints), int(dim))
+    assert set(shapes) == {"paper-2d", "paper-3d"}
+    for name, experiment in (("paper-2d", hs.paper_experiment_2d), ("paper-3d", hs.paper_experiment_3d)):
+        rust = np.fromfile(tmp_path / f"{name}.f64", dtype="<f8").reshape(shapes[name])
+        python = hs.simulate(*experiment()).positions
+        assert python.shape == rust.shape
+        assert python.astype("<f8").tobytes() == rust.tobytes(), (
+            f"{name}: Python and the Rust example differ (is the installed package built from "
+            "this source tree?)")
+
+
+def test_package_type_checks():
+    pytest.importorskip("mypy")
+    done = subprocess.run([sys.executable, "-m", "mypy", "python/hypersnake"], cwd=ROOT,
+                          capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stdout + done.stderr
 
 
 def test_stubtest_passes():
