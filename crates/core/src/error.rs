@@ -77,7 +77,9 @@ pub enum Error {
         gauge: f64,
     },
     /// The prescribed head position lies inside an obstacle: the motion is impossible.
-    #[error("step {step}: the head path point lies inside obstacle {obstacle} (gauge {gauge:.6} < 1)")]
+    #[error(
+        "step {step}: the head path point lies inside obstacle {obstacle} (gauge {gauge:.6} < 1)"
+    )]
     HeadInsideObstacle {
         /// The step, from 1 for the first head-path point.
         step: usize,
@@ -101,7 +103,9 @@ pub enum Error {
     },
     /// A link step whose solver and fallback both ran out of iterations (report it: it is a bug
     /// or a pathological scene).
-    #[error("step {step}, link {link}: the link-step solver did not converge, nor did its fallback")]
+    #[error(
+        "step {step}, link {link}: the link-step solver did not converge, nor did its fallback"
+    )]
     LinkStepUnconverged {
         /// The step, from 1 for the first head-path point.
         step: usize,
@@ -117,26 +121,6 @@ fn obstacle_prefix(obstacle: Option<usize>) -> String {
     match obstacle {
         Some(index) => format!("obstacle {index}: "),
         None => String::from("obstacle: "),
-    }
-}
-
-impl Error {
-    /// The same error, now naming the obstacle's index in its scene.
-    pub(crate) fn at_obstacle(self, index: usize) -> Self {
-        match self {
-            Error::InvalidObstacle {
-                field,
-                value,
-                expected,
-                ..
-            } => Error::InvalidObstacle {
-                obstacle: Some(index),
-                field,
-                value,
-                expected,
-            },
-            other => other,
-        }
     }
 }
 

@@ -51,7 +51,12 @@ pub fn rounded_polyline(
         let inward = (outgoing - incoming).normalize();
         let centre = corners[k] + inward * (radius / (0.5 * angle).cos());
         pieces.push(Piece::Line(cursor, arc_start));
-        pieces.push(Piece::Arc(centre, arc_start - centre, incoming * radius, angle));
+        pieces.push(Piece::Arc(
+            centre,
+            arc_start - centre,
+            incoming * radius,
+            angle,
+        ));
         cursor = corners[k] + outgoing * tangent_length;
     }
     pieces.push(Piece::Line(cursor, corners[corners.len() - 1]));

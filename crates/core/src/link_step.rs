@@ -49,7 +49,7 @@ pub struct LinkStepSettings {
     /// Width (radians) below which an arc's exit bracket counts as converged. Default 1e-12.
     pub angle_tolerance: Real,
     /// Iterations allowed to one arc walk, and to the 3D direction refinement, before the
-    /// fallback solver takes over. Default 200.
+    /// fallback solver takes over. Default 500.
     pub max_iterations: u32,
     /// 3D only: how many arc directions around `d` the global search samples (at least 4).
     /// More directions make a far-side minimum less likely to be missed. Default 12.
@@ -66,7 +66,7 @@ impl Default for LinkStepSettings {
     fn default() -> Self {
         Self {
             angle_tolerance: 1e-12,
-            max_iterations: 200,
+            max_iterations: 500,
             search_directions: 12,
             contact_tolerance: 1e-9,
             fallback: true,
@@ -85,13 +85,21 @@ impl LinkStepSettings {
             })
         };
         if !(self.angle_tolerance > 0.0 && self.angle_tolerance < 1e-3) {
-            return invalid("angle_tolerance", self.angle_tolerance, "a number in (0, 1e-3)");
+            return invalid(
+                "angle_tolerance",
+                self.angle_tolerance,
+                "a number in (0, 1e-3)",
+            );
         }
-        if self.max_iterations < 10 {
-            return invalid("max_iterations", self.max_iterations as Real, "at least 10");
+        if self.max_iterations < 1 {
+            return invalid("max_iterations", self.max_iterations as Real, "at least 1");
         }
         if self.search_directions < 4 {
-            return invalid("search_directions", self.search_directions as Real, "at least 4");
+            return invalid(
+                "search_directions",
+                self.search_directions as Real,
+                "at least 4",
+            );
         }
         if !(self.contact_tolerance >= 0.0 && self.contact_tolerance.is_finite()) {
             return invalid(
@@ -220,6 +228,8 @@ impl Arc {
 
 /// Where an arc walk ended.
 #[derive(Clone, Copy, Debug)]
+// 2D needs only the angle; the 3D refinement differentiates the exit's obstacle.
+#[cfg_attr(feature = "dim2", allow(dead_code))]
 enum Exit {
     /// Clear of every obstacle at angle `t`; `obstacle` is the one left last.
     Clear { t: Real, obstacle: u32 },
@@ -227,6 +237,39 @@ enum Exit {
     Blocked,
     /// The iteration budget ran out.
     Unconverged,
+}
+
+/// The widest clear gap (radians) that a Newton jump may pass over uncertified. Far below the
+/// accuracy anyone asks of a link direction, and what makes the jump cheap near an exit.
+const JUMP_TOLERANCE: Real = 1e-9;
+
+/// Gauge values within this of 1 count as on the surface (clear): a walk that grazes a surface
+/// from inside would otherwise creep along it by vanishing certified steps.
+const GAUGE_TOLERANCE: Real = 1e-12;
+
+/// The widest stretch (radians) next to an exit that may be left uncertified: the exit found
+/// is never further than this from the true first exit.
+const EXIT_CERTIFICATE: Real = 1e-8;
+
+/// How far along the arc from angle `t` (either way) the point stays inside `obstacle`, given
+/// its gauge there: the gauge is a norm about the centre, so
+/// `g(x(t + s)) <= g(x(t)) + g(chord)` and the chord `l((cos s - 1) u + sin s w)` has gauge at
+/// most `l (s G + s^2 U / 2)` with `G`, `U` the gauges of the unit tangent `w` and radius `u`.
+/// The 1/inradius Lipschitz bound is taken too, whichever reaches further.
+#[inline]
+fn certified_reach(obstacle: &Superquadric, arc: &Arc, t: Real, gauge: Real) -> Real {
+    let slack = 1.0 - gauge;
+    if slack <= 0.0 {
+        return 0.0;
+    }
+    let per_length = slack / arc.length;
+    let lipschitz = per_length * obstacle.inradius();
+    let tangent = obstacle.gauge_of_direction(&(arc.velocity(t) / arc.length));
+    let radial = obstacle.gauge_of_direction(&arc.direction(t));
+    // Positive root of (U/2) s^2 + G s - slack/l = 0, in the cancellation-free form.
+    let quadratic =
+        2.0 * per_length / (tangent + (tangent * tangent + 2.0 * radial * per_length).sqrt());
+    lipschitz.max(quadratic)
 }
 
 /// The most violated candidate at a point: (index, gauge, gradient), or None when clear.
@@ -241,7 +284,7 @@ fn most_violated(
     for &index in candidates {
         let obstacle = &obstacles[index as usize];
         let (gauge, gradient) = obstacle.gauge_and_gradient(point);
-        if gauge < 1.0 {
+        if gauge < 1.0 - GAUGE_TOLERANCE {
             // Certified angular step: obstacle `index` still blocks the arc for this long.
             let certified = (1.0 - gauge) * obstacle.inradius() / length;
             if best.is_none_or(|b| certified > b.3) {
@@ -345,9 +388,12 @@ impl LinkStepSolver {
                 let position = anchor + direction * length;
                 self.outcome(obstacles, position, LinkStepStatus::Contact, iterations)
             }
-            Search::Infeasible => {
-                self.outcome(obstacles, free_point, LinkStepStatus::Infeasible, iterations)
-            }
+            Search::Infeasible => self.outcome(
+                obstacles,
+                free_point,
+                LinkStepStatus::Infeasible,
+                iterations,
+            ),
             Search::Unconverged(best) => {
                 if self.settings.fallback {
                     if let Some(position) = solve_link_step_socp(
@@ -358,10 +404,20 @@ impl LinkStepSolver {
                         &start,
                         &best.unwrap_or(start),
                     ) {
-                        return self.outcome(obstacles, position, LinkStepStatus::Fallback, iterations);
+                        return self.outcome(
+                            obstacles,
+                            position,
+                            LinkStepStatus::Fallback,
+                            iterations,
+                        );
                     }
                 }
-                self.outcome(obstacles, free_point, LinkStepStatus::Unconverged, iterations)
+                self.outcome(
+                    obstacles,
+                    free_point,
+                    LinkStepStatus::Unconverged,
+                    iterations,
+                )
             }
         }
     }
@@ -393,6 +449,12 @@ impl LinkStepSolver {
 
     /// Walks along `arc` from `t = 0` to the first angle at which the point clears every
     /// candidate, giving up at `t_max`.
+    ///
+    /// Invariant: every angle in `[0, t)` is certified blocked. A step advances `t` either by a
+    /// certified reach (a bound on the gauge along the arc, see [`certified_reach`]) or by a
+    /// Newton jump whose landing point is itself blocked and whose certified reach backwards
+    /// meets the certified reach forwards (up to `JUMP_TOLERANCE`): so no clear gap wider than
+    /// that is ever jumped over.
     fn first_exit(
         &self,
         obstacles: &[Superquadric],
@@ -401,91 +463,135 @@ impl LinkStepSolver {
         iterations: &mut u32,
     ) -> Exit {
         let candidates = &self.candidates[..];
-        let tolerance = self.settings.angle_tolerance;
+        let mut budget = self.settings.max_iterations;
         let mut t = 0.0;
         let mut last = u32::MAX;
-        for _ in 0..self.settings.max_iterations {
+        loop {
+            if budget == 0 {
+                return Exit::Unconverged;
+            }
+            budget -= 1;
             *iterations += 1;
             let point = arc.point(t);
-            let Some((index, gauge, gradient, certified)) =
+            let Some((index, gauge, gradient, _)) =
                 most_violated(obstacles, candidates, &point, arc.length)
             else {
                 return Exit::Clear { t, obstacle: last };
             };
             last = index;
             let obstacle = &obstacles[index as usize];
-            let mut next = t + certified;
+            let mut next = t + certified_reach(obstacle, arc, t, gauge);
             let slope = gradient.dot(&arc.velocity(t));
             if slope > 0.0 {
                 let newton = t + (1.0 - gauge) / slope;
                 if newton > next {
-                    let trial = newton.min(t_max + tolerance);
-                    let (trial_gauge, _) = obstacle.gauge_and_gradient(&arc.point(trial));
-                    next = if trial_gauge >= 1.0 {
-                        self.refine_exit(obstacle, arc, next, trial, iterations)
-                    } else {
-                        trial
-                    };
+                    let trial = newton.min(t_max + self.settings.angle_tolerance);
+                    let trial_point = arc.point(trial);
+                    let trial_gauge = obstacle.gauge(&trial_point);
+                    // A jump is certified when the landing point is blocked (by any obstacle)
+                    // and that obstacle's reach backwards meets the reach forwards.
+                    let blocker = most_violated(obstacles, candidates, &trial_point, arc.length);
+                    let certified_jump = blocker.is_some_and(|(other, other_gauge, _, _)| {
+                        let other = &obstacles[other as usize];
+                        trial - certified_reach(other, arc, trial, other_gauge)
+                            <= next + JUMP_TOLERANCE
+                    });
+                    if certified_jump {
+                        next = trial;
+                    } else if trial_gauge >= 1.0 {
+                        match self.refine_exit(obstacle, arc, next, trial, &mut budget, iterations)
+                        {
+                            Some(exit) => next = exit,
+                            None => return Exit::Unconverged,
+                        }
+                    }
                 }
             }
             if next > t_max {
                 return Exit::Blocked;
             }
-            // Guarantee progress even where the certified step underflows.
-            t = next.max(t + tolerance);
+            // Guarantee progress where the certified reach underflows.
+            t = next.max(t + self.settings.angle_tolerance);
         }
-        Exit::Unconverged
     }
 
-    /// Shrinks a bracket `[inside, outside]` of obstacle `obstacle`'s boundary along the arc by
-    /// Newton steps from the inside end, bisecting when Newton does not halve it; returns the
-    /// outside end (gauge >= 1).
+    /// The first exit of `obstacle` along the arc in `(inside, outside]`, where `[0, inside]`
+    /// is certified blocked and `outside` is clear of the obstacle.
+    ///
+    /// The clear end moves in by Newton steps (any clear point before it keeps the first exit
+    /// in the bracket), converging fast from the outside; the blocked end moves out by certified
+    /// reaches and certified Newton jumps. The exit is accepted once the stretch not yet
+    /// certified is narrower than `EXIT_CERTIFICATE`: a clear gap could hide only there, so the
+    /// answer is never more than that angle from the true first exit.
     fn refine_exit(
         &self,
         obstacle: &Superquadric,
         arc: &Arc,
         mut inside: Real,
         mut outside: Real,
+        budget: &mut u32,
         iterations: &mut u32,
-    ) -> Real {
-        let tolerance = self.settings.angle_tolerance * inside.abs().max(1.0);
-        let (mut gauge, mut gradient) = obstacle.gauge_and_gradient(&arc.point(inside));
-        for _ in 0..self.settings.max_iterations {
-            let width = outside - inside;
-            if width <= tolerance {
-                break;
+    ) -> Option<Real> {
+        let tolerance = self.settings.angle_tolerance;
+        let (mut outside_gauge, mut outside_gradient) =
+            obstacle.gauge_and_gradient(&arc.point(outside));
+        loop {
+            if outside - inside <= tolerance {
+                return Some(outside);
             }
+            if *budget == 0 {
+                return None;
+            }
+            *budget -= 1;
             *iterations += 1;
+            let (gauge, gradient) = obstacle.gauge_and_gradient(&arc.point(inside));
+            if gauge >= 1.0 - GAUGE_TOLERANCE {
+                return Some(inside);
+            }
+            let certified = (inside + certified_reach(obstacle, arc, inside, gauge)).min(outside);
+            if outside - certified <= EXIT_CERTIFICATE {
+                return Some(outside);
+            }
+            // Probe from the clear end: Newton where it lands in the bracket, else bisection.
+            let outside_slope = outside_gradient.dot(&arc.velocity(outside));
+            let newton = outside - (outside_gauge - 1.0) / outside_slope;
+            let probe = if outside_slope > 0.0 && newton > certified && newton < outside {
+                newton
+            } else {
+                0.5 * (certified + outside)
+            };
+            let (probe_gauge, probe_gradient) = obstacle.gauge_and_gradient(&arc.point(probe));
+            if probe_gauge >= 1.0 {
+                outside = probe;
+                outside_gauge = probe_gauge;
+                outside_gradient = probe_gradient;
+            } else if probe - certified_reach(obstacle, arc, probe, probe_gauge)
+                <= certified + JUMP_TOLERANCE
+            {
+                inside = probe;
+                continue;
+            }
+            // Newton from the blocked end, kept only where certified.
             let slope = gradient.dot(&arc.velocity(inside));
-            let mut trial = if slope > 0.0 {
+            let newton = if slope > 0.0 {
                 inside + (1.0 - gauge) / slope
             } else {
-                0.5 * (inside + outside)
+                Real::INFINITY
             };
-            if !(trial > inside && trial < outside) {
-                trial = 0.5 * (inside + outside);
-            }
-            let (trial_gauge, trial_gradient) = obstacle.gauge_and_gradient(&arc.point(trial));
-            if trial_gauge >= 1.0 {
-                outside = trial;
-                // Newton landed just past the root: step back a hair to close the bracket.
-                if trial - inside > 2.0 * tolerance {
-                    let back = trial - tolerance;
-                    let (back_gauge, back_gradient) =
-                        obstacle.gauge_and_gradient(&arc.point(back));
-                    if back_gauge < 1.0 {
-                        inside = back;
-                        gauge = back_gauge;
-                        gradient = back_gradient;
-                    }
+            inside = certified;
+            if newton > certified && newton < outside {
+                let (trial_gauge, trial_gradient) = obstacle.gauge_and_gradient(&arc.point(newton));
+                if trial_gauge >= 1.0 {
+                    outside = newton;
+                    outside_gauge = trial_gauge;
+                    outside_gradient = trial_gradient;
+                } else if newton - certified_reach(obstacle, arc, newton, trial_gauge)
+                    <= certified + JUMP_TOLERANCE
+                {
+                    inside = newton;
                 }
-            } else {
-                inside = trial;
-                gauge = trial_gauge;
-                gradient = trial_gradient;
             }
         }
-        outside
     }
 }
 
@@ -576,45 +682,104 @@ impl LinkStepSolver {
             }
             None => 0.0,
         };
-        let mut best: Option<(Real, Real, u32)> = None; // (t, psi, obstacle)
+        // Exit angle of every sampled arc (infinity where blocked up to pi).
+        const MAX_SAMPLES: usize = 256;
+        let mut exits = [Real::INFINITY; MAX_SAMPLES];
+        let mut obstacles_at = [u32::MAX; MAX_SAMPLES];
         let mut unconverged = false;
-        let mut directions = self.settings.search_directions;
+        let mut directions = (self.settings.search_directions as usize).min(MAX_SAMPLES / 8);
+        let mut any = false;
         for _attempt in 0..2 {
             for k in 0..directions {
                 let psi = offset + TAU * k as Real / directions as Real;
-                let t_max = best.map_or(PI, |b| b.0);
-                match self.first_exit(obstacles, &arc_at(psi), t_max, iterations) {
+                match self.first_exit(obstacles, &arc_at(psi), PI, iterations) {
                     Exit::Clear { t, obstacle } => {
-                        if best.is_none_or(|b| t < b.0) {
-                            best = Some((t, psi, obstacle));
-                        }
+                        exits[k] = t;
+                        obstacles_at[k] = obstacle;
+                        any = true;
                     }
                     Exit::Blocked => {}
                     Exit::Unconverged => unconverged = true,
                 }
             }
-            if best.is_some() || unconverged {
+            if any || unconverged {
                 break;
             }
             // Nothing clear: look harder before calling the step infeasible.
             directions *= 8;
         }
-        let Some((mut best_t, mut best_psi, mut best_obstacle)) = best else {
+        if !any {
             return if unconverged {
                 Search::Unconverged(None)
             } else {
                 Search::Infeasible
             };
-        };
-        // Refine psi: a descent on E(psi) with secant estimates of E'' and step halving.
+        }
         let spacing = TAU / directions as Real;
+        // Refine the three lowest local minima of the sampled exit angles.
+        let mut seeds = [usize::MAX; 3];
+        for k in 0..directions {
+            let here = exits[k];
+            let before = exits[(k + directions - 1) % directions];
+            let after = exits[(k + 1) % directions];
+            if !(here.is_finite() && here <= before && here <= after) {
+                continue;
+            }
+            let mut slot = k;
+            for seed in seeds.iter_mut() {
+                if *seed == usize::MAX || exits[slot] < exits[*seed] {
+                    std::mem::swap(seed, &mut slot);
+                    if slot == usize::MAX {
+                        break;
+                    }
+                }
+            }
+        }
+        let mut best: Option<(Real, Real)> = None;
+        for &seed in seeds.iter().filter(|&&k| k != usize::MAX) {
+            let psi = offset + spacing * seed as Real;
+            let (t, psi) = self.refine_direction(
+                obstacles,
+                &arc_at,
+                &second,
+                &first,
+                (exits[seed], psi, obstacles_at[seed]),
+                spacing,
+                iterations,
+            );
+            if best.is_none_or(|b| t < b.0) {
+                best = Some((t, psi));
+            }
+        }
+        let (best_t, best_psi) = best.expect("a finite sample is a local minimum or ties one");
+        let direction = arc_at(best_psi).direction(best_t);
+        if unconverged {
+            Search::Unconverged(Some(direction))
+        } else {
+            Search::Found(direction)
+        }
+    }
+
+    /// Descends on the exit angle `E(psi)` from a sampled arc: secant estimates of `E''` from
+    /// the implicit derivative `E'(psi) = -(grad g . dx/dpsi) / (grad g . dx/dt)` at each exit,
+    /// with step halving wherever a step does not shorten the exit.
+    #[allow(clippy::too_many_arguments)]
+    fn refine_direction(
+        &self,
+        obstacles: &[Superquadric],
+        arc_at: &dyn Fn(Real) -> Arc,
+        second: &Vector,
+        first: &Vector,
+        start: (Real, Real, u32),
+        spacing: Real,
+        iterations: &mut u32,
+    ) -> (Real, Real) {
+        let (mut best_t, mut best_psi, obstacle) = start;
         let slope_at = |t: Real, psi: Real, obstacle: u32| -> Real {
             let arc = arc_at(psi);
-            let point = arc.point(t);
-            let (_, gradient) = obstacles[obstacle as usize].gauge_and_gradient(&point);
-            let (sin_t, _) = t.sin_cos();
+            let (_, gradient) = obstacles[obstacle as usize].gauge_and_gradient(&arc.point(t));
             let (sin_psi, cos_psi) = psi.sin_cos();
-            let sideways = (second * cos_psi - first * sin_psi) * (length * sin_t);
+            let sideways = (second * cos_psi - first * sin_psi) * (arc.length * t.sin());
             let along = gradient.dot(&arc.velocity(t));
             if along > 0.0 {
                 -gradient.dot(&sideways) / along
@@ -622,52 +787,41 @@ impl LinkStepSolver {
                 0.0
             }
         };
-        let mut slope = slope_at(best_t, best_psi, best_obstacle);
-        let mut step = -slope.signum() * (spacing * 1e-3).min(1e-3);
-        let mut previous: Option<(Real, Real)> = None; // (psi, slope) for the secant
+        let mut slope = slope_at(best_t, best_psi, obstacle);
+        let mut step = -slope.signum() * (spacing * 1e-2);
+        let mut tried_other_side = false;
         for _ in 0..self.settings.max_iterations {
-            if step.abs() < self.settings.angle_tolerance || slope == 0.0 {
-                break;
+            if step.abs() < self.settings.angle_tolerance {
+                if tried_other_side {
+                    break;
+                }
+                // Not even tiny steps help this way (a kink, or a wrong sign): try the other.
+                tried_other_side = true;
+                step = if slope == 0.0 {
+                    spacing * 1e-2
+                } else {
+                    slope.signum() * spacing * 1e-2
+                };
             }
-            *iterations += 1;
             let psi = best_psi + step;
-            let improved = match self.first_exit(obstacles, &arc_at(psi), best_t, iterations) {
-                Exit::Clear { t, obstacle } if t < best_t => Some((t, obstacle)),
-                // A refinement probe that does not converge is simply not an improvement.
-                _ => None,
-            };
-            match improved {
-                Some((t, obstacle)) => {
-                    previous = Some((best_psi, slope));
+            match self.first_exit(obstacles, &arc_at(psi), best_t, iterations) {
+                Exit::Clear { t, obstacle } if t < best_t => {
+                    let new_slope = slope_at(t, psi, obstacle);
+                    let curvature = (new_slope - slope) / (psi - best_psi);
                     best_t = t;
                     best_psi = psi;
-                    best_obstacle = obstacle;
-                    slope = slope_at(t, psi, obstacle);
-                    // Secant estimate of E'' from the last two accepted points.
-                    let (old_psi, old_slope) = previous.unwrap_or((psi, slope));
-                    let curvature = (slope - old_slope) / (psi - old_psi);
+                    slope = new_slope;
+                    tried_other_side = false;
                     step = if curvature > 0.0 && curvature.is_finite() {
                         -slope / curvature
                     } else {
-                        2.0 * step.abs() * -slope.signum()
+                        2.0 * step
                     };
                     step = step.clamp(-spacing, spacing);
                 }
-                None => {
-                    step *= 0.5;
-                    if previous.is_none() && step.abs() < 1e-9 {
-                        // Not even tiny steps improve: try the other side once.
-                        step = -step * 1e6;
-                        previous = Some((best_psi, slope));
-                    }
-                }
+                _ => step *= 0.5,
             }
         }
-        let direction = arc_at(best_psi).direction(best_t);
-        if unconverged {
-            Search::Unconverged(Some(direction))
-        } else {
-            Search::Found(direction)
-        }
+        (best_t, best_psi)
     }
 }

@@ -104,7 +104,7 @@ pub fn solve_link_step_socp(
         }
         let raw = Vector::from_iterator(solver.solution.x.iter().copied());
         let norm = raw.norm();
-        if !(norm > 1e-12) {
+        if norm.is_nan() || norm <= 1e-12 {
             break;
         }
         let candidate = raw / norm;

@@ -24,8 +24,8 @@ pub struct Experiment {
     pub path: Vec<Point>,
 }
 
-/// The paper's 2D experiment: length 5, 30 links, 540 head steps of 0.05 through five
-/// superellipses.
+/// The paper's 2D experiment: length 5, 30 links, 540 head steps of 0.05 through seven
+/// superellipses on the insides of a meander's turns.
 ///
 /// ```
 /// let experiment = hypersnake2d::paper_experiment();
@@ -33,28 +33,34 @@ pub struct Experiment {
 /// ```
 #[cfg(feature = "dim2")]
 pub fn paper_experiment() -> Experiment {
+    // A meander: 90-degree turns every 4 units, alternately left and right, so that the
+    // body (length 5) is always rounding a corner.
     let corners = [
         Point::new(0.0, 0.0),
-        Point::new(6.0, 0.0),
-        Point::new(6.0, 6.0),
-        Point::new(12.0, 6.0),
+        Point::new(4.0, 0.0),
+        Point::new(4.0, 4.0),
+        Point::new(8.0, 4.0),
+        Point::new(8.0, 0.0),
         Point::new(12.0, 0.0),
-        Point::new(18.0, 0.0),
+        Point::new(12.0, 4.0),
+        Point::new(16.0, 4.0),
+        Point::new(16.0, 0.0),
     ];
-    let radius = 1.5;
+    let radius = 1.2;
     let path = rounded_polyline(&corners, radius, 0.05, 540).expect("valid built-in path");
     let shape = |x: Real, y: Real, angle_degrees: Real, a1: Real, a2: Real, eps: Real| {
         Superquadric::superellipse(Point::new(x, y), angle_degrees.to_radians(), [a1, a2], eps)
             .expect("valid built-in obstacle")
     };
+    // On the inside of each turn (turn centres 1.2 from the path), mixed shapes.
     let obstacles = vec![
-        // Inside of each turn (turn centres at distance 1.5 from the path).
-        shape(4.5, 1.5, 0.0, 1.0, 1.0, 0.3),
-        shape(7.5, 4.5, 30.0, 1.1, 0.8, 1.0),
-        shape(10.5, 4.5, -20.0, 1.0, 0.7, 0.1),
-        shape(13.5, 1.5, 45.0, 1.05, 0.6, 0.6),
-        // A bar deeper inside the first turn, where the tail cuts across.
-        shape(3.0, 3.2, -45.0, 1.2, 0.35, 0.2),
+        shape(2.8, 1.2, 0.0, 0.75, 0.75, 0.3),
+        shape(5.2, 2.8, 30.0, 0.85, 0.6, 1.0),
+        shape(6.8, 2.8, -20.0, 0.7, 0.6, 0.1),
+        shape(9.2, 1.2, 45.0, 0.85, 0.5, 0.6),
+        shape(10.8, 1.2, 0.0, 0.8, 0.8, 1.0),
+        shape(13.2, 2.8, -30.0, 0.75, 0.55, 0.2),
+        shape(14.8, 2.8, 0.0, 0.6, 0.8, 0.5),
     ];
     Experiment {
         name: "paper-2d",
@@ -96,14 +102,49 @@ pub fn paper_experiment() -> Experiment {
     };
     let obstacles = vec![
         // Turn centres (4 from the path).
-        shape([14.0, 4.0, 0.0], [0.0, 0.0, 0.0], [2.8, 2.8, 2.8], [1.0, 1.0]),
-        shape([18.0, 14.0, 4.0], [0.4, 0.0, 0.3], [2.0, 1.8, 1.8], [0.2, 0.2]),
-        shape([14.0, 18.0, 14.0], [0.0, 0.5, 0.0], [1.5, 1.5, 2.9], [1.0, 0.1]),
-        shape([4.0, 14.0, 18.0], [0.3, 0.2, 0.1], [2.9, 2.0, 1.4], [1.0, 1.0]),
+        shape(
+            [14.0, 4.0, 0.0],
+            [0.0, 0.0, 0.0],
+            [2.8, 2.8, 2.8],
+            [1.0, 1.0],
+        ),
+        shape(
+            [18.0, 14.0, 4.0],
+            [0.4, 0.0, 0.3],
+            [2.0, 1.8, 1.8],
+            [0.2, 0.2],
+        ),
+        shape(
+            [14.0, 18.0, 14.0],
+            [0.0, 0.5, 0.0],
+            [1.5, 1.5, 2.9],
+            [1.0, 0.1],
+        ),
+        shape(
+            [4.0, 14.0, 18.0],
+            [0.3, 0.2, 0.1],
+            [2.9, 2.0, 1.4],
+            [1.0, 1.0],
+        ),
         // Deeper inside the first three turns, where the trailing body cuts across.
-        shape([11.0, 7.0, 0.0], [0.0, 0.0, 0.785], [3.0, 1.0, 2.0], [0.1, 0.5]),
-        shape([18.0, 11.0, 7.0], [0.785, 0.0, 0.0], [2.5, 2.5, 0.8], [0.5, 1.0]),
-        shape([11.0, 18.0, 11.0], [0.0, 0.6, 0.0], [2.6, 1.2, 1.2], [0.3, 0.3]),
+        shape(
+            [11.0, 7.0, 0.0],
+            [0.0, 0.0, 0.785],
+            [3.0, 1.0, 2.0],
+            [0.1, 0.5],
+        ),
+        shape(
+            [18.0, 11.0, 7.0],
+            [0.785, 0.0, 0.0],
+            [2.5, 2.5, 0.8],
+            [0.5, 1.0],
+        ),
+        shape(
+            [11.0, 18.0, 11.0],
+            [0.0, 0.6, 0.0],
+            [2.6, 1.2, 1.2],
+            [0.3, 0.3],
+        ),
     ];
     Experiment {
         name: "paper-3d",

@@ -218,6 +218,23 @@ impl Superquadric {
         self.gauge_and_gradient(point).0
     }
 
+    /// The gauge of a displacement from the centre (the obstacle's norm of `direction`): how
+    /// many obstacle "radii" long it is in that direction. A norm: subadditive and symmetric.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Point, Superquadric, Vector};
+    /// let ellipse = Superquadric::superellipse(Point::new(5.0, 5.0), 0.0, [2.0, 1.0], 1.0).unwrap();
+    /// assert!((ellipse.gauge_of_direction(&Vector::new(1.0, 0.0)) - 0.5).abs() < 1e-15);
+    /// ```
+    #[inline]
+    pub fn gauge_of_direction(&self, direction: &Vector) -> Real {
+        let scaled = self
+            .rotation_matrix
+            .tr_mul(direction)
+            .component_mul(&self.inverse_axes);
+        self.scaled_gauge(&scaled).0
+    }
+
     /// The clearance `g - 1` of a point: negative inside, zero on the surface.
     #[inline]
     pub fn clearance(&self, point: &Point) -> Real {
@@ -338,7 +355,9 @@ mod tests {
         let mut out = Vec::new();
         for eps in [1.0, 0.5, 0.2, 0.1] {
             #[cfg(feature = "dim2")]
-            out.push(Superquadric::superellipse(Point::new(0.5, -0.3), 0.7, [1.5, 0.6], eps).unwrap());
+            out.push(
+                Superquadric::superellipse(Point::new(0.5, -0.3), 0.7, [1.5, 0.6], eps).unwrap(),
+            );
             #[cfg(feature = "dim3")]
             out.push(
                 Superquadric::superellipsoid(
@@ -358,7 +377,8 @@ mod tests {
         for obstacle in sample_obstacles() {
             for k in 0..50 {
                 let t = k as Real * 0.37;
-                let point = obstacle.centre() + Vector::from_fn(|i, _| (t * (i + 1) as Real).sin() * 2.0);
+                let point =
+                    obstacle.centre() + Vector::from_fn(|i, _| (t * (i + 1) as Real).sin() * 2.0);
                 let (_, gradient) = obstacle.gauge_and_gradient(&point);
                 let reference = finite_difference_gradient(&obstacle, &point);
                 assert!(
@@ -379,7 +399,10 @@ mod tests {
             let direction = Vector::from_fn(|i, _| 0.3 + i as Real);
             for scale in [1e-300, 1e-200, 1e-12, 1.0, 1e12, 1e200, 1e300] {
                 let (gauge, gradient) = obstacle.gauge_and_gradient(&(centre + direction * scale));
-                assert!(gauge.is_finite() || scale > 1e299, "gauge {gauge} at scale {scale}");
+                assert!(
+                    gauge.is_finite() || scale > 1e299,
+                    "gauge {gauge} at scale {scale}"
+                );
                 assert!(!gauge.is_nan() && gradient.iter().all(|g| !g.is_nan()));
             }
             let unit = obstacle.gauge(&(centre + direction));
@@ -420,8 +443,12 @@ mod tests {
             for k in 0..200 {
                 let t = k as Real * 0.731;
                 let direction = Vector::from_fn(|i, _| (t * (i as Real + 1.3)).cos());
-                let surface = obstacle.centre() + direction / obstacle.gauge(&(obstacle.centre() + direction));
-                assert!(aabb.contains_local_point(&surface), "{surface:?} outside {aabb:?}");
+                let surface = obstacle.centre()
+                    + direction / obstacle.gauge(&(obstacle.centre() + direction));
+                assert!(
+                    aabb.contains_local_point(&surface),
+                    "{surface:?} outside {aabb:?}"
+                );
             }
         }
     }
@@ -433,7 +460,13 @@ mod tests {
         let mut exponents: Exponents = [1.0; DIM - 1];
         exponents[0] = 0.0;
         let err = Superquadric::new(pose, axes, exponents).unwrap_err();
-        assert!(matches!(err, Error::InvalidObstacle { field: "exponents", .. }));
+        assert!(matches!(
+            err,
+            Error::InvalidObstacle {
+                field: "exponents",
+                ..
+            }
+        ));
         exponents[0] = 1.0001;
         assert!(Superquadric::new(pose, axes, exponents).is_err());
         exponents[0] = Real::NAN;
@@ -441,10 +474,22 @@ mod tests {
         let err = Superquadric::new(pose, -axes, [1.0; DIM - 1]).unwrap_err();
         assert!(err.to_string().contains("semi_axes"), "{err}");
         let err = Superquadric::new(pose, axes * Real::INFINITY, [1.0; DIM - 1]).unwrap_err();
-        assert!(matches!(err, Error::InvalidObstacle { field: "semi_axes", .. }));
+        assert!(matches!(
+            err,
+            Error::InvalidObstacle {
+                field: "semi_axes",
+                ..
+            }
+        ));
         let mut moved = Isometry::identity();
         moved.translation.vector[0] = Real::NAN;
         let err = Superquadric::new(moved, axes, [1.0; DIM - 1]).unwrap_err();
-        assert!(matches!(err, Error::InvalidObstacle { field: "centre", .. }));
+        assert!(matches!(
+            err,
+            Error::InvalidObstacle {
+                field: "centre",
+                ..
+            }
+        ));
     }
 }

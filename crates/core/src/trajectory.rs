@@ -105,6 +105,8 @@ impl Trajectory {
 ///
 /// Fails if the path is empty, if a joint of the initial chain is inside an obstacle, or at
 /// the first step that cannot be made; the error hands back every step completed before it.
+// The error carries the completed trajectory on purpose: a failed run keeps its work.
+#[allow(clippy::result_large_err)]
 pub fn simulate(
     scene: &Scene,
     chain: &mut Chain,

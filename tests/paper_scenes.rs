@@ -1,0 +1,100 @@
+//! The paper's two experiments: what the paper claims, checked on the built-in scenes.
+
+macro_rules! paper_scene_tests {
+    ($module:ident, $crate_name:ident) => {
+        mod $module {
+            use $crate_name::{paper_experiment, simulate, Scene, Trajectory, DIM};
+
+            fn joints_inside(scene: &Scene, trajectory: &Trajectory, step: usize) -> usize {
+                (0..=trajectory.links())
+                    .filter(|&joint| {
+                        let point = trajectory.joint(step, joint);
+                        scene.obstacles().iter().any(|o| o.gauge(&point) < 1.0 - 1e-9)
+                    })
+                    .count()
+            }
+
+            #[test]
+            fn no_joint_enters_an_obstacle_where_the_free_body_would() {
+                let experiment = paper_experiment();
+                let mut chain = experiment.chain.clone();
+                let trajectory = simulate(&experiment.scene, &mut chain, &experiment.path).unwrap();
+                for step in 0..=trajectory.steps() {
+                    assert_eq!(joints_inside(&experiment.scene, &trajectory, step), 0, "step {step}");
+                }
+                // The same head path with the obstacles ignored.
+                let mut blind = experiment.chain.clone();
+                let free = simulate(&Scene::default(), &mut blind, &experiment.path).unwrap();
+                let penetrating = (1..=free.steps())
+                    .filter(|&step| joints_inside(&experiment.scene, &free, step) > 0)
+                    .count();
+                let fraction = penetrating as f64 / free.steps() as f64;
+                let contact_steps = trajectory.reports().iter().filter(|r| r.links_in_contact > 0).count();
+                println!(
+                    "{}: free body penetrates at {:.1}% of steps; avoiding body in contact at {contact_steps} steps, fallbacks {}",
+                    experiment.name,
+                    100.0 * fraction,
+                    trajectory.reports().iter().map(|r| r.fallbacks).sum::<u32>()
+                );
+                assert!(fraction >= 0.10, "free body penetrates at only {fraction}");
+                assert!(contact_steps > 0);
+            }
+
+            #[test]
+            fn link_lengths_are_preserved() {
+                let experiment = paper_experiment();
+                let mut chain = experiment.chain.clone();
+                let trajectory = simulate(&experiment.scene, &mut chain, &experiment.path).unwrap();
+                let error = trajectory.max_link_length_error(chain.lengths());
+                assert!(error <= 1e-12, "relative link-length error {error}");
+            }
+
+            #[test]
+            fn motion_dies_down_along_the_body() {
+                let experiment = paper_experiment();
+                let mut chain = experiment.chain.clone();
+                let trajectory = simulate(&experiment.scene, &mut chain, &experiment.path).unwrap();
+                let joints = trajectory.links() + 1;
+                let mean: Vec<f64> = (0..joints)
+                    .map(|joint| {
+                        (1..=trajectory.steps())
+                            .map(|s| (trajectory.joint(s, joint) - trajectory.joint(s - 1, joint)).norm())
+                            .sum::<f64>()
+                            / trajectory.steps() as f64
+                    })
+                    .collect();
+                let third = joints / 3;
+                let block = |range: std::ops::Range<usize>| {
+                    let n = range.len() as f64;
+                    range.map(|j| mean[j]).sum::<f64>() / n
+                };
+                let (front, middle, back) =
+                    (block(0..third), block(third..2 * third), block(2 * third..joints));
+                println!("{}: mean displacement per step front {front:.5} middle {middle:.5} back {back:.5}", experiment.name);
+                assert!(front > middle && middle > back, "{front} {middle} {back}");
+                assert!(mean[joints - 1] < mean[0]);
+            }
+
+            #[test]
+            fn runs_are_bit_identical() {
+                let experiment = paper_experiment();
+                let run = || {
+                    let mut chain = experiment.chain.clone();
+                    simulate(&experiment.scene, &mut chain, &experiment.path).unwrap()
+                };
+                let (first, second) = (run(), run());
+                assert_eq!(first.positions().len(), (first.steps() + 1) * (first.links() + 1) * DIM);
+                let same = first
+                    .positions()
+                    .iter()
+                    .zip(second.positions())
+                    .all(|(a, b)| a.to_bits() == b.to_bits());
+                assert!(same);
+                assert_eq!(first.reports(), second.reports());
+            }
+        }
+    };
+}
+
+paper_scene_tests!(two_dimensional, hypersnake2d);
+paper_scene_tests!(three_dimensional, hypersnake3d);
