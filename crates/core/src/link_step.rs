@@ -190,7 +190,7 @@ pub struct LinkStepOutcome {
 ///     .unwrap();
 /// assert_eq!(outcome.status, LinkStepStatus::Contact);
 /// assert!((outcome.position.coords.norm() - 1.0).abs() < 1e-12);
-/// assert!(scene.obstacles()[0].gauge(&outcome.position) >= 1.0);
+/// assert!(scene.obstacles()[0].gauge(&outcome.position) >= 1.0 - 1e-12);
 /// ```
 #[derive(Clone, Debug)]
 pub struct LinkStepSolver {

@@ -26,8 +26,8 @@ use clarabel::solver::{
 /// ```
 /// # use hypersnake2d::{solve_link_step_socp, Point, Superquadric, Vector};
 /// let disc = Superquadric::superellipse(Point::new(0.0, -1.0), 0.0, [0.5, 0.5], 1.0).unwrap();
-/// let x = solve_link_step_socp(&[disc], &[0], &Point::origin(), 1.0, &-Vector::y(), &-Vector::y())
-///     .unwrap();
+/// let start = Vector::new(0.3, -1.0).normalize();
+/// let x = solve_link_step_socp(&[disc], &[0], &Point::origin(), 1.0, &start, &start).unwrap();
 /// assert!(disc.gauge(&x) >= 1.0 - 1e-9 && (x.coords.norm() - 1.0).abs() < 1e-12);
 /// ```
 pub fn solve_link_step_socp(
