@@ -19,6 +19,7 @@ from __future__ import annotations
 import doctest
 import importlib
 import inspect
+import os
 import pickle
 import shutil
 import subprocess
@@ -50,7 +51,11 @@ def test_python_positions_equal_the_rust_example(tmp_path):
         pytest.skip("cargo is not on PATH: cannot build the Rust example")
     command = [cargo, "run", "--release", "-q", "-p", "hypersnake-py", "--example",
                "paper_positions", "--", str(tmp_path)]
-    done = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=1500)
+    # The repository's own target directory: a target directory shared with another checkout
+    # can hand back that checkout's example binary (cargo re-links the uplifted binary only
+    # when it rebuilds).
+    env = dict(os.environ, CARGO_TARGET_DIR=str(ROOT / "target"))
+    done = subprocess.run(command, cwd=ROOT, env=env, capture_output=True, text=True, timeout=1500)
     assert done.returncode == 0, done.stderr[-3000:]
     shapes = {}
     for line in done.stdout.splitlines():
