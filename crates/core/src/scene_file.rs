@@ -492,7 +492,7 @@ mod tests {
                 "exponents",
             ),
             (
-                GOOD.replace("\"max_iterations\": 50", "\"max_iterations\": 5"),
+                GOOD.replace("\"max_iterations\": 50", "\"max_iterations\": 0"),
                 "max_iterations",
             ),
             (GOOD.replace("\"dim\": ", "\"dim\": 1"), "dim"),

@@ -720,71 +720,67 @@ impl Scene {
         obstacles: Option<&Bound<'_, PyAny>>,
         dim: Option<usize>,
     ) -> PyResult<Self> {
-        {
-            let mut two = Vec::new();
-            let mut three = Vec::new();
-            if let Some(obstacles) = obstacles.filter(|o| !o.is_none()) {
-                let items = obstacles.try_iter().map_err(|_| {
-                    invalid(
-                        py,
-                        "obstacles: expected a sequence of Superellipse or Superellipsoid",
-                    )
-                })?;
-                for (k, item) in items.enumerate() {
-                    let item = item?;
-                    if let Ok(o) = item.cast::<Superellipse>() {
-                        two.push(o.get().inner);
-                    } else if let Ok(o) = item.cast::<Superellipsoid>() {
-                        three.push(o.get().inner);
-                    } else {
-                        return Err(invalid(
-                            py,
-                            format!(
-                                "obstacles[{k}]: expected a Superellipse or a Superellipsoid, got {}",
-                                item.get_type().name()?
-                            ),
-                        ));
-                    }
-                    if !two.is_empty() && !three.is_empty() {
-                        return Err(invalid(
-                            py,
-                            format!("obstacles[{k}]: a scene is all Superellipse (2D) or all Superellipsoid (3D), not both"),
-                        ));
-                    }
-                }
-            }
-            let found = if !two.is_empty() {
-                Some(2)
-            } else if !three.is_empty() {
-                Some(3)
-            } else {
-                None
-            };
-            let dim = match (found, dim) {
-                (Some(f), Some(d)) if f != d => {
+        let mut two = Vec::new();
+        let mut three = Vec::new();
+        if let Some(obstacles) = obstacles.filter(|o| !o.is_none()) {
+            let items = obstacles.try_iter().map_err(|_| {
+                invalid(
+                    py,
+                    "obstacles: expected a sequence of Superellipse or Superellipsoid",
+                )
+            })?;
+            for (k, item) in items.enumerate() {
+                let item = item?;
+                if let Ok(o) = item.cast::<Superellipse>() {
+                    two.push(o.get().inner);
+                } else if let Ok(o) = item.cast::<Superellipsoid>() {
+                    three.push(o.get().inner);
+                } else {
                     return Err(invalid(
                         py,
-                        format!("dim: is {d}, but the obstacles are {f}D"),
-                    ))
+                        format!(
+                            "obstacles[{k}]: expected a Superellipse or a Superellipsoid, got {}",
+                            item.get_type().name()?
+                        ),
+                    ));
                 }
-                (Some(f), _) => f,
-                (None, Some(d)) if d == 2 || d == 3 => d,
-                (None, Some(d)) => {
-                    return Err(invalid(py, format!("dim: expected 2 or 3, got {d}")))
+                if !two.is_empty() && !three.is_empty() {
+                    return Err(invalid(
+                        py,
+                        format!("obstacles[{k}]: a scene is all Superellipse (2D) or all Superellipsoid (3D), not both"),
+                    ));
                 }
-                (None, None) => {
-                    return Err(invalid(py, "dim: an empty scene needs dim=2 or dim=3"));
-                }
-            };
-            let inner = if dim == 2 {
-                Dim::D2(hypersnake2d::Scene::new(two))
-            } else {
-                Dim::D3(hypersnake3d::Scene::new(three))
-            };
-            Ok(Self {
-                inner: Arc::new(inner),
-            })
+            }
         }
+        let found = if !two.is_empty() {
+            Some(2)
+        } else if !three.is_empty() {
+            Some(3)
+        } else {
+            None
+        };
+        let dim = match (found, dim) {
+            (Some(f), Some(d)) if f != d => {
+                return Err(invalid(
+                    py,
+                    format!("dim: is {d}, but the obstacles are {f}D"),
+                ))
+            }
+            (Some(f), _) => f,
+            (None, Some(d)) if d == 2 || d == 3 => d,
+            (None, Some(d)) => return Err(invalid(py, format!("dim: expected 2 or 3, got {d}"))),
+            (None, None) => {
+                return Err(invalid(py, "dim: an empty scene needs dim=2 or dim=3"));
+            }
+        };
+        let inner = if dim == 2 {
+            Dim::D2(hypersnake2d::Scene::new(two))
+        } else {
+            Dim::D3(hypersnake3d::Scene::new(three))
+        };
+        Ok(Self {
+            inner: Arc::new(inner),
+        })
     }
 
     /// 2 or 3.

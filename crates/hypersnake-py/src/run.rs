@@ -127,9 +127,22 @@ fn contiguous<'py>(
         .map(|s| s.map_or(String::from("n"), |v| v.to_string()))
         .collect();
     let expected = format!("an array of shape ({})", expected.join(", "));
-    let array = py
-        .import("numpy")?
-        .call_method1("ascontiguousarray", (value, dtype))
+    let np = py.import("numpy")?;
+    let raw = np
+        .call_method1("asarray", (value,))
+        .map_err(|e| invalid(py, format!("{name}: expected {expected} of {dtype} ({e})")))?;
+    let kind: String = raw.getattr("dtype")?.getattr("kind")?.extract()?;
+    if !matches!(kind.as_str(), "i" | "u" | "f") {
+        return Err(invalid(
+            py,
+            format!(
+                "{name}: expected {expected} of {dtype}, got dtype {}",
+                raw.getattr("dtype")?.str()?
+            ),
+        ));
+    }
+    let array = np
+        .call_method1("ascontiguousarray", (raw, dtype))
         .map_err(|e| invalid(py, format!("{name}: expected {expected} of {dtype} ({e})")))?;
     let actual: Vec<usize> = array.getattr("shape")?.extract()?;
     let matches = actual.len() == shape.len()
