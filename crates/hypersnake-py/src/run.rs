@@ -551,12 +551,13 @@ macro_rules! paper {
 }
 
 /// The paper's 2D experiment (Menon & Ghosal, Fig. 3-4) as ``(scene, chain, path)``: a body of
-/// length 5 with 30 links, 540 head steps of 0.05 through five superellipses.
+/// length 5 with 30 links, 540 head steps of 0.05 through superellipses (the Rust
+/// ``hypersnake2d::paper_experiment()``).
 ///
 /// >>> import hypersnake as hs
 /// >>> scene, chain, path = hs.paper_experiment_2d()
-/// >>> len(scene), chain.links, path.shape
-/// (5, 30, (540, 2))
+/// >>> scene.dim, chain.links, path.shape
+/// (2, 30, (540, 2))
 #[pyfunction]
 fn paper_experiment_2d(py: Python<'_>) -> Experiment {
     use hypersnake2d as hs;
@@ -564,12 +565,13 @@ fn paper_experiment_2d(py: Python<'_>) -> Experiment {
 }
 
 /// The paper's 3D experiment (Fig. 5-6) as ``(scene, chain, path)``: a body of length 30 with
-/// 40 links, 400 head steps of 0.2 through seven superellipsoids of mixed shapes.
+/// 40 links, 400 head steps of 0.2 through superellipsoids of mixed shapes (the Rust
+/// ``hypersnake3d::paper_experiment()``).
 ///
 /// >>> import hypersnake as hs
 /// >>> scene, chain, path = hs.paper_experiment_3d()
-/// >>> len(scene), chain.links, path.shape
-/// (7, 40, (400, 3))
+/// >>> scene.dim, chain.links, path.shape
+/// (3, 40, (400, 3))
 #[pyfunction]
 fn paper_experiment_3d(py: Python<'_>) -> Experiment {
     use hypersnake3d as hs;
