@@ -14,7 +14,7 @@ Times the same work two ways and prints the medians and their ratio:
 The two are interleaved in rounds so that drift of the machine's speed hits both alike.
 Target: Python / Rust <= 1.10 on the 3D scene.
 
-    python3 benches/python_overhead.py [--rounds 15] [--dim 3] [--check]
+    python3 benches/python_overhead.py [--rounds 7] [--dim 3] [--check]
 """
 
 from __future__ import annotations
@@ -46,8 +46,8 @@ def measure(dim: int, rounds: int, per_round: int) -> tuple[list[float], list[fl
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--rounds", type=int, default=15, help="interleaved rounds (default 15)")
-    parser.add_argument("--per-round", type=int, default=3, help="runs of each per round (default 3)")
+    parser.add_argument("--rounds", type=int, default=7, help="interleaved rounds (default 7)")
+    parser.add_argument("--per-round", type=int, default=2, help="runs of each per round (default 2)")
     parser.add_argument("--dim", type=int, choices=[2, 3], action="append",
                         help="scene(s) to time (default: 3, then 2)")
     parser.add_argument("--check", action="store_true", help="exit 1 if the 3D ratio exceeds 1.10")

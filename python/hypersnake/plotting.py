@@ -213,7 +213,10 @@ def plot_snapshots(
         axes[1].set_title("around the obstacles", fontsize=9)
         ax = axes[0]
     if title:
-        fig.suptitle(title)
+        if dim == 2:
+            ax.set_title(title)
+        else:
+            fig.suptitle(title)
     fig.tight_layout()
     if out is not None:
         fig.savefig(os.fspath(out))

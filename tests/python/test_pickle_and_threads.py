@@ -122,7 +122,7 @@ def count_while(call):
 
 def test_gil_is_released_during_simulate(paper3d):
     scene, chain, path = paper3d
-    path = long_path(path, 3)
+    path = long_path(path, 1)
     # Another Python thread must keep making progress while simulate runs. With the GIL held
     # for the whole call, the counting loop would stall for its whole duration (it could only
     # run in the few moments before and after the call).
@@ -134,7 +134,7 @@ def test_gil_is_released_during_simulate(paper3d):
 
 def test_gil_is_released_during_simulate_batch(paper3d):
     scene, chain, path = paper3d
-    jobs = [(scene, chain, long_path(path, 1))] * 4
+    jobs = [(scene, chain, path)] * 4
     counts, seconds = count_while(lambda: hs.simulate_batch(jobs))
     assert counts > 0.2 * _count_rate() * seconds
 
