@@ -34,6 +34,7 @@ use crate::link_step_socp::solve_link_step_socp;
 use crate::math::{Point, Real, Vector};
 use crate::scene::Scene;
 use crate::superquadric::Superquadric;
+use std::f64::consts::FRAC_PI_2;
 
 /// Settings of the link-step solver: one flat struct, checked by [`LinkStepSettings::validate`]
 /// when a solver is made from it.
@@ -251,6 +252,15 @@ const GAUGE_TOLERANCE: Real = 1e-12;
 /// is never further than this from the true first exit.
 const EXIT_CERTIFICATE: Real = 1e-8;
 
+/// A clear end this close to the surface counts as converged for the grazing check.
+const GRAZING_GAUGE: Real = 1e-9;
+
+/// The 3D direction refinement stops when its step in psi is below this (radians).
+const REFINE_TOLERANCE: Real = 1e-10;
+
+/// Samples that check the last, uncertified stretch before a grazing exit.
+const GRAZING_SAMPLES: usize = 16;
+
 /// How far along the arc from angle `t` (either way) the point stays inside `obstacle`, given
 /// its gauge there: the gauge is a norm about the centre, so
 /// `g(x(t + s)) <= g(x(t)) + g(chord)` and the chord `l((cos s - 1) u + sin s w)` has gauge at
@@ -270,6 +280,23 @@ fn certified_reach(obstacle: &Superquadric, arc: &Arc, t: Real, gauge: Real) -> 
     let quadratic =
         2.0 * per_length / (tangent + (tangent * tangent + 2.0 * radial * per_length).sqrt());
     lipschitz.max(quadratic)
+}
+
+/// Whether the arc between two points inside `obstacle`, `angle` apart, stays inside: the gauge
+/// is convex, so on the chord it is at most the larger end value, and every point of the arc
+/// lies within the sagitta `l (1 - cos(angle/2))` of the chord, which can raise the gauge by at
+/// most sagitta / inradius.
+#[inline]
+fn chord_certified(
+    obstacle: &Superquadric,
+    length: Real,
+    gauge_start: Real,
+    gauge_end: Real,
+    angle: Real,
+) -> bool {
+    let sagitta = 2.0 * length * (0.25 * angle).sin().powi(2);
+    angle <= std::f64::consts::PI
+        && gauge_start.max(gauge_end) + sagitta / obstacle.inradius() < 1.0 - GAUGE_TOLERANCE
 }
 
 /// The most violated candidate at a point: (index, gauge, gradient), or None when clear.
@@ -491,15 +518,44 @@ impl LinkStepSolver {
                     // A jump is certified when the landing point is blocked (by any obstacle)
                     // and that obstacle's reach backwards meets the reach forwards.
                     let blocker = most_violated(obstacles, candidates, &trial_point, arc.length);
-                    let certified_jump = blocker.is_some_and(|(other, other_gauge, _, _)| {
-                        let other = &obstacles[other as usize];
-                        trial - certified_reach(other, arc, trial, other_gauge)
-                            <= next + JUMP_TOLERANCE
-                    });
+                    let certified_jump = (trial_gauge < 1.0
+                        && chord_certified(obstacle, arc.length, gauge, trial_gauge, trial - t))
+                        || blocker.is_some_and(|(other, other_gauge, _, _)| {
+                            let other = &obstacles[other as usize];
+                            trial - certified_reach(other, arc, trial, other_gauge)
+                                <= next + JUMP_TOLERANCE
+                        });
                     if certified_jump {
                         next = trial;
                     } else if trial_gauge >= 1.0 {
                         match self.refine_exit(obstacle, arc, next, trial, &mut budget, iterations)
+                        {
+                            Some(exit) => next = exit,
+                            None => return Exit::Unconverged,
+                        }
+                    }
+                }
+            }
+            if next == t + certified_reach(obstacle, arc, t, gauge) {
+                // No Newton jump (the arc runs along the surface, or Newton undershot): probe
+                // as far as the chord certificate can reach from this depth.
+                let slack = 1.0 - gauge;
+                let reach = 4.0
+                    * (slack * obstacle.inradius() / (4.0 * arc.length))
+                        .sqrt()
+                        .min(1.0)
+                        .asin();
+                let probe = t + reach
+                    .min(FRAC_PI_2)
+                    .min(t_max + self.settings.angle_tolerance - t);
+                if probe > next {
+                    let probe_gauge = obstacle.gauge(&arc.point(probe));
+                    if probe_gauge < 1.0 {
+                        if chord_certified(obstacle, arc.length, gauge, probe_gauge, probe - t) {
+                            next = probe;
+                        }
+                    } else {
+                        match self.refine_exit(obstacle, arc, next, probe, &mut budget, iterations)
                         {
                             Some(exit) => next = exit,
                             None => return Exit::Unconverged,
@@ -552,6 +608,33 @@ impl LinkStepSolver {
             if outside - certified <= EXIT_CERTIFICATE {
                 return Some(outside);
             }
+            if outside_gauge - 1.0 <= GRAZING_GAUGE {
+                // The clear end sits on the surface but the blocked end cannot be certified up
+                // to it (a grazing exit: the gauge creeps to 1). Sample the stretch in between:
+                // a clear sample is an earlier exit to refine; none means we accept this one.
+                let stretch = outside - certified;
+                let mut earlier = None;
+                for k in 1..GRAZING_SAMPLES {
+                    let sample = certified + stretch * k as Real / GRAZING_SAMPLES as Real;
+                    let (sample_gauge, sample_gradient) =
+                        obstacle.gauge_and_gradient(&arc.point(sample));
+                    if sample_gauge >= 1.0 {
+                        earlier = Some((sample, sample_gauge, sample_gradient));
+                        break;
+                    }
+                }
+                *iterations += 1;
+                match earlier {
+                    None => return Some(outside),
+                    Some((sample, sample_gauge, sample_gradient)) => {
+                        outside = sample;
+                        outside_gauge = sample_gauge;
+                        outside_gradient = sample_gradient;
+                        inside = certified;
+                        continue;
+                    }
+                }
+            }
             // Probe from the clear end: Newton where it lands in the bracket, else bisection.
             let outside_slope = outside_gradient.dot(&arc.velocity(outside));
             let newton = outside - (outside_gauge - 1.0) / outside_slope;
@@ -567,6 +650,7 @@ impl LinkStepSolver {
                 outside_gradient = probe_gradient;
             } else if probe - certified_reach(obstacle, arc, probe, probe_gauge)
                 <= certified + JUMP_TOLERANCE
+                || chord_certified(obstacle, arc.length, gauge, probe_gauge, probe - inside)
             {
                 inside = probe;
                 continue;
@@ -587,6 +671,7 @@ impl LinkStepSolver {
                     outside_gradient = trial_gradient;
                 } else if newton - certified_reach(obstacle, arc, newton, trial_gauge)
                     <= certified + JUMP_TOLERANCE
+                    || chord_certified(obstacle, arc.length, gauge, trial_gauge, newton - inside)
                 {
                     inside = newton;
                 }
@@ -690,10 +775,14 @@ impl LinkStepSolver {
         let mut directions = (self.settings.search_directions as usize).min(MAX_SAMPLES / 8);
         let mut any = false;
         for _attempt in 0..2 {
+            let mut cutoff = PI;
             for k in 0..directions {
                 let psi = offset + TAU * k as Real / directions as Real;
-                match self.first_exit(obstacles, &arc_at(psi), PI, iterations) {
+                // Arcs whose exit is far beyond the best so far cannot hold the minimum's
+                // basin's lowest point: stop walking them early.
+                match self.first_exit(obstacles, &arc_at(psi), cutoff, iterations) {
                     Exit::Clear { t, obstacle } => {
+                        cutoff = cutoff.min(2.0 * t + 0.1);
                         exits[k] = t;
                         obstacles_at[k] = obstacle;
                         any = true;
@@ -791,7 +880,10 @@ impl LinkStepSolver {
         let mut step = -slope.signum() * (spacing * 1e-2);
         let mut tried_other_side = false;
         for _ in 0..self.settings.max_iterations {
-            if step.abs() < self.settings.angle_tolerance {
+            // Stop once a step cannot change the exit angle by more than rounding.
+            let resolvable = (slope * step).abs() > 4.0 * Real::EPSILON * best_t
+                && step.abs() > REFINE_TOLERANCE;
+            if !resolvable {
                 if tried_other_side {
                     break;
                 }
