@@ -256,6 +256,7 @@ const EXIT_CERTIFICATE: Real = 1e-8;
 const GRAZING_GAUGE: Real = 1e-9;
 
 /// The 3D direction refinement stops when its step in psi is below this (radians).
+#[cfg(feature = "dim3")]
 const REFINE_TOLERANCE: Real = 1e-10;
 
 /// Samples that check the last, uncertified stretch before a grazing exit.
