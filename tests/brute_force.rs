@@ -99,6 +99,7 @@ fn three_dimensional_link_steps_match_brute_force_in_nearly_every_case() {
                     worst = (excess, case);
                 }
                 if excess > 1e-6 {
+                    println!("case {case}: {excess:e} l worse than brute force");
                     misses += 1;
                 }
             }

@@ -53,7 +53,7 @@ pub struct LinkStepSettings {
     /// fallback solver takes over. Default 500.
     pub max_iterations: u32,
     /// 3D only: how many arc directions around `d` the global search samples (at least 4).
-    /// More directions make a far-side minimum less likely to be missed. Default 12.
+    /// More directions make a far-side minimum less likely to be missed. Default 16.
     pub search_directions: u32,
     /// An obstacle whose clearance `g - 1` at the solution is below this counts as a contact.
     /// Default 1e-9.
@@ -68,7 +68,7 @@ impl Default for LinkStepSettings {
         Self {
             angle_tolerance: 1e-12,
             max_iterations: 500,
-            search_directions: 12,
+            search_directions: 16,
             contact_tolerance: 1e-9,
             fallback: true,
         }
@@ -258,6 +258,10 @@ const GRAZING_GAUGE: Real = 1e-9;
 /// The 3D direction refinement stops when its step in psi is below this (radians).
 #[cfg(feature = "dim3")]
 const REFINE_TOLERANCE: Real = 1e-10;
+
+/// 3D: sampled arcs are walked up to this multiple of the best exit found so far.
+#[cfg(feature = "dim3")]
+const SAMPLE_SLACK: Real = 1.6;
 
 /// Samples that check the last, uncertified stretch before a grazing exit.
 const GRAZING_SAMPLES: usize = 16;
@@ -741,6 +745,7 @@ impl LinkStepSolver {
         iterations: &mut u32,
     ) -> Search {
         use std::f64::consts::{PI, TAU};
+        const MAX_SAMPLES: usize = 256;
         // An orthonormal basis (first, second) of the plane perpendicular to d.
         let least = start.iamin();
         let first = start.cross(&Vector::ith(least, 1.0)).normalize();
@@ -768,49 +773,57 @@ impl LinkStepSolver {
             }
             None => 0.0,
         };
-        // Exit angle of every sampled arc (infinity where blocked up to pi).
-        const MAX_SAMPLES: usize = 256;
+        // 1. Local: the steepest way out, refined. In a body's usual contact (a shallow
+        //    penetration of one obstacle) this is already the answer.
+        let mut directions = (self.settings.search_directions as usize).min(MAX_SAMPLES / 8);
+        let mut spacing = TAU / directions as Real;
+        let mut unconverged = false;
+        let mut best: Option<(Real, Real)> = None;
+        match self.first_exit(obstacles, &arc_at(offset), PI, iterations) {
+            Exit::Clear { t, obstacle } => {
+                best = Some(self.refine_direction(
+                    obstacles,
+                    &arc_at,
+                    &second,
+                    &first,
+                    (t, offset, obstacle),
+                    spacing,
+                    iterations,
+                ));
+            }
+            Exit::Blocked => {}
+            Exit::Unconverged => unconverged = true,
+        }
+        // 2. Global: the other sampled arcs, each walked only as far as could matter (a
+        //    basin whose sample exits a little later than the best may still refine lower).
         let mut exits = [Real::INFINITY; MAX_SAMPLES];
         let mut obstacles_at = [u32::MAX; MAX_SAMPLES];
-        let mut unconverged = false;
-        let mut directions = (self.settings.search_directions as usize).min(MAX_SAMPLES / 8);
-        let mut any = false;
         for _attempt in 0..2 {
-            let mut cutoff = PI;
-            for k in 0..directions {
-                let psi = offset + TAU * k as Real / directions as Real;
-                // Arcs whose exit is far beyond the best so far cannot hold the minimum's
-                // basin's lowest point: stop walking them early.
+            let cutoff = best.map_or(PI, |b| (SAMPLE_SLACK * b.0 + 1e-3).min(PI));
+            for k in 1..directions {
+                let psi = offset + spacing * k as Real;
                 match self.first_exit(obstacles, &arc_at(psi), cutoff, iterations) {
                     Exit::Clear { t, obstacle } => {
-                        cutoff = cutoff.min(2.0 * t + 0.1);
                         exits[k] = t;
                         obstacles_at[k] = obstacle;
-                        any = true;
                     }
                     Exit::Blocked => {}
                     Exit::Unconverged => unconverged = true,
                 }
             }
-            if any || unconverged {
+            if best.is_some() || exits[..directions].iter().any(|t| t.is_finite()) || unconverged {
                 break;
             }
             // Nothing clear: look harder before calling the step infeasible.
             directions *= 8;
+            spacing = TAU / directions as Real;
         }
-        if !any {
-            return if unconverged {
-                Search::Unconverged(None)
-            } else {
-                Search::Infeasible
-            };
-        }
-        let spacing = TAU / directions as Real;
-        // Refine the three lowest local minima of the sampled exit angles.
+        // 3. Refine the three lowest sampled local minima that the cut-off let through.
+        exits[0] = best.map_or(Real::INFINITY, |b| b.0);
         let mut seeds = [usize::MAX; 3];
-        for k in 0..directions {
+        for k in 1..directions {
             let here = exits[k];
-            let before = exits[(k + directions - 1) % directions];
+            let before = exits[k - 1];
             let after = exits[(k + 1) % directions];
             if !(here.is_finite() && here <= before && here <= after) {
                 continue;
@@ -825,7 +838,6 @@ impl LinkStepSolver {
                 }
             }
         }
-        let mut best: Option<(Real, Real)> = None;
         for &seed in seeds.iter().filter(|&&k| k != usize::MAX) {
             let psi = offset + spacing * seed as Real;
             let (t, psi) = self.refine_direction(
@@ -841,7 +853,13 @@ impl LinkStepSolver {
                 best = Some((t, psi));
             }
         }
-        let (best_t, best_psi) = best.expect("a finite sample is a local minimum or ties one");
+        let Some((best_t, best_psi)) = best else {
+            return if unconverged {
+                Search::Unconverged(None)
+            } else {
+                Search::Infeasible
+            };
+        };
         let direction = arc_at(best_psi).direction(best_t);
         if unconverged {
             Search::Unconverged(Some(direction))
@@ -850,9 +868,11 @@ impl LinkStepSolver {
         }
     }
 
-    /// Descends on the exit angle `E(psi)` from a sampled arc: secant estimates of `E''` from
-    /// the implicit derivative `E'(psi) = -(grad g . dx/dpsi) / (grad g . dx/dt)` at each exit,
-    /// with step halving wherever a step does not shorten the exit.
+    /// Minimises the exit angle `E(psi)` near a sampled arc: a bracketed secant (Illinois)
+    /// iteration on `E'(psi) = 0`, with `E'` from implicit differentiation at each exit,
+    /// `E'(psi) = -(grad g . dx/dpsi) / (grad g . dx/dt)`. The bracket is found by stepping
+    /// downhill with growing steps; where `E` has a kink (two obstacles exchanging the exit, a
+    /// wedge) the sign change of `E'` is still bracketed and the iteration closes on it.
     #[allow(clippy::too_many_arguments)]
     fn refine_direction(
         &self,
@@ -864,7 +884,7 @@ impl LinkStepSolver {
         spacing: Real,
         iterations: &mut u32,
     ) -> (Real, Real) {
-        let (mut best_t, mut best_psi, obstacle) = start;
+        use std::f64::consts::PI;
         let slope_at = |t: Real, psi: Real, obstacle: u32| -> Real {
             let arc = arc_at(psi);
             let (_, gradient) = obstacles[obstacle as usize].gauge_and_gradient(&arc.point(t));
@@ -877,44 +897,98 @@ impl LinkStepSolver {
                 0.0
             }
         };
-        let mut slope = slope_at(best_t, best_psi, obstacle);
-        let mut step = -slope.signum() * (spacing * 1e-2);
-        let mut tried_other_side = false;
-        for _ in 0..self.settings.max_iterations {
-            // Stop once a step cannot change the exit angle by more than rounding.
-            let resolvable = (slope * step).abs() > 4.0 * Real::EPSILON * best_t
-                && step.abs() > REFINE_TOLERANCE;
-            if !resolvable {
-                if tried_other_side {
+        // (psi, exit angle, slope) of a probe, or None where the arc does not clear.
+        let (t0, psi0, obstacle0) = start;
+        // Probes whose exit lies far beyond the start's are of no use: stop walking them.
+        let cutoff = (1.5 * t0 + 0.01).min(PI);
+        let probe = |psi: Real, iterations: &mut u32| -> Option<(Real, Real, Real)> {
+            match self.first_exit(obstacles, &arc_at(psi), cutoff, iterations) {
+                Exit::Clear { t, obstacle } => Some((psi, t, slope_at(t, psi, obstacle))),
+                _ => None,
+            }
+        };
+        let mut best = (psi0, t0);
+        let mut a = (psi0, t0, slope_at(t0, psi0, obstacle0));
+        // E(psi) - E* <= |E'| |psi - psi*|: stop once that bound is below the accuracy asked.
+        let accuracy = self.settings.angle_tolerance * 10.0;
+        if a.2.abs() * spacing < accuracy {
+            return (t0, psi0);
+        }
+        // Bracket a sign change of E' by stepping downhill, doubling the step until a probe
+        // fails (no exit within the cut-off, or no descent: E jumps there), then bisecting
+        // towards the failure, which is where the minimum sits when E is discontinuous.
+        let direction = -a.2.signum();
+        let mut step = spacing / 32.0;
+        let mut failure: Option<Real> = None; // distance from a.0 to the nearest failed probe
+        let mut bracket = None;
+        for _ in 0..60 {
+            if let Some(limit) = failure {
+                if limit < REFINE_TOLERANCE || a.2.abs() * limit < accuracy {
                     break;
                 }
-                // Not even tiny steps help this way (a kink, or a wrong sign): try the other.
-                tried_other_side = true;
-                step = if slope == 0.0 {
-                    spacing * 1e-2
-                } else {
-                    slope.signum() * spacing * 1e-2
-                };
+                step = 0.5 * limit;
             }
-            let psi = best_psi + step;
-            match self.first_exit(obstacles, &arc_at(psi), best_t, iterations) {
-                Exit::Clear { t, obstacle } if t < best_t => {
-                    let new_slope = slope_at(t, psi, obstacle);
-                    let curvature = (new_slope - slope) / (psi - best_psi);
-                    best_t = t;
-                    best_psi = psi;
-                    slope = new_slope;
-                    tried_other_side = false;
-                    step = if curvature > 0.0 && curvature.is_finite() {
-                        -slope / curvature
-                    } else {
-                        2.0 * step
-                    };
-                    step = step.clamp(-spacing, spacing);
+            let psi = a.0 + direction * step;
+            match probe(psi, iterations) {
+                Some(b) if b.2.signum() != a.2.signum() => {
+                    if b.1 < best.1 {
+                        best = (b.0, b.1);
+                    }
+                    bracket = Some((a, b));
+                    break;
                 }
-                _ => step *= 0.5,
+                Some(b) if b.1 < a.1 => {
+                    if b.1 < best.1 {
+                        best = (b.0, b.1);
+                    }
+                    a = b;
+                    match failure.as_mut() {
+                        Some(limit) => *limit -= step,
+                        None => step = (2.0 * step).min(spacing),
+                    }
+                }
+                _ => failure = Some(step),
             }
         }
-        (best_t, best_psi)
+        let Some((low, high)) = bracket else {
+            return (best.1, best.0);
+        };
+        // Illinois iteration on E' within the bracket: (psi, weighted slope, true slope).
+        let mut low = (low.0, low.2, low.2);
+        let mut high = (high.0, high.2, high.2);
+        let mut side = 0i8;
+        for _ in 0..self.settings.max_iterations.min(60) {
+            let width = (high.0 - low.0).abs();
+            if width < REFINE_TOLERANCE || low.2.abs().min(high.2.abs()) * width < accuracy {
+                break;
+            }
+            let secant = low.0 - low.1 * (high.0 - low.0) / (high.1 - low.1);
+            let inner = low.0.min(high.0) + 0.05 * width..=low.0.max(high.0) - 0.05 * width;
+            let psi = if secant.is_finite() && inner.contains(&secant) {
+                secant
+            } else {
+                0.5 * (low.0 + high.0)
+            };
+            let Some(c) = probe(psi, iterations) else {
+                break;
+            };
+            if c.1 < best.1 {
+                best = (c.0, c.1);
+            }
+            if c.2.signum() == low.2.signum() {
+                low = (c.0, c.2, c.2);
+                if side == -1 {
+                    high.1 *= 0.5;
+                }
+                side = -1;
+            } else {
+                high = (c.0, c.2, c.2);
+                if side == 1 {
+                    low.1 *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        (best.1, best.0)
     }
 }

@@ -36,6 +36,16 @@ macro_rules! run_experiment {
             .filter(|r| r.links_in_contact > 0)
             .count();
         let fallbacks: u32 = trajectory.reports().iter().map(|r| r.fallbacks).sum();
+        let contacts: u64 = trajectory
+            .reports()
+            .iter()
+            .map(|r| r.links_in_contact as u64)
+            .sum();
+        let iterations: u64 = trajectory
+            .reports()
+            .iter()
+            .map(|r| r.iterations as u64)
+            .sum();
         let mean_displacement = |joint: usize| {
             (1..=steps)
                 .map(|s| (trajectory.joint(s, joint) - trajectory.joint(s - 1, joint)).norm())
@@ -63,6 +73,10 @@ macro_rules! run_experiment {
         println!(
             "  link steps solved by fallback   {fallbacks} of {}",
             steps * links
+        );
+        println!(
+            "  iterations per blocked link step {:.1} ({contacts} blocked link steps)",
+            iterations as f64 / contacts.max(1) as f64
         );
         println!(
             "  free (obstacle-blind) body      penetrates at {:.1}% of steps",
