@@ -110,9 +110,33 @@ impl Chain {
         Self::from_points_and_lengths(points, lengths)
     }
 
-    fn from_points_and_lengths(points: Vec<Point>, lengths: Vec<Real>) -> Result<Self, Error> {
+    /// A chain through these joints with these exact link lengths (for restoring a saved
+    /// chain bit for bit: lengths recomputed from stepped joints differ in the last bits).
+    /// Each length must be positive and within 1e-9 (relative) of its joints' distance.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Chain, Point};
+    /// let points = vec![Point::new(0.0, 0.0), Point::new(-1.0, 0.0)];
+    /// assert!(Chain::from_points_and_lengths(points.clone(), vec![1.0]).is_ok());
+    /// assert!(Chain::from_points_and_lengths(points, vec![1.1]).is_err());
+    /// ```
+    pub fn from_points_and_lengths(points: Vec<Point>, lengths: Vec<Real>) -> Result<Self, Error> {
+        for (index, point) in points.iter().enumerate() {
+            check_point("chain points", index, point)?;
+        }
+        if points.len() < 2 || points.len() != lengths.len() + 1 {
+            return Err(Error::InvalidSize {
+                field: "chain points",
+                reason: format!(
+                    "need at least 2 points and one more point than lengths, got {} points and {} lengths",
+                    points.len(),
+                    lengths.len()
+                ),
+            });
+        }
         for (link, &value) in lengths.iter().enumerate() {
-            if !(value > 0.0 && value.is_finite()) {
+            let distance = (points[link + 1] - points[link]).norm();
+            if !(value > 0.0 && value.is_finite() && (distance - value).abs() <= 1e-9 * value) {
                 return Err(Error::InvalidLinkLength { link, value });
             }
         }

@@ -30,8 +30,11 @@ pub enum Error {
         /// What the field must be.
         expected: &'static str,
     },
-    /// A link length is not positive and finite, or two consecutive chain points coincide.
-    #[error("link {link}: length {value} is not positive and finite")]
+    /// A link length is not positive and finite (two consecutive chain points coincide, say),
+    /// or does not match the distance between its joints.
+    #[error(
+        "link {link}: length {value} must be positive, finite and the distance between its joints"
+    )]
     InvalidLinkLength {
         /// Index of the link, from 0 at the head.
         link: usize,

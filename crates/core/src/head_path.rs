@@ -60,7 +60,8 @@ pub fn rounded_polyline(
         cursor = corners[k] + outgoing * tangent_length;
     }
     pieces.push(Piece::Line(cursor, corners[corners.len() - 1]));
-    let mut path = Vec::with_capacity(steps);
+    // `steps` is a cap, not a promise: the curve may end first, so reserve no more than it can use.
+    let mut path = Vec::new();
     let mut next = spacing; // arc length of the next sample
     let mut covered = 0.0; // arc length at the start of the piece
     for piece in &pieces {
