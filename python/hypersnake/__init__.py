@@ -37,6 +37,7 @@ from ._core import (
     rounded_polyline,
     simulate,
     simulate_batch,
+    solve_link_step,
 )
 from .metrics import FiguresOfMerit, figures_of_merit
 from .plotting import animate, plot_snapshots
@@ -66,4 +67,5 @@ __all__ = [
     "rounded_polyline",
     "simulate",
     "simulate_batch",
+    "solve_link_step",
 ]

@@ -33,6 +33,8 @@ __all__ = [
     "rounded_polyline",
     "_rust_simulate_seconds",
     "_rust_paper_positions",
+    "solve_link_step",
+    "_time_link_steps",
 ]
 
 _Experiment = Tuple["Scene", "Chain", NDArray[np.float64]]
@@ -241,6 +243,14 @@ def load_scene_file(path: Union[str, "os.PathLike[str]"]) -> _Experiment: ...
 def rounded_polyline(
     corners: ArrayLike, radius: float, spacing: float, steps: int
 ) -> NDArray[np.float64]: ...
+def solve_link_step(
+    scene: Scene,
+    anchor: ArrayLike,
+    old_position: ArrayLike,
+    length: float,
+    settings: Optional[LinkStepSettings] = None,
+    previous_direction: Optional[ArrayLike] = None,
+) -> Tuple[NDArray[np.float64], str]: ...
 
 # Private helpers (pickling, benchmark, tests).
 def _restore_obstacle(
@@ -254,3 +264,12 @@ def _restore_chain(
 ) -> Chain: ...
 def _rust_simulate_seconds(dim: int, repeats: int) -> List[float]: ...
 def _rust_paper_positions(dim: int) -> NDArray[np.float64]: ...
+def _time_link_steps(
+    scenes: Sequence[Scene],
+    anchors: ArrayLike,
+    old_positions: ArrayLike,
+    lengths: ArrayLike,
+    method: str = "solver",
+    repeats: int = 1,
+    settings: Optional[LinkStepSettings] = None,
+) -> Tuple[NDArray[np.float64], List[str], List[float]]: ...

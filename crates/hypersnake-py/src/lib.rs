@@ -9,6 +9,7 @@ use pyo3::prelude::*;
 
 mod errors;
 mod input;
+mod link_step;
 mod objects;
 mod run;
 
@@ -80,5 +81,6 @@ fn _core(module: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(module)?;
     objects::register(module)?;
     run::register(module)?;
+    link_step::register(module)?;
     Ok(())
 }
