@@ -260,16 +260,16 @@ fn a_solver_that_cannot_converge_says_so() {
 fn a_bad_scene_file_names_the_field() {
     let text = r#"{"dim": 2, "obstacles": [{"centre": [0, 0], "semiaxes": [1, 1], "exponents": [1]}],
         "chain": {"points": [[0, 0], [-1, 0]]}, "path": {"points": [[0.1, 0]]}}"#;
-    let err = hypersnake2d::parse_scene_file(text)
-        .err()
-        .expect("an unknown field is rejected");
+    let Err(err) = hypersnake2d::parse_scene_file(text) else {
+        panic!("an unknown field is rejected");
+    };
     assert!(matches!(err, Error::SceneFile(_)), "{err}");
     assert!(err.to_string().contains("semiaxes"), "{err}");
     let text = r#"{"dim": 2, "obstacles": [{"centre": [0, 0], "semi_axes": [1, 1], "exponents": [1.7]}],
         "chain": {"points": [[3, 0], [2, 0]]}, "path": {"points": [[3.1, 0]]}}"#;
-    let err = hypersnake2d::parse_scene_file(text)
-        .err()
-        .expect("an out-of-range exponent is rejected");
+    let Err(err) = hypersnake2d::parse_scene_file(text) else {
+        panic!("an out-of-range exponent is rejected");
+    };
     assert!(
         err.to_string().contains("exponents") && err.to_string().contains("1.7"),
         "{err}"
