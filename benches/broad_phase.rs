@@ -18,8 +18,10 @@
 use criterion::{
     criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion, SamplingMode, Throughput,
 };
+#[path = "criterion_config.rs"]
+mod criterion_config;
+
 use std::hint::black_box;
-use std::time::Duration;
 
 const DISTANT: [usize; 5] = [0, 10, 100, 1_000, 10_000];
 
@@ -59,16 +61,9 @@ fn broad_phase_3d(criterion: &mut Criterion) {
     broad_phase_group!(criterion, dim3, hypersnake3d, 10, "broad_phase_3d");
 }
 
-fn config() -> Criterion {
-    Criterion::default()
-        .sample_size(10)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(2))
-}
-
 criterion_group! {
     name = benches;
-    config = config();
+    config = criterion_config::config(2);
     targets = broad_phase_2d, broad_phase_3d
 }
 criterion_main!(benches);

@@ -24,8 +24,10 @@
 use criterion::{
     criterion_group, criterion_main, BatchSize, BenchmarkId, Criterion, SamplingMode, Throughput,
 };
+#[path = "criterion_config.rs"]
+mod criterion_config;
+
 use std::hint::black_box;
-use std::time::Duration;
 
 const LINKS: [usize; 4] = [10, 100, 1_000, 10_000];
 const WARM_UP: usize = 60;
@@ -73,16 +75,9 @@ fn chain_steps_3d(criterion: &mut Criterion) {
     chain_step_group!(criterion, dim3, "chain_step_3d");
 }
 
-fn config() -> Criterion {
-    Criterion::default()
-        .sample_size(10)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(2))
-}
-
 criterion_group! {
     name = benches;
-    config = config();
+    config = criterion_config::config(2);
     targets = chain_steps_2d, chain_steps_3d
 }
 criterion_main!(benches);

@@ -28,6 +28,9 @@ use criterion::{
     criterion_group, criterion_main, BenchmarkId, Criterion, SamplingMode, Throughput,
 };
 use hypersnake_benches::PROBLEMS;
+#[path = "criterion_config.rs"]
+mod criterion_config;
+
 use std::hint::black_box;
 use std::time::Duration;
 
@@ -103,16 +106,9 @@ fn link_steps_3d(criterion: &mut Criterion) {
     link_step_group!(criterion, dim3, hypersnake3d, "link_step_3d");
 }
 
-fn config() -> Criterion {
-    Criterion::default()
-        .sample_size(10)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(2))
-}
-
 criterion_group! {
     name = benches;
-    config = config();
+    config = criterion_config::config(2);
     targets = link_steps_2d, link_steps_3d
 }
 criterion_main!(benches);

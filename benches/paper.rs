@@ -11,8 +11,10 @@
 //! ```
 
 use criterion::{criterion_group, criterion_main, Criterion, SamplingMode, Throughput};
+#[path = "criterion_config.rs"]
+mod criterion_config;
+
 use std::hint::black_box;
-use std::time::Duration;
 
 macro_rules! paper_bench {
     ($criterion:expr, $crate_name:ident, $name:literal) => {{
@@ -40,16 +42,9 @@ fn paper_experiments(criterion: &mut Criterion) {
     paper_bench!(criterion, hypersnake3d, "3d");
 }
 
-fn config() -> Criterion {
-    Criterion::default()
-        .sample_size(10)
-        .warm_up_time(Duration::from_millis(500))
-        .measurement_time(Duration::from_secs(3))
-}
-
 criterion_group! {
     name = benches;
-    config = config();
+    config = criterion_config::config(3);
     targets = paper_experiments
 }
 criterion_main!(benches);
