@@ -4,6 +4,7 @@ use crate::error::Error;
 use crate::link_step::{LinkStepSettings, LinkStepSolver, LinkStepStatus};
 use crate::math::{Point, Real, Vector};
 use crate::scene::Scene;
+use crate::tractrix::{tractrix_end_unchecked, Follow};
 
 /// What one chain step did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -36,6 +37,7 @@ pub struct Chain {
     lengths: Vec<Real>,
     link_contacts: Vec<u8>,
     solver: LinkStepSolver,
+    follow: Follow,
     steps_taken: usize,
 }
 
@@ -146,6 +148,7 @@ impl Chain {
             positions: points,
             lengths,
             solver: LinkStepSolver::new(LinkStepSettings::default())?,
+            follow: Follow::default(),
             steps_taken: 0,
         })
     }
@@ -159,6 +162,33 @@ impl Chain {
     /// The link-step settings in force.
     pub fn settings(&self) -> &LinkStepSettings {
         self.solver.settings()
+    }
+
+    /// The same chain, moving its followers by this rule ([`Follow::Projection`], the paper's,
+    /// by default).
+    ///
+    /// ```
+    /// # use hypersnake2d::{Chain, Follow, Point, Scene};
+    /// // One link dragged 2 along +x in a single step: the exact tractrix lands on the
+    /// // analytic curve (s - tanh s, sech s), the projection does not.
+    /// let start = vec![Point::origin(), Point::new(0.0, 1.0)];
+    /// let mut exact = Chain::from_points(start.clone()).unwrap().with_follow(Follow::ExactTractrix);
+    /// let mut projected = Chain::from_points(start).unwrap();
+    /// let head = Point::new(2.0, 0.0);
+    /// exact.step(&Scene::default(), &head).unwrap();
+    /// projected.step(&Scene::default(), &head).unwrap();
+    /// let analytic = Point::new(2.0 - 2f64.tanh(), 1.0 / 2f64.cosh());
+    /// assert!((exact.positions()[1] - analytic).norm() < 1e-12);
+    /// assert!((projected.positions()[1] - analytic).norm() > 0.1);
+    /// ```
+    pub fn with_follow(mut self, follow: Follow) -> Self {
+        self.follow = follow;
+        self
+    }
+
+    /// How the followers move (see [`Follow`]).
+    pub fn follow(&self) -> Follow {
+        self.follow
     }
 
     /// The joints, head first.
@@ -223,13 +253,18 @@ impl Chain {
             let anchor = self.next_positions[link];
             let old_position = self.positions[link + 1];
             let previous_direction = (old_position - self.positions[link]) / length;
-            let outcome = self.solver.solve_unchecked(
-                scene,
-                &anchor,
-                &old_position,
-                length,
-                &previous_direction,
-            );
+            // The link step projects its target onto the clear part of the sphere of reach;
+            // the exact rule hands it the tractrix end point, which in free space is already
+            // on the sphere, so the projection keeps it.
+            let target = match self.follow {
+                Follow::Projection => old_position,
+                Follow::ExactTractrix => {
+                    tractrix_end_unchecked(&self.positions[link], &anchor, &old_position)
+                }
+            };
+            let outcome =
+                self.solver
+                    .solve_unchecked(scene, &anchor, &target, length, &previous_direction);
             match outcome.status {
                 LinkStepStatus::Infeasible => {
                     return Err(Error::InfeasibleLinkStep {

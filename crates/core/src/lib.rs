@@ -44,7 +44,9 @@
 
 mod chain;
 mod error;
+mod fixed_base;
 mod head_path;
+mod joint_angles;
 mod link_step;
 mod link_step_socp;
 pub mod math;
@@ -52,17 +54,21 @@ mod paper_scenes;
 mod scene;
 mod scene_file;
 mod superquadric;
+mod tractrix;
 mod trajectory;
 
 pub use chain::{Chain, StepReport};
 pub use error::{Error, SimulationError};
+pub use fixed_base::{FixedBaseChain, ReachReport, ReachSettings, ReachStatus};
 pub use head_path::rounded_polyline;
+pub use joint_angles::{JointAngles, ANGLES_PER_LINK};
 pub use link_step::{Contacts, LinkStepOutcome, LinkStepSettings, LinkStepSolver, LinkStepStatus};
 pub use link_step_socp::solve_link_step_socp;
 pub use math::{Aabb, Exponents, Isometry, Point, Real, Rotation, Vector, DIM};
 pub use paper_scenes::{paper_experiment, Experiment};
 pub use scene::Scene;
 pub use superquadric::Superquadric;
+pub use tractrix::{tractrix_end, Follow};
 pub use trajectory::{simulate, Trajectory};
 
 /// The superquadric of this dimension under its usual name.
