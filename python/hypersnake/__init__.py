@@ -18,11 +18,14 @@ Rust (``hypersnake._core``); this package re-exports it and adds pictures and a 
 
 from ._core import (
     Chain,
+    FixedBaseChain,
     HeadInsideObstacleError,
     HypersnakeError,
     InfeasibleLinkStepError,
     InvalidInputError,
+    JointAngles,
     LinkStepSettings,
+    ReachReport,
     Scene,
     SolverError,
     StepReport,
@@ -38,6 +41,7 @@ from ._core import (
     simulate,
     simulate_batch,
     solve_link_step,
+    tractrix_end,
 )
 from .metrics import FiguresOfMerit, figures_of_merit
 from .plotting import animate, plot_snapshots
@@ -45,11 +49,14 @@ from .plotting import animate, plot_snapshots
 __all__ = [
     "Chain",
     "FiguresOfMerit",
+    "FixedBaseChain",
     "HeadInsideObstacleError",
     "HypersnakeError",
     "InfeasibleLinkStepError",
     "InvalidInputError",
+    "JointAngles",
     "LinkStepSettings",
+    "ReachReport",
     "Scene",
     "SolverError",
     "StepReport",
@@ -68,4 +75,5 @@ __all__ = [
     "simulate",
     "simulate_batch",
     "solve_link_step",
+    "tractrix_end",
 ]

@@ -9,6 +9,7 @@ use pyo3::prelude::*;
 
 mod errors;
 mod input;
+mod kinematics;
 mod link_step;
 mod objects;
 mod run;
@@ -82,5 +83,6 @@ fn _core(module: &Bound<'_, PyModule>) -> PyResult<()> {
     objects::register(module)?;
     run::register(module)?;
     link_step::register(module)?;
+    kinematics::register(module)?;
     Ok(())
 }

@@ -25,7 +25,7 @@ where
     to_py_err(py, Failure::from(error), None)
 }
 
-fn flat<'py>(py: Python<'py>, values: &[f64]) -> Bound<'py, PyArray1<f64>> {
+pub(crate) fn flat<'py>(py: Python<'py>, values: &[f64]) -> Bound<'py, PyArray1<f64>> {
     PyArray1::from_slice(py, values)
 }
 
@@ -307,7 +307,7 @@ impl Superellipse {
 }
 
 /// Reads a 3D rotation: a quaternion ``[w, x, y, z]`` (normalised) or a 3x3 rotation matrix.
-fn rotation3(value: &Bound<'_, PyAny>) -> PyResult<hypersnake3d::Rotation> {
+pub(crate) fn rotation3(value: &Bound<'_, PyAny>) -> PyResult<hypersnake3d::Rotation> {
     let py = value.py();
     let expected = "a quaternion [w, x, y, z] (shape (4,)) or a rotation matrix (shape (3, 3))";
     let array = input::float_array(value, "rotation", expected)?;
@@ -556,6 +556,7 @@ macro_rules! py_settings {
         }
     };
 }
+pub(crate) use py_settings;
 
 /// The core's default settings (the same in both dimensions).
 fn core_defaults() -> hypersnake2d::LinkStepSettings {
@@ -892,11 +893,40 @@ fn with_settings(
         .map_err(|e| core_err(py, &e)))
 }
 
+/// The follow rules by their Python names.
+const FOLLOW_NAMES: [&str; 2] = ["projection", "exact_tractrix"];
+
+/// The chain moving its followers by the rule named `follow` (see `FOLLOW_NAMES`).
+fn with_follow(py: Python<'_>, chain: ChainKind, follow: &str) -> PyResult<ChainKind> {
+    let exact = match follow {
+        "projection" => false,
+        "exact_tractrix" => true,
+        other => {
+            return Err(invalid(
+                py,
+                format!("follow: is {other:?}, expected one of {FOLLOW_NAMES:?}"),
+            ))
+        }
+    };
+    Ok(
+        dim!(chain, c => ChainKind::from_core(c.with_follow(if exact {
+            hs::Follow::ExactTractrix
+        } else {
+            hs::Follow::Projection
+        }))),
+    )
+}
+
 impl Chain {
     /// A chain through these joints whose lengths are `lengths`: from the points when their
     /// distances are those lengths bit for bit, else as a straight chain when it is one, else
     /// from the points (lengths then equal to rounding).
-    fn rebuild(py: Python<'_>, points: &[f64], dim: usize, lengths: &[f64]) -> PyResult<ChainKind> {
+    pub(crate) fn rebuild(
+        py: Python<'_>,
+        points: &[f64],
+        dim: usize,
+        lengths: &[f64],
+    ) -> PyResult<ChainKind> {
         macro_rules! attempt {
             () => {{
                 let joints: Vec<hs::Point> = points
@@ -945,16 +975,24 @@ impl Chain {
     /// non-zero length), ``length`` long in all. The dimension is that of ``head``.
     ///
     /// >>> import hypersnake as hs
+    /// ``follow`` is how each follower moves: ``"projection"`` (the paper's rule, to the clear
+    /// point nearest its old position) or ``"exact_tractrix"`` (to the clear point nearest the
+    /// end of the analytic tractrix of its anchor's straight motion over the step: exact in
+    /// free space for the first link at any step size; for the others it takes each anchor's
+    /// motion over a step as straight).
+    ///
+    /// >>> import hypersnake as hs
     /// >>> hs.Chain.straight([0, 0, 0], [0, 0, -2], 3.0, 3).positions[-1]
     /// array([ 0.,  0., -3.])
     #[staticmethod]
-    #[pyo3(signature = (head, direction, length, links, settings = None))]
+    #[pyo3(signature = (head, direction, length, links, settings = None, follow = "projection"))]
     fn straight(
         head: &Bound<'_, PyAny>,
         direction: &Bound<'_, PyAny>,
         length: f64,
         links: &Bound<'_, PyAny>,
         settings: Option<&Bound<'_, LinkStepSettings>>,
+        follow: &str,
     ) -> PyResult<Self> {
         let py = head.py();
         let head = input::any_point(head, "head")?;
@@ -991,6 +1029,7 @@ impl Chain {
                 .map_err(|e| core_err(py, &e))?,
             )
         };
+        let chain = with_follow(py, chain, follow)?;
         Ok(Self {
             inner: with_settings(py, chain, settings)?,
             offset: 0,
@@ -998,16 +1037,18 @@ impl Chain {
     }
 
     /// A chain through ``points`` (shape (n + 1, 2) or (n + 1, 3)), head first; each link's
-    /// length is the distance between its joints, which must be positive.
+    /// length is the distance between its joints, which must be positive. ``follow`` as for
+    /// :meth:`straight`.
     ///
     /// >>> import hypersnake as hs
     /// >>> hs.Chain.from_points([[0, 0], [-1, 0], [-1, -2]]).lengths
     /// array([1., 2.])
     #[staticmethod]
-    #[pyo3(signature = (points, settings = None))]
+    #[pyo3(signature = (points, settings = None, follow = "projection"))]
     fn from_points(
         points: &Bound<'_, PyAny>,
         settings: Option<&Bound<'_, LinkStepSettings>>,
+        follow: &str,
     ) -> PyResult<Self> {
         let py = points.py();
         let (values, dim) = input::matrix(points, "points", None, None)?;
@@ -1026,6 +1067,7 @@ impl Chain {
                 .collect();
             ChainKind::from_core(hs::Chain::from_points(joints).map_err(|e| core_err(py, &e))?)
         };
+        let chain = with_follow(py, chain, follow)?;
         Ok(Self {
             inner: with_settings(py, chain, settings)?,
             offset: 0,
@@ -1070,6 +1112,17 @@ impl Chain {
     #[getter]
     fn settings(&self) -> LinkStepSettings {
         dim!(&self.inner, c => py_settings!(c.settings()))
+    }
+
+    /// How the followers move: ``"projection"`` or ``"exact_tractrix"`` (see :meth:`straight`).
+    ///
+    /// >>> import hypersnake as hs
+    /// >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 2, follow="exact_tractrix").follow
+    /// 'exact_tractrix'
+    #[getter]
+    fn follow(&self) -> &'static str {
+        let exact = dim!(&self.inner, c => c.follow() == hs::Follow::ExactTractrix);
+        FOLLOW_NAMES[usize::from(exact)]
     }
 
     /// For the last step, the number of obstacles touching each link's follower point,
@@ -1148,6 +1201,7 @@ impl Chain {
             self.lengths(py),
             self.settings(),
             self.steps_total(),
+            self.follow(),
         )
             .into_pyobject(py)?
             .into_any();
@@ -1156,26 +1210,29 @@ impl Chain {
 
     fn __repr__(&self) -> String {
         format!(
-            "<Chain dim={} links={} steps_taken={}>",
+            "<Chain dim={} links={} steps_taken={} follow={}>",
             self.inner.dim(),
             self.links(),
-            self.steps_total()
+            self.steps_total(),
+            self.follow()
         )
     }
 }
 
-/// Rebuilds a chain from its joints, lengths, settings and step count (used by pickling).
+/// Rebuilds a chain from its joints, lengths, settings, step count and follow rule (used by
+/// pickling).
 #[pyfunction]
-#[pyo3(name = "_restore_chain")]
+#[pyo3(name = "_restore_chain", signature = (points, lengths, settings, steps_taken, follow = "projection"))]
 pub fn restore_chain(
     py: Python<'_>,
     points: &Bound<'_, PyAny>,
     lengths: Vec<f64>,
     settings: &Bound<'_, LinkStepSettings>,
     steps_taken: usize,
+    follow: &str,
 ) -> PyResult<Chain> {
     let (values, dim) = input::matrix(points, "points", None, None)?;
-    let inner = Chain::rebuild(py, &values, dim, &lengths)?;
+    let inner = with_follow(py, Chain::rebuild(py, &values, dim, &lengths)?, follow)?;
     Ok(Chain {
         inner: with_settings(py, inner, Some(settings))?,
         offset: steps_taken,
