@@ -44,7 +44,7 @@ from ._core import (
     tractrix_end,
 )
 from .metrics import FiguresOfMerit, figures_of_merit
-from .plotting import animate, plot_snapshots
+from .plotting import animate, plot_reach, plot_snapshots
 
 __all__ = [
     "Chain",
@@ -70,6 +70,7 @@ __all__ = [
     "paper_experiment_2d",
     "paper_experiment_3d",
     "parse_scene_file",
+    "plot_reach",
     "plot_snapshots",
     "rounded_polyline",
     "simulate",

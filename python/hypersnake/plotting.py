@@ -3,6 +3,8 @@
 - :func:`plot_snapshots`: 2D (Fig. 3-4): the obstacles filled, the head path, and the body at
   chosen steps in a colour sequence; 3D (Fig. 5-6): the superellipsoid surfaces and the bodies.
 - :func:`animate`: the whole motion as a GIF (Pillow).
+- :func:`plot_reach`: a fixed-base arm (:class:`FixedBaseChain`) at its poses for a sequence
+  of targets, with the base and the targets marked.
 
 Figures are made with :class:`matplotlib.figure.Figure` and drawn on an Agg canvas, so no
 global backend is touched and no display is needed.
@@ -28,6 +30,7 @@ from ._core import Scene, Superellipse, Superellipsoid, Trajectory
 
 __all__ = [
     "animate",
+    "plot_reach",
     "plot_snapshots",
     "snapshot_steps",
     "superellipse_boundary",
@@ -217,6 +220,82 @@ def plot_snapshots(
             ax.set_title(title)
         else:
             fig.suptitle(title)
+    fig.tight_layout()
+    if out is not None:
+        fig.savefig(os.fspath(out))
+    return fig
+
+
+def plot_reach(
+    scene: Scene,
+    poses: ArrayLike,
+    targets: ArrayLike,
+    *,
+    reached: Optional[Sequence[bool]] = None,
+    out: Optional[PathLike] = None,
+    title: Optional[str] = None,
+    figsize: Optional[tuple[float, float]] = None,
+    dpi: int = 120,
+) -> Figure:
+    """A fixed-base arm at its poses (shape (k, links + 1, dim), head first, as returned by
+    :meth:`FixedBaseChain.reach_path`) for ``targets`` (shape (k, dim)), over the obstacles.
+
+    Each pose is a polyline coloured in sequence, its target a cross of the same colour (an
+    open circle when ``reached`` says it was missed); the base (the poses' last joint) is a
+    black square. Writes the figure to ``out`` when given; returns it.
+
+    >>> import hypersnake as hs
+    >>> arm = hs.FixedBaseChain(hs.Chain.straight([0, 2], [0, -1], 2.0, 4))
+    >>> poses, reports = arm.reach_path(hs.Scene([], dim=2), [[1, 1], [-1, 1]])
+    >>> len(hs.plot_reach(hs.Scene([], dim=2), poses, [[1, 1], [-1, 1]]).axes)
+    1
+    """
+    poses = np.asarray(poses, dtype=np.float64)
+    targets = np.asarray(targets, dtype=np.float64)
+    if poses.ndim != 3 or targets.shape != (poses.shape[0], poses.shape[2]):
+        raise ValueError(
+            f"poses, targets: expected shapes (k, links + 1, dim) and (k, dim), got {poses.shape} and {targets.shape}"
+        )
+    hits = [True] * len(poses) if reached is None else [bool(r) for r in reached]
+    if len(hits) != len(poses):
+        raise ValueError(f"reached: expected {len(poses)} flags, got {len(hits)}")
+    dim = poses.shape[2]
+    colours = _colours(len(poses))
+    limits = _limits(np.concatenate([poses.reshape(-1, dim), targets]), scene)
+    width, height = (limits[1] - limits[0])[:2]
+    aspect = float(np.clip(height / max(width, 1e-12), 0.3, 1.5)) if dim == 2 else 0.9
+    fig = Figure(figsize=figsize or (8.0, 8.0 * aspect + 0.6), dpi=dpi)
+    FigureCanvasAgg(fig)
+    ax: Any
+    if dim == 2:
+        ax = fig.add_subplot(1, 1, 1)
+        _draw_scene_2d(ax, scene)
+    else:
+        ax = fig.add_subplot(1, 1, 1, projection="3d")
+        _draw_scene_3d(ax, scene)
+    for k, (colour, pose, target, hit) in enumerate(zip(colours, poses, targets, hits)):
+        coords = [pose[:, i] for i in range(dim)]
+        ax.plot(*coords, "-o", color=colour, markersize=2.5, linewidth=1.8, label=f"target {k + 1}", zorder=3)
+        point = [[t] for t in target]
+        if hit:
+            ax.scatter(*point, color=colour, marker="x", s=60, linewidths=2, zorder=5)
+        else:
+            ax.scatter(*point, edgecolors=[colour], facecolors="none", marker="o", s=60, linewidths=2, zorder=5)
+    base = poses[-1, -1]
+    ax.scatter(*[[b] for b in base], color="black", marker="s", s=50, zorder=6, label="base")
+    if dim == 2:
+        ax.set_xlim(limits[0, 0], limits[1, 0])
+        ax.set_ylim(limits[0, 1], limits[1, 1])
+        ax.set_aspect("equal")
+        ax.grid(True, alpha=0.25)
+    else:
+        _equal_3d(ax, limits)
+        ax.set_zlabel("z")
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    ax.legend(loc="best", fontsize=7)
+    if title:
+        ax.set_title(title)
     fig.tight_layout()
     if out is not None:
         fig.savefig(os.fspath(out))
