@@ -15,7 +15,7 @@ macro_rules! excess_over_brute_force {
         use hypersnake_tests::$support::{brute_force, random_problem};
         use $crate_name::{LinkStepSettings, LinkStepSolver, LinkStepStatus, Scene, Vector};
         let mut rng = rng($seed);
-        let mut solver = LinkStepSolver::new(LinkStepSettings::default()).unwrap();
+        let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
         let mut statuses = std::collections::BTreeMap::new();
         let mut excesses = Vec::with_capacity(CASES);
         for case in 0..CASES {

@@ -173,8 +173,8 @@ macro_rules! fuzz_dimension {
         mod $module {
             use super::*;
             use $krate::{
-                simulate, Chain, Error, LinkStepSettings, LinkStepSolver, LinkStepStatus, Point,
-                Scene, Superquadric, Vector,
+                segment_meets, simulate, Chain, Clearance, Error, LinkStepSettings, LinkStepSolver,
+                LinkStepStatus, Point, Scene, Superquadric, Vector,
             };
 
             const DIM: usize = $dim;
@@ -190,6 +190,12 @@ macro_rules! fuzz_dimension {
                     search_directions: s.2,
                     contact_tolerance: s.3,
                     fallback: s.4,
+                    // Both rules: the default (whole body) and the paper's (joints only).
+                    ..if s.1 % 2 == 0 {
+                        LinkStepSettings::default()
+                    } else {
+                        LinkStepSettings::paper()
+                    }
                 }
             }
 
@@ -354,12 +360,19 @@ macro_rules! fuzz_dimension {
                             prop_assert!(error <= rounding, "link length off by {error:e} ({:?})", outcome.status);
                             let gauge = min_gauge(&obstacles, &x);
                             prop_assert!(gauge >= 1.0 - 1e-9, "answer inside an obstacle: gauge {gauge} ({:?})", outcome.status);
+                            let link_meets = settings.clearance == Clearance::Body
+                                && obstacles.iter().any(|o| segment_meets(o, &a, &x));
+                            prop_assert!(!link_meets, "whole body: the answer's link enters an obstacle");
                         }
                         LinkStepStatus::Infeasible => {
                             for u in unit_directions(DIM, 20_000) {
                                 let y = a + Vector::from_column_slice(&u) * length;
                                 let gauge = min_gauge(&obstacles, &y);
-                                prop_assert!(gauge < 1.0 + 1e-6, "infeasible, but {y:?} is clear (gauge {gauge})");
+                                // Whole body: the link to y, not only y, must be blocked.
+                                let blocked = gauge < 1.0 + 1e-6
+                                    || (settings.clearance == Clearance::Body
+                                        && obstacles.iter().any(|o| segment_meets(o, &a, &y)));
+                                prop_assert!(blocked, "infeasible, but {y:?} is clear (gauge {gauge})");
                             }
                         }
                         LinkStepStatus::Unconverged => {

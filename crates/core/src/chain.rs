@@ -1,7 +1,7 @@
 //! A chain of links and its step: the head moves, then every link follows the one in front.
 
 use crate::error::Error;
-use crate::link_step::{LinkStepSettings, LinkStepSolver, LinkStepStatus};
+use crate::link_step::{Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus};
 use crate::math::{Point, Real, Vector};
 use crate::scene::Scene;
 use crate::tractrix::{tractrix_end_unchecked, Follow};
@@ -18,6 +18,10 @@ pub struct StepReport {
     pub iterations: u32,
     /// Links solved by the clarabel fallback.
     pub fallbacks: u32,
+    /// How many sub-steps the step was split into (1: not split) so that no joint moved
+    /// further in one sub-step than the thinnest obstacle near it is thick; see
+    /// [`Chain::with_max_substeps`].
+    pub substeps: u32,
 }
 
 /// A body of `n` rigid links joining `n + 1` joints, head (joint 0) first.
@@ -38,7 +42,23 @@ pub struct Chain {
     link_contacts: Vec<u8>,
     solver: LinkStepSolver,
     follow: Follow,
+    max_substeps: u32,
+    // The chain as it was before the step being made, for a split step to start again from
+    // and for a failed one to return to.
+    step_start: Vec<Point>,
+    step_start_contacts: Vec<u8>,
     steps_taken: usize,
+}
+
+/// The default bound on sub-steps per step.
+const DEFAULT_MAX_SUBSTEPS: u32 = 1024;
+
+/// What one unsplit (sub-)step found besides its report: how far the furthest joint moved and
+/// how far a joint may move without being able to pass through an obstacle near it.
+struct Advance {
+    report: StepReport,
+    moved: Real,
+    safe: Real,
 }
 
 fn check_point(field: &'static str, index: usize, point: &Point) -> Result<(), Error> {
@@ -144,11 +164,14 @@ impl Chain {
         }
         Ok(Self {
             next_positions: points.clone(),
+            step_start: points.clone(),
             link_contacts: vec![0; lengths.len()],
+            step_start_contacts: vec![0; lengths.len()],
             positions: points,
             lengths,
             solver: LinkStepSolver::new(LinkStepSettings::default())?,
             follow: Follow::default(),
+            max_substeps: DEFAULT_MAX_SUBSTEPS,
             steps_taken: 0,
         })
     }
@@ -191,6 +214,46 @@ impl Chain {
         self.follow
     }
 
+    /// The same chain with at most `max_substeps` sub-steps per step (at least 1; 1 turns
+    /// splitting off). Default 1024.
+    ///
+    /// A step in which some joint would move further than the smallest inradius of the
+    /// obstacles near the body (their half-thickness, plus the body radius in whole-body mode)
+    /// is made again as 2, 4, 8, ... sub-steps, the head moving along the straight line
+    /// between its two positions, until every joint's move is below that bound, or the bound
+    /// on sub-steps is reached. A joint whose move is shorter than an obstacle is thick cannot
+    /// jump across it (tunnel), and the straight motion of any point of the body between two
+    /// clear states enters no obstacle deeper than half its move. [`StepReport::substeps`] says
+    /// how many sub-steps were made.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Chain, Point, Scene, Superquadric, Vector};
+    /// // A wall 0.1 thick between the head and its follower; the head passes it in one step.
+    /// let wall = Superquadric::superellipse(Point::new(0.5, -0.5), 0.0, [0.05, 1.0], 0.2).unwrap();
+    /// let scene = Scene::new(vec![wall]);
+    /// let mut chain = Chain::from_points(vec![Point::new(0.0, 0.0), Point::new(1.0, 0.0)]).unwrap();
+    /// let report = chain.step(&scene, &Point::new(0.0, -2.2)).unwrap();
+    /// assert!(report.substeps > 1);
+    /// assert_eq!(Chain::from_points(vec![Point::origin(), Point::new(1.0, 0.0)]).unwrap()
+    ///     .with_max_substeps(1).unwrap().max_substeps(), 1);
+    /// ```
+    pub fn with_max_substeps(mut self, max_substeps: u32) -> Result<Self, Error> {
+        if max_substeps < 1 {
+            return Err(Error::InvalidSetting {
+                field: "max_substeps",
+                value: max_substeps as Real,
+                expected: "at least 1",
+            });
+        }
+        self.max_substeps = max_substeps;
+        Ok(self)
+    }
+
+    /// The bound on sub-steps per step (see [`Chain::with_max_substeps`]).
+    pub fn max_substeps(&self) -> u32 {
+        self.max_substeps
+    }
+
     /// The joints, head first.
     pub fn positions(&self) -> &[Point] {
         &self.positions
@@ -216,7 +279,9 @@ impl Chain {
         &self.link_contacts
     }
 
-    /// Fails with [`Error::JointInsideObstacle`] if any joint lies inside an obstacle.
+    /// Fails with [`Error::JointInsideObstacle`] if any joint lies inside an obstacle, and in
+    /// whole-body mode with [`Error::LinkTooClose`] if a link passes closer to an obstacle than
+    /// the body radius.
     pub fn check_clear(&self, scene: &Scene) -> Result<(), Error> {
         for (joint, point) in self.positions.iter().enumerate() {
             if let Some((obstacle, gauge)) = scene.deepest_containing(point) {
@@ -225,6 +290,21 @@ impl Chain {
                     obstacle,
                     gauge,
                 });
+            }
+        }
+        let settings = self.solver.settings();
+        if settings.clearance == Clearance::Body {
+            let radius = settings.body_radius;
+            for (link, ends) in self.positions.windows(2).enumerate() {
+                if let Some((obstacle, distance)) = scene.segment_within(&ends[0], &ends[1], radius)
+                {
+                    return Err(Error::LinkTooClose {
+                        link,
+                        obstacle,
+                        distance,
+                        radius,
+                    });
+                }
             }
         }
         Ok(())
@@ -236,6 +316,16 @@ impl Chain {
     pub fn step(&mut self, scene: &Scene, head: &Point) -> Result<StepReport, Error> {
         let step = self.steps_taken + 1;
         check_point("head path", step, head)?;
+        // Beyond this, a + l u rounds l away: the chain would silently lose its link lengths.
+        let shortest = self.lengths.iter().copied().fold(Real::INFINITY, Real::min);
+        let coordinate = head.coords.amax();
+        if coordinate > 1e12 * shortest {
+            return Err(Error::HeadOutOfScale {
+                step,
+                coordinate,
+                length: shortest,
+            });
+        }
         if let Some((obstacle, gauge)) = scene.deepest_containing(head) {
             return Err(Error::HeadInsideObstacle {
                 step,
@@ -243,10 +333,91 @@ impl Chain {
                 gauge,
             });
         }
+        let settings = self.solver.settings();
+        if settings.clearance == Clearance::Body && settings.body_radius > 0.0 {
+            let radius = settings.body_radius;
+            if let Some((obstacle, distance)) = scene.segment_within(head, head, radius) {
+                return Err(Error::HeadTooClose {
+                    step,
+                    obstacle,
+                    distance,
+                    radius,
+                });
+            }
+        }
+        self.step_start.copy_from_slice(&self.positions);
+        self.step_start_contacts
+            .copy_from_slice(&self.link_contacts);
+        let start_head = self.positions[0];
+        let mut pieces = 1u32;
+        let mut max_pieces = self.max_substeps;
+        'split: loop {
+            let mut report = StepReport {
+                min_clearance: Real::INFINITY,
+                substeps: pieces,
+                ..StepReport::default()
+            };
+            let mut split = false;
+            for piece in 1..=pieces {
+                let fraction = piece as Real / pieces as Real;
+                let target = if piece == pieces {
+                    *head
+                } else {
+                    start_head + (head - start_head) * fraction
+                };
+                if piece < pieces && scene.deepest_containing(&target).is_some() {
+                    // The straight line between the two head positions enters an obstacle:
+                    // sub-steps cannot follow it, so the step is made whole.
+                    self.restore_step_start();
+                    (pieces, max_pieces) = (1, 1);
+                    continue 'split;
+                }
+                let advance = match self.advance(scene, &target, step) {
+                    Ok(advance) => advance,
+                    Err(error) => {
+                        self.restore_step_start();
+                        return Err(error);
+                    }
+                };
+                report.links_in_contact = advance.report.links_in_contact;
+                report.min_clearance = report.min_clearance.min(advance.report.min_clearance);
+                report.iterations += advance.report.iterations;
+                report.fallbacks += advance.report.fallbacks;
+                if advance.moved > advance.safe && pieces < max_pieces {
+                    split = true;
+                    break;
+                }
+            }
+            if !split {
+                self.steps_taken = step;
+                return Ok(report);
+            }
+            self.restore_step_start();
+            pieces = (2 * pieces).min(max_pieces);
+        }
+    }
+
+    fn restore_step_start(&mut self) {
+        self.positions.copy_from_slice(&self.step_start);
+        self.link_contacts
+            .copy_from_slice(&self.step_start_contacts);
+    }
+
+    /// One unsplit (sub-)step to `head`, committed on success; on error the chain is as it was.
+    // The head was checked by `step` (a sub-step's head lies on the straight line between two
+    // checked head positions, and is checked there).
+    fn advance(&mut self, scene: &Scene, head: &Point, step: usize) -> Result<Advance, Error> {
         let mut report = StepReport {
             min_clearance: Real::INFINITY,
+            substeps: 1,
             ..StepReport::default()
         };
+        let body_radius = match self.solver.settings().clearance {
+            Clearance::Body => self.solver.settings().body_radius,
+            Clearance::Joints => 0.0,
+        };
+        let mut moved = (head - self.positions[0]).norm();
+        let mut safe = Real::INFINITY;
         self.next_positions[0] = *head;
         for link in 0..self.lengths.len() {
             let length = self.lengths[link];
@@ -285,6 +456,10 @@ impl Chain {
                 LinkStepStatus::Free | LinkStepStatus::Contact => {}
             }
             self.next_positions[link + 1] = outcome.position;
+            moved = moved.max((outcome.position - old_position).norm());
+            for &index in self.solver.nearby_obstacles() {
+                safe = safe.min(scene.obstacles()[index as usize].inradius() + body_radius);
+            }
             self.link_contacts[link] = outcome.contacts.len().min(u8::MAX as usize) as u8;
             if !outcome.contacts.is_empty() {
                 report.links_in_contact += 1;
@@ -293,7 +468,10 @@ impl Chain {
             report.iterations += outcome.iterations;
         }
         std::mem::swap(&mut self.positions, &mut self.next_positions);
-        self.steps_taken = step;
-        Ok(report)
+        Ok(Advance {
+            report,
+            moved,
+            safe,
+        })
     }
 }

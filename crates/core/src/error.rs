@@ -115,6 +115,43 @@ pub enum Error {
         /// Index of the link, from 0 at the head.
         link: usize,
     },
+    /// Whole-body mode: a link of the initial chain passes closer to an obstacle than the body
+    /// radius (distance 0: it touches or crosses it).
+    #[error("initial chain: link {link} passes {distance:.6e} from obstacle {obstacle}, closer than the body radius {radius}")]
+    LinkTooClose {
+        /// Index of the link, from 0 at the head.
+        link: usize,
+        /// Index of the obstacle.
+        obstacle: usize,
+        /// The segment's distance to the obstacle.
+        distance: f64,
+        /// The body radius.
+        radius: f64,
+    },
+    /// Whole-body mode: the prescribed head position is closer to an obstacle than the body
+    /// radius, so the first link cannot keep its distance.
+    #[error("step {step}: the head path point is {distance:.6e} from obstacle {obstacle}, closer than the body radius {radius}")]
+    HeadTooClose {
+        /// The step, from 1 for the first head-path point.
+        step: usize,
+        /// Index of the obstacle.
+        obstacle: usize,
+        /// The head's distance to the obstacle.
+        distance: f64,
+        /// The body radius.
+        radius: f64,
+    },
+    /// A head-path point so far from the origin, for links this short, that double precision
+    /// cannot keep the link lengths (coordinates beyond 1e12 times the shortest link).
+    #[error("step {step}: head path coordinate {coordinate:e} is too large for links of length {length:e} (at most 1e12 times the shortest link)")]
+    HeadOutOfScale {
+        /// The step, from 1 for the first head-path point.
+        step: usize,
+        /// The offending coordinate.
+        coordinate: f64,
+        /// The shortest link length.
+        length: f64,
+    },
     /// A scene file could not be read.
     #[error("scene file: {0}")]
     SceneFile(String),

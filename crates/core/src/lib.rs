@@ -53,6 +53,7 @@ pub mod math;
 mod paper_scenes;
 mod scene;
 mod scene_file;
+mod segment_distance;
 mod superquadric;
 mod tractrix;
 mod trajectory;
@@ -62,11 +63,14 @@ pub use error::{Error, SimulationError};
 pub use fixed_base::{FixedBaseChain, ReachReport, ReachSettings, ReachStatus};
 pub use head_path::rounded_polyline;
 pub use joint_angles::{JointAngles, ANGLES_PER_LINK};
-pub use link_step::{Contacts, LinkStepOutcome, LinkStepSettings, LinkStepSolver, LinkStepStatus};
+pub use link_step::{
+    Clearance, Contacts, LinkStepOutcome, LinkStepSettings, LinkStepSolver, LinkStepStatus,
+};
 pub use link_step_socp::solve_link_step_socp;
 pub use math::{Aabb, Exponents, Isometry, Point, Real, Rotation, Vector, DIM};
 pub use paper_scenes::{paper_experiment, Experiment};
 pub use scene::Scene;
+pub use segment_distance::{segment_distance, segment_meets, SegmentDistance};
 pub use superquadric::Superquadric;
 pub use tractrix::{tractrix_end, Follow};
 pub use trajectory::{simulate, Trajectory};

@@ -31,19 +31,43 @@
 
 use crate::error::Error;
 use crate::link_step_socp::solve_link_step_socp;
+use crate::math::parry::bounding_volume::BoundingVolume;
+use crate::math::Aabb;
 use crate::math::{Point, Real, Vector};
 use crate::scene::Scene;
+use crate::segment_distance::{segment_distance, segment_meets, SegmentDistance};
 use crate::superquadric::Superquadric;
 use std::f64::consts::FRAC_PI_2;
+
+/// Which part of the body must keep clear of the obstacles.
+///
+/// ```
+/// # use hypersnake2d::{Clearance, LinkStepSettings};
+/// assert_eq!(LinkStepSettings::default().clearance, Clearance::Body);
+/// assert_eq!(LinkStepSettings::paper().clearance, Clearance::Joints);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Clearance {
+    /// Every link, as a capsule of radius `body_radius` about its segment, keeps out of every
+    /// obstacle: the Euclidean distance from each segment to each obstacle is at least the
+    /// radius (parry's GJK on the obstacle's support map). The default.
+    #[default]
+    Body,
+    /// Only the joints keep out (gauge `>= 1`); the segments between them may cut corners.
+    /// The paper's rule, kept to reproduce the paper.
+    Joints,
+}
 
 /// Settings of the link-step solver: one flat struct, checked by [`LinkStepSettings::validate`]
 /// when a solver is made from it.
 ///
 /// ```
-/// # use hypersnake2d::LinkStepSettings;
-/// let settings = LinkStepSettings { search_directions: 16, ..LinkStepSettings::default() };
+/// # use hypersnake2d::{Clearance, LinkStepSettings};
+/// let settings = LinkStepSettings { body_radius: 0.05, ..LinkStepSettings::default() };
 /// assert!(settings.validate().is_ok());
 /// assert!(LinkStepSettings { angle_tolerance: 0.0, ..settings }.validate().is_err());
+/// // A radius means nothing when only the joints are checked.
+/// assert!(LinkStepSettings { clearance: Clearance::Joints, ..settings }.validate().is_err());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LinkStepSettings {
@@ -59,8 +83,15 @@ pub struct LinkStepSettings {
     /// Default 1e-9.
     pub contact_tolerance: Real,
     /// Whether a walk that does not converge is handed to the clarabel fallback (otherwise the
-    /// step reports [`LinkStepStatus::Unconverged`]). Default true.
+    /// step reports [`LinkStepStatus::Unconverged`]). Default true. Joints mode only: the
+    /// fallback's cone program has no segment distance.
     pub fallback: bool,
+    /// What must keep clear: every link ([`Clearance::Body`], the default) or only the joints
+    /// ([`Clearance::Joints`], the paper's rule).
+    pub clearance: Clearance,
+    /// The body's radius `r` (links are capsules): each segment keeps a distance `>= r` from
+    /// every obstacle. A finite number `>= 0`, and 0 in joints mode. Default 0.
+    pub body_radius: Real,
 }
 
 impl Default for LinkStepSettings {
@@ -71,11 +102,27 @@ impl Default for LinkStepSettings {
             search_directions: 16,
             contact_tolerance: 1e-9,
             fallback: true,
+            clearance: Clearance::Body,
+            body_radius: 0.0,
         }
     }
 }
 
 impl LinkStepSettings {
+    /// The paper's rule: only the joints keep out of the obstacles (the defaults otherwise).
+    ///
+    /// ```
+    /// # use hypersnake2d::{Clearance, LinkStepSettings};
+    /// let paper = LinkStepSettings::paper();
+    /// assert_eq!((paper.clearance, paper.body_radius), (Clearance::Joints, 0.0));
+    /// ```
+    pub fn paper() -> Self {
+        Self {
+            clearance: Clearance::Joints,
+            ..Self::default()
+        }
+    }
+
     /// Checks every field; the error names the first that is out of range.
     pub fn validate(&self) -> Result<(), Error> {
         let invalid = |field, value: Real, expected| {
@@ -107,6 +154,16 @@ impl LinkStepSettings {
                 "contact_tolerance",
                 self.contact_tolerance,
                 "a finite number >= 0",
+            );
+        }
+        if !(self.body_radius >= 0.0 && self.body_radius.is_finite()) {
+            return invalid("body_radius", self.body_radius, "a finite number >= 0");
+        }
+        if self.clearance == Clearance::Joints && self.body_radius != 0.0 {
+            return invalid(
+                "body_radius",
+                self.body_radius,
+                "0 when clearance is Joints (only Body clearance has a radius)",
             );
         }
         Ok(())
@@ -256,8 +313,7 @@ const EXIT_CERTIFICATE: Real = 1e-8;
 const GRAZING_GAUGE: Real = 1e-9;
 
 /// The 3D direction refinement stops when its step in psi is below this (radians).
-#[cfg(feature = "dim3")]
-const REFINE_TOLERANCE: Real = 1e-10;
+const JOINT_REFINE_TOLERANCE: Real = 1e-10;
 
 /// 3D: sampled arcs are walked up to this multiple of the best exit found so far.
 #[cfg(feature = "dim3")]
@@ -325,6 +381,337 @@ fn most_violated(
         }
     }
     best
+}
+
+/// What the direction search needs to know of the constraints: where an arc from the free
+/// direction first clears them, and the gradient (with respect to the link's end point) of
+/// the constraint active at an exit. One implementation per [`Clearance`] rule.
+trait ArcModel {
+    /// The first angle along `arc` (from 0) at which the link is clear, up to `t_max`.
+    fn first_exit(&self, arc: &Arc, t_max: Real, iterations: &mut u32) -> Exit;
+    /// The gradient of obstacle `obstacle`'s constraint at angle `t` of `arc`, with respect to
+    /// the end point (only its direction matters).
+    #[cfg_attr(feature = "dim2", allow(dead_code))]
+    fn exit_gradient(&self, obstacle: u32, arc: &Arc, t: Real) -> Vector;
+    /// 3D: a gradient whose tangential part points out of the blocked set at the free point.
+    #[cfg_attr(feature = "dim2", allow(dead_code))]
+    fn escape_gradient(&self, free_point: &Point) -> Option<Vector>;
+    /// 3D: how exactly the direction refinement must place the minimum: (the accuracy of the
+    /// exit angle, the step in psi below which it stops).
+    #[cfg_attr(feature = "dim2", allow(dead_code))]
+    fn refine_accuracy(&self) -> (Real, Real);
+}
+
+/// The paper's rule: the link's end point keeps out (gauge `>= 1`).
+struct JointModel<'a> {
+    solver: &'a LinkStepSolver,
+    obstacles: &'a [Superquadric],
+}
+
+impl ArcModel for JointModel<'_> {
+    fn first_exit(&self, arc: &Arc, t_max: Real, iterations: &mut u32) -> Exit {
+        self.solver
+            .first_exit(self.obstacles, arc, t_max, iterations)
+    }
+
+    fn exit_gradient(&self, obstacle: u32, arc: &Arc, t: Real) -> Vector {
+        self.obstacles[obstacle as usize]
+            .gauge_and_gradient(&arc.point(t))
+            .1
+    }
+
+    fn escape_gradient(&self, free_point: &Point) -> Option<Vector> {
+        most_violated(
+            self.obstacles,
+            &self.solver.candidates,
+            free_point,
+            self.solver.settings.body_radius.max(1.0),
+        )
+        .map(|(_, _, gradient, _)| gradient)
+    }
+
+    fn refine_accuracy(&self) -> (Real, Real) {
+        (
+            self.solver.settings.angle_tolerance * 10.0,
+            JOINT_REFINE_TOLERANCE,
+        )
+    }
+}
+
+/// How one obstacle stands to the link segment from the anchor to a trial end point, in
+/// whole-body mode: `gap` is the distance minus the body radius (negative: blocked).
+#[derive(Clone, Copy, Debug)]
+enum BodyProbe {
+    /// Clear, with a certified gap `>= 0` and the gradient of the distance with respect to the
+    /// end point (the unit normal times the witness's place on the segment).
+    Clear { gap: Real, gradient: Vector },
+    /// Clear by more than was asked about (no gap computed).
+    Far,
+    /// Blocked: `gap < 0` bounds the true gap from above, so `-gap / l` radians of the arc are
+    /// certified blocked; the gradient is known where the segment is apart from the obstacle.
+    Blocked { gap: Real, gradient: Option<Vector> },
+}
+
+/// Whole-body rule: the segment from the anchor to the end point keeps a Euclidean distance
+/// `>= radius` from every obstacle.
+///
+/// For one convex obstacle `O` and an anchor outside `O + B(r)`, the blocked directions are
+/// those whose segment meets the convex set `O + B(r)`: the cone from the anchor over a convex
+/// set, so a geodesically convex set of directions. Along any arc from the free direction, an
+/// obstacle therefore blocks one interval: a point blocked by obstacle `j` and a later one
+/// clear of it bracket `j`'s only exit, and everything before a blocked point is blocked by it.
+/// The walk exits the obstacles one at a time (each at most once), each exit by a bracketed
+/// Newton iteration from the clear side.
+struct BodyModel<'a> {
+    obstacles: &'a [Superquadric],
+    candidates: &'a [u32],
+    anchor: Point,
+    radius: Real,
+    settings: &'a LinkStepSettings,
+}
+
+/// GJK's relative accuracy (parry stops at about 5e-8): a gap this small, relative to the body
+/// radius, is as close to the surface as the distance can tell.
+const BODY_GAP_NOISE: Real = 1e-7;
+
+/// Gaps below this, relative to the link length, count as touching: GJK's own accuracy near a
+/// touch.
+const BODY_GAP_FLOOR: Real = 1e-9;
+
+/// The exit bracket's width (radians) accepted in whole-body mode: GJK's distances are
+/// accurate to about 5e-8 relative, so a tighter bracket buys nothing.
+const BODY_ANGLE_TOLERANCE: Real = 1e-10;
+
+/// A clear end within GJK's noise of the surface is taken as the exit once the bracket is this
+/// narrow (radians); wider, the exit could lie well before it (a grazing arc), so bisect on.
+const BODY_NOISY_WIDTH: Real = 1e-7;
+
+/// The first uncertified step (radians) when looking for the clear end of a blocked stretch.
+const BODY_FIRST_STEP: Real = 0.02;
+
+impl BodyModel<'_> {
+    /// Obstacle `index` against the segment to `end`; distances beyond `radius + within` are
+    /// reported [`BodyProbe::Far`].
+    fn probe(&self, index: u32, end: &Point, within: Real) -> BodyProbe {
+        let obstacle = &self.obstacles[index as usize];
+        let reach = self.radius + within;
+        let segment_box = Aabb::new(self.anchor.inf(end), self.anchor.sup(end));
+        if !segment_box
+            .loosened(reach.min(1e300))
+            .intersects(&obstacle.aabb())
+        {
+            return BodyProbe::Far;
+        }
+        match segment_distance(obstacle, &self.anchor, end, reach) {
+            SegmentDistance::Beyond => BodyProbe::Far,
+            SegmentDistance::Apart {
+                distance,
+                normal,
+                witness,
+            } => {
+                let gap = distance - self.radius;
+                let gradient = normal * witness;
+                if gap >= 0.0 {
+                    BodyProbe::Clear { gap, gradient }
+                } else {
+                    BodyProbe::Blocked {
+                        gap,
+                        gradient: Some(gradient),
+                    }
+                }
+            }
+            // GJK calls a pair a few 1e-8 apart intersecting (its simplex test near a touch);
+            // with no radius only meeting matters, which the gauge along the segment decides.
+            SegmentDistance::Intersecting
+                if self.radius == 0.0 && !segment_meets(obstacle, &self.anchor, end) =>
+            {
+                BodyProbe::Clear {
+                    gap: 0.0,
+                    gradient: Vector::zeros(),
+                }
+            }
+            SegmentDistance::Intersecting => {
+                // The end point's own depth bounds the segment's penetration depth from below
+                // (a translation that frees the segment frees that point): a certified gap.
+                let depth = (1.0 - obstacle.gauge(end)).max(0.0) * obstacle.inradius();
+                BodyProbe::Blocked {
+                    gap: -(self.radius + depth).max(Real::MIN_POSITIVE),
+                    gradient: None,
+                }
+            }
+        }
+    }
+
+    /// The candidate that blocks the segment to `end` furthest (most negative gap), if any.
+    fn most_blocking(&self, end: &Point) -> Option<(u32, Real, Option<Vector>)> {
+        let mut worst: Option<(u32, Real, Option<Vector>)> = None;
+        for &index in self.candidates {
+            if let BodyProbe::Blocked { gap, gradient } = self.probe(index, end, 0.0) {
+                if worst.is_none_or(|w| gap < w.1) {
+                    worst = Some((index, gap, gradient));
+                }
+            }
+        }
+        worst
+    }
+
+    /// The exit of obstacle `index` along `arc` after `t`, where it blocks: a clear bracket end
+    /// found by certified and Newton steps, then closed in by Newton from the clear side
+    /// (safeguarded by bisection). `Ok(None)`: still blocked at `t_max`.
+    #[allow(clippy::too_many_arguments)]
+    fn exit_of(
+        &self,
+        index: u32,
+        arc: &Arc,
+        t: Real,
+        gap: Real,
+        gradient: Option<Vector>,
+        t_max: Real,
+        budget: &mut u32,
+        iterations: &mut u32,
+    ) -> Result<Option<Real>, ()> {
+        let length = arc.length;
+        let tolerance = self.settings.angle_tolerance;
+        let t_end = t_max + tolerance;
+        let (mut low, mut low_gap, mut low_gradient) = (t, gap, gradient);
+        // 1. A point clear of the obstacle: every blocked probe moves the low end up. Where
+        //    neither the certified reach nor Newton says how far (a segment through the obstacle
+        //    with both ends outside), the steps grow geometrically.
+        let mut growing = BODY_FIRST_STEP;
+        let (mut high, mut high_gap, mut high_gradient) = loop {
+            if *budget == 0 {
+                return Err(());
+            }
+            *budget -= 1;
+            *iterations += 1;
+            let certified = -low_gap / length;
+            let newton = low_gradient
+                .map(|g| g.dot(&arc.velocity(low)))
+                .filter(|slope| *slope > 0.0)
+                .map_or(0.0, |slope| -low_gap / slope * 1.01 + tolerance);
+            let step = certified.max(newton).max(growing);
+            growing = 2.0 * step;
+            if low >= t_end {
+                return Ok(None);
+            }
+            let probe = (low + step).min(t_end);
+            match self.probe(index, &arc.point(probe), Real::INFINITY) {
+                BodyProbe::Blocked { gap, gradient } => {
+                    (low, low_gap, low_gradient) = (probe, gap, gradient);
+                    if probe >= t_end {
+                        return Ok(None);
+                    }
+                }
+                BodyProbe::Clear { gap, gradient } => break (probe, gap, gradient),
+                // Only a GJK that ran out of iterations reports an unlimited query far.
+                BodyProbe::Far => break (probe, Real::INFINITY, Vector::zeros()),
+            }
+        };
+        // 2. Close in on the exit from the clear side. GJK cannot tell a gap much below its
+        //    relative accuracy from a touch (it may call such a pair intersecting), so a clear
+        //    end that close to the surface is the exit.
+        let gap_noise = BODY_GAP_NOISE * self.radius + BODY_GAP_FLOOR * length;
+        let tolerance = tolerance.max(BODY_ANGLE_TOLERANCE);
+        // Newton from the clear side, shortened so that it lands clear: the distance's gradient
+        // comes from GJK's witness, a few per cent off, and a step past the exit only tells
+        // that the exit is nearer. Each overshoot halves the damping.
+        let mut damping = 0.95;
+        loop {
+            let width = high - low;
+            let slope = high_gradient.dot(&arc.velocity(high));
+            let newton = if slope > 0.0 {
+                high_gap / slope
+            } else {
+                Real::INFINITY
+            };
+            let noisy = high_gap <= gap_noise && width <= BODY_NOISY_WIDTH;
+            if width <= tolerance || newton <= tolerance || noisy {
+                return Ok(Some(high));
+            }
+            if *budget == 0 {
+                return Err(());
+            }
+            *budget -= 1;
+            *iterations += 1;
+            // Bisect when Newton leaves the bracket or has overshot again and again.
+            let newton_probe = damping > 0.1 && newton < width;
+            let probe = if newton_probe {
+                high - damping * newton
+            } else {
+                0.5 * (low + high)
+            };
+            match self.probe(index, &arc.point(probe), Real::INFINITY) {
+                BodyProbe::Blocked { .. } => {
+                    low = probe;
+                    if newton_probe {
+                        damping *= 0.5;
+                    } else {
+                        damping = 0.95;
+                    }
+                }
+                BodyProbe::Clear { gap, gradient } => {
+                    (high, high_gap, high_gradient) = (probe, gap, gradient);
+                    damping = (2.0 * damping).min(0.95);
+                }
+                BodyProbe::Far => {
+                    (high, high_gap, high_gradient) = (probe, Real::INFINITY, Vector::zeros());
+                }
+            }
+        }
+    }
+}
+
+impl ArcModel for BodyModel<'_> {
+    fn first_exit(&self, arc: &Arc, t_max: Real, iterations: &mut u32) -> Exit {
+        let mut budget = self.settings.max_iterations;
+        let mut t = 0.0;
+        let mut last = u32::MAX;
+        // Each obstacle is exited at most once; the bound only guards against rounding.
+        for _ in 0..2 * self.candidates.len() + 2 {
+            let Some((index, gap, gradient)) = self.most_blocking(&arc.point(t)) else {
+                return Exit::Clear { t, obstacle: last };
+            };
+            *iterations += 1;
+            last = index;
+            match self.exit_of(index, arc, t, gap, gradient, t_max, &mut budget, iterations) {
+                Err(()) => return Exit::Unconverged,
+                Ok(None) => return Exit::Blocked,
+                Ok(Some(exit)) => t = exit,
+            }
+        }
+        Exit::Unconverged
+    }
+
+    fn exit_gradient(&self, obstacle: u32, arc: &Arc, t: Real) -> Vector {
+        if obstacle as usize >= self.obstacles.len() {
+            return Vector::zeros();
+        }
+        match self.probe(obstacle, &arc.point(t), Real::INFINITY) {
+            BodyProbe::Clear { gradient, .. } => gradient,
+            BodyProbe::Blocked {
+                gradient: Some(gradient),
+                ..
+            } => gradient,
+            _ => Vector::zeros(),
+        }
+    }
+
+    fn refine_accuracy(&self) -> (Real, Real) {
+        // GJK's distances carry ~5e-8 relative noise: exit angles are no finer than ~1e-9.
+        (
+            (self.settings.angle_tolerance * 10.0).max(1e-9),
+            JOINT_REFINE_TOLERANCE.max(1e-8),
+        )
+    }
+
+    fn escape_gradient(&self, free_point: &Point) -> Option<Vector> {
+        let (index, _, gradient) = self.most_blocking(free_point)?;
+        Some(gradient.unwrap_or_else(|| {
+            self.obstacles[index as usize]
+                .gauge_and_gradient(free_point)
+                .1
+        }))
+    }
 }
 
 impl LinkStepSolver {
@@ -406,6 +793,9 @@ impl LinkStepSolver {
         } else {
             previous_direction.normalize()
         };
+        if self.settings.clearance == Clearance::Body {
+            return self.solve_body(scene, anchor, length, &start);
+        }
         let free_point = anchor + start * length;
         scene.obstacles_near(anchor, length, &mut self.candidates);
         let obstacles = scene.obstacles();
@@ -414,7 +804,11 @@ impl LinkStepSolver {
             return self.outcome(obstacles, free_point, LinkStepStatus::Free, 0);
         }
         let mut iterations = 0;
-        let found = self.search(obstacles, anchor, length, &start, &mut iterations);
+        let model = JointModel {
+            solver: self,
+            obstacles,
+        };
+        let found = self.search(&model, anchor, length, &start, &mut iterations);
         match found {
             Search::Found(direction) => {
                 let position = anchor + direction * length;
@@ -451,6 +845,66 @@ impl LinkStepSolver {
                     iterations,
                 )
             }
+        }
+    }
+
+    /// Whole-body mode: the segment from the anchor, not only its end point, keeps clear.
+    fn solve_body(
+        &mut self,
+        scene: &Scene,
+        anchor: &Point,
+        length: Real,
+        start: &Vector,
+    ) -> LinkStepOutcome {
+        let radius = self.settings.body_radius;
+        let free_point = anchor + start * length;
+        scene.obstacles_near(anchor, length + radius, &mut self.candidates);
+        let model = BodyModel {
+            obstacles: scene.obstacles(),
+            candidates: &self.candidates,
+            anchor: *anchor,
+            radius,
+            settings: &self.settings,
+        };
+        if model.most_blocking(&free_point).is_none() {
+            return self.body_outcome(&model, free_point, LinkStepStatus::Free, 0);
+        }
+        let mut iterations = 0;
+        let (position, status) = match self.search(&model, anchor, length, start, &mut iterations) {
+            Search::Found(direction) => (anchor + direction * length, LinkStepStatus::Contact),
+            Search::Infeasible => (free_point, LinkStepStatus::Infeasible),
+            Search::Unconverged(_) => (free_point, LinkStepStatus::Unconverged),
+        };
+        self.body_outcome(&model, position, status, iterations)
+    }
+
+    /// The outcome in whole-body mode: clearance is the smallest gap (distance minus radius)
+    /// of the segment to the obstacles near it.
+    fn body_outcome(
+        &self,
+        model: &BodyModel<'_>,
+        position: Point,
+        status: LinkStepStatus,
+        iterations: u32,
+    ) -> LinkStepOutcome {
+        let mut contacts = Contacts::default();
+        let mut clearance = Real::INFINITY;
+        for &index in model.candidates {
+            let obstacle = &model.obstacles[index as usize];
+            let gap = segment_distance(obstacle, &model.anchor, &position, Real::INFINITY)
+                .distance()
+                - model.radius;
+            clearance = clearance.min(gap);
+            if gap < self.settings.contact_tolerance && status != LinkStepStatus::Free {
+                contacts.push(index);
+            }
+        }
+        LinkStepOutcome {
+            position,
+            status,
+            contacts,
+            clearance,
+            iterations,
         }
     }
 
@@ -698,7 +1152,7 @@ impl LinkStepSolver {
     /// 2D: the two arcs from `d`, counter-clockwise and clockwise; the nearer exit wins. Exact.
     fn search(
         &self,
-        obstacles: &[Superquadric],
+        model: &impl ArcModel,
         anchor: &Point,
         length: Real,
         start: &Vector,
@@ -715,7 +1169,7 @@ impl LinkStepSolver {
                 turn,
             };
             let t_max = best.map_or(std::f64::consts::PI, |b| b.0);
-            match self.first_exit(obstacles, &arc, t_max, iterations) {
+            match model.first_exit(&arc, t_max, iterations) {
                 Exit::Clear { t, .. } => {
                     if best.is_none_or(|b| t < b.0) {
                         best = Some((t, arc.direction(t)));
@@ -738,7 +1192,7 @@ impl LinkStepSolver {
     /// 3D: sample arcs around `d`, keep the shortest exit, refine its direction.
     fn search(
         &self,
-        obstacles: &[Superquadric],
+        model: &impl ArcModel,
         anchor: &Point,
         length: Real,
         start: &Vector,
@@ -762,8 +1216,8 @@ impl LinkStepSolver {
         };
         // Start the sampling at the steepest way out of the most violated obstacle.
         let free_point = anchor + start * length;
-        let offset = match most_violated(obstacles, &self.candidates, &free_point, length) {
-            Some((_, _, gradient, _)) => {
+        let offset = match model.escape_gradient(&free_point) {
+            Some(gradient) => {
                 let tangential = gradient - start * start.dot(&gradient);
                 if tangential.norm() > 1e-12 * gradient.norm() {
                     tangential.dot(&second).atan2(tangential.dot(&first))
@@ -779,10 +1233,10 @@ impl LinkStepSolver {
         let mut spacing = TAU / directions as Real;
         let mut unconverged = false;
         let mut best: Option<(Real, Real)> = None;
-        match self.first_exit(obstacles, &arc_at(offset), PI, iterations) {
+        match model.first_exit(&arc_at(offset), PI, iterations) {
             Exit::Clear { t, obstacle } => {
                 best = Some(self.refine_direction(
-                    obstacles,
+                    model,
                     &arc_at,
                     &second,
                     &first,
@@ -798,11 +1252,11 @@ impl LinkStepSolver {
         //    basin whose sample exits a little later than the best may still refine lower).
         let mut exits = [Real::INFINITY; MAX_SAMPLES];
         let mut obstacles_at = [u32::MAX; MAX_SAMPLES];
-        for _attempt in 0..2 {
+        for attempt in 0..2 {
             let cutoff = best.map_or(PI, |b| (SAMPLE_SLACK * b.0 + 1e-3).min(PI));
             for k in 1..directions {
                 let psi = offset + spacing * k as Real;
-                match self.first_exit(obstacles, &arc_at(psi), cutoff, iterations) {
+                match model.first_exit(&arc_at(psi), cutoff, iterations) {
                     Exit::Clear { t, obstacle } => {
                         exits[k] = t;
                         obstacles_at[k] = obstacle;
@@ -811,11 +1265,12 @@ impl LinkStepSolver {
                     Exit::Unconverged => unconverged = true,
                 }
             }
-            if best.is_some() || exits[..directions].iter().any(|t| t.is_finite()) || unconverged {
+            let found = best.is_some() || exits[..directions].iter().any(|t| t.is_finite());
+            if found || unconverged || attempt == 1 {
                 break;
             }
             // Nothing clear: look harder before calling the step infeasible.
-            directions *= 8;
+            directions = (directions * 8).min(MAX_SAMPLES);
             spacing = TAU / directions as Real;
         }
         // 3. Refine the three lowest sampled local minima that the cut-off let through.
@@ -841,7 +1296,7 @@ impl LinkStepSolver {
         for &seed in seeds.iter().filter(|&&k| k != usize::MAX) {
             let psi = offset + spacing * seed as Real;
             let (t, psi) = self.refine_direction(
-                obstacles,
+                model,
                 &arc_at,
                 &second,
                 &first,
@@ -876,7 +1331,7 @@ impl LinkStepSolver {
     #[allow(clippy::too_many_arguments)]
     fn refine_direction(
         &self,
-        obstacles: &[Superquadric],
+        model: &impl ArcModel,
         arc_at: &dyn Fn(Real) -> Arc,
         second: &Vector,
         first: &Vector,
@@ -887,7 +1342,7 @@ impl LinkStepSolver {
         use std::f64::consts::PI;
         let slope_at = |t: Real, psi: Real, obstacle: u32| -> Real {
             let arc = arc_at(psi);
-            let (_, gradient) = obstacles[obstacle as usize].gauge_and_gradient(&arc.point(t));
+            let gradient = model.exit_gradient(obstacle, &arc, t);
             let (sin_psi, cos_psi) = psi.sin_cos();
             let sideways = (second * cos_psi - first * sin_psi) * (arc.length * t.sin());
             let along = gradient.dot(&arc.velocity(t));
@@ -902,7 +1357,7 @@ impl LinkStepSolver {
         // Probes whose exit lies far beyond the start's are of no use: stop walking them.
         let cutoff = (1.5 * t0 + 0.01).min(PI);
         let probe = |psi: Real, iterations: &mut u32| -> Option<(Real, Real, Real)> {
-            match self.first_exit(obstacles, &arc_at(psi), cutoff, iterations) {
+            match model.first_exit(&arc_at(psi), cutoff, iterations) {
                 Exit::Clear { t, obstacle } => Some((psi, t, slope_at(t, psi, obstacle))),
                 _ => None,
             }
@@ -910,7 +1365,7 @@ impl LinkStepSolver {
         let mut best = (psi0, t0);
         let mut a = (psi0, t0, slope_at(t0, psi0, obstacle0));
         // E(psi) - E* <= |E'| |psi - psi*|: stop once that bound is below the accuracy asked.
-        let accuracy = self.settings.angle_tolerance * 10.0;
+        let (accuracy, refine_tolerance) = model.refine_accuracy();
         if a.2.abs() * spacing < accuracy {
             return (t0, psi0);
         }
@@ -923,7 +1378,7 @@ impl LinkStepSolver {
         let mut bracket = None;
         for _ in 0..60 {
             if let Some(limit) = failure {
-                if limit < REFINE_TOLERANCE || a.2.abs() * limit < accuracy {
+                if limit < refine_tolerance || a.2.abs() * limit < accuracy {
                     break;
                 }
                 step = 0.5 * limit;
@@ -959,7 +1414,7 @@ impl LinkStepSolver {
         let mut side = 0i8;
         for _ in 0..self.settings.max_iterations.min(60) {
             let width = (high.0 - low.0).abs();
-            if width < REFINE_TOLERANCE || low.2.abs().min(high.2.abs()) * width < accuracy {
+            if width < refine_tolerance || low.2.abs().min(high.2.abs()) * width < accuracy {
                 break;
             }
             let secant = low.0 - low.1 * (high.0 - low.0) / (high.1 - low.1);

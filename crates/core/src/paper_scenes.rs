@@ -7,6 +7,7 @@
 
 use crate::chain::Chain;
 use crate::head_path::rounded_polyline;
+use crate::link_step::LinkStepSettings;
 use crate::math::{Point, Real, Vector};
 use crate::scene::Scene;
 use crate::superquadric::Superquadric;
@@ -65,7 +66,7 @@ pub fn paper_experiment() -> Experiment {
     Experiment {
         name: "paper-2d",
         scene: Scene::new(obstacles),
-        chain: Chain::straight(corners[0], -Vector::x(), 5.0, 30).expect("valid built-in chain"),
+        chain: paper_chain(corners[0], 5.0, 30),
         path,
     }
 }
@@ -149,7 +150,14 @@ pub fn paper_experiment() -> Experiment {
     Experiment {
         name: "paper-3d",
         scene: Scene::new(obstacles),
-        chain: Chain::straight(corners[0], -Vector::x(), 30.0, 40).expect("valid built-in chain"),
+        chain: paper_chain(corners[0], 30.0, 40),
         path,
     }
+}
+
+/// The paper's straight starting chain, with the paper's rule (only the joints keep clear).
+fn paper_chain(head: Point, length: Real, links: usize) -> Chain {
+    Chain::straight(head, -Vector::x(), length, links)
+        .and_then(|chain| chain.with_settings(LinkStepSettings::paper()))
+        .expect("valid built-in chain")
 }

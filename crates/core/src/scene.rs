@@ -1,8 +1,10 @@
 //! The obstacle field and its broad phase: a parry `Bvh` over the obstacles' bounding boxes, so
 //! that a link step looks only at the obstacles that can reach it.
 
+use crate::math::parry::bounding_volume::BoundingVolume;
 use crate::math::parry::partitioning::{Bvh, BvhBuildStrategy};
 use crate::math::{Aabb, Point, Real, Vector};
+use crate::segment_distance::{segment_distance, SegmentDistance};
 use crate::superquadric::Superquadric;
 
 /// Obstacles and the bounding-volume hierarchy over them.
@@ -77,6 +79,41 @@ impl Scene {
             }
         }
         deepest
+    }
+
+    /// The obstacle nearest to the segment `start`–`end` among those closer than `radius` (a
+    /// segment that touches or enters an obstacle is at distance 0), with that distance; `None`
+    /// when the segment keeps at least `radius` from every obstacle. The whole-body test of a
+    /// link: GJK on the obstacles whose bounding boxes come within `radius`.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Point, Scene, Superquadric};
+    /// let scene = Scene::new(vec![Superquadric::superellipse(Point::origin(), 0.0, [1.0, 1.0], 1.0).unwrap()]);
+    /// // Both ends are outside the disc, the segment between them is not.
+    /// let (start, end) = (Point::new(-2.0, 0.5), Point::new(2.0, 0.5));
+    /// assert_eq!(scene.deepest_containing(&start), None);
+    /// assert_eq!(scene.segment_within(&start, &end, 0.0), Some((0, 0.0)));
+    /// let (index, distance) = scene.segment_within(&Point::new(-2.0, 1.5), &Point::new(2.0, 1.5), 1.0).unwrap();
+    /// assert!(index == 0 && (distance - 0.5).abs() < 1e-9);
+    /// ```
+    pub fn segment_within(
+        &self,
+        start: &Point,
+        end: &Point,
+        radius: Real,
+    ) -> Option<(usize, Real)> {
+        let query = Aabb::new(start.inf(end), start.sup(end)).loosened(radius);
+        let mut nearest: Option<(usize, Real)> = None;
+        for index in self.bvh.intersect_aabb(&query) {
+            let index = index as usize;
+            let found = segment_distance(&self.obstacles[index], start, end, radius);
+            let distance = found.distance();
+            let closer = found == SegmentDistance::Intersecting || distance < radius;
+            if closer && nearest.is_none_or(|(i, d)| distance < d || (distance == d && index < i)) {
+                nearest = Some((index, distance));
+            }
+        }
+        nearest
     }
 
     /// The smallest clearance `g - 1` over all obstacles (infinity for an empty scene).

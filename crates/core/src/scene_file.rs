@@ -327,6 +327,7 @@ impl SettingsSpec {
             search_directions: self.search_directions.unwrap_or(defaults.search_directions),
             contact_tolerance: self.contact_tolerance.unwrap_or(defaults.contact_tolerance),
             fallback: self.fallback.unwrap_or(defaults.fallback),
+            ..defaults
         };
         settings.validate().map_err(|e| in_field("settings", e))?;
         Ok(settings)

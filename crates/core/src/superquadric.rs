@@ -37,6 +37,8 @@ pub struct Superquadric {
     // Derived once at construction: the hot path reads these, never the pose.
     inverse_axes: Vector,
     powers: Exponents,
+    // The dual exponents q = p/(p-1) of the support function (the dual nested norm).
+    dual_powers: Exponents,
     rotation_matrix: SMatrix<Real, DIM, DIM>,
     inradius: Real,
 }
@@ -147,12 +149,17 @@ impl Superquadric {
         for power in powers.iter_mut() {
             *power = 2.0 / *power;
         }
+        let mut dual_powers = powers;
+        for power in dual_powers.iter_mut() {
+            *power = *power / (*power - 1.0);
+        }
         Ok(Self {
             pose,
             semi_axes,
             exponents,
             inverse_axes: semi_axes.map(|a| 1.0 / a),
             powers,
+            dual_powers,
             rotation_matrix,
             // With every exponent <= 1 the body contains the ellipsoid of the same semi-axes,
             // so it contains the ball of the smallest semi-axis: 1/inradius bounds |grad g|.
@@ -264,20 +271,71 @@ impl Superquadric {
         (gauge, gradient)
     }
 
-    #[cfg(feature = "dim2")]
     #[inline]
     fn scaled_gauge(&self, scaled: &Vector) -> (Real, Vector) {
-        let (norm, d1, d2) = scaled_p_norm(scaled.x, scaled.y, self.powers[0]);
-        (norm, Vector::new(d1, d2))
+        nested_norm(scaled, &self.powers)
     }
 
-    #[cfg(feature = "dim3")]
+    /// The support function `h(n) = max { n . x : x in the obstacle }` in world coordinates,
+    /// for any direction `n` (not necessarily unit): `n . centre` plus the dual nested norm of
+    /// `n` (exponents `q = p/(p-1)`) in the obstacle's frame, scaled by the semi-axes.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Point, Superquadric, Vector};
+    /// let ellipse = Superquadric::superellipse(Point::new(1.0, 0.0), 0.0, [2.0, 1.0], 1.0).unwrap();
+    /// assert!((ellipse.support_function(&Vector::new(1.0, 0.0)) - 3.0).abs() < 1e-15);
+    /// assert!((ellipse.support_function(&Vector::new(0.0, -1.0)) - 1.0).abs() < 1e-15);
+    /// ```
     #[inline]
-    fn scaled_gauge(&self, scaled: &Vector) -> (Real, Vector) {
-        let (inner, d1, d2) = scaled_p_norm(scaled.x, scaled.y, self.powers[0]);
-        let (norm, d_inner, d3) = scaled_p_norm(inner, scaled.z, self.powers[1]);
-        (norm, Vector::new(d_inner * d1, d_inner * d2, d3))
+    pub fn support_function(&self, direction: &Vector) -> Real {
+        let local = self.rotation_matrix.tr_mul(direction);
+        direction.dot(&self.pose.translation.vector) + self.local_support(&local).0
     }
+
+    /// The support function and support point in the obstacle's own frame:
+    /// `h(d) = N*(a o d)` with `N*` the dual nested norm, and the support point is its gradient
+    /// `a o grad N*(a o d)` (on the surface: its gauge is 1). The centre for `d = 0`.
+    #[inline]
+    pub(crate) fn local_support(&self, direction: &Vector) -> (Real, Vector) {
+        let weighted = direction.component_mul(&self.semi_axes);
+        let (value, gradient) = nested_norm(&weighted, &self.dual_powers);
+        (value, gradient.component_mul(&self.semi_axes))
+    }
+}
+
+/// parry's support map: the obstacle's furthest point in a direction, in its own frame, so that
+/// parry's GJK gives exact Euclidean distances to segments and capsules (the body).
+///
+/// ```
+/// # use hypersnake2d::{Point, Superquadric, Vector};
+/// use hypersnake2d::math::parry::shape::SupportMap;
+/// let square = Superquadric::superellipse(Point::origin(), 0.0, [1.0, 1.0], 0.1).unwrap();
+/// let corner = square.local_support_point(&Vector::new(1.0, 1.0));
+/// assert!((square.gauge(&corner) - 1.0).abs() < 1e-12);
+/// assert!(corner.x > 0.9 && corner.y > 0.9);
+/// ```
+impl crate::math::parry::shape::SupportMap for Superquadric {
+    #[inline]
+    fn local_support_point(&self, direction: &Vector) -> Point {
+        Point::from(self.local_support(direction).1)
+    }
+}
+
+/// The nested p-norm of the superquadric's gauge (2D: one p-norm; 3D: a p2-norm of a p1-norm
+/// and the third component) and its gradient, with every norm scaled as in [`scaled_p_norm`].
+#[cfg(feature = "dim2")]
+#[inline]
+fn nested_norm(v: &Vector, powers: &Exponents) -> (Real, Vector) {
+    let (norm, d1, d2) = scaled_p_norm(v.x, v.y, powers[0]);
+    (norm, Vector::new(d1, d2))
+}
+
+#[cfg(feature = "dim3")]
+#[inline]
+fn nested_norm(v: &Vector, powers: &Exponents) -> (Real, Vector) {
+    let (inner, d1, d2) = scaled_p_norm(v.x, v.y, powers[0]);
+    let (norm, d_inner, d3) = scaled_p_norm(inner, v.z, powers[1]);
+    (norm, Vector::new(d_inner * d1, d_inner * d2, d3))
 }
 
 #[cfg(feature = "dim2")]
@@ -491,5 +549,46 @@ mod tests {
                 ..
             }
         ));
+    }
+
+    /// The support function against brute force: the support point lies on the surface,
+    /// attains `h(n)`, and no point of the surface (sampled densely by scaling directions to
+    /// gauge 1) goes further along `n`.
+    #[test]
+    fn support_function_bounds_every_surface_point() {
+        use crate::math::parry::shape::SupportMap;
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut uniform = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as Real / (1u64 << 53) as Real * 2.0 - 1.0
+        };
+        for obstacle in sample_obstacles() {
+            let surface: Vec<Point> = (0..20_000)
+                .map(|_| {
+                    let direction = Vector::from_fn(|_, _| uniform());
+                    let point = obstacle.centre() + direction;
+                    obstacle.centre() + direction / obstacle.gauge(&point)
+                })
+                .collect();
+            for _ in 0..50 {
+                let normal = Vector::from_fn(|_, _| uniform()).normalize();
+                let h = obstacle.support_function(&normal);
+                let local = obstacle.rotation_matrix.tr_mul(&normal);
+                let support = obstacle.pose * obstacle.local_support_point(&local);
+                assert!((obstacle.gauge(&support) - 1.0).abs() < 1e-9);
+                assert!((normal.dot(&support.coords) - h).abs() < 1e-9);
+                let furthest = surface
+                    .iter()
+                    .map(|x| normal.dot(&x.coords))
+                    .fold(Real::NEG_INFINITY, Real::max);
+                assert!(furthest <= h + 1e-12, "{furthest} > {h}");
+                assert!(
+                    furthest >= h - 0.05,
+                    "sampling too coarse: {furthest} vs {h}"
+                );
+            }
+        }
     }
 }

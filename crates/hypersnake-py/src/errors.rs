@@ -118,6 +118,16 @@ macro_rules! impl_from_core_error {
                         failure.step = Some(*step);
                         failure.link = Some(*link);
                     }
+                    E::LinkTooClose { link, obstacle, .. } => {
+                        failure.link = Some(*link);
+                        failure.obstacle = Some(*obstacle);
+                    }
+                    E::HeadTooClose { step, obstacle, .. } => {
+                        failure.kind = Kind::HeadInsideObstacle;
+                        failure.step = Some(*step);
+                        failure.obstacle = Some(*obstacle);
+                    }
+                    E::HeadOutOfScale { step, .. } => failure.step = Some(*step),
                     #[allow(unreachable_patterns)]
                     _ => failure.kind = Kind::Base,
                 }
