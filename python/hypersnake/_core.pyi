@@ -44,6 +44,7 @@ __all__ = [
 
 _Follow = Literal["projection", "exact_tractrix"]
 _ReachStatus = Literal["reached", "out_of_reach", "not_converged"]
+_Clearance = Literal["body", "joints"]
 
 _Experiment = Tuple["Scene", "Chain", NDArray[np.float64]]
 
@@ -120,7 +121,11 @@ class LinkStepSettings:
         search_directions: int = ...,
         contact_tolerance: float = ...,
         fallback: bool = ...,
+        clearance: _Clearance = ...,
+        body_radius: float = ...,
     ) -> "LinkStepSettings": ...
+    @staticmethod
+    def paper() -> "LinkStepSettings": ...
     @property
     def angle_tolerance(self) -> float: ...
     @property
@@ -131,6 +136,10 @@ class LinkStepSettings:
     def contact_tolerance(self) -> float: ...
     @property
     def fallback(self) -> bool: ...
+    @property
+    def clearance(self) -> _Clearance: ...
+    @property
+    def body_radius(self) -> float: ...
     def __reduce__(self) -> Tuple[Any, ...]: ...
     def __eq__(self, value: object, /) -> bool: ...
 

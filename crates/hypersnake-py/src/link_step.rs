@@ -9,7 +9,9 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
 use crate::errors::invalid;
-use crate::objects::{array2, core_err, core_settings, LinkStepSettings, Scene, SceneKind};
+use crate::objects::{
+    array2, core_err, core_settings, py_settings, LinkStepSettings, Scene, SceneKind,
+};
 use crate::{input, Dim};
 
 /// The Python name of a link-step status.
@@ -30,14 +32,7 @@ fn settings_or_default(settings: Option<&Bound<'_, LinkStepSettings>>) -> LinkSt
         Some(settings) => *settings.get(),
         None => {
             use hypersnake2d as hs;
-            let defaults = hs::LinkStepSettings::default();
-            LinkStepSettings {
-                angle_tolerance: defaults.angle_tolerance,
-                max_iterations: defaults.max_iterations,
-                search_directions: defaults.search_directions,
-                contact_tolerance: defaults.contact_tolerance,
-                fallback: defaults.fallback,
-            }
+            py_settings!(hs::LinkStepSettings::default())
         }
     }
 }

@@ -506,11 +506,18 @@ pub fn obstacle_object(py: Python<'_>, obstacle: ObstacleKind) -> PyResult<Py<Py
 /// - ``max_iterations``: iterations of one arc walk before the fallback takes over;
 /// - ``search_directions``: 3D only, arcs sampled around the free direction (at least 4);
 /// - ``contact_tolerance``: clearance below which an obstacle counts as a contact;
-/// - ``fallback``: whether an unconverged walk is handed to the clarabel SOCP fallback.
+/// - ``fallback``: whether an unconverged walk is handed to the clarabel SOCP fallback
+///   (joints mode only);
+/// - ``clearance``: what keeps clear of the obstacles: ``"body"`` (every link, as a capsule of
+///   radius ``body_radius`` about its segment; the default) or ``"joints"`` (only the joints,
+///   the paper's rule: segments may cut corners);
+/// - ``body_radius``: the capsules' radius, a finite number >= 0 (and 0 in joints mode).
 ///
 /// >>> import hypersnake as hs
 /// >>> hs.LinkStepSettings(search_directions=16).search_directions
 /// 16
+/// >>> hs.LinkStepSettings(body_radius=0.05).clearance, hs.LinkStepSettings.paper().clearance
+/// ('body', 'joints')
 #[pyclass(frozen, eq, module = "hypersnake._core")]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LinkStepSettings {
@@ -529,7 +536,16 @@ pub struct LinkStepSettings {
     /// Whether an unconverged walk is handed to the clarabel fallback.
     #[pyo3(get)]
     pub fallback: bool,
+    /// ``"body"`` (every link keeps clear) or ``"joints"`` (only the joints: the paper's rule).
+    #[pyo3(get)]
+    pub clearance: &'static str,
+    /// The body's radius: each link keeps this distance from every obstacle (body mode).
+    #[pyo3(get)]
+    pub body_radius: f64,
 }
+
+/// The clearance modes by their Python names.
+const CLEARANCE_NAMES: [&str; 2] = ["body", "joints"];
 
 /// Converts between the Python settings and a core crate's `LinkStepSettings`.
 macro_rules! core_settings {
@@ -540,6 +556,12 @@ macro_rules! core_settings {
             search_directions: $s.search_directions,
             contact_tolerance: $s.contact_tolerance,
             fallback: $s.fallback,
+            clearance: if $s.clearance == "joints" {
+                hs::Clearance::Joints
+            } else {
+                hs::Clearance::Body
+            },
+            body_radius: $s.body_radius,
         }
     };
 }
@@ -553,10 +575,21 @@ macro_rules! py_settings {
             search_directions: $s.search_directions,
             contact_tolerance: $s.contact_tolerance,
             fallback: $s.fallback,
+            clearance: match $s.clearance {
+                hs::Clearance::Body => "body",
+                hs::Clearance::Joints => "joints",
+            },
+            body_radius: $s.body_radius,
         }
     };
 }
 pub(crate) use py_settings;
+
+/// The Python name of the core's default clearance mode.
+fn default_clearance() -> &'static str {
+    use hypersnake2d as hs;
+    py_settings!(core_defaults()).clearance
+}
 
 /// The core's default settings (the same in both dimensions).
 fn core_defaults() -> hypersnake2d::LinkStepSettings {
@@ -572,7 +605,10 @@ impl LinkStepSettings {
         search_directions = core_defaults().search_directions,
         contact_tolerance = core_defaults().contact_tolerance,
         fallback = core_defaults().fallback,
+        clearance = default_clearance(),
+        body_radius = core_defaults().body_radius,
     ))]
+    #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
         angle_tolerance: f64,
@@ -580,16 +616,37 @@ impl LinkStepSettings {
         search_directions: u32,
         contact_tolerance: f64,
         fallback: bool,
+        clearance: &str,
+        body_radius: f64,
     ) -> PyResult<Self> {
+        let Some(clearance) = CLEARANCE_NAMES.iter().find(|name| **name == clearance) else {
+            return Err(invalid(
+                py,
+                format!("clearance: is {clearance:?}, expected one of {CLEARANCE_NAMES:?}"),
+            ));
+        };
         let settings = Self {
             angle_tolerance,
             max_iterations,
             search_directions,
             contact_tolerance,
             fallback,
+            clearance,
+            body_radius,
         };
         settings.check(py)?;
         Ok(settings)
+    }
+
+    /// The paper's rule: only the joints keep clear (the other fields at their defaults).
+    ///
+    /// >>> import hypersnake as hs
+    /// >>> hs.LinkStepSettings.paper().body_radius
+    /// 0.0
+    #[staticmethod]
+    fn paper() -> Self {
+        use hypersnake2d as hs;
+        py_settings!(hs::LinkStepSettings::paper())
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
@@ -600,6 +657,8 @@ impl LinkStepSettings {
             self.search_directions,
             self.contact_tolerance,
             self.fallback,
+            self.clearance,
+            self.body_radius,
         )
             .into_pyobject(py)?
             .into_any();
@@ -608,12 +667,14 @@ impl LinkStepSettings {
 
     fn __repr__(&self) -> String {
         format!(
-            "LinkStepSettings(angle_tolerance={:e}, max_iterations={}, search_directions={}, contact_tolerance={:e}, fallback={})",
+            "LinkStepSettings(angle_tolerance={:e}, max_iterations={}, search_directions={}, contact_tolerance={:e}, fallback={}, clearance={:?}, body_radius={:?})",
             self.angle_tolerance,
             self.max_iterations,
             self.search_directions,
             self.contact_tolerance,
-            if self.fallback { "True" } else { "False" }
+            if self.fallback { "True" } else { "False" },
+            self.clearance,
+            self.body_radius
         )
     }
 }
