@@ -2,10 +2,10 @@
 ``_core._time_link_steps`` used by ``benches/compare_solvers.py``.
 
 What is checked: the free step is the closed-form tractrix point; a blocked step lands on the
-obstacle's surface at the link's length; a one-link chain step gives the same point bit for
-bit (the same Rust solver); the batch returns the single-call answers bit for bit, its
-clarabel method agrees with the solver on a disc to 1e-6 where it solves the step, and its
-free method is the closed form; bad input raises ``InvalidInputError`` naming the argument.
+obstacle's surface at the link's length; a one-link chain step gives the same point to 1e-9
+(the same Rust solver, over the chain's sub-steps); the batch returns the single-call answers
+bit for bit, its clarabel method agrees with the solver (both in the paper's joints mode) on a
+disc to 1e-6 where it solves the step, and its free method is the closed form; bad input raises ``InvalidInputError`` naming the argument.
 """
 
 from __future__ import annotations
@@ -21,6 +21,11 @@ def disc_scene() -> hs.Scene:
     return hs.Scene([hs.Superellipse([0.0, -1.0], [0.5, 0.5], 1.0)])
 
 
+# The paper's eq. 6 (only the follower point keeps clear), which the surface checks below and
+# the clarabel reference solve; the default whole-body mode also keeps the link's segment clear.
+PAPER = hs.LinkStepSettings.paper()
+
+
 def test_free_step_is_the_closed_form():
     scene = hs.Scene([hs.Superellipse([5.0, 5.0], [0.5, 0.5], 1.0)])
     anchor, old = np.array([0.1, 0.2]), np.array([-0.7, 0.9])
@@ -32,7 +37,7 @@ def test_free_step_is_the_closed_form():
 
 
 def test_blocked_step_slides_to_the_surface():
-    x, status = hs.solve_link_step(disc_scene(), [0, 0], [0.1, -1.2], 1.0)
+    x, status = hs.solve_link_step(disc_scene(), [0, 0], [0.1, -1.2], 1.0, settings=PAPER)
     assert status == "contact"
     assert abs(np.linalg.norm(x) - 1.0) < 1e-12
     assert abs(disc_scene().obstacles[0].gauge([x])[0] - 1.0) < 1e-9
@@ -49,11 +54,16 @@ def test_3d_blocked_step():
 
 def test_one_link_chain_step_gives_the_same_point():
     scene = disc_scene()
-    chain = hs.Chain.from_points([[0.0, 0.5], [0.1, -1.6]])
+    chain = hs.Chain.from_points([[0.0, 0.5], [0.1, -1.6]], settings=PAPER)
     report = chain.step(scene, [0.0, 1.0])
-    x, status = hs.solve_link_step(scene, [0.0, 1.0], [0.1, -1.6], float(chain.lengths[0]))
+    x, status = hs.solve_link_step(
+        scene, [0.0, 1.0], [0.1, -1.6], float(chain.lengths[0]), settings=PAPER
+    )
     assert status == "contact" and report.links_in_contact == 1
-    assert np.array_equal(chain.positions[1], x)
+    # The chain may split the head's move into sub-steps (against tunnelling), each solved by
+    # the same solver; the follower then slides along the surface in stages, which lands on
+    # the same contact point to 1e-9 (measured 2.6e-10) rather than bit for bit.
+    np.testing.assert_allclose(chain.positions[1], x, rtol=0, atol=1e-9)
 
 
 def test_previous_direction_is_used_when_the_old_position_is_the_anchor():
@@ -99,8 +109,10 @@ def test_batch_returns_the_single_call_answers():
 
 def test_batch_socp_and_free_methods():
     scenes, anchors, olds, lengths = batch()
-    solver, _, _ = _core._time_link_steps(scenes, anchors, olds, lengths)
-    socp, statuses, _ = _core._time_link_steps(scenes, anchors, olds, lengths, method="socp")
+    solver, _, _ = _core._time_link_steps(scenes, anchors, olds, lengths, settings=PAPER)
+    socp, statuses, _ = _core._time_link_steps(
+        scenes, anchors, olds, lengths, method="socp", settings=PAPER
+    )
     # Started from the free direction deep inside the disc, the SOCP's first subproblems are
     # infeasible and it can give up (14 of these 20 are solved): "failed", position NaN.
     solved = np.array([status == "solved" for status in statuses])
