@@ -10,8 +10,8 @@ use rand::Rng;
 mod dim2 {
     use super::*;
     use hypersnake2d::{
-        Chain, Error, FixedBaseChain, Point, ReachSettings, ReachStatus, Scene, Superquadric,
-        Vector,
+        Chain, Error, FixedBaseChain, LinkStepSettings, Point, ReachSettings, ReachStatus, Scene,
+        Superquadric, Vector,
     };
     use std::f64::consts::PI;
 
@@ -193,6 +193,22 @@ mod dim2 {
             })
         ));
         assert_eq!(arm.positions(), before.as_slice());
+        // With a body radius, a target nearer an obstacle than the radius is refused too.
+        let thick = LinkStepSettings {
+            body_radius: 0.1,
+            ..LinkStepSettings::default()
+        };
+        let chain = Chain::straight(Point::new(0.0, 2.0), -Vector::y(), 2.0, 4).unwrap();
+        let mut arm = FixedBaseChain::new(&chain.with_settings(thick).unwrap()).unwrap();
+        assert!(matches!(
+            arm.reach(&scene, &Point::new(1.5, 2.05)),
+            Err(Error::HeadTooClose {
+                step: 1,
+                obstacle: 0,
+                ..
+            })
+        ));
+        assert!(arm.reach(&scene, &Point::new(1.5, 2.2)).is_ok());
         assert!(ReachSettings {
             tolerance: 0.0,
             ..ReachSettings::default()

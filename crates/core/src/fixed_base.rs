@@ -12,7 +12,7 @@
 
 use crate::chain::Chain;
 use crate::error::Error;
-use crate::link_step::{LinkStepSettings, LinkStepSolver, LinkStepStatus};
+use crate::link_step::{Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus};
 use crate::math::{Point, Real};
 use crate::scene::Scene;
 
@@ -209,6 +209,19 @@ impl FixedBaseChain {
                 gauge,
             });
         }
+        let settings = self.solver.settings();
+        if settings.clearance == Clearance::Body && settings.body_radius > 0.0 {
+            // The head's link could not keep its distance from a target this close.
+            let radius = settings.body_radius;
+            if let Some((obstacle, distance)) = scene.segment_within(target, target, radius) {
+                return Err(Error::HeadTooClose {
+                    step,
+                    obstacle,
+                    distance,
+                    radius,
+                });
+            }
+        }
         if let Some((obstacle, gauge)) = scene.deepest_containing(&self.base) {
             return Err(Error::JointInsideObstacle {
                 joint: self.positions.len() - 1,
@@ -319,7 +332,8 @@ impl FixedBaseChain {
     /// report says which ([`ReachStatus`]) and how far the head is.
     ///
     /// Fails, leaving the arm as it was, when the target is not finite or lies inside an
-    /// obstacle ([`Error::HeadInsideObstacle`]), the base lies inside one
+    /// obstacle ([`Error::HeadInsideObstacle`]) or, with a body radius, closer to one than the
+    /// radius ([`Error::HeadTooClose`]), the base lies inside one
     /// ([`Error::JointInsideObstacle`]), or a link step is infeasible or unconverged.
     pub fn reach(&mut self, scene: &Scene, target: &Point) -> Result<ReachReport, Error> {
         let step = self.steps_taken + 1;
