@@ -148,7 +148,7 @@ mod plane {
         // clear point of each alone lies inside the other: a wedge.
         let obstacles = vec![disc(0.0, -1.0, 0.5), disc(0.45, -0.8, 0.45)];
         let scene = Scene::new(obstacles.clone());
-        let mut solver = LinkStepSolver::new(LinkStepSettings::default()).unwrap();
+        let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
         let anchor = Point::origin();
         let old = Point::new(0.1, -1.3);
         let outcome = solver
@@ -183,7 +183,7 @@ mod plane {
         let inside = disc(0.2, -1.0, 0.2);
         let anchor = Point::new(0.0, 0.05);
         let old = Point::new(0.1, -1.2);
-        let mut solver = LinkStepSolver::new(LinkStepSettings::default()).unwrap();
+        let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
         let mut solve = |obstacles: Vec<Superquadric>| {
             solver
                 .solve(&Scene::new(obstacles), &anchor, &old, 1.0, &-Vector::y())
@@ -242,7 +242,7 @@ mod plane {
 
     #[test]
     fn q_equal_to_a_keeps_the_previous_direction() {
-        let mut solver = LinkStepSolver::new(LinkStepSettings::default()).unwrap();
+        let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
         let anchor = Point::new(0.3, -0.2);
         let previous = Vector::new(3.0, 4.0); // any length: only its direction counts
         let outcome = solver
@@ -297,7 +297,7 @@ mod plane {
             disc(0.5, 1.5, 0.4),
         ];
         let scene = Scene::new(obstacles.clone());
-        let mut solver = LinkStepSolver::new(LinkStepSettings::default()).unwrap();
+        let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
         let anchor = Point::new(0.2, -0.3);
         let old = Point::new(-40.0, -30.0);
         let outcome = solver
@@ -308,7 +308,10 @@ mod plane {
         let expected = anchor + (old - anchor).normalize() * 50.0;
         assert!((outcome.position - expected).norm() < 1e-12);
         // A chain of such links threads the scene with its head: every step sound.
-        let start = Chain::straight(Point::new(-3.0, 0.0), -Vector::x(), 150.0, 3).unwrap();
+        let start = Chain::straight(Point::new(-3.0, 0.0), -Vector::x(), 150.0, 3)
+            .unwrap()
+            .with_settings(LinkStepSettings::paper())
+            .unwrap();
         let path: Vec<Point> = (1..=120)
             .map(|k| Point::new(-3.0 + 0.05 * k as f64, 0.6 * (0.1 * k as f64).sin()))
             .filter(|p| scene.deepest_containing(p).is_none())
@@ -345,6 +348,56 @@ mod space {
         simulate, Chain, Error, LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Rotation,
         Scene, Superquadric, Vector,
     };
+
+    /// A closed box room smaller than the link: every direction is blocked, in both modes; the
+    /// step is reported infeasible (it once panicked in the 3D direction search).
+    #[test]
+    fn a_room_smaller_than_the_link_is_infeasible_not_a_panic() {
+        let wall = |c: [f64; 3], a: [f64; 3]| {
+            Superquadric::superellipsoid(Point::from(c), Rotation::identity(), a, [0.1, 0.1])
+                .unwrap()
+        };
+        let room = Scene::new(vec![
+            wall([1.5, 0.0, 0.0], [1.0, 3.0, 3.0]),
+            wall([-1.5, 0.0, 0.0], [1.0, 3.0, 3.0]),
+            wall([0.0, 1.5, 0.0], [3.0, 1.0, 3.0]),
+            wall([0.0, -1.5, 0.0], [3.0, 1.0, 3.0]),
+            wall([0.0, 0.0, 1.5], [3.0, 3.0, 1.0]),
+            wall([0.0, 0.0, -1.5], [3.0, 3.0, 1.0]),
+        ]);
+        for settings in [LinkStepSettings::paper(), LinkStepSettings::default()] {
+            let mut solver = LinkStepSolver::new(settings).unwrap();
+            let outcome = solver
+                .solve(
+                    &room,
+                    &Point::origin(),
+                    &Point::new(-1.0, 0.0, 0.0),
+                    1.0,
+                    &-Vector::x(),
+                )
+                .unwrap();
+            assert_eq!(outcome.status, LinkStepStatus::Infeasible);
+            let points = vec![Point::origin(), Point::new(-1.0, 0.0, 0.0)];
+            let mut chain = Chain::from_points(points)
+                .unwrap()
+                .with_settings(settings)
+                .unwrap();
+            let before = chain.positions().to_vec();
+            let error = chain.step(&room, &Point::new(0.01, 0.0, 0.0)).unwrap_err();
+            assert!(
+                matches!(
+                    error,
+                    Error::InfeasibleLinkStep {
+                        step: 1,
+                        link: 0,
+                        ..
+                    }
+                ),
+                "{error}"
+            );
+            assert_eq!(chain.positions(), &before[..]);
+        }
+    }
 
     fn ball(x: f64, y: f64, z: f64, radius: f64) -> Superquadric {
         Superquadric::superellipsoid(
@@ -408,7 +461,7 @@ mod space {
             ball(-0.3, 0.3, -0.9, 0.4),
         ];
         let scene = Scene::new(obstacles.clone());
-        let mut solver = LinkStepSolver::new(LinkStepSettings::default()).unwrap();
+        let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
         let old = Point::new(0.05, 0.02, -1.3);
         let outcome = solver
             .solve(&scene, &Point::origin(), &old, 1.0, &-Vector::z())
@@ -441,7 +494,7 @@ mod space {
 
     #[test]
     fn q_equal_to_a_keeps_the_previous_direction() {
-        let mut solver = LinkStepSolver::new(LinkStepSettings::default()).unwrap();
+        let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
         let anchor = Point::new(0.3, -0.2, 0.1);
         let previous = Vector::new(0.0, 3.0, 4.0);
         let outcome = solver
@@ -459,7 +512,10 @@ mod space {
     #[test]
     fn links_longer_than_the_whole_scene() {
         let scene = Scene::new(vec![ball(-1.0, 0.5, 0.0, 0.6), ball(1.0, -1.0, 0.5, 0.5)]);
-        let start = Chain::straight(Point::new(-3.0, 0.0, 0.0), -Vector::x(), 150.0, 3).unwrap();
+        let start = Chain::straight(Point::new(-3.0, 0.0, 0.0), -Vector::x(), 150.0, 3)
+            .unwrap()
+            .with_settings(LinkStepSettings::paper())
+            .unwrap();
         let path: Vec<Point> = (1..=120)
             .map(|k| {
                 let s = 0.05 * k as f64;

@@ -202,10 +202,14 @@ mod three {
                 }
             }
         }
-        // Shrinking pattern search around the best grid point.
+        // Pattern search around the best grid point: the step grows after a move and halves
+        // after none, so it neither creeps along a valley nor stops early (bounded rounds).
         let (mut value, mut eta, mut omega) = best;
-        let mut step = TAU / columns as f64;
-        while step > 1e-12 {
+        let initial = TAU / columns as f64;
+        let mut step = initial;
+        let mut rounds = 0;
+        while step > 1e-12 && rounds < 20_000 {
+            rounds += 1;
             let mut moved = false;
             for (de, dw) in [
                 (1.0, 0.0),
@@ -223,9 +227,11 @@ mod three {
                     moved = true;
                 }
             }
-            if !moved {
-                step *= 0.5;
-            }
+            step = if moved {
+                (2.0 * step).min(initial)
+            } else {
+                0.5 * step
+            };
         }
         value
     }
@@ -364,20 +370,28 @@ fn three_dimensional_body_steps_keep_clear_and_are_locally_nearest() {
         let cap = d.dot(&u).clamp(-1.0, 1.0).acos() - 1e-6;
         let first = d.cross(&Vector::ith(d.iamin(), 1.0)).normalize();
         let second = d.cross(&first);
-        let better = (0..4000).any(|_| {
+        let mut nearest_clear = f64::INFINITY;
+        for _ in 0..4000 {
             // Uniform on the cap: cos(angle) uniform in [cos(cap), 1].
             let cos = 1.0 - generator.random_range(0.0..1.0) * (1.0 - cap.cos());
             let sin = (1.0 - cos * cos).max(0.0).sqrt();
             let psi: f64 = generator.random_range(0.0..std::f64::consts::TAU);
             let v = d * cos + (first * psi.cos() + second * psi.sin()) * sin;
             let end = anchor + v * length;
-            obstacles
+            if obstacles
                 .iter()
                 .all(|o| three::smallest_gauge(o, &anchor, &end) >= 1.0)
-        });
-        if better {
+            {
+                nearest_clear = nearest_clear.min(d.dot(&v).clamp(-1.0, 1.0).acos());
+            }
+        }
+        if nearest_clear.is_finite() {
             misses += 1;
-            println!("case {case}: a sampled direction nearer than the answer is clear");
+            println!(
+                "case {case}: a sampled direction {:.3e} rad nearer than the answer ({:.4} rad) is clear",
+                cap + 1e-6 - nearest_clear,
+                cap + 1e-6
+            );
         }
     }
     println!("3D whole body: {solved} solved, {misses} misses, smallest gap {worst_gap:e}");
@@ -469,3 +483,31 @@ paper_scene_whole_body!(
     three,
     0.1
 );
+
+/// Scene files choose the clearance rule and the body radius; bad values name the field.
+#[test]
+fn scene_files_carry_the_clearance_rule_and_radius() {
+    use hypersnake2d::{parse_scene_file, Clearance};
+    let file = |settings: &str| {
+        format!(
+            r#"{{"dim": 2, "obstacles": [], "chain": {{"points": [[0, 0], [-1, 0]]}},
+                "path": {{"points": [[0.1, 0]]}}, "settings": {settings}}}"#
+        )
+    };
+    let body = parse_scene_file(&file(r#"{"body_radius": 0.05}"#)).unwrap();
+    assert_eq!(body.chain.settings().clearance, Clearance::Body);
+    assert_eq!(body.chain.settings().body_radius, 0.05);
+    let joints = parse_scene_file(&file(r#"{"clearance": "joints"}"#)).unwrap();
+    assert_eq!(joints.chain.settings().clearance, Clearance::Joints);
+    let error = parse_scene_file(&file(r#"{"body_radius": -1}"#))
+        .unwrap_err()
+        .to_string();
+    assert!(error.contains("body_radius"), "{error}");
+    let error = parse_scene_file(&file(r#"{"clearance": "skin"}"#))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        error.contains("clearance") || error.contains("skin"),
+        "{error}"
+    );
+}

@@ -1,7 +1,7 @@
 //! A chain of links and its step: the head moves, then every link follows the one in front.
 
 use crate::error::Error;
-use crate::link_step::{Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus};
+use crate::link_step::{BendLimit, Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus};
 use crate::math::{Point, Real, Vector};
 use crate::scene::Scene;
 use crate::tractrix::{tractrix_end_unchecked, Follow};
@@ -43,6 +43,9 @@ pub struct Chain {
     solver: LinkStepSolver,
     follow: Follow,
     max_substeps: u32,
+    // Joint limits: cosines of the largest bend at each joint behind the first link (one value
+    // for all joints, or one per joint); empty when there are none.
+    bend_limits: Vec<Real>,
     // The chain as it was before the step being made, for a split step to start again from
     // and for a failed one to return to.
     step_start: Vec<Point>,
@@ -172,6 +175,7 @@ impl Chain {
             solver: LinkStepSolver::new(LinkStepSettings::default())?,
             follow: Follow::default(),
             max_substeps: DEFAULT_MAX_SUBSTEPS,
+            bend_limits: Vec::new(),
             steps_taken: 0,
         })
     }
@@ -247,6 +251,66 @@ impl Chain {
         }
         self.max_substeps = max_substeps;
         Ok(self)
+    }
+
+    /// The same chain with joint limits: the largest bend (radians, in `[0, pi]`) between
+    /// consecutive links, one value for every joint or one per joint between two links
+    /// (`links - 1` values: joint 1 between links 1 and 2, ...); an empty slice removes them.
+    ///
+    /// Each link step then finds the direction nearest its free one that satisfies the
+    /// obstacles and the limit together; where clear directions exist but none within the
+    /// limit, the step fails with [`Error::BendLimitInfeasible`] naming the step and joint.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Chain, Point, Scene, Vector};
+    /// let mut chain = Chain::straight(Point::origin(), -Vector::x(), 2.0, 10)
+    ///     .unwrap()
+    ///     .with_max_bend(&[0.2])
+    ///     .unwrap();
+    /// // A sharp turn of the head: every joint bends by at most 0.2 rad.
+    /// for k in 1..=20 {
+    ///     chain.step(&Scene::default(), &Point::new(0.0, 0.05 * k as f64)).unwrap();
+    /// }
+    /// let p = chain.positions();
+    /// for j in 1..10 {
+    ///     let (front, back) = (p[j - 1] - p[j], p[j] - p[j + 1]);
+    ///     assert!(front.angle(&back) <= 0.2 + 1e-9);
+    /// }
+    /// ```
+    pub fn with_max_bend(mut self, max_bend: &[Real]) -> Result<Self, Error> {
+        let joints = self.lengths.len().saturating_sub(1);
+        if max_bend.len() > 1 && max_bend.len() != joints {
+            return Err(Error::InvalidSize {
+                field: "max_bend",
+                reason: format!(
+                    "has {} values; give one, or one per joint between two links ({joints})",
+                    max_bend.len()
+                ),
+            });
+        }
+        for (index, value) in max_bend.iter().enumerate() {
+            if !(0.0..=std::f64::consts::PI).contains(value) {
+                return Err(Error::InvalidSetting {
+                    field: if index == 0 {
+                        "max_bend"
+                    } else {
+                        "max_bend[i]"
+                    },
+                    value: *value,
+                    expected: "an angle in [0, pi] (radians)",
+                });
+            }
+        }
+        self.bend_limits = max_bend.iter().map(|angle| angle.cos()).collect();
+        Ok(self)
+    }
+
+    /// The joint limits as given to [`Chain::with_max_bend`] (radians; empty: none).
+    pub fn max_bend(&self) -> Vec<Real> {
+        self.bend_limits
+            .iter()
+            .map(|cos| cos.clamp(-1.0, 1.0).acos())
+            .collect()
     }
 
     /// The bound on sub-steps per step (see [`Chain::with_max_substeps`]).
@@ -351,13 +415,14 @@ impl Chain {
         let start_head = self.positions[0];
         let mut pieces = 1u32;
         let mut max_pieces = self.max_substeps;
-        'split: loop {
+        loop {
             let mut report = StepReport {
                 min_clearance: Real::INFINITY,
                 substeps: pieces,
                 ..StepReport::default()
             };
             let mut split = false;
+            let mut whole = false;
             for piece in 1..=pieces {
                 let fraction = piece as Real / pieces as Real;
                 let target = if piece == pieces {
@@ -368,9 +433,8 @@ impl Chain {
                 if piece < pieces && scene.deepest_containing(&target).is_some() {
                     // The straight line between the two head positions enters an obstacle:
                     // sub-steps cannot follow it, so the step is made whole.
-                    self.restore_step_start();
-                    (pieces, max_pieces) = (1, 1);
-                    continue 'split;
+                    whole = true;
+                    break;
                 }
                 let advance = match self.advance(scene, &target, step) {
                     Ok(advance) => advance,
@@ -388,6 +452,11 @@ impl Chain {
                     break;
                 }
             }
+            if whole {
+                self.restore_step_start();
+                (pieces, max_pieces) = (1, 1);
+                continue;
+            }
             if !split {
                 self.steps_taken = step;
                 return Ok(report);
@@ -395,6 +464,19 @@ impl Chain {
             self.restore_step_start();
             pieces = (2 * pieces).min(max_pieces);
         }
+    }
+
+    /// The joint limit on `link` (its bend from the link in front, already moved), if any.
+    fn bend_limit(&self, link: usize) -> Option<BendLimit> {
+        if link == 0 || self.bend_limits.is_empty() {
+            return None;
+        }
+        let cos_max = self.bend_limits[(link - 1).min(self.bend_limits.len() - 1)];
+        let front = self.next_positions[link] - self.next_positions[link - 1];
+        Some(BendLimit {
+            axis: front / front.norm(),
+            cos_max,
+        })
     }
 
     fn restore_step_start(&mut self) {
@@ -433,10 +515,31 @@ impl Chain {
                     tractrix_end_unchecked(&self.positions[link], &anchor, &old_position)
                 }
             };
-            let outcome =
-                self.solver
-                    .solve_unchecked(scene, &anchor, &target, length, &previous_direction);
+            let limit = self.bend_limit(link);
+            let outcome = self.solver.solve_limited(
+                scene,
+                &anchor,
+                &target,
+                length,
+                &previous_direction,
+                limit,
+            );
             match outcome.status {
+                LinkStepStatus::Infeasible
+                    if limit.is_some()
+                        && self
+                            .solver
+                            .solve_unchecked(scene, &anchor, &target, length, &previous_direction)
+                            .status
+                            != LinkStepStatus::Infeasible =>
+                {
+                    return Err(Error::BendLimitInfeasible {
+                        step,
+                        joint: link,
+                        link,
+                        max_bend: self.max_bend()[(link - 1).min(self.bend_limits.len() - 1)],
+                    });
+                }
                 LinkStepStatus::Infeasible => {
                     return Err(Error::InfeasibleLinkStep {
                         step,

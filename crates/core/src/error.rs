@@ -152,6 +152,19 @@ pub enum Error {
         /// The shortest link length.
         length: f64,
     },
+    /// Clear directions exist for the link, but none within the joint limit: obstacles and the
+    /// limit cannot both hold at this joint.
+    #[error("step {step}, joint {joint}: no clear direction of link {link} bends by at most {max_bend:.6} rad (the obstacles and the joint limit cannot both hold)")]
+    BendLimitInfeasible {
+        /// The step, from 1 for the first head-path point.
+        step: usize,
+        /// The joint whose limit cannot be kept (from 0 at the head).
+        joint: usize,
+        /// The link behind that joint.
+        link: usize,
+        /// The joint's limit (radians).
+        max_bend: f64,
+    },
     /// A scene file could not be read.
     #[error("scene file: {0}")]
     SceneFile(String),

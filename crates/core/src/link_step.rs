@@ -35,7 +35,7 @@ use crate::math::parry::bounding_volume::BoundingVolume;
 use crate::math::Aabb;
 use crate::math::{Point, Real, Vector};
 use crate::scene::Scene;
-use crate::segment_distance::{segment_distance, segment_meets, SegmentDistance};
+use crate::segment_distance::{segment_distance, smallest_gauge_on_segment, SegmentDistance};
 use crate::superquadric::Superquadric;
 use std::f64::consts::FRAC_PI_2;
 
@@ -232,6 +232,8 @@ pub struct LinkStepOutcome {
     pub clearance: Real,
     /// Newton and bracketing iterations spent (0 for a free step).
     pub iterations: u32,
+    /// Whether the link ended on its joint limit (bent by the largest angle allowed).
+    pub at_bend_limit: bool,
 }
 
 /// The link-step solver: settings plus reusable scratch storage, so that a step allocates
@@ -415,9 +417,10 @@ impl ArcModel for JointModel<'_> {
     }
 
     fn exit_gradient(&self, obstacle: u32, arc: &Arc, t: Real) -> Vector {
-        self.obstacles[obstacle as usize]
-            .gauge_and_gradient(&arc.point(t))
-            .1
+        match self.obstacles.get(obstacle as usize) {
+            Some(obstacle) => obstacle.gauge_and_gradient(&arc.point(t)).1,
+            None => Vector::zeros(),
+        }
     }
 
     fn escape_gradient(&self, free_point: &Point) -> Option<Vector> {
@@ -522,12 +525,24 @@ impl BodyModel<'_> {
             }
             // GJK calls a pair a few 1e-8 apart intersecting (its simplex test near a touch);
             // with no radius only meeting matters, which the gauge along the segment decides.
-            SegmentDistance::Intersecting
-                if self.radius == 0.0 && !segment_meets(obstacle, &self.anchor, end) =>
-            {
-                BodyProbe::Clear {
-                    gap: 0.0,
-                    gradient: Vector::zeros(),
+            SegmentDistance::Intersecting if self.radius == 0.0 => {
+                let (gauge, witness) = smallest_gauge_on_segment(obstacle, &self.anchor, end);
+                if gauge >= 1.0 {
+                    // Touching: the distance grows along the surface normal at the touch.
+                    let touch = self.anchor + (end - self.anchor) * witness;
+                    let normal = obstacle.gauge_and_gradient(&touch).1;
+                    let norm = normal.norm();
+                    let gradient = if norm > 0.0 {
+                        normal * (witness / norm)
+                    } else {
+                        Vector::zeros()
+                    };
+                    BodyProbe::Clear { gap: 0.0, gradient }
+                } else {
+                    BodyProbe::Blocked {
+                        gap: -((1.0 - gauge) * obstacle.inradius()).max(Real::MIN_POSITIVE),
+                        gradient: None,
+                    }
                 }
             }
             SegmentDistance::Intersecting => {
@@ -714,6 +729,108 @@ impl ArcModel for BodyModel<'_> {
     }
 }
 
+/// A joint limit on the link being solved: its direction `u` must stay within `max_bend` of
+/// `axis` (the direction of the link in front), `u . axis >= cos(max_bend)`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct BendLimit {
+    pub(crate) axis: Vector,
+    pub(crate) cos_max: Real,
+}
+
+impl BendLimit {
+    fn allows(&self, direction: &Vector) -> bool {
+        direction.dot(&self.axis) >= self.cos_max
+    }
+}
+
+/// The exit "obstacle" index that stands for the joint limit.
+const BEND_LIMIT: u32 = u32::MAX - 1;
+
+/// A model with a joint limit on top: the directions within the cone form one interval of any
+/// arc (the cone is convex), so the first clear direction of an arc is the inner model's first
+/// exit after the arc enters the cone, if it comes before the arc leaves it.
+struct BendLimited<'a, M: ArcModel> {
+    inner: &'a M,
+    limit: BendLimit,
+    free_direction: Vector,
+}
+
+impl<M: ArcModel> ArcModel for BendLimited<'_, M> {
+    fn first_exit(&self, arc: &Arc, t_max: Real, iterations: &mut u32) -> Exit {
+        use std::f64::consts::TAU;
+        // u(t) . axis = R cos(t - phi): inside the cone on |t - phi| <= delta. On the half
+        // circle [0, pi] that is one interval, or two when the cone is wider than a
+        // hemisphere (max_bend > pi/2, a cone that is not convex).
+        let along = arc.start.dot(&self.limit.axis);
+        let across = arc.turn.dot(&self.limit.axis);
+        let amplitude = along.hypot(across);
+        let mut intervals = [(0.0, Real::INFINITY); 2];
+        let count = if self.limit.cos_max <= -amplitude {
+            1
+        } else if self.limit.cos_max > amplitude {
+            0
+        } else {
+            let phi = across.atan2(along);
+            let delta = (self.limit.cos_max / amplitude).clamp(-1.0, 1.0).acos();
+            let mut count = 0;
+            for shift in [-TAU, 0.0, TAU] {
+                let (enter, leave) = (phi - delta + shift, phi + delta + shift);
+                if leave >= 0.0 && enter <= t_max && count < 2 {
+                    intervals[count] = (enter.max(0.0), leave);
+                    count += 1;
+                }
+            }
+            count
+        };
+        for &(enter, leave) in &intervals[..count] {
+            let shifted = Arc {
+                anchor: arc.anchor,
+                length: arc.length,
+                start: arc.direction(enter),
+                turn: arc.velocity(enter) / arc.length,
+            };
+            let end = t_max.min(leave) - enter;
+            match self.inner.first_exit(&shifted, end, iterations) {
+                Exit::Clear { t, obstacle } if enter + t <= leave + 1e-12 => {
+                    return if t == 0.0 && enter > 0.0 {
+                        Exit::Clear {
+                            t: enter,
+                            obstacle: BEND_LIMIT,
+                        }
+                    } else {
+                        Exit::Clear {
+                            t: enter + t,
+                            obstacle,
+                        }
+                    };
+                }
+                Exit::Unconverged => return Exit::Unconverged,
+                _ => {}
+            }
+        }
+        Exit::Blocked
+    }
+
+    fn exit_gradient(&self, obstacle: u32, arc: &Arc, t: Real) -> Vector {
+        if obstacle == BEND_LIMIT {
+            self.limit.axis
+        } else {
+            self.inner.exit_gradient(obstacle, arc, t)
+        }
+    }
+
+    fn escape_gradient(&self, free_point: &Point) -> Option<Vector> {
+        if !self.limit.allows(&self.free_direction) {
+            return Some(self.limit.axis);
+        }
+        self.inner.escape_gradient(free_point)
+    }
+
+    fn refine_accuracy(&self) -> (Real, Real) {
+        self.inner.refine_accuracy()
+    }
+}
+
 impl LinkStepSolver {
     /// A solver with these settings, after checking them.
     pub fn new(settings: LinkStepSettings) -> Result<Self, Error> {
@@ -776,6 +893,66 @@ impl LinkStepSolver {
         Ok(self.solve_unchecked(scene, anchor, old_position, length, previous_direction))
     }
 
+    /// [`solve`](Self::solve) with a joint limit: the link's direction must stay within
+    /// `max_bend` radians (in `[0, pi]`) of `axis` (the direction of the link in front, from
+    /// its anchor to this link's anchor; any non-zero length). The answer is the direction
+    /// nearest the free one that satisfies the obstacles and the limit together;
+    /// [`LinkStepOutcome::at_bend_limit`] says whether the limit is active. With a limit the
+    /// clarabel fallback is not used.
+    ///
+    /// ```
+    /// # use hypersnake2d::{LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Scene, Vector};
+    /// let mut solver = LinkStepSolver::new(LinkStepSettings::default()).unwrap();
+    /// // The link in front points along +x; this link's free direction is straight up (a 90
+    /// // degree bend), but the joint allows 30 degrees.
+    /// let outcome = solver
+    ///     .solve_with_bend_limit(&Scene::default(), &Point::origin(), &Point::new(0.0, 2.0), 1.0,
+    ///         &Vector::y(), &Vector::x(), 30f64.to_radians())
+    ///     .unwrap();
+    /// assert!(outcome.at_bend_limit);
+    /// assert!((outcome.position - Point::new(30f64.to_radians().cos(), 30f64.to_radians().sin())).norm() < 1e-9);
+    /// ```
+    #[allow(clippy::too_many_arguments)]
+    pub fn solve_with_bend_limit(
+        &mut self,
+        scene: &Scene,
+        anchor: &Point,
+        old_position: &Point,
+        length: Real,
+        previous_direction: &Vector,
+        axis: &Vector,
+        max_bend: Real,
+    ) -> Result<LinkStepOutcome, Error> {
+        // The plain checks first (they name the point arguments).
+        self.solve(scene, anchor, old_position, length, previous_direction)?;
+        let norm = axis.norm();
+        if !(norm > 0.0 && norm.is_finite()) {
+            return Err(Error::InvalidSize {
+                field: "axis",
+                reason: String::from("must be finite and non-zero"),
+            });
+        }
+        if !(0.0..=std::f64::consts::PI).contains(&max_bend) {
+            return Err(Error::InvalidSetting {
+                field: "max_bend",
+                value: max_bend,
+                expected: "an angle in [0, pi] (radians)",
+            });
+        }
+        let limit = BendLimit {
+            axis: axis / norm,
+            cos_max: max_bend.cos(),
+        };
+        Ok(self.solve_limited(
+            scene,
+            anchor,
+            old_position,
+            length,
+            previous_direction,
+            Some(limit),
+        ))
+    }
+
     /// [`solve`](Self::solve) without the input checks, for callers that have made them.
     pub(crate) fn solve_unchecked(
         &mut self,
@@ -784,6 +961,51 @@ impl LinkStepSolver {
         old_position: &Point,
         length: Real,
         previous_direction: &Vector,
+    ) -> LinkStepOutcome {
+        self.solve_limited(
+            scene,
+            anchor,
+            old_position,
+            length,
+            previous_direction,
+            None,
+        )
+    }
+
+    /// [`solve_unchecked`](Self::solve_unchecked) with a joint limit on the link's direction.
+    pub(crate) fn solve_limited(
+        &mut self,
+        scene: &Scene,
+        anchor: &Point,
+        old_position: &Point,
+        length: Real,
+        previous_direction: &Vector,
+        limit: Option<BendLimit>,
+    ) -> LinkStepOutcome {
+        let mut outcome = self.solve_limited_inner(
+            scene,
+            anchor,
+            old_position,
+            length,
+            previous_direction,
+            limit,
+        );
+        if let Some(limit) = limit {
+            let direction = (outcome.position - anchor) / length;
+            outcome.at_bend_limit = outcome.status == LinkStepStatus::Contact
+                && (direction.dot(&limit.axis) - limit.cos_max).abs() <= 1e-9;
+        }
+        outcome
+    }
+
+    fn solve_limited_inner(
+        &mut self,
+        scene: &Scene,
+        anchor: &Point,
+        old_position: &Point,
+        length: Real,
+        previous_direction: &Vector,
+        limit: Option<BendLimit>,
     ) -> LinkStepOutcome {
         let offset = old_position - anchor;
         let distance = offset.norm();
@@ -794,13 +1016,14 @@ impl LinkStepSolver {
             previous_direction.normalize()
         };
         if self.settings.clearance == Clearance::Body {
-            return self.solve_body(scene, anchor, length, &start);
+            return self.solve_body(scene, anchor, length, &start, limit);
         }
         let free_point = anchor + start * length;
         scene.obstacles_near(anchor, length, &mut self.candidates);
         let obstacles = scene.obstacles();
         let candidates = &self.candidates[..];
-        if most_violated(obstacles, candidates, &free_point, length).is_none() {
+        let within_limit = limit.is_none_or(|l| l.allows(&start));
+        if within_limit && most_violated(obstacles, candidates, &free_point, length).is_none() {
             return self.outcome(obstacles, free_point, LinkStepStatus::Free, 0);
         }
         let mut iterations = 0;
@@ -808,7 +1031,17 @@ impl LinkStepSolver {
             solver: self,
             obstacles,
         };
-        let found = self.search(&model, anchor, length, &start, &mut iterations);
+        let found = match limit {
+            Some(limit) => {
+                let limited = BendLimited {
+                    inner: &model,
+                    limit,
+                    free_direction: start,
+                };
+                self.search(&limited, anchor, length, &start, &mut iterations)
+            }
+            None => self.search(&model, anchor, length, &start, &mut iterations),
+        };
         match found {
             Search::Found(direction) => {
                 let position = anchor + direction * length;
@@ -821,7 +1054,8 @@ impl LinkStepSolver {
                 iterations,
             ),
             Search::Unconverged(best) => {
-                if self.settings.fallback {
+                // The cone program knows no joint limit: with one, no fallback.
+                if self.settings.fallback && limit.is_none() {
                     if let Some(position) = solve_link_step_socp(
                         obstacles,
                         &self.candidates,
@@ -855,6 +1089,7 @@ impl LinkStepSolver {
         anchor: &Point,
         length: Real,
         start: &Vector,
+        limit: Option<BendLimit>,
     ) -> LinkStepOutcome {
         let radius = self.settings.body_radius;
         let free_point = anchor + start * length;
@@ -866,11 +1101,23 @@ impl LinkStepSolver {
             radius,
             settings: &self.settings,
         };
-        if model.most_blocking(&free_point).is_none() {
+        let within_limit = limit.is_none_or(|l| l.allows(start));
+        if within_limit && model.most_blocking(&free_point).is_none() {
             return self.body_outcome(&model, free_point, LinkStepStatus::Free, 0);
         }
         let mut iterations = 0;
-        let (position, status) = match self.search(&model, anchor, length, start, &mut iterations) {
+        let found = match limit {
+            Some(limit) => {
+                let limited = BendLimited {
+                    inner: &model,
+                    limit,
+                    free_direction: *start,
+                };
+                self.search(&limited, anchor, length, start, &mut iterations)
+            }
+            None => self.search(&model, anchor, length, start, &mut iterations),
+        };
+        let (position, status) = match found {
             Search::Found(direction) => (anchor + direction * length, LinkStepStatus::Contact),
             Search::Infeasible => (free_point, LinkStepStatus::Infeasible),
             Search::Unconverged(_) => (free_point, LinkStepStatus::Unconverged),
@@ -905,6 +1152,7 @@ impl LinkStepSolver {
             contacts,
             clearance,
             iterations,
+            at_bend_limit: false,
         }
     }
 
@@ -930,6 +1178,7 @@ impl LinkStepSolver {
             contacts,
             clearance,
             iterations,
+            at_bend_limit: false,
         }
     }
 

@@ -53,7 +53,7 @@ use serde::{Deserialize, Serialize};
 use crate::chain::Chain;
 use crate::error::Error;
 use crate::head_path::rounded_polyline;
-use crate::link_step::LinkStepSettings;
+use crate::link_step::{Clearance, LinkStepSettings};
 use crate::math::{Exponents, Point, Real, Vector, DIM};
 use crate::scene::Scene;
 use crate::superquadric::Superquadric;
@@ -146,6 +146,22 @@ pub struct SettingsSpec {
     /// See [`LinkStepSettings::fallback`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub fallback: Option<bool>,
+    /// See [`LinkStepSettings::clearance`]: `"body"` (the default) or `"joints"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub clearance: Option<ClearanceSpec>,
+    /// See [`LinkStepSettings::body_radius`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub body_radius: Option<Real>,
+}
+
+/// The clearance rule of a scene file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ClearanceSpec {
+    /// [`Clearance::Body`].
+    Body,
+    /// [`Clearance::Joints`].
+    Joints,
 }
 
 /// A whole scene file, as written.
@@ -327,7 +343,11 @@ impl SettingsSpec {
             search_directions: self.search_directions.unwrap_or(defaults.search_directions),
             contact_tolerance: self.contact_tolerance.unwrap_or(defaults.contact_tolerance),
             fallback: self.fallback.unwrap_or(defaults.fallback),
-            ..defaults
+            clearance: match self.clearance {
+                Some(ClearanceSpec::Joints) => Clearance::Joints,
+                Some(ClearanceSpec::Body) | None => Clearance::Body,
+            },
+            body_radius: self.body_radius.unwrap_or(defaults.body_radius),
         };
         settings.validate().map_err(|e| in_field("settings", e))?;
         Ok(settings)

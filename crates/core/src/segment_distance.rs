@@ -136,20 +136,32 @@ pub fn segment_distance(
 /// assert!(!segment_meets(&disc, &Point::new(-2.0, 1.0 + 1e-9), &Point::new(2.0, 1.0 + 1e-9)));
 /// ```
 pub fn segment_meets(obstacle: &Superquadric, start: &Point, end: &Point) -> bool {
+    smallest_gauge_on_segment(obstacle, start, end).0 < 1.0
+}
+
+/// The smallest gauge along the segment and where it is (0 at `start`, 1 at `end`): golden
+/// section on the convex gauge, to 1e-13 of the segment, stopping early once below 1.
+pub(crate) fn smallest_gauge_on_segment(
+    obstacle: &Superquadric,
+    start: &Point,
+    end: &Point,
+) -> (Real, Real) {
     let span = end - start;
     let gauge = |t: Real| obstacle.gauge(&(start + span * t));
-    if gauge(0.0) < 1.0 || gauge(1.0) < 1.0 {
-        return true;
+    let (at_start, at_end) = (gauge(0.0), gauge(1.0));
+    if at_start < 1.0 || at_end < 1.0 {
+        return if at_start <= at_end {
+            (at_start, 0.0)
+        } else {
+            (at_end, 1.0)
+        };
     }
     let ratio = 0.5 * (5f64.sqrt() - 1.0);
     let (mut low, mut high) = (0.0, 1.0);
     let mut a = high - ratio * (high - low);
     let mut b = low + ratio * (high - low);
     let (mut gauge_a, mut gauge_b) = (gauge(a), gauge(b));
-    while high - low > 1e-13 {
-        if gauge_a.min(gauge_b) < 1.0 {
-            return true;
-        }
+    while high - low > 1e-13 && gauge_a.min(gauge_b) >= 1.0 {
         if gauge_a < gauge_b {
             high = b;
             (b, gauge_b) = (a, gauge_a);
@@ -162,5 +174,15 @@ pub fn segment_meets(obstacle: &Superquadric, start: &Point, end: &Point) -> boo
             gauge_b = gauge(b);
         }
     }
-    gauge_a.min(gauge_b) < 1.0
+    let (mut best, mut at) = if gauge_a < gauge_b {
+        (gauge_a, a)
+    } else {
+        (gauge_b, b)
+    };
+    for (value, t) in [(at_start, 0.0), (at_end, 1.0)] {
+        if value < best {
+            (best, at) = (value, t);
+        }
+    }
+    (best, at)
 }

@@ -128,6 +128,14 @@ macro_rules! impl_from_core_error {
                         failure.obstacle = Some(*obstacle);
                     }
                     E::HeadOutOfScale { step, .. } => failure.step = Some(*step),
+                    E::BendLimitInfeasible {
+                        step, joint, link, ..
+                    } => {
+                        failure.kind = Kind::InfeasibleLinkStep;
+                        failure.step = Some(*step);
+                        failure.joint = Some(*joint);
+                        failure.link = Some(*link);
+                    }
                     #[allow(unreachable_patterns)]
                     _ => failure.kind = Kind::Base,
                 }
