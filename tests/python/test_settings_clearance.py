@@ -57,3 +57,15 @@ def test_body_mode_keeps_the_links_clear_and_joints_mode_may_cut_corners():
     body = hs.simulate(scene, chain, path, settings=hs.LinkStepSettings())
     assert min_gauge_along_links(scene, joints_only.positions) < 1.0 - 1e-3
     assert min_gauge_along_links(scene, body.positions) >= 1.0 - 1e-9
+
+
+def test_step_reports_say_how_many_substeps():
+    # A wall 0.04 thick: a small head step is made whole; a long jump that would carry joints
+    # across the wall is split into sub-steps by the core's tunnelling guard.
+    scene = hs.Scene([hs.Superellipse([1.0, 0.0], [0.02, 2.0], 1.0)])
+    small = hs.Chain.from_points([[0.0, 0.0], [0.0, -1.0]]).step(scene, [0.0, 0.01])
+    assert small.substeps == 1
+    jump = hs.Chain.from_points([[-0.5, 0.0], [-1.5, 0.0]]).step(scene, [0.5, 3.0])
+    assert jump.substeps > 1
+    assert pickle.loads(pickle.dumps(jump)) == jump
+    assert hs.StepReport(substeps=3).substeps == 3

@@ -693,8 +693,8 @@ impl LinkStepSettings {
 /// >>> import hypersnake as hs
 /// >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 4)
 /// >>> report = chain.step(hs.Scene([], dim=2), [0.1, 0.0])
-/// >>> report.links_in_contact, report.min_clearance
-/// (0, inf)
+/// >>> report.links_in_contact, report.min_clearance, report.substeps
+/// (0, inf, 1)
 #[pyclass(frozen, eq, module = "hypersnake._core")]
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StepReport {
@@ -710,18 +710,28 @@ pub struct StepReport {
     /// Links solved by the clarabel fallback.
     #[pyo3(get)]
     pub fallbacks: u32,
+    /// How many sub-steps the step was split into against tunnelling (1: not split).
+    #[pyo3(get)]
+    pub substeps: u32,
 }
 
 #[pymethods]
 impl StepReport {
     #[new]
-    #[pyo3(signature = (links_in_contact = 0, min_clearance = f64::INFINITY, iterations = 0, fallbacks = 0))]
-    fn new(links_in_contact: u32, min_clearance: f64, iterations: u32, fallbacks: u32) -> Self {
+    #[pyo3(signature = (links_in_contact = 0, min_clearance = f64::INFINITY, iterations = 0, fallbacks = 0, substeps = 1))]
+    fn new(
+        links_in_contact: u32,
+        min_clearance: f64,
+        iterations: u32,
+        fallbacks: u32,
+        substeps: u32,
+    ) -> Self {
         Self {
             links_in_contact,
             min_clearance,
             iterations,
             fallbacks,
+            substeps,
         }
     }
 
@@ -732,6 +742,7 @@ impl StepReport {
             self.min_clearance,
             self.iterations,
             self.fallbacks,
+            self.substeps,
         )
             .into_pyobject(py)?
             .into_any();
@@ -740,8 +751,8 @@ impl StepReport {
 
     fn __repr__(&self) -> String {
         format!(
-            "StepReport(links_in_contact={}, min_clearance={}, iterations={}, fallbacks={})",
-            self.links_in_contact, self.min_clearance, self.iterations, self.fallbacks
+            "StepReport(links_in_contact={}, min_clearance={}, iterations={}, fallbacks={}, substeps={})",
+            self.links_in_contact, self.min_clearance, self.iterations, self.fallbacks, self.substeps
         )
     }
 }
@@ -753,6 +764,7 @@ macro_rules! py_report {
             min_clearance: $r.min_clearance,
             iterations: $r.iterations,
             fallbacks: $r.fallbacks,
+            substeps: $r.substeps,
         }
     };
 }
