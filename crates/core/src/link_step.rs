@@ -523,35 +523,34 @@ impl BodyModel<'_> {
                     }
                 }
             }
-            // GJK calls a pair a few 1e-8 apart intersecting (its simplex test near a touch);
-            // with no radius only meeting matters, which the gauge along the segment decides.
-            SegmentDistance::Intersecting if self.radius == 0.0 => {
+            SegmentDistance::Intersecting => {
+                // The deepest point of the segment bounds its penetration depth from below (a
+                // translation that frees the segment frees that point): a certified gap.
                 let (gauge, witness) = smallest_gauge_on_segment(obstacle, &self.anchor, end);
-                if gauge >= 1.0 {
-                    // Touching: the distance grows along the surface normal at the touch.
-                    let touch = self.anchor + (end - self.anchor) * witness;
-                    let normal = obstacle.gauge_and_gradient(&touch).1;
-                    let norm = normal.norm();
-                    let gradient = if norm > 0.0 {
-                        normal * (witness / norm)
-                    } else {
-                        Vector::zeros()
+                if gauge < 1.0 {
+                    let depth = (1.0 - gauge) * obstacle.inradius();
+                    return BodyProbe::Blocked {
+                        gap: -(self.radius + depth).max(Real::MIN_POSITIVE),
+                        gradient: None,
                     };
+                }
+                // Touching (GJK calls pairs a few 1e-8 apart intersecting): the distance grows
+                // along the surface normal at the touch.
+                let touch = self.anchor + (end - self.anchor) * witness;
+                let normal = obstacle.gauge_and_gradient(&touch).1;
+                let norm = normal.norm();
+                let gradient = if norm > 0.0 {
+                    normal * (witness / norm)
+                } else {
+                    Vector::zeros()
+                };
+                if self.radius == 0.0 {
                     BodyProbe::Clear { gap: 0.0, gradient }
                 } else {
                     BodyProbe::Blocked {
-                        gap: -((1.0 - gauge) * obstacle.inradius()).max(Real::MIN_POSITIVE),
-                        gradient: None,
+                        gap: -self.radius,
+                        gradient: Some(gradient),
                     }
-                }
-            }
-            SegmentDistance::Intersecting => {
-                // The end point's own depth bounds the segment's penetration depth from below
-                // (a translation that frees the segment frees that point): a certified gap.
-                let depth = (1.0 - obstacle.gauge(end)).max(0.0) * obstacle.inradius();
-                BodyProbe::Blocked {
-                    gap: -(self.radius + depth).max(Real::MIN_POSITIVE),
-                    gradient: None,
                 }
             }
         }
