@@ -18,22 +18,28 @@ import json
 import os
 import sys
 import time
-from typing import List, Optional, Sequence
+from typing import List, Optional, Sequence, Tuple
 
 import numpy as np
 
 from ._core import (
     Chain,
     HypersnakeError,
+    LinkStepSettings,
     Scene,
+    Trajectory,
     load_scene_file,
     paper_experiment_2d,
     paper_experiment_3d,
     simulate,
 )
-from .metrics import figures_of_merit
+from .metrics import figures_of_merit, segment_clipping
 
-__all__ = ["main", "run_experiment"]
+__all__ = ["main", "run_experiment", "compare_whole_body"]
+
+#: The body radius of the whole-body runs of the paper's scenes (the head paths keep further
+#: than this from every obstacle).
+PAPER_BODY_RADIUS = {"paper-2d": 0.02, "paper-3d": 0.1}
 
 
 def run_experiment(
@@ -79,6 +85,82 @@ def run_experiment(
     for path_written in written:
         print(f"   wrote {path_written}")
     return written
+
+
+def compare_whole_body(
+    name: str,
+    scene: Scene,
+    chain: Chain,
+    path: np.ndarray,
+    radius: float,
+    out: Optional[str] = None,
+) -> Tuple[int, float, float]:
+    """Runs the experiment twice, with the paper's joints-only rule and in whole-body mode with
+    body radius ``radius``, prints how the segments stand to the obstacles in each and returns
+    (steps at which the joints-only body's segments cut into an obstacle, the smallest sampled
+    ``g - 1`` along its segments, the whole-body run's smallest segment clearance minus the
+    radius). In 2D with ``out`` given, also writes ``NAME_whole_body.png``: both bodies at the
+    step where the joints-only body cuts deepest into an obstacle.
+
+    >>> import hypersnake as hs, contextlib, io
+    >>> scene, chain, path = hs.paper_experiment_2d()
+    >>> with contextlib.redirect_stdout(io.StringIO()):
+    ...     clipping, deepest, gap = compare_whole_body("p", scene, chain, path[:200], 0.02)
+    >>> clipping > 0, gap >= -1e-9
+    (True, True)
+    """
+    joints = simulate(scene, chain, path)
+    clipping, deepest = segment_clipping(scene, joints)
+    body_chain = Chain.from_points(chain.positions, settings=LinkStepSettings(body_radius=radius))
+    start = time.perf_counter()
+    body = simulate(scene, body_chain, path)
+    seconds = time.perf_counter() - start
+    gap = float(np.min(body.min_clearance)) if body.steps else float("inf")
+    body_clipping, _ = segment_clipping(scene, body)
+    per_link = seconds / max(1, body.steps * body.links)
+    if out is not None and scene.dim == 2:
+        picture = os.path.join(out, f"{name}_whole_body.png")
+        _plot_whole_body(scene, joints, body, radius, picture)
+        print(f"   wrote {picture}")
+    print(f"   joints only (the paper's rule): segments cut into obstacles at {clipping} of {joints.steps} steps (smallest g - 1 on a segment {deepest:.3e})")
+    print(f"   whole body, radius {radius}: min segment clearance - r = {gap:.3e}, segments inside at {body_clipping} steps, "
+          f"{int(np.count_nonzero(body.links_in_contact))} steps with contact, {1e6 * per_link:.2f} us per link step")
+    return clipping, deepest, gap
+
+
+def _plot_whole_body(scene: Scene, joints: Trajectory, body: Trajectory, radius: float, out: str) -> None:
+    """Both bodies at the step where the joints-only one cuts deepest into an obstacle, zoomed
+    there: the paper's rule (red, joints as dots) and the whole body (blue capsules of the
+    body radius, drawn to scale)."""
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Circle, Polygon
+
+    from .plotting import _draw_scene_2d
+
+    positions = joints.positions
+    fractions = (np.arange(32) + 0.5) / 32
+    starts, ends = positions[1:, :-1, None, :], positions[1:, 1:, None, :]
+    points = starts + (ends - starts) * fractions[None, None, :, None]
+    clearance = scene.clearance(points.reshape(-1, 2)).reshape(positions.shape[0] - 1, -1)
+    step = int(np.argmin(clearance.min(axis=1))) + 1
+    deepest = points[step - 1].reshape(-1, 2)[int(np.argmin(clearance[step - 1]))]
+    figure, axes = plt.subplots(figsize=(6, 6), dpi=120)
+    _draw_scene_2d(axes, scene)
+    for a, b in zip(body.positions[step][:-1], body.positions[step][1:]):
+        normal = np.array([a[1] - b[1], b[0] - a[0]])
+        normal *= radius / max(np.linalg.norm(normal), 1e-300)
+        axes.add_patch(Polygon([a + normal, b + normal, b - normal, a - normal], color="tab:blue", alpha=0.45, lw=0))
+        axes.add_patch(Circle(tuple(b), radius, color="tab:blue", alpha=0.45, lw=0))
+    axes.add_patch(Circle(tuple(body.positions[step][0]), radius, color="tab:blue", alpha=0.45, lw=0))
+    axes.plot(*positions[step].T, "-o", color="tab:red", ms=3, lw=1.2, label="joints only (the paper): segments cut in")
+    axes.plot([], [], color="tab:blue", lw=6, alpha=0.45, label=f"whole body, radius {radius}")
+    axes.set_xlim(deepest[0] - 1.0, deepest[0] + 1.0)
+    axes.set_ylim(deepest[1] - 1.0, deepest[1] + 1.0)
+    axes.set_aspect("equal")
+    axes.legend(loc="upper left", fontsize=8)
+    axes.set_title(f"step {step}: the same head path, two clearance rules")
+    figure.savefig(out, bbox_inches="tight")
+    plt.close(figure)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -136,6 +218,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                 name, scene, chain, path, args.out,
                 frames=args.frames, snapshots=args.snapshots, gif=not args.no_gif,
             )
+            if name in PAPER_BODY_RADIUS:
+                compare_whole_body(
+                    name, scene, chain, path, PAPER_BODY_RADIUS[name], out=args.out
+                )
     except HypersnakeError as error:
         print(f"hypersnake: error: {error}", file=sys.stderr)
         return 1

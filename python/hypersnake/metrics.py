@@ -10,14 +10,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import List, Optional
+from typing import List, Optional, Tuple
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ._core import Scene, Trajectory
 
-__all__ = ["FiguresOfMerit", "figures_of_merit"]
+__all__ = ["FiguresOfMerit", "figures_of_merit", "segment_clipping"]
 
 
 @dataclass
@@ -126,3 +126,27 @@ def figures_of_merit(
         mean_displacement=mean_displacement,
         seconds=seconds,
     )
+
+
+def segment_clipping(scene: Scene, result: Trajectory, samples: int = 32) -> Tuple[int, float]:
+    """How the *segments* between the joints stand to the obstacles, by sampling each segment
+    at ``samples`` interior points: (the number of steps at which some segment passes inside an
+    obstacle, the smallest ``g - 1`` of any sampled point). Independent of the solver's own
+    distance computations; the paper's joints-only rule keeps only the joints clear.
+
+    >>> import hypersnake as hs
+    >>> scene, chain, path = hs.paper_experiment_2d()
+    >>> steps, smallest = hs.segment_clipping(scene, hs.simulate(scene, chain, path[:200]))
+    >>> steps > 0 and smallest < 0.0
+    True
+    """
+    positions = result.positions
+    if len(scene) == 0 or positions.shape[1] < 2:
+        return 0, float("inf")
+    fractions = (np.arange(samples) + 0.5) / samples
+    starts = positions[1:, :-1, None, :]
+    ends = positions[1:, 1:, None, :]
+    points = starts + (ends - starts) * fractions[None, None, :, None]
+    clearance = scene.clearance(points.reshape(-1, positions.shape[-1]))
+    per_step = clearance.reshape(positions.shape[0] - 1, -1).min(axis=1)
+    return int(np.count_nonzero(per_step < 0.0)), float(per_step.min())
