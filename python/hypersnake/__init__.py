@@ -43,7 +43,7 @@ from ._core import (
     solve_link_step,
     tractrix_end,
 )
-from .metrics import FiguresOfMerit, figures_of_merit
+from .metrics import FiguresOfMerit, figures_of_merit, segment_clipping
 from .plotting import animate, plot_reach, plot_snapshots
 
 __all__ = [
@@ -66,6 +66,7 @@ __all__ = [
     "__version__",
     "animate",
     "figures_of_merit",
+    "segment_clipping",
     "load_scene_file",
     "paper_experiment_2d",
     "paper_experiment_3d",
