@@ -155,6 +155,40 @@ mod dim2 {
     }
 
     #[test]
+    fn joint_limits_hold_after_every_pass() {
+        // Bends measured here between consecutive links, after every pass.
+        let limit = 0.35;
+        let chain = Chain::straight(Point::new(0.0, 4.0), -Vector::y(), 4.0, 8)
+            .unwrap()
+            .with_max_bend(&[limit])
+            .unwrap();
+        let mut arm = FixedBaseChain::new(&chain).unwrap();
+        let mut worst = 0.0f64;
+        for target in [
+            Point::new(1.0, 3.5),
+            Point::new(2.5, 2.5),
+            Point::new(-2.0, 3.0),
+        ] {
+            for _ in 0..100 {
+                arm.pass(&Scene::default(), &target).unwrap();
+                let p = arm.positions();
+                for j in 1..p.len() - 1 {
+                    worst = worst.max((p[j] - p[j - 1]).angle(&(p[j + 1] - p[j])));
+                }
+                check_body(&arm);
+            }
+            let report = arm.reach(&Scene::default(), &target).unwrap();
+            assert_eq!(
+                report.status == ReachStatus::Reached,
+                report.head_error <= 1e-9
+            );
+        }
+        println!("largest bend with limit {limit}: {worst}");
+        assert!(worst <= limit + 1e-9, "bend {worst}");
+        assert!(worst > limit - 1e-3, "the limit was never active ({worst})");
+    }
+
+    #[test]
     fn a_blocked_target_is_reported_not_reached() {
         // The target is 2.3 from the base of an arm 3 long, behind a wall thicker than a link
         // (so no link can straddle it) and too wide to reach round: the passes stall on the

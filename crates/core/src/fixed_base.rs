@@ -13,7 +13,7 @@
 use crate::chain::Chain;
 use crate::error::Error;
 use crate::link_step::{Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus};
-use crate::math::{Point, Real};
+use crate::math::{Point, Real, Vector};
 use crate::scene::Scene;
 
 /// Settings of [`FixedBaseChain::reach`].
@@ -119,6 +119,7 @@ pub struct FixedBaseChain {
     base: Point,
     solver: LinkStepSolver,
     settings: ReachSettings,
+    max_bend: Vec<Real>,
     steps_taken: usize,
 }
 
@@ -131,8 +132,8 @@ struct Sweep {
 }
 
 impl FixedBaseChain {
-    /// The arm with this chain's joints, lengths and link-step settings, anchored where the
-    /// chain's tail is.
+    /// The arm with this chain's joints, lengths, link-step settings and joint limits
+    /// ([`Chain::with_max_bend`], enforced in both sweeps), anchored where the chain's tail is.
     pub fn new(chain: &Chain) -> Result<Self, Error> {
         let positions = chain.positions().to_vec();
         Ok(Self {
@@ -142,6 +143,7 @@ impl FixedBaseChain {
             lengths: chain.lengths().to_vec(),
             solver: LinkStepSolver::new(*chain.settings())?,
             settings: ReachSettings::default(),
+            max_bend: chain.max_bend(),
             steps_taken: 0,
         })
     }
@@ -232,23 +234,49 @@ impl FixedBaseChain {
         Ok(())
     }
 
+    /// The joint limit between links `a` and `a + 1` (radians), if any.
+    fn bend_limit(&self, a: usize) -> Option<Real> {
+        (!self.max_bend.is_empty()).then(|| self.max_bend[a.min(self.max_bend.len() - 1)])
+    }
+
     /// Solves link `link` with its anchor already moved; `from` is the follower's old position
-    /// and `anchor_before` the anchor's.
+    /// and `anchor_before` the anchor's; `limit` the direction of the link in front in this
+    /// sweep (towards the anchor) and the joint limit there.
     fn follow(
         &mut self,
         scene: &Scene,
         (step, link): (usize, usize),
         [anchor, anchor_before, from]: [Point; 3],
+        limit: Option<(Vector, usize, Real)>,
         sweep: &mut Sweep,
     ) -> Result<Point, Error> {
         let length = self.lengths[link];
-        let outcome = self.solver.solve(
-            scene,
-            &anchor,
-            &from,
-            length,
-            &((from - anchor_before) / length),
-        )?;
+        let previous = (from - anchor_before) / length;
+        let outcome = match limit {
+            None => self
+                .solver
+                .solve(scene, &anchor, &from, length, &previous)?,
+            Some((axis, joint, max_bend)) => {
+                let limited = self.solver.solve_with_bend_limit(
+                    scene, &anchor, &from, length, &previous, &axis, max_bend,
+                )?;
+                if limited.status == LinkStepStatus::Infeasible
+                    && self
+                        .solver
+                        .solve(scene, &anchor, &from, length, &previous)?
+                        .status
+                        != LinkStepStatus::Infeasible
+                {
+                    return Err(Error::BendLimitInfeasible {
+                        step,
+                        joint,
+                        link,
+                        max_bend,
+                    });
+                }
+                limited
+            }
+        };
         match outcome.status {
             LinkStepStatus::Infeasible => {
                 return Err(Error::InfeasibleLinkStep {
@@ -279,8 +307,19 @@ impl FixedBaseChain {
         for link in 0..n {
             let from = self.positions[link + 1];
             let moved = self.positions[link];
-            self.positions[link + 1] =
-                self.follow(scene, (step, link), [moved, before, from], &mut forward)?;
+            let limit = match link {
+                0 => None,
+                _ => self
+                    .bend_limit(link - 1)
+                    .map(|bend| (moved - self.positions[link - 1], link, bend)),
+            };
+            self.positions[link + 1] = self.follow(
+                scene,
+                (step, link),
+                [moved, before, from],
+                limit,
+                &mut forward,
+            )?;
             before = from;
         }
         let mut backward = Sweep {
@@ -292,8 +331,21 @@ impl FixedBaseChain {
         for link in (0..n).rev() {
             let from = self.positions[link];
             let moved = self.positions[link + 1];
-            self.positions[link] =
-                self.follow(scene, (step, link), [moved, before, from], &mut backward)?;
+            // Seen from the tail, the link in front is link + 1 (none for the base's link);
+            // a bend is the same angle whichever way the links are walked.
+            let limit = match link + 1 < n {
+                false => None,
+                true => self
+                    .bend_limit(link)
+                    .map(|bend| (moved - self.positions[link + 2], link + 1, bend)),
+            };
+            self.positions[link] = self.follow(
+                scene,
+                (step, link),
+                [moved, before, from],
+                limit,
+                &mut backward,
+            )?;
             before = from;
         }
         backward.iterations += forward.iterations;
