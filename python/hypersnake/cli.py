@@ -124,7 +124,7 @@ def compare_whole_body(
         print(f"   wrote {picture}")
     print(f"   joints only (the paper's rule): segments cut into obstacles at {clipping} of {joints.steps} steps (smallest g - 1 on a segment {deepest:.3e})")
     print(f"   whole body, radius {radius}: min segment clearance - r = {gap:.3e}, segments inside at {body_clipping} steps, "
-          f"{int(np.count_nonzero(body.links_in_contact))} steps with contact, {1e6 * per_link:.2f} us per link step")
+          f"links in contact at {int(np.count_nonzero(body.links_in_contact))} steps, {1e6 * per_link:.2f} us per link step")
     return clipping, deepest, gap
 
 
@@ -148,7 +148,7 @@ def _plot_whole_body(scene: Scene, joints: Trajectory, body: Trajectory, radius:
     _draw_scene_2d(axes, scene)
     for a, b in zip(body.positions[step][:-1], body.positions[step][1:]):
         normal = np.array([a[1] - b[1], b[0] - a[0]])
-        normal *= radius / max(np.linalg.norm(normal), 1e-300)
+        normal *= radius / max(float(np.linalg.norm(normal)), 1e-300)
         axes.add_patch(Polygon([a + normal, b + normal, b - normal, a - normal], color="tab:blue", alpha=0.45, lw=0))
         axes.add_patch(Circle(tuple(b), radius, color="tab:blue", alpha=0.45, lw=0))
     axes.add_patch(Circle(tuple(body.positions[step][0]), radius, color="tab:blue", alpha=0.45, lw=0))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import re
 import os
 import pathlib
 import subprocess
@@ -48,6 +49,13 @@ def test_paper_command(tmp_path):
     for needle in ("max relative link-length error", "min clearance", "steps with contact",
                    "time per link step", "mean displacement per step", "tail/first"):
         assert text.count(needle) == 2, (needle, text)
+    # Both scenes again in whole-body mode: the segments keep the radius, where the paper's
+    # rule lets them cut into the obstacles.
+    assert_png(tmp_path / "paper-2d_whole_body.png")
+    assert text.count("joints only (the paper's rule): segments cut into obstacles at") == 2
+    gaps = re.findall(r"min segment clearance - r = (\S+),", text)
+    assert len(gaps) == 2 and all(float(gap) >= -1e-9 for gap in gaps), text
+    assert text.count("segments inside at 0 steps") == 2
 
 
 @pytest.mark.parametrize("scene_file", sorted(EXAMPLES.glob("*.json")), ids=lambda p: p.name)
