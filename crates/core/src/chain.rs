@@ -9,10 +9,12 @@ use crate::tractrix::{tractrix_end_unchecked, Follow};
 /// What one chain step did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct StepReport {
-    /// Links whose follower point touches an obstacle after the step.
+    /// Links that touch an obstacle after the step (whole body: the segment; paper's rule: the
+    /// follower point).
     pub links_in_contact: u32,
-    /// The smallest clearance `g - 1` of any follower joint over the obstacles near it
-    /// (infinity when no obstacle is near the body).
+    /// The smallest clearance of any link over the obstacles near it (infinity when no obstacle
+    /// is near the body): in whole-body mode a segment's distance minus the body radius, with
+    /// the paper's rule `g - 1` of a follower joint.
     pub min_clearance: Real,
     /// Newton and bracketing iterations over all links.
     pub iterations: u32,

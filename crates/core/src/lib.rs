@@ -20,6 +20,14 @@
 //! is described in [`LinkStepSolver`]. Cost is O(n) per step; a parry BVH keeps obstacles far
 //! from the body (almost) free.
 //!
+//! That is the paper's rule ([`LinkStepSettings::paper`]): only the joints keep clear. By
+//! default the whole body does ([`Clearance::Body`]): every link is a capsule of radius
+//! [`LinkStepSettings::body_radius`] whose segment keeps that distance from every obstacle,
+//! measured exactly by parry's GJK on the obstacle's support map ([`segment_distance`]).
+//! Beyond the paper too: sub-steps against tunnelling ([`Chain::with_max_substeps`]), joint
+//! limits ([`Chain::with_max_bend`]), the exact tractrix step ([`Follow::ExactTractrix`]), a
+//! fixed base ([`FixedBaseChain`]) and joint angles ([`JointAngles`]).
+//!
 //! This crate is compiled twice from one source: `hypersnake2d` and `hypersnake3d` (the
 //! `hypersnake` crate re-exports both as `dim2` and `dim3`). The names are the same in both;
 //! only [`Point`], [`Vector`], [`Rotation`] and the obstacle constructors differ.

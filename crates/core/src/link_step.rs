@@ -228,7 +228,9 @@ pub struct LinkStepOutcome {
     pub status: LinkStepStatus,
     /// The obstacles whose clearance at `position` is below the contact tolerance.
     pub contacts: Contacts,
-    /// The smallest clearance `g - 1` over the obstacles near the link (infinity if none).
+    /// The smallest clearance over the obstacles near the link (infinity if none): in whole-body
+    /// mode the segment's distance minus the body radius, with the paper's rule `g - 1` of the
+    /// end point.
     pub clearance: Real,
     /// Newton and bracketing iterations spent (0 for a free step).
     pub iterations: u32,
