@@ -96,7 +96,7 @@ pub struct ReachReport {
 }
 
 /// A chain whose tail joint is anchored at a base: a manipulator whose head reaches for
-/// targets (see the [module notes](self)).
+/// targets (see the notes at the top of `fixed_base.rs`).
 ///
 /// ```
 /// # use hypersnake2d::{Chain, FixedBaseChain, Point, ReachStatus, Scene, Vector};

@@ -31,7 +31,7 @@ use std::f64::consts::PI;
 pub const ANGLES_PER_LINK: usize = DIM - 1;
 
 /// A chain as joint angles: the head position, the base frame, the link lengths and
-/// [`ANGLES_PER_LINK`] angles per link (convention in the [module notes](self)).
+/// [`ANGLES_PER_LINK`] angles per link (the convention is stated at the top of `joint_angles.rs`).
 ///
 /// ```
 /// # use hypersnake2d::{JointAngles, Point, Rotation};

@@ -1198,6 +1198,87 @@ impl Chain {
         FOLLOW_NAMES[usize::from(exact)]
     }
 
+    /// The same chain with joint limits: the largest bend (radians, in [0, pi]) between
+    /// consecutive links, one number for every joint or one per joint between two links
+    /// (``links - 1`` values); an empty list removes them. Each link step then keeps the
+    /// obstacles and the limit together; where clear directions exist but none within the
+    /// limit, the step raises ``InfeasibleLinkStepError`` with ``.step`` and ``.joint``.
+    ///
+    /// >>> import hypersnake as hs, numpy as np
+    /// >>> chain = hs.Chain.straight([0, 0], [-1, 0], 2.0, 10).with_max_bend(0.2)
+    /// >>> path = [[0.0, 0.05 * k] for k in range(1, 21)]        # a sharp turn
+    /// >>> p = hs.simulate(hs.Scene([], dim=2), chain, path).positions[-1]
+    /// >>> links = np.diff(p, axis=0)
+    /// >>> bends = np.arccos(np.clip(np.sum(links[1:] * links[:-1], axis=1) / 0.04, -1, 1))
+    /// >>> bool(bends.max() <= 0.2 + 1e-9), chain.max_bend
+    /// (True, [0.2])
+    fn with_max_bend(&self, py: Python<'_>, max_bend: &Bound<'_, PyAny>) -> PyResult<Chain> {
+        let angles: Vec<f64> = if let Ok(angle) = max_bend.extract::<f64>() {
+            vec![angle]
+        } else if let Ok(angles) = max_bend.extract::<Vec<f64>>() {
+            angles
+        } else {
+            return Err(invalid(
+                py,
+                "max_bend: expected a number or a sequence of numbers (radians)",
+            ));
+        };
+        let inner = dim!(self.inner.clone(), c => c
+            .with_max_bend(&angles)
+            .map(<ChainKind as FromCore<hs::Chain>>::from_core)
+            .map_err(|e| core_err(py, &e)))?;
+        Ok(Chain {
+            inner,
+            offset: self.offset,
+        })
+    }
+
+    /// The joint limits (radians; empty: none), see ``with_max_bend``.
+    ///
+    /// >>> import hypersnake as hs
+    /// >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 4).max_bend
+    /// []
+    #[getter]
+    fn max_bend(&self) -> Vec<f64> {
+        dim!(&self.inner, c => c.max_bend())
+    }
+
+    /// The same chain with at most ``max_substeps`` sub-steps per step (at least 1; 1 turns
+    /// splitting off; default 1024). A step in which a joint would move further than the
+    /// thinnest obstacle near the body is thick is made again as 2, 4, 8, ... sub-steps, so that
+    /// no joint jumps and no link sweeps across a thin obstacle; ``StepReport.substeps`` says
+    /// how many were made.
+    ///
+    /// >>> import hypersnake as hs
+    /// >>> wall = hs.Superellipse([0.5, -0.5], [0.05, 1.0], 0.2)
+    /// >>> chain = hs.Chain.from_points([[0, 0], [1, 0]], settings=hs.LinkStepSettings.paper())
+    /// >>> chain.step(hs.Scene([wall]), [0.0, -2.2]).substeps > 1
+    /// True
+    /// >>> chain.with_max_substeps(1).max_substeps
+    /// 1
+    fn with_max_substeps(&self, py: Python<'_>, max_substeps: i64) -> PyResult<Chain> {
+        let Ok(max_substeps) = u32::try_from(max_substeps) else {
+            return Err(invalid(
+                py,
+                format!("max_substeps: is {max_substeps}, expected an integer in [1, 2**32)"),
+            ));
+        };
+        let inner = dim!(self.inner.clone(), c => c
+            .with_max_substeps(max_substeps)
+            .map(<ChainKind as FromCore<hs::Chain>>::from_core)
+            .map_err(|e| core_err(py, &e)))?;
+        Ok(Chain {
+            inner,
+            offset: self.offset,
+        })
+    }
+
+    /// The bound on sub-steps per step, see ``with_max_substeps``.
+    #[getter]
+    fn max_substeps(&self) -> u32 {
+        dim!(&self.inner, c => c.max_substeps())
+    }
+
     /// For the last step, the number of obstacles touching each link's follower point,
     /// uint8 of shape (links,).
     #[getter]
@@ -1275,6 +1356,8 @@ impl Chain {
             self.settings(),
             self.steps_total(),
             self.follow(),
+            self.max_bend(),
+            self.max_substeps(),
         )
             .into_pyobject(py)?
             .into_any();
@@ -1295,7 +1378,8 @@ impl Chain {
 /// Rebuilds a chain from its joints, lengths, settings, step count and follow rule (used by
 /// pickling).
 #[pyfunction]
-#[pyo3(name = "_restore_chain", signature = (points, lengths, settings, steps_taken, follow = "projection"))]
+#[pyo3(name = "_restore_chain", signature = (points, lengths, settings, steps_taken, follow = "projection", max_bend = Vec::new(), max_substeps = 1024))]
+#[allow(clippy::too_many_arguments)]
 pub fn restore_chain(
     py: Python<'_>,
     points: &Bound<'_, PyAny>,
@@ -1303,11 +1387,19 @@ pub fn restore_chain(
     settings: &Bound<'_, LinkStepSettings>,
     steps_taken: usize,
     follow: &str,
+    max_bend: Vec<f64>,
+    max_substeps: u32,
 ) -> PyResult<Chain> {
     let (values, dim) = input::matrix(points, "points", None, None)?;
     let inner = with_follow(py, Chain::rebuild(py, &values, dim, &lengths)?, follow)?;
+    let inner = with_settings(py, inner, Some(settings))?;
+    let inner = dim!(inner, c => c
+        .with_max_bend(&max_bend)
+        .and_then(|c| c.with_max_substeps(max_substeps))
+        .map(<ChainKind as FromCore<hs::Chain>>::from_core)
+        .map_err(|e| core_err(py, &e)))?;
     Ok(Chain {
-        inner: with_settings(py, inner, Some(settings))?,
+        inner,
         offset: steps_taken,
     })
 }
