@@ -1032,17 +1032,7 @@ impl LinkStepSolver {
             solver: self,
             obstacles,
         };
-        let found = match limit {
-            Some(limit) => {
-                let limited = BendLimited {
-                    inner: &model,
-                    limit,
-                    free_direction: start,
-                };
-                self.search(&limited, anchor, length, &start, &mut iterations)
-            }
-            None => self.search(&model, anchor, length, &start, &mut iterations),
-        };
+        let found = self.search_limited(&model, limit, anchor, length, &start, &mut iterations);
         match found {
             Search::Found(direction) => {
                 let position = anchor + direction * length;
@@ -1083,6 +1073,29 @@ impl LinkStepSolver {
         }
     }
 
+    /// The direction search over `model`, with the joint limit on top when there is one.
+    fn search_limited(
+        &self,
+        model: &impl ArcModel,
+        limit: Option<BendLimit>,
+        anchor: &Point,
+        length: Real,
+        start: &Vector,
+        iterations: &mut u32,
+    ) -> Search {
+        match limit {
+            Some(limit) => {
+                let limited = BendLimited {
+                    inner: model,
+                    limit,
+                    free_direction: *start,
+                };
+                self.search(&limited, anchor, length, start, iterations)
+            }
+            None => self.search(model, anchor, length, start, iterations),
+        }
+    }
+
     /// Whole-body mode: the segment from the anchor, not only its end point, keeps clear.
     fn solve_body(
         &mut self,
@@ -1107,17 +1120,7 @@ impl LinkStepSolver {
             return self.body_outcome(&model, free_point, LinkStepStatus::Free, 0);
         }
         let mut iterations = 0;
-        let found = match limit {
-            Some(limit) => {
-                let limited = BendLimited {
-                    inner: &model,
-                    limit,
-                    free_direction: *start,
-                };
-                self.search(&limited, anchor, length, start, &mut iterations)
-            }
-            None => self.search(&model, anchor, length, start, &mut iterations),
-        };
+        let found = self.search_limited(&model, limit, anchor, length, start, &mut iterations);
         let (position, status) = match found {
             Search::Found(direction) => (anchor + direction * length, LinkStepStatus::Contact),
             Search::Infeasible => (free_point, LinkStepStatus::Infeasible),
@@ -1135,15 +1138,27 @@ impl LinkStepSolver {
         status: LinkStepStatus,
         iterations: u32,
     ) -> LinkStepOutcome {
+        let gaps = model.candidates.iter().map(|&index| {
+            let obstacle = &model.obstacles[index as usize];
+            let distance = segment_distance(obstacle, &model.anchor, &position, Real::INFINITY);
+            (index, distance.distance() - model.radius)
+        });
+        self.collect_outcome(position, status, iterations, gaps)
+    }
+
+    /// The outcome from each candidate's clearance at the answer.
+    fn collect_outcome(
+        &self,
+        position: Point,
+        status: LinkStepStatus,
+        iterations: u32,
+        clearances: impl Iterator<Item = (u32, Real)>,
+    ) -> LinkStepOutcome {
         let mut contacts = Contacts::default();
         let mut clearance = Real::INFINITY;
-        for &index in model.candidates {
-            let obstacle = &model.obstacles[index as usize];
-            let gap = segment_distance(obstacle, &model.anchor, &position, Real::INFINITY)
-                .distance()
-                - model.radius;
-            clearance = clearance.min(gap);
-            if gap < self.settings.contact_tolerance && status != LinkStepStatus::Free {
+        for (index, value) in clearances {
+            clearance = clearance.min(value);
+            if value < self.settings.contact_tolerance && status != LinkStepStatus::Free {
                 contacts.push(index);
             }
         }
@@ -1164,23 +1179,11 @@ impl LinkStepSolver {
         status: LinkStepStatus,
         iterations: u32,
     ) -> LinkStepOutcome {
-        let mut contacts = Contacts::default();
-        let mut clearance = Real::INFINITY;
-        for &index in &self.candidates {
-            let value = obstacles[index as usize].clearance(&position);
-            clearance = clearance.min(value);
-            if value < self.settings.contact_tolerance && status != LinkStepStatus::Free {
-                contacts.push(index);
-            }
-        }
-        LinkStepOutcome {
-            position,
-            status,
-            contacts,
-            clearance,
-            iterations,
-            at_bend_limit: false,
-        }
+        let clearances = self
+            .candidates
+            .iter()
+            .map(|&index| (index, obstacles[index as usize].clearance(&position)));
+        self.collect_outcome(position, status, iterations, clearances)
     }
 
     /// Walks along `arc` from `t = 0` to the first angle at which the point clears every
