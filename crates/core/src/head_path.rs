@@ -6,7 +6,9 @@ use crate::math::{Point, Real, Vector};
 /// The polyline through `corners`, each interior corner rounded by a circular arc of `radius`,
 /// sampled every `spacing` of arc length from the first corner; the first sample is one
 /// spacing along, so the result is a head path for [`simulate`](crate::simulate) starting at
-/// `corners[0]`. Stops after `steps` samples (or at the end of the curve).
+/// `corners[0]`. Stops after `steps` samples (or at the end of the curve). A corner repeated
+/// is taken once; a corner whose neighbours are nearer than the rounding needs is rounded with
+/// the largest radius that fits (its tangent points at most half-way along either side).
 ///
 /// ```
 /// # use hypersnake2d::{rounded_polyline, Point};
@@ -32,6 +34,30 @@ pub fn rounded_polyline(
             reason: format!("spacing {spacing} and radius {radius} must be positive and finite"),
         });
     }
+    if let Some(value) = corners
+        .iter()
+        .flat_map(|c| c.iter())
+        .find(|v| !v.is_finite())
+    {
+        return Err(Error::NonFinite {
+            field: "corners",
+            index: 0,
+            value: *value,
+        });
+    }
+    let mut distinct: Vec<Point> = Vec::with_capacity(corners.len());
+    for corner in corners {
+        if distinct.last() != Some(corner) {
+            distinct.push(*corner);
+        }
+    }
+    if distinct.len() < 2 {
+        return Err(Error::InvalidSize {
+            field: "corners",
+            reason: String::from("need at least 2 distinct corners"),
+        });
+    }
+    let corners = &distinct[..];
     // Pieces: straight (from, to) and arcs (centre, start offset, tangent, angle).
     enum Piece {
         Line(Point, Point),
@@ -46,7 +72,14 @@ pub fn rounded_polyline(
         if angle < 1e-9 || radius == 0.0 {
             continue;
         }
-        let tangent_length = radius * (0.5 * angle).tan();
+        // The tangent points may reach at most half-way along either side (the cursor may not
+        // run backwards), which bounds the radius at this corner.
+        let room = 0.5
+            * (corners[k] - corners[k - 1])
+                .norm()
+                .min((corners[k + 1] - corners[k]).norm());
+        let tangent_length = (radius * (0.5 * angle).tan()).min(room);
+        let radius = tangent_length / (0.5 * angle).tan();
         let arc_start = corners[k] - incoming * tangent_length;
         let inward = (outgoing - incoming).normalize();
         let centre = corners[k] + inward * (radius / (0.5 * angle).cos());
@@ -83,4 +116,32 @@ pub fn rounded_polyline(
         covered += length;
     }
     Ok(path)
+}
+
+#[cfg(all(test, feature = "dim2"))]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn repeated_corners_and_oversized_radii_still_give_the_curve() {
+        let corners = [
+            Point::new(-2.0, 2.0),
+            Point::new(-2.0, 2.0),
+            Point::origin(),
+        ];
+        let path = rounded_polyline(&corners, 0.11, 0.1, 100).unwrap();
+        assert_eq!(path.len(), 28); // 2 sqrt(2) / 0.1 samples
+        assert!(path.iter().all(|p| p.coords.iter().all(|v| v.is_finite())));
+        // A radius far beyond the sides: the path still runs to the end of the polyline.
+        let bent = [
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 0.0),
+            Point::new(1.0, 1.0),
+        ];
+        let path = rounded_polyline(&bent, 1e300, 0.05, 10_000).unwrap();
+        assert!((path.last().unwrap() - bent[2]).norm() < 0.06);
+        let steps: Vec<f64> = path.windows(2).map(|w| (w[1] - w[0]).norm()).collect();
+        assert!(steps.iter().all(|l| *l <= 0.05 + 1e-12 && *l > 0.03));
+        assert!(rounded_polyline(&[corners[0], corners[0]], 0.1, 0.1, 5).is_err());
+    }
 }
