@@ -445,8 +445,9 @@ impl Chain {
                         return Err(error);
                     }
                 };
+                // Contacts and clearance describe the state after the step: the last sub-step's.
                 report.links_in_contact = advance.report.links_in_contact;
-                report.min_clearance = report.min_clearance.min(advance.report.min_clearance);
+                report.min_clearance = advance.report.min_clearance;
                 report.iterations += advance.report.iterations;
                 report.fallbacks += advance.report.fallbacks;
                 if advance.moved > advance.safe && pieces < max_pieces {
