@@ -45,6 +45,8 @@ pub struct Chain {
     solver: LinkStepSolver,
     follow: Follow,
     max_substeps: u32,
+    // The shortest link, for the head-scale check of every step.
+    shortest_length: Real,
     // Joint limits: cosines of the largest bend at each joint behind the first link (one value
     // for all joints, or one per joint); empty when there are none.
     bend_limits: Vec<Real>,
@@ -167,6 +169,7 @@ impl Chain {
                 return Err(Error::InvalidLinkLength { link, value });
             }
         }
+        let shortest_length = lengths.iter().copied().fold(Real::INFINITY, Real::min);
         Ok(Self {
             next_positions: points.clone(),
             step_start: points.clone(),
@@ -177,6 +180,7 @@ impl Chain {
             solver: LinkStepSolver::new(LinkStepSettings::default())?,
             follow: Follow::default(),
             max_substeps: DEFAULT_MAX_SUBSTEPS,
+            shortest_length,
             bend_limits: Vec::new(),
             steps_taken: 0,
         })
@@ -383,7 +387,7 @@ impl Chain {
         let step = self.steps_taken + 1;
         check_point("head path", step, head)?;
         // Beyond this, a + l u rounds l away: the chain would silently lose its link lengths.
-        let shortest = self.lengths.iter().copied().fold(Real::INFINITY, Real::min);
+        let shortest = self.shortest_length;
         let coordinate = head.coords.amax();
         if coordinate > 1e12 * shortest {
             return Err(Error::HeadOutOfScale {

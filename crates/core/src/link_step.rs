@@ -832,6 +832,44 @@ impl<M: ArcModel> ArcModel for BendLimited<'_, M> {
     }
 }
 
+/// The input checks of [`LinkStepSolver::solve`]: finite points, a positive finite length and a
+/// finite, non-zero fallback direction; the error names the argument.
+fn check_step_input(
+    anchor: &Point,
+    old_position: &Point,
+    length: Real,
+    previous_direction: &Vector,
+) -> Result<(), Error> {
+    let check = |field, values: &[Real]| {
+        for value in values {
+            if !value.is_finite() {
+                return Err(Error::NonFinite {
+                    field,
+                    index: 0,
+                    value: *value,
+                });
+            }
+        }
+        Ok(())
+    };
+    check("anchor", anchor.coords.as_slice())?;
+    check("old_position", old_position.coords.as_slice())?;
+    check("previous_direction", previous_direction.as_slice())?;
+    if !(length > 0.0 && length.is_finite()) {
+        return Err(Error::InvalidLinkLength {
+            link: 0,
+            value: length,
+        });
+    }
+    if previous_direction.norm() == 0.0 {
+        return Err(Error::InvalidSize {
+            field: "previous_direction",
+            reason: String::from("must be non-zero"),
+        });
+    }
+    Ok(())
+}
+
 impl LinkStepSolver {
     /// A solver with these settings, after checking them.
     pub fn new(settings: LinkStepSettings) -> Result<Self, Error> {
@@ -864,33 +902,7 @@ impl LinkStepSolver {
         length: Real,
         previous_direction: &Vector,
     ) -> Result<LinkStepOutcome, Error> {
-        let check = |field, values: &[Real]| {
-            for value in values {
-                if !value.is_finite() {
-                    return Err(Error::NonFinite {
-                        field,
-                        index: 0,
-                        value: *value,
-                    });
-                }
-            }
-            Ok(())
-        };
-        check("anchor", anchor.coords.as_slice())?;
-        check("old_position", old_position.coords.as_slice())?;
-        check("previous_direction", previous_direction.as_slice())?;
-        if !(length > 0.0 && length.is_finite()) {
-            return Err(Error::InvalidLinkLength {
-                link: 0,
-                value: length,
-            });
-        }
-        if previous_direction.norm() == 0.0 {
-            return Err(Error::InvalidSize {
-                field: "previous_direction",
-                reason: String::from("must be non-zero"),
-            });
-        }
+        check_step_input(anchor, old_position, length, previous_direction)?;
         Ok(self.solve_unchecked(scene, anchor, old_position, length, previous_direction))
     }
 
@@ -924,8 +936,7 @@ impl LinkStepSolver {
         axis: &Vector,
         max_bend: Real,
     ) -> Result<LinkStepOutcome, Error> {
-        // The plain checks first (they name the point arguments).
-        self.solve(scene, anchor, old_position, length, previous_direction)?;
+        check_step_input(anchor, old_position, length, previous_direction)?;
         let norm = axis.norm();
         if !(norm > 0.0 && norm.is_finite()) {
             return Err(Error::InvalidSize {
