@@ -36,7 +36,11 @@ macro_rules! broad_phase_group {
         group.throughput(Throughput::Elements(base.link_steps()));
         for m in DISTANT {
             let mut obstacles = base.scene.obstacles().to_vec();
-            obstacles.extend(workload::distant_obstacles(m, &region, 10.0, 21));
+            obstacles.extend(
+                workload::distant_obstacles(m, &region, 10.0, 21)
+                    .into_iter()
+                    .map(Into::into),
+            );
             let snapshots = workload::Snapshots {
                 scene: hs::Scene::new(obstacles),
                 ..base.clone()

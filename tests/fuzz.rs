@@ -361,7 +361,7 @@ macro_rules! fuzz_dimension {
                             let gauge = min_gauge(&obstacles, &x);
                             prop_assert!(gauge >= 1.0 - 1e-9, "answer inside an obstacle: gauge {gauge} ({:?})", outcome.status);
                             let link_meets = settings.clearance == Clearance::Body
-                                && obstacles.iter().any(|o| segment_meets(o, &a, &x));
+                                && obstacles.iter().any(|o| segment_meets(&(*o).into(), &a, &x));
                             prop_assert!(!link_meets, "whole body: the answer's link enters an obstacle");
                         }
                         LinkStepStatus::Infeasible => {
@@ -371,7 +371,7 @@ macro_rules! fuzz_dimension {
                                 // Whole body: the link to y, not only y, must be blocked.
                                 let blocked = gauge < 1.0 + 1e-6
                                     || (settings.clearance == Clearance::Body
-                                        && obstacles.iter().any(|o| segment_meets(o, &a, &y)));
+                                        && obstacles.iter().any(|o| segment_meets(&(*o).into(), &a, &y)));
                                 prop_assert!(blocked, "infeasible, but {y:?} is clear (gauge {gauge})");
                             }
                         }

@@ -428,7 +428,7 @@ macro_rules! paper_scene_whole_body {
                             if segment_distance(o, &a, &b, radius + 0.01).distance() > radius + 0.01 {
                                 continue;
                             }
-                            let reference = $reference::distance(o, &a, &b);
+                            let reference = $reference::distance(o.as_superquadric().unwrap(), &a, &b);
                             clips |= reference < 0.0;
                             smallest = smallest.min(reference);
                         }
@@ -440,7 +440,7 @@ macro_rules! paper_scene_whole_body {
             let head_clearance = experiment
                 .path
                 .iter()
-                .flat_map(|h| scene.obstacles().iter().map(move |o| $reference::distance(o, h, h)))
+                .flat_map(|h| scene.obstacles().iter().map(move |o| $reference::distance(o.as_superquadric().unwrap(), h, h)))
                 .fold(f64::INFINITY, f64::min);
             assert!(head_clearance > radius, "the head path passes {head_clearance} from an obstacle");
 

@@ -58,6 +58,7 @@ mod joint_angles;
 mod link_step;
 mod link_step_socp;
 pub mod math;
+mod obstacle;
 mod paper_scenes;
 mod scene;
 mod scene_file;
@@ -76,6 +77,7 @@ pub use link_step::{
 };
 pub use link_step_socp::solve_link_step_socp;
 pub use math::{Aabb, Exponents, Isometry, Point, Real, Rotation, Vector, DIM};
+pub use obstacle::{Obstacle, ObstacleKind};
 pub use paper_scenes::{paper_experiment, Experiment};
 pub use scene::Scene;
 pub use segment_distance::{segment_distance, segment_meets, SegmentDistance};

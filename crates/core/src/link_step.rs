@@ -34,9 +34,9 @@ use crate::link_step_socp::solve_link_step_socp;
 use crate::math::parry::bounding_volume::BoundingVolume;
 use crate::math::Aabb;
 use crate::math::{Point, Real, Vector};
+use crate::obstacle::Obstacle;
 use crate::scene::Scene;
 use crate::segment_distance::{segment_distance, smallest_gauge_on_segment, SegmentDistance};
-use crate::superquadric::Superquadric;
 use std::f64::consts::FRAC_PI_2;
 
 /// Which part of the body must keep clear of the obstacles.
@@ -332,7 +332,7 @@ const GRAZING_SAMPLES: usize = 16;
 /// most `l (s G + s^2 U / 2)` with `G`, `U` the gauges of the unit tangent `w` and radius `u`.
 /// The 1/inradius Lipschitz bound is taken too, whichever reaches further.
 #[inline]
-fn certified_reach(obstacle: &Superquadric, arc: &Arc, t: Real, gauge: Real) -> Real {
+fn certified_reach(obstacle: &Obstacle, arc: &Arc, t: Real, gauge: Real) -> Real {
     let slack = 1.0 - gauge;
     if slack <= 0.0 {
         return 0.0;
@@ -353,21 +353,23 @@ fn certified_reach(obstacle: &Superquadric, arc: &Arc, t: Real, gauge: Real) -> 
 /// most sagitta / inradius.
 #[inline]
 fn chord_certified(
-    obstacle: &Superquadric,
+    obstacle: &Obstacle,
     length: Real,
     gauge_start: Real,
     gauge_end: Real,
     angle: Real,
 ) -> bool {
     let sagitta = 2.0 * length * (0.25 * angle).sin().powi(2);
-    angle <= std::f64::consts::PI
+    // The chord argument needs convexity: on a mesh only certified reaches advance a walk.
+    obstacle.is_convex()
+        && angle <= std::f64::consts::PI
         && gauge_start.max(gauge_end) + sagitta / obstacle.inradius() < 1.0 - GAUGE_TOLERANCE
 }
 
 /// The most violated candidate at a point: (index, gauge, gradient), or None when clear.
 #[inline]
 fn most_violated(
-    obstacles: &[Superquadric],
+    obstacles: &[Obstacle],
     candidates: &[u32],
     point: &Point,
     length: Real,
@@ -409,7 +411,7 @@ trait ArcModel {
 /// The paper's rule: the link's end point keeps out (gauge `>= 1`).
 struct JointModel<'a> {
     solver: &'a LinkStepSolver,
-    obstacles: &'a [Superquadric],
+    obstacles: &'a [Obstacle],
 }
 
 impl ArcModel for JointModel<'_> {
@@ -468,7 +470,7 @@ enum BodyProbe {
 /// The walk exits the obstacles one at a time (each at most once), each exit by a bracketed
 /// Newton iteration from the clear side.
 struct BodyModel<'a> {
-    obstacles: &'a [Superquadric],
+    obstacles: &'a [Obstacle],
     candidates: &'a [u32],
     anchor: Point,
     radius: Real,
@@ -523,6 +525,18 @@ impl BodyModel<'_> {
                         gap,
                         gradient: Some(gradient),
                     }
+                }
+            }
+            SegmentDistance::Intersecting if !obstacle.is_convex() => {
+                // A mesh: the segment meets a facet or lies inside. Only its end points'
+                // depths are certified (the gauge along the segment is not convex).
+                let depth = [self.anchor, *end]
+                    .iter()
+                    .map(|point| (1.0 - obstacle.gauge(point)) * obstacle.inradius())
+                    .fold(0.0, Real::max);
+                BodyProbe::Blocked {
+                    gap: -(self.radius + depth).max(Real::MIN_POSITIVE),
+                    gradient: None,
                 }
             }
             SegmentDistance::Intersecting => {
@@ -1185,7 +1199,7 @@ impl LinkStepSolver {
 
     fn outcome(
         &self,
-        obstacles: &[Superquadric],
+        obstacles: &[Obstacle],
         position: Point,
         status: LinkStepStatus,
         iterations: u32,
@@ -1207,7 +1221,7 @@ impl LinkStepSolver {
     /// that is ever jumped over.
     fn first_exit(
         &self,
-        obstacles: &[Superquadric],
+        obstacles: &[Obstacle],
         arc: &Arc,
         t_max: Real,
         iterations: &mut u32,
@@ -1304,7 +1318,7 @@ impl LinkStepSolver {
     /// answer is never more than that angle from the true first exit.
     fn refine_exit(
         &self,
-        obstacle: &Superquadric,
+        obstacle: &Obstacle,
         arc: &Arc,
         mut inside: Real,
         mut outside: Real,

@@ -13,7 +13,7 @@
 //! local, which is why it is the fallback and the cross-check, not the hot path.
 
 use crate::math::{Point, Real, Vector, DIM};
-use crate::superquadric::Superquadric;
+use crate::obstacle::Obstacle;
 use clarabel::algebra::CscMatrix;
 use clarabel::solver::{
     DefaultSettingsBuilder, DefaultSolver, IPSolver, SolverStatus, SupportedConeT,
@@ -24,14 +24,14 @@ use clarabel::solver::{
 /// produced a clear point.
 ///
 /// ```
-/// # use hypersnake2d::{solve_link_step_socp, Point, Superquadric, Vector};
-/// let disc = Superquadric::superellipse(Point::new(0.0, -1.0), 0.0, [0.5, 0.5], 1.0).unwrap();
+/// # use hypersnake2d::{solve_link_step_socp, Obstacle, Point, Superquadric, Vector};
+/// let disc: Obstacle = Superquadric::superellipse(Point::new(0.0, -1.0), 0.0, [0.5, 0.5], 1.0).unwrap().into();
 /// let start = Vector::new(0.3, -1.0).normalize();
-/// let x = solve_link_step_socp(&[disc], &[0], &Point::origin(), 1.0, &start, &start).unwrap();
+/// let x = solve_link_step_socp(&[disc.clone()], &[0], &Point::origin(), 1.0, &start, &start).unwrap();
 /// assert!(disc.gauge(&x) >= 1.0 - 1e-9 && (x.coords.norm() - 1.0).abs() < 1e-12);
 /// ```
 pub fn solve_link_step_socp(
-    obstacles: &[Superquadric],
+    obstacles: &[Obstacle],
     candidates: &[u32],
     anchor: &Point,
     length: Real,

@@ -4,8 +4,8 @@
 use crate::math::parry::bounding_volume::BoundingVolume;
 use crate::math::parry::partitioning::{Bvh, BvhBuildStrategy};
 use crate::math::{Aabb, Point, Real, Vector};
+use crate::obstacle::Obstacle;
 use crate::segment_distance::{segment_distance, SegmentDistance};
-use crate::superquadric::Superquadric;
 
 /// Obstacles and the bounding-volume hierarchy over them.
 ///
@@ -21,26 +21,28 @@ use crate::superquadric::Superquadric;
 /// ```
 #[derive(Clone, Debug)]
 pub struct Scene {
-    obstacles: Vec<Superquadric>,
+    obstacles: Vec<Obstacle>,
     bvh: Bvh,
 }
 
 impl Default for Scene {
     fn default() -> Self {
-        Self::new(Vec::new())
+        Self::new(Vec::<Obstacle>::new())
     }
 }
 
 impl Scene {
-    /// A scene over these obstacles (already validated by their constructors).
-    pub fn new(obstacles: Vec<Superquadric>) -> Self {
-        let aabbs: Vec<Aabb> = obstacles.iter().map(Superquadric::aabb).collect();
+    /// A scene over these obstacles (already validated by their constructors): [`Obstacle`]s,
+    /// or anything that converts into one, such as [`Superquadric`](crate::Superquadric)s.
+    pub fn new<O: Into<Obstacle>>(obstacles: impl IntoIterator<Item = O>) -> Self {
+        let obstacles: Vec<Obstacle> = obstacles.into_iter().map(Into::into).collect();
+        let aabbs: Vec<Aabb> = obstacles.iter().map(Obstacle::aabb).collect();
         let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &aabbs);
         Self { obstacles, bvh }
     }
 
     /// The obstacles, in the order given.
-    pub fn obstacles(&self) -> &[Superquadric] {
+    pub fn obstacles(&self) -> &[Obstacle] {
         &self.obstacles
     }
 

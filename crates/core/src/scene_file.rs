@@ -19,10 +19,18 @@
 //!
 //! - `dim`: 2 or 3; it must match the crate that reads the file ([`scene_file_dim`] tells
 //!   which crate to use).
-//! - `obstacles[k]`: `centre` (DIM numbers), `semi_axes` (DIM positive numbers), `exponents`
-//!   (`[eps]` in 2D, `[eps1, eps2]` in 3D, each in (0, 1]); the rotation is `angle` (radians,
-//!   2D), or `quaternion` (`[w, x, y, z]`, normalised on reading) or `euler` (`[roll, pitch,
-//!   yaw]` radians, nalgebra's convention) in 3D; none means no rotation.
+//! - `obstacles[k]`: a `shape` and its fields (any other field is an error):
+//!   - `"superquadric"` (or no `shape`): `centre` (DIM numbers), `semi_axes` (DIM positive
+//!     numbers), `exponents` (`[eps]` in 2D, `[eps1, eps2]` in 3D, each in (0, 1]) and a
+//!     rotation;
+//!   - `"ball"`: `centre`, `radius`; `"cuboid"`: `centre`, `half_extents`, a rotation;
+//!   - `"capsule"`, `"cylinder"` (3D): `start`, `end` (the axis), `radius`;
+//!   - `"convex_hull"`: `points`; `"triangle_mesh"` (3D, closed): `vertices`, `triangles`
+//!     (three vertex indices each).
+//!
+//!   A rotation is `angle` (radians, 2D), or `quaternion` (`[w, x, y, z]`, normalised on
+//!   reading) or `euler` (`[roll, pitch, yaw]` radians, nalgebra's convention) in 3D; none
+//!   means no rotation.
 //! - `chain`: `{"straight": {"head", "direction", "length", "links"}}` or `{"points": [[..],
 //!   ..]}` (head first).
 //! - `path`: `{"points": [[..], ..]}` (one head position per step) or `{"rounded_polyline":
@@ -54,29 +62,60 @@ use crate::chain::Chain;
 use crate::error::Error;
 use crate::head_path::rounded_polyline;
 use crate::link_step::{Clearance, LinkStepSettings};
-use crate::math::{Exponents, Point, Real, Vector, DIM};
+use crate::math::{Exponents, Isometry, Point, Real, DIM};
+use crate::obstacle::Obstacle;
 use crate::scene::Scene;
 use crate::superquadric::Superquadric;
 
-/// One obstacle of a scene file.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+/// One obstacle of a scene file: its `shape` (a superquadric when absent) and the fields of
+/// that shape; a field that the shape does not take is an error.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObstacleSpec {
-    /// The centre (DIM numbers).
-    pub centre: Vec<Real>,
-    /// The semi-axes (DIM positive numbers).
-    pub semi_axes: Vec<Real>,
-    /// `[eps]` in 2D, `[eps1, eps2]` in 3D.
-    pub exponents: Vec<Real>,
-    /// 2D: rotation angle in radians.
+    /// `"superquadric"` (the default), `"ball"`, `"cuboid"`, `"capsule"`, `"cylinder"` (3D),
+    /// `"convex_hull"` or `"triangle_mesh"` (3D).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shape: Option<String>,
+    /// Superquadric, ball, cuboid: the centre (DIM numbers).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub centre: Option<Vec<Real>>,
+    /// Superquadric: the semi-axes (DIM positive numbers).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub semi_axes: Option<Vec<Real>>,
+    /// Superquadric: `[eps]` in 2D, `[eps1, eps2]` in 3D.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub exponents: Option<Vec<Real>>,
+    /// Superquadric, cuboid, 2D: rotation angle in radians.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub angle: Option<Real>,
-    /// 3D: rotation as a quaternion `[w, x, y, z]` (normalised on reading).
+    /// Superquadric, cuboid, 3D: rotation as a quaternion `[w, x, y, z]` (normalised on
+    /// reading).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub quaternion: Option<[Real; 4]>,
-    /// 3D: rotation as Euler angles `[roll, pitch, yaw]` in radians.
+    /// Superquadric, cuboid, 3D: rotation as Euler angles `[roll, pitch, yaw]` in radians.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub euler: Option<[Real; 3]>,
+    /// Ball, capsule, cylinder: the radius.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub radius: Option<Real>,
+    /// Cuboid: the half-extents along its own axes (DIM positive numbers).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub half_extents: Option<Vec<Real>>,
+    /// Capsule, cylinder: one end of the axis.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub start: Option<Vec<Real>>,
+    /// Capsule, cylinder: the other end of the axis.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub end: Option<Vec<Real>>,
+    /// Convex hull: the points (at least DIM + 1).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub points: Option<Vec<Vec<Real>>>,
+    /// Triangle mesh: the vertices.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vertices: Option<Vec<Vec<Real>>>,
+    /// Triangle mesh: three vertex indices per triangle.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub triangles: Option<Vec<[u32; 3]>>,
 }
 
 /// The parameters of a straight chain.
@@ -235,35 +274,146 @@ fn in_field(field: &str, error: Error) -> Error {
     file_error(format!("`{field}`: {error}"))
 }
 
+/// The fields each shape takes (beside `shape`).
+const SHAPE_FIELDS: [(&str, &[&str]); 7] = [
+    (
+        "superquadric",
+        &[
+            "centre",
+            "semi_axes",
+            "exponents",
+            "angle",
+            "quaternion",
+            "euler",
+        ],
+    ),
+    ("ball", &["centre", "radius"]),
+    (
+        "cuboid",
+        &["centre", "half_extents", "angle", "quaternion", "euler"],
+    ),
+    ("capsule", &["start", "end", "radius"]),
+    ("cylinder", &["start", "end", "radius"]),
+    ("convex_hull", &["points"]),
+    ("triangle_mesh", &["vertices", "triangles"]),
+];
+
 impl ObstacleSpec {
+    /// The fields given, by name.
+    fn given(&self) -> [(&'static str, bool); 13] {
+        [
+            ("centre", self.centre.is_some()),
+            ("semi_axes", self.semi_axes.is_some()),
+            ("exponents", self.exponents.is_some()),
+            ("angle", self.angle.is_some()),
+            ("quaternion", self.quaternion.is_some()),
+            ("euler", self.euler.is_some()),
+            ("radius", self.radius.is_some()),
+            ("half_extents", self.half_extents.is_some()),
+            ("start", self.start.is_some()),
+            ("end", self.end.is_some()),
+            ("points", self.points.is_some()),
+            ("vertices", self.vertices.is_some()),
+            ("triangles", self.triangles.is_some()),
+        ]
+    }
+
     /// The obstacle this entry describes; `index` is its place in the file (for messages).
-    pub fn to_obstacle(&self, index: usize) -> Result<Superquadric, Error> {
+    pub fn to_obstacle(&self, index: usize) -> Result<Obstacle, Error> {
         let field = |name: &str| format!("obstacles[{index}].{name}");
-        let centre = point(&field("centre"), &self.centre)?;
-        let semi_axes = point(&field("semi_axes"), &self.semi_axes)?.coords;
-        if self.exponents.len() != DIM - 1 {
+        let shape = self.shape.as_deref().unwrap_or("superquadric");
+        let Some((_, allowed)) = SHAPE_FIELDS.iter().find(|(name, _)| *name == shape) else {
+            let names: Vec<&str> = SHAPE_FIELDS.iter().map(|(name, _)| *name).collect();
             return Err(file_error(format!(
-                "`{}`: expected {} number(s) ({}), got {}",
-                field("exponents"),
-                DIM - 1,
-                if DIM == 2 { "[eps]" } else { "[eps1, eps2]" },
-                self.exponents.len()
+                "`{}`: unknown shape {shape:?}, expected one of {}",
+                field("shape"),
+                names.join(", ")
+            )));
+        };
+        if let Some((name, _)) = self
+            .given()
+            .iter()
+            .find(|(name, given)| *given && !allowed.contains(name))
+        {
+            return Err(file_error(format!(
+                "`{}`: a {shape} takes no `{name}` (it takes {})",
+                field(name),
+                allowed.join(", ")
             )));
         }
-        let mut exponents: Exponents = Default::default();
-        exponents.copy_from_slice(&self.exponents);
-        let obstacle = self.build(index, centre, semi_axes, exponents)?;
-        Ok(obstacle)
+        let missing =
+            |name: &str| file_error(format!("`{}`: missing, a {shape} needs it", field(name)));
+        let required_point = |name: &str, value: &Option<Vec<Real>>| match value {
+            Some(values) => point(&field(name), values),
+            None => Err(missing(name)),
+        };
+        let radius = || self.radius.ok_or_else(|| missing("radius"));
+        let in_obstacle = |e| in_field(&format!("obstacles[{index}]"), e);
+        match shape {
+            "superquadric" => {
+                let centre = required_point("centre", &self.centre)?;
+                let semi_axes = required_point("semi_axes", &self.semi_axes)?.coords;
+                let exponents = self
+                    .exponents
+                    .as_ref()
+                    .ok_or_else(|| missing("exponents"))?;
+                if exponents.len() != DIM - 1 {
+                    return Err(file_error(format!(
+                        "`{}`: expected {} number(s) ({}), got {}",
+                        field("exponents"),
+                        DIM - 1,
+                        if DIM == 2 { "[eps]" } else { "[eps1, eps2]" },
+                        exponents.len()
+                    )));
+                }
+                let mut fixed: Exponents = Default::default();
+                fixed.copy_from_slice(exponents);
+                let pose = Isometry::from_parts(centre.coords.into(), self.rotation(index)?);
+                Superquadric::new(pose, semi_axes, fixed)
+                    .map(Obstacle::from)
+                    .map_err(in_obstacle)
+            }
+            "ball" => Obstacle::ball(required_point("centre", &self.centre)?, radius()?)
+                .map_err(in_obstacle),
+            "cuboid" => {
+                let centre = required_point("centre", &self.centre)?;
+                let half_extents = required_point("half_extents", &self.half_extents)?.coords;
+                let pose = Isometry::from_parts(centre.coords.into(), self.rotation(index)?);
+                Obstacle::cuboid(pose, half_extents).map_err(in_obstacle)
+            }
+            "capsule" => Obstacle::capsule(
+                required_point("start", &self.start)?,
+                required_point("end", &self.end)?,
+                radius()?,
+            )
+            .map_err(in_obstacle),
+            #[cfg(feature = "dim3")]
+            "cylinder" => Obstacle::cylinder(
+                required_point("start", &self.start)?,
+                required_point("end", &self.end)?,
+                radius()?,
+            )
+            .map_err(in_obstacle),
+            "convex_hull" => {
+                let rows = self.points.as_ref().ok_or_else(|| missing("points"))?;
+                Obstacle::convex_hull(&points(&field("points"), rows)?).map_err(in_obstacle)
+            }
+            #[cfg(feature = "dim3")]
+            "triangle_mesh" => {
+                let rows = self.vertices.as_ref().ok_or_else(|| missing("vertices"))?;
+                let vertices = points(&field("vertices"), rows)?;
+                let triangles = self.triangles.clone().ok_or_else(|| missing("triangles"))?;
+                Obstacle::triangle_mesh(vertices, triangles).map_err(in_obstacle)
+            }
+            _ => Err(file_error(format!(
+                "`{}`: a {shape} exists only in 3D scenes",
+                field("shape")
+            ))),
+        }
     }
 
     #[cfg(feature = "dim2")]
-    fn build(
-        &self,
-        index: usize,
-        centre: Point,
-        semi_axes: Vector,
-        exponents: Exponents,
-    ) -> Result<Superquadric, Error> {
+    fn rotation(&self, index: usize) -> Result<crate::math::Rotation, Error> {
         for (name, given) in [
             ("quaternion", self.quaternion.is_some()),
             ("euler", self.euler.is_some()),
@@ -274,30 +424,24 @@ impl ObstacleSpec {
                 )));
             }
         }
-        Superquadric::superellipse(
-            centre,
-            self.angle.unwrap_or(0.0),
-            [semi_axes.x, semi_axes.y],
-            exponents[0],
-        )
-        .map_err(|e| in_field(&format!("obstacles[{index}]"), e))
+        let angle = self.angle.unwrap_or(0.0);
+        if !angle.is_finite() {
+            return Err(file_error(format!(
+                "`obstacles[{index}].angle`: {angle} is not a finite number"
+            )));
+        }
+        Ok(crate::math::Rotation::new(angle))
     }
 
     #[cfg(feature = "dim3")]
-    fn build(
-        &self,
-        index: usize,
-        centre: Point,
-        semi_axes: Vector,
-        exponents: Exponents,
-    ) -> Result<Superquadric, Error> {
+    fn rotation(&self, index: usize) -> Result<crate::math::Rotation, Error> {
         use crate::math::Rotation;
         if self.angle.is_some() {
             return Err(file_error(format!(
                 "`obstacles[{index}].angle`: a 2D rotation in a 3D scene; use `quaternion` [w, x, y, z] or `euler` [roll, pitch, yaw]"
             )));
         }
-        let rotation = match (self.quaternion, self.euler) {
+        Ok(match (self.quaternion, self.euler) {
             (Some(_), Some(_)) => {
                 return Err(file_error(format!(
                     "`obstacles[{index}]`: give `quaternion` or `euler`, not both"
@@ -322,14 +466,7 @@ impl ObstacleSpec {
                 Rotation::from_euler_angles(roll, pitch, yaw)
             }
             (None, None) => Rotation::identity(),
-        };
-        Superquadric::superellipsoid(
-            centre,
-            rotation,
-            [semi_axes.x, semi_axes.y, semi_axes.z],
-            [exponents[0], exponents[1]],
-        )
-        .map_err(|e| in_field(&format!("obstacles[{index}]"), e))
+        })
     }
 }
 
@@ -502,6 +639,96 @@ mod tests {
         let again = SceneFile::from_json(&file.to_json()).unwrap();
         assert_eq!(again, file);
         assert_eq!(scene_file_dim(GOOD).unwrap(), DIM);
+    }
+
+    #[cfg(feature = "dim2")]
+    const SHAPES: &str = r#"[
+        {"shape": "ball", "centre": [3, 3], "radius": 0.5},
+        {"shape": "cuboid", "centre": [6, 3], "half_extents": [0.5, 0.2], "angle": 0.3},
+        {"shape": "capsule", "start": [9, 3], "end": [10, 4], "radius": 0.2},
+        {"shape": "convex_hull", "points": [[12, 3], [13, 3], [12, 4]]}]"#;
+    #[cfg(feature = "dim3")]
+    const SHAPES: &str = r#"[
+        {"shape": "ball", "centre": [3, 3, 0], "radius": 0.5},
+        {"shape": "cuboid", "centre": [6, 3, 0], "half_extents": [0.5, 0.2, 0.3], "euler": [0.3, 0, 0]},
+        {"shape": "capsule", "start": [9, 3, 0], "end": [10, 4, 0], "radius": 0.2},
+        {"shape": "cylinder", "start": [9, 6, 0], "end": [10, 6, 0], "radius": 0.2},
+        {"shape": "convex_hull", "points": [[12, 3, 0], [13, 3, 0], [12, 4, 0], [12, 3, 1]]},
+        {"shape": "triangle_mesh", "vertices": [[12, 6, 0], [13, 6, 0], [12, 7, 0], [12, 6, 1]],
+         "triangles": [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]}]"#;
+
+    #[test]
+    fn every_shape_loads_and_round_trips() {
+        #[cfg(feature = "dim2")]
+        let rest = r#""chain": {"points": [[0, 0], [-1, 0]]}, "path": {"points": [[0.1, 0]]}"#;
+        #[cfg(feature = "dim3")]
+        let rest =
+            r#""chain": {"points": [[0, 0, 0], [-1, 0, 0]]}, "path": {"points": [[0.1, 0, 0]]}"#;
+        let text = format!(r#"{{"dim": {DIM}, "obstacles": {SHAPES}, {rest}}}"#);
+        let file = SceneFile::from_json(&text).unwrap();
+        let loaded = file.load().unwrap();
+        let kinds: Vec<&str> = loaded
+            .scene
+            .obstacles()
+            .iter()
+            .map(|o| o.kind().name())
+            .collect();
+        #[cfg(feature = "dim2")]
+        assert_eq!(kinds, ["ball", "cuboid", "capsule", "convex_polytope"]);
+        #[cfg(feature = "dim3")]
+        assert_eq!(
+            kinds,
+            [
+                "ball",
+                "cuboid",
+                "capsule",
+                "cylinder",
+                "convex_polytope",
+                "triangle_mesh"
+            ]
+        );
+        let again = SceneFile::from_json(&file.to_json()).unwrap();
+        assert_eq!(again, file);
+        assert_eq!(
+            again.load().unwrap().scene.obstacles(),
+            loaded.scene.obstacles()
+        );
+        let cases = [
+            (
+                text.replace("\"radius\": 0.5", "\"radius\": -0.5"),
+                "obstacles[0]",
+            ),
+            (
+                text.replace("\"radius\": 0.5", "\"semi_axes\": [1, 1]"),
+                "semi_axes",
+            ),
+            (
+                text.replace("\"shape\": \"ball\"", "\"shape\": \"blob\""),
+                "blob",
+            ),
+            (
+                text.replace("\"half_extents\"", "\"half_extent\""),
+                "half_extent",
+            ),
+            (
+                text.replace("\"start\": [9, 3", "\"begin\": [9, 3"),
+                "begin",
+            ),
+            (
+                text.replace("\"radius\": 0.2}", "\"radius\": 0.2, \"centre\": [1, 1]}"),
+                "centre",
+            ),
+        ];
+        for (text, needle) in cases {
+            let message = parse_scene_file(&text).unwrap_err().to_string();
+            assert!(message.contains(needle), "{message:?} should name {needle}");
+        }
+        #[cfg(feature = "dim2")]
+        {
+            let cylinder = text.replace("\"shape\": \"capsule\"", "\"shape\": \"cylinder\"");
+            let message = parse_scene_file(&cylinder).unwrap_err().to_string();
+            assert!(message.contains("only in 3D"), "{message}");
+        }
     }
 
     #[test]

@@ -1,5 +1,6 @@
 //! Exact Euclidean distance between a segment (a link of the body) and an obstacle, by parry's
-//! GJK on the obstacle's support map ([`Superquadric`] implements parry's `SupportMap`).
+//! GJK on the obstacle's support map ([`Obstacle`] implements parry's `SupportMap`; a mesh is
+//! taken facet by facet).
 //!
 //! GJK stops at a relative accuracy of about 5e-8; the distance handed back is instead a
 //! *certified lower bound*: for the unit normal `n` GJK ends with, the gap between the segment
@@ -8,9 +9,11 @@
 //! a segment reported at distance `>= r` really is.
 
 use crate::math::parry::query::gjk::{self, CSOPoint, GJKResult, VoronoiSimplex};
-use crate::math::parry::shape::Segment;
+use crate::math::parry::shape::{Segment, SupportMap};
+#[cfg(feature = "dim3")]
+use crate::math::Aabb;
 use crate::math::{Isometry, Point, Real, Vector};
-use crate::superquadric::Superquadric;
+use crate::obstacle::Obstacle;
 
 /// The distance between a segment and an obstacle, as [`segment_distance`] finds it.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -36,8 +39,8 @@ impl SegmentDistance {
     /// intersecting).
     ///
     /// ```
-    /// # use hypersnake2d::{segment_distance, Point, SegmentDistance, Superquadric};
-    /// let disc = Superquadric::superellipse(Point::origin(), 0.0, [1.0, 1.0], 1.0).unwrap();
+    /// # use hypersnake2d::{segment_distance, Obstacle, Point, SegmentDistance};
+    /// let disc = Obstacle::ball(Point::origin(), 1.0).unwrap();
     /// let far = segment_distance(&disc, &Point::new(5.0, -1.0), &Point::new(5.0, 1.0), 1.0);
     /// assert_eq!(far, SegmentDistance::Beyond);
     /// assert_eq!(far.distance(), f64::INFINITY);
@@ -56,8 +59,8 @@ impl SegmentDistance {
 /// get it). A segment of zero length is a point.
 ///
 /// ```
-/// # use hypersnake2d::{segment_distance, Point, SegmentDistance, Superquadric};
-/// let disc = Superquadric::superellipse(Point::origin(), 0.0, [1.0, 1.0], 1.0).unwrap();
+/// # use hypersnake2d::{segment_distance, Obstacle, Point, SegmentDistance, Superquadric};
+/// let disc: Obstacle = Superquadric::superellipse(Point::origin(), 0.0, [1.0, 1.0], 1.0).unwrap().into();
 /// // A segment passing 2 above the centre of the unit disc: distance 1, closest at its middle.
 /// let found = segment_distance(&disc, &Point::new(-3.0, 2.0), &Point::new(3.0, 2.0), f64::INFINITY);
 /// let SegmentDistance::Apart { distance, witness, .. } = found else { panic!() };
@@ -67,7 +70,7 @@ impl SegmentDistance {
 /// assert_eq!(through, SegmentDistance::Intersecting);
 /// ```
 pub fn segment_distance(
-    obstacle: &Superquadric,
+    obstacle: &Obstacle,
     start: &Point,
     end: &Point,
     max_distance: Real,
@@ -76,25 +79,93 @@ pub fn segment_distance(
     let pose = obstacle.pose();
     let local_start = pose.inverse_transform_point(start);
     let local_end = pose.inverse_transform_point(end);
-    let segment = Segment::new(local_start, local_end);
+    #[cfg(feature = "dim3")]
+    if !obstacle.is_convex() {
+        return mesh_segment_distance(obstacle, &local_start, &local_end, max_distance);
+    }
+    let found = gjk_segment_distance(
+        obstacle,
+        |normal| obstacle.local_support_value(normal),
+        &local_start,
+        &local_end,
+        max_distance,
+    );
+    to_world(found, pose)
+}
+
+fn to_world(found: SegmentDistance, pose: &Isometry) -> SegmentDistance {
+    match found {
+        SegmentDistance::Apart {
+            distance,
+            normal,
+            witness,
+        } => SegmentDistance::Apart {
+            distance,
+            normal: pose.rotation * normal,
+            witness,
+        },
+        other => other,
+    }
+}
+
+/// A closed mesh as a solid: the segment keeps out of it when it keeps out of every facet (a
+/// triangle: convex, so GJK's certified bound holds for each) and does not lie wholly inside.
+#[cfg(feature = "dim3")]
+fn mesh_segment_distance(
+    obstacle: &Obstacle,
+    local_start: &Point,
+    local_end: &Point,
+    max_distance: Real,
+) -> SegmentDistance {
+    use crate::math::parry::bounding_volume::BoundingVolume;
+    let query = Aabb::new(local_start.inf(local_end), local_start.sup(local_end))
+        .loosened(max_distance.min(1e300));
+    let mut nearest = SegmentDistance::Beyond;
+    if let Some(triangles) = obstacle.mesh_triangles_near(&query) {
+        for triangle in triangles {
+            let support = |normal: &Vector| {
+                [triangle.a, triangle.b, triangle.c]
+                    .iter()
+                    .map(|vertex| normal.dot(&vertex.coords))
+                    .fold(Real::NEG_INFINITY, Real::max)
+            };
+            let found =
+                gjk_segment_distance(&triangle, support, local_start, local_end, max_distance);
+            if found == SegmentDistance::Intersecting {
+                return found;
+            }
+            if found.distance() < nearest.distance() {
+                nearest = found;
+            }
+        }
+    }
+    // No facet is met: the segment is wholly inside or wholly outside; its start decides.
+    if obstacle.contains(&(obstacle.pose() * local_start)) {
+        return SegmentDistance::Intersecting;
+    }
+    to_world(nearest, obstacle.pose())
+}
+
+/// GJK between a convex shape (in its own frame) and a segment in that frame, with the
+/// distance replaced by the certified bound `min(n . start, n . end) - h(n)` (module docs);
+/// the normal is in the shape's frame.
+fn gjk_segment_distance<S: SupportMap>(
+    shape: &S,
+    support_value: impl Fn(&Vector) -> Real,
+    local_start: &Point,
+    local_end: &Point,
+    max_distance: Real,
+) -> SegmentDistance {
+    let segment = Segment::new(*local_start, *local_end);
     let identity = Isometry::identity();
-    let middle = nalgebra::center(&local_start, &local_end);
+    let middle = nalgebra::center(local_start, local_end);
     let initial = nalgebra::Unit::try_new(middle.coords, 1e-300).unwrap_or_else(Vector::x_axis);
     let mut simplex = VoronoiSimplex::new();
-    simplex.reset(CSOPoint::from_shapes(
-        &identity, obstacle, &segment, &initial,
-    ));
-    match gjk::closest_points(
-        &identity,
-        obstacle,
-        &segment,
-        max_distance,
-        true,
-        &mut simplex,
-    ) {
+    simplex.reset(CSOPoint::from_shapes(&identity, shape, &segment, &initial));
+    match gjk::closest_points(&identity, shape, &segment, max_distance, true, &mut simplex) {
         GJKResult::ClosestPoints(_, on_segment, normal) => {
             let normal = normal.into_inner();
-            let (support, _) = obstacle.local_support(&normal);
+            let support = support_value(&normal);
             let distance = normal
                 .dot(&local_start.coords)
                 .min(normal.dot(&local_end.coords))
@@ -115,7 +186,7 @@ pub fn segment_distance(
             }
             SegmentDistance::Apart {
                 distance,
-                normal: pose.rotation * normal,
+                normal,
                 witness,
             }
         }
@@ -130,19 +201,22 @@ pub fn segment_distance(
 /// intersecting.
 ///
 /// ```
-/// # use hypersnake2d::{segment_meets, Point, Superquadric};
-/// let disc = Superquadric::superellipse(Point::origin(), 0.0, [1.0, 1.0], 1.0).unwrap();
+/// # use hypersnake2d::{segment_meets, Obstacle, Point};
+/// let disc = Obstacle::ball(Point::origin(), 1.0).unwrap();
 /// assert!(segment_meets(&disc, &Point::new(-2.0, 0.999), &Point::new(2.0, 0.999)));
 /// assert!(!segment_meets(&disc, &Point::new(-2.0, 1.0 + 1e-9), &Point::new(2.0, 1.0 + 1e-9)));
 /// ```
-pub fn segment_meets(obstacle: &Superquadric, start: &Point, end: &Point) -> bool {
+pub fn segment_meets(obstacle: &Obstacle, start: &Point, end: &Point) -> bool {
+    if !obstacle.is_convex() {
+        return segment_distance(obstacle, start, end, 0.0) == SegmentDistance::Intersecting;
+    }
     smallest_gauge_on_segment(obstacle, start, end).0 < 1.0
 }
 
 /// The smallest gauge along the segment and where it is (0 at `start`, 1 at `end`): golden
 /// section on the convex gauge, to 1e-13 of the segment, stopping early once below 1.
 pub(crate) fn smallest_gauge_on_segment(
-    obstacle: &Superquadric,
+    obstacle: &Obstacle,
     start: &Point,
     end: &Point,
 ) -> (Real, Real) {
