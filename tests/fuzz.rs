@@ -4,8 +4,8 @@
 //! every rejection a typed `Error` naming what is wrong, and (at sane scales) the geometry of
 //! every answer: link lengths held, every joint clear, a chain left as it was by a failed step.
 //!
-//! Inputs that reach known gaps (a 3D step with every direction blocked, norms that overflow
-//! past ~1e154) are kept out, each where it is filtered, until the core handles them.
+//! A 3D step with every direction blocked (once a panic) is fuzzed like any other; norms that
+//! overflow past ~1e154 must give a typed error naming the field.
 //!
 //! Cases per target: `HYPERSNAKE_FUZZ_CASES` (default `DEFAULT_CASES`, `DEFAULT_CHAIN_CASES`
 //! for the chain targets: 18,600 cases in 6.4 s in release on the 2-core CI machine); seed
@@ -206,16 +206,6 @@ macro_rules! fuzz_dimension {
                     .fold(f64::INFINITY, f64::min)
             }
 
-            /// Whether fewer than 5% of the directions from `anchor` are clear.
-            fn mostly_blocked(obstacles: &[Superquadric], anchor: &Point, length: f64) -> bool {
-                let samples = 4000;
-                let clear = unit_directions(DIM, samples)
-                    .iter()
-                    .filter(|u| min_gauge(obstacles, &(anchor + Vector::from_column_slice(u) * length)) >= 1.0)
-                    .count();
-                clear * 20 < samples
-            }
-
             /// A head displacement: none, tiny, ordinary, or a big jump.
             fn displacement() -> impl Strategy<Value = Vec<f64>> {
                 let scale = prop_oneof![
@@ -304,17 +294,9 @@ macro_rules! fuzz_dimension {
                     // is rejected as zero: documented as "non-zero", so this is a known
                     // rough edge, not accepted as valid here.
                     let previous_norm = Vector::from_column_slice(&previous).norm();
-                    let valid = finite(&anchor) && finite(&old) && finite(&previous)
-                        && length > 0.0 && length.is_finite() && previous_norm > 0.0;
                     let overflows = !((point(&old) - point(&anchor)).norm().is_finite() && previous_norm.is_finite());
-                    if DIM == 3 && valid && (overflows || mostly_blocked(&obstacles, &point(&anchor), length)) {
-                        // Two 3D panics (reported with reproductions) stay out of the suite
-                        // until they are fixed: the direction search indexes past its sample
-                        // array when it finds nothing clear, and an overflowing |q - a| or
-                        // |previous| (beyond ~1e154) leaves a zero start direction whose
-                        // refinement indexes obstacle u32::MAX.
-                        return Ok(());
-                    }
+                    let valid = finite(&anchor) && finite(&old) && finite(&previous)
+                        && length > 0.0 && length.is_finite() && previous_norm > 0.0 && !overflows;
                     let result = solver.solve(
                         &scene, &point(&anchor), &point(&old), length, &Vector::from_column_slice(&previous));
                     let outcome = match result {
@@ -328,7 +310,9 @@ macro_rules! fuzz_dimension {
                                     _ => false,
                                 },
                                 Error::InvalidLinkLength { value, .. } => !(*value > 0.0 && value.is_finite()),
-                                Error::InvalidSize { field, .. } => *field == "previous_direction",
+                                Error::InvalidSize { field, .. } => {
+                                    *field == "previous_direction" || (*field == "old_position" && overflows)
+                                }
                                 _ => false,
                             };
                             prop_assert!(typed, "wrong error for the input: {error}");

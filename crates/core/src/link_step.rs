@@ -881,6 +881,21 @@ fn check_step_input(
             reason: String::from("must be non-zero"),
         });
     }
+    // Beyond ~1e154 a squared norm overflows: say so rather than solve with an infinity.
+    if !previous_direction.norm().is_finite() {
+        return Err(Error::InvalidSize {
+            field: "previous_direction",
+            reason: String::from("is so long (beyond ~1e154) that its norm overflows"),
+        });
+    }
+    if !(old_position - anchor).norm().is_finite() {
+        return Err(Error::InvalidSize {
+            field: "old_position",
+            reason: String::from(
+                "lies so far from the anchor (beyond ~1e154) that their distance overflows",
+            ),
+        });
+    }
     Ok(())
 }
 

@@ -365,6 +365,13 @@ impl Obstacle {
     }
 
     /// Which shape this is.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Obstacle, ObstacleKind, Point};
+    /// let rod = Obstacle::capsule(Point::origin(), Point::new(1.0, 0.0), 0.1).unwrap();
+    /// assert_eq!(rod.kind(), ObstacleKind::Capsule);
+    /// assert!(rod.is_convex());
+    /// ```
     pub fn kind(&self) -> ObstacleKind {
         match &self.shape {
             Shape::Superquadric(_) => ObstacleKind::Superquadric,
@@ -418,6 +425,13 @@ impl Obstacle {
     /// A length `r` such that `1 / r` bounds the gauge's gradient: for a convex shape the
     /// radius of a ball about the centre that lies inside; for a mesh the half-thickness of
     /// its thinnest wall, as ray casts inward from every vertex and facet centre find it.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Isometry, Obstacle, Vector};
+    /// let plank = Obstacle::cuboid(Isometry::identity(), Vector::new(2.0, 0.25)).unwrap();
+    /// assert_eq!(plank.inradius(), 0.25);
+    /// assert_eq!(plank.aabb().maxs.x, 2.0);
+    /// ```
     pub fn inradius(&self) -> Real {
         self.inradius
     }
@@ -481,10 +495,10 @@ impl Obstacle {
         (gauge, self.rotation_matrix * local_gradient)
     }
 
-    /// A bound on the gauge of a displacement: `g(c + d) - 1 + ...`, precisely, for convex
-    /// shapes the larger of the gauges of `c + direction` and `c - direction`, so that
-    /// `g(x + d) <= g(x) + gauge_of_direction(d)` whichever way `d` points. Infinite for a
-    /// mesh (no such bound).
+    /// A bound on how much a displacement can raise the gauge: for a convex shape the larger
+    /// of the gauges of `c + direction` and `c - direction` (the shape's norm of `direction`
+    /// when it is symmetric), so that `g(x + d) <= g(x) + gauge_of_direction(d)` whichever way
+    /// `d` points. Infinite for a mesh, which has no such bound.
     ///
     /// ```
     /// # use hypersnake2d::{Obstacle, Point, Vector};
@@ -606,22 +620,11 @@ impl Obstacle {
         }
     }
 
-    /// The parts GJK sees: for a convex shape itself, for a mesh each of its triangles (in the
-    /// obstacle's frame) whose box meets `query` (also in the obstacle's frame).
+    /// The mesh, in the obstacle's frame, if this obstacle is one.
     #[cfg(feature = "dim3")]
-    pub(crate) fn mesh_triangles_near<'a>(
-        &'a self,
-        query: &'a Aabb,
-    ) -> Option<impl Iterator<Item = crate::math::parry::shape::Triangle> + 'a> {
+    pub(crate) fn as_mesh(&self) -> Option<&TriMesh> {
         match &self.shape {
-            Shape::Mesh(mesh) => {
-                let mesh = &mesh.mesh;
-                Some(
-                    mesh.bvh()
-                        .intersect_aabb(query)
-                        .map(move |index| mesh.triangle(index)),
-                )
-            }
+            Shape::Mesh(mesh) => Some(&mesh.mesh),
             _ => None,
         }
     }

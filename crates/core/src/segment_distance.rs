@@ -110,6 +110,8 @@ fn to_world(found: SegmentDistance, pose: &Isometry) -> SegmentDistance {
 
 /// A closed mesh as a solid: the segment keeps out of it when it keeps out of every facet (a
 /// triangle: convex, so GJK's certified bound holds for each) and does not lie wholly inside.
+/// parry's distance to the whole mesh (a best-first walk of its BVH) first bounds which
+/// facets can be nearest.
 #[cfg(feature = "dim3")]
 fn mesh_segment_distance(
     obstacle: &Obstacle,
@@ -118,29 +120,44 @@ fn mesh_segment_distance(
     max_distance: Real,
 ) -> SegmentDistance {
     use crate::math::parry::bounding_volume::BoundingVolume;
-    let query = Aabb::new(local_start.inf(local_end), local_start.sup(local_end))
-        .loosened(max_distance.min(1e300));
+    use crate::math::parry::query;
+    let Some(mesh) = obstacle.as_mesh() else {
+        return SegmentDistance::Beyond;
+    };
+    let inside = || obstacle.contains(&(obstacle.pose() * local_start));
+    let segment = Segment::new(*local_start, *local_end);
+    let identity = Isometry::identity();
+    let surface = query::distance(&identity, &segment, &identity, mesh).unwrap_or(Real::INFINITY);
+    // GJK's relative accuracy is ~5e-8: the slack keeps every facet that could be nearest.
+    let reach = (surface * (1.0 + 1e-6) + 1e-12 * obstacle.inradius()).min(max_distance.min(1e300));
+    if surface > max_distance {
+        return if inside() {
+            SegmentDistance::Intersecting
+        } else {
+            SegmentDistance::Beyond
+        };
+    }
+    let query_box =
+        Aabb::new(local_start.inf(local_end), local_start.sup(local_end)).loosened(reach);
     let mut nearest = SegmentDistance::Beyond;
-    if let Some(triangles) = obstacle.mesh_triangles_near(&query) {
-        for triangle in triangles {
-            let support = |normal: &Vector| {
-                [triangle.a, triangle.b, triangle.c]
-                    .iter()
-                    .map(|vertex| normal.dot(&vertex.coords))
-                    .fold(Real::NEG_INFINITY, Real::max)
-            };
-            let found =
-                gjk_segment_distance(&triangle, support, local_start, local_end, max_distance);
-            if found == SegmentDistance::Intersecting {
-                return found;
-            }
-            if found.distance() < nearest.distance() {
-                nearest = found;
-            }
+    for index in mesh.bvh().intersect_aabb(&query_box) {
+        let triangle = mesh.triangle(index);
+        let support = |normal: &Vector| {
+            [triangle.a, triangle.b, triangle.c]
+                .iter()
+                .map(|vertex| normal.dot(&vertex.coords))
+                .fold(Real::NEG_INFINITY, Real::max)
+        };
+        let found = gjk_segment_distance(&triangle, support, local_start, local_end, max_distance);
+        if found == SegmentDistance::Intersecting {
+            return found;
+        }
+        if found.distance() < nearest.distance() {
+            nearest = found;
         }
     }
     // No facet is met: the segment is wholly inside or wholly outside; its start decides.
-    if obstacle.contains(&(obstacle.pose() * local_start)) {
+    if inside() {
         return SegmentDistance::Intersecting;
     }
     to_world(nearest, obstacle.pose())
