@@ -2,8 +2,9 @@
 
 A body is a chain of joints ``p_0`` (the head) ... ``p_n`` joined by rigid links. The head
 follows a prescribed path; at every step each follower point moves to the point of its
-sphere of reach nearest its old position that is clear of every obstacle (superellipses in
-2D, superellipsoids in 3D), after Menon & Ghosal, *Obstacle avoidance for hyper-redundant
+sphere of reach nearest its old position that is clear of every obstacle (the paper's
+superellipses and superellipsoids, and balls, boxes, capsules, cylinders, convex polytopes
+and closed triangle meshes), after Menon & Ghosal, *Obstacle avoidance for hyper-redundant
 snake robots and one dimensional flexible bodies using optimization*. The work is done in
 Rust (``hypersnake._core``); this package re-exports it and adds pictures and a command line.
 
@@ -17,7 +18,12 @@ Rust (``hypersnake._core``); this package re-exports it and adds pictures and a 
 """
 
 from ._core import (
+    Ball,
+    Capsule,
     Chain,
+    ConvexPolytope,
+    Cuboid,
+    Cylinder,
     FixedBaseChain,
     HeadInsideObstacleError,
     HypersnakeError,
@@ -25,6 +31,7 @@ from ._core import (
     InvalidInputError,
     JointAngles,
     LinkStepSettings,
+    Obstacle,
     ReachReport,
     Scene,
     SolverError,
@@ -32,6 +39,7 @@ from ._core import (
     Superellipse,
     Superellipsoid,
     Trajectory,
+    TriangleMesh,
     __version__,
     load_scene_file,
     paper_experiment_2d,
@@ -47,7 +55,12 @@ from .metrics import FiguresOfMerit, figures_of_merit, segment_clipping
 from .plotting import animate, plot_reach, plot_snapshots
 
 __all__ = [
+    "Ball",
+    "Capsule",
     "Chain",
+    "ConvexPolytope",
+    "Cuboid",
+    "Cylinder",
     "FiguresOfMerit",
     "FixedBaseChain",
     "HeadInsideObstacleError",
@@ -56,6 +69,7 @@ __all__ = [
     "InvalidInputError",
     "JointAngles",
     "LinkStepSettings",
+    "Obstacle",
     "ReachReport",
     "Scene",
     "SolverError",
@@ -63,6 +77,7 @@ __all__ = [
     "Superellipse",
     "Superellipsoid",
     "Trajectory",
+    "TriangleMesh",
     "__version__",
     "animate",
     "figures_of_merit",

@@ -1,7 +1,10 @@
 """Pictures of a simulation, in the style of the paper's figures (matplotlib, Agg).
 
 - :func:`plot_snapshots`: 2D (Fig. 3-4): the obstacles filled, the head path, and the body at
-  chosen steps in a colour sequence; 3D (Fig. 5-6): the superellipsoid surfaces and the bodies.
+  chosen steps in a colour sequence; 3D (Fig. 5-6): the obstacles' surfaces and the bodies.
+- :func:`obstacle_outline` (2D) and :func:`obstacle_surface` (3D): the points every obstacle
+  shape is drawn from (superquadrics parametric, balls, capsules and cylinders as surfaces of
+  revolution, boxes, convex polytopes and meshes as polygons / triangles).
 - :func:`animate`: the whole motion as a GIF (Pillow).
 - :func:`plot_reach`: a fixed-base arm (:class:`FixedBaseChain`) at its poses for a sequence
   of targets, with the base and the targets marked.
@@ -26,10 +29,24 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from numpy.typing import ArrayLike, NDArray
 
-from ._core import Scene, Superellipse, Superellipsoid, Trajectory
+from ._core import (
+    Ball,
+    Capsule,
+    ConvexPolytope,
+    Cuboid,
+    Cylinder,
+    Obstacle,
+    Scene,
+    Superellipse,
+    Superellipsoid,
+    Trajectory,
+    TriangleMesh,
+)
 
 __all__ = [
     "animate",
+    "obstacle_outline",
+    "obstacle_surface",
     "plot_reach",
     "plot_snapshots",
     "snapshot_steps",
@@ -102,23 +119,197 @@ def _colours(count: int) -> list[Any]:
     return [cmap(x) for x in np.linspace(0.0, 0.9, max(count, 1))]
 
 
+def _hull_2d(points: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The convex hull of 2D points, counter-clockwise (Andrew's monotone chain)."""
+    unique = np.unique(np.asarray(points, dtype=np.float64), axis=0)
+    if len(unique) < 3:
+        return unique
+
+    def half(ordered: NDArray[np.float64]) -> list[NDArray[np.float64]]:
+        chain: list[NDArray[np.float64]] = []
+        for p in ordered:
+            while len(chain) >= 2:
+                a, b = chain[-2], chain[-1]
+                if (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]) > 0:
+                    break
+                chain.pop()
+            chain.append(p)
+        return chain
+
+    lower = half(unique)
+    upper = half(unique[::-1])
+    return np.array(lower[:-1] + upper[:-1])
+
+
+def _hull_3d(points: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """The convex hull of 3D points as (vertices, outward triangles): each plane through three
+    points with every point on one side is a facet, whose points are fanned in angular order.
+    Cubic in the number of points: for the few points of a drawn polytope."""
+    pts = np.unique(np.asarray(points, dtype=np.float64), axis=0)
+    n = len(pts)
+    centre = pts.mean(axis=0)
+    scale = float(np.max(np.abs(pts - centre))) or 1.0
+    tol = 1e-9 * scale
+    planes: list[tuple[NDArray[np.float64], float]] = []
+    triangles: list[list[int]] = []
+    for i in range(n):
+        for j in range(i + 1, n):
+            for k in range(j + 1, n):
+                normal = np.cross(pts[j] - pts[i], pts[k] - pts[i])
+                length = float(np.linalg.norm(normal))
+                if length <= 1e-12 * scale * scale:
+                    continue
+                normal = normal / length
+                offset = float(normal @ pts[i])
+                side = pts @ normal - offset
+                if np.all(side <= tol):
+                    pass
+                elif np.all(side >= -tol):
+                    normal, offset, side = -normal, -offset, -side
+                else:
+                    continue
+                if any(abs(offset - o) <= tol and float(normal @ m) > 1 - 1e-9 for m, o in planes):
+                    continue
+                planes.append((normal, offset))
+                on = np.flatnonzero(np.abs(side) <= tol)
+                face = pts[on]
+                middle = face.mean(axis=0)
+                u = face[0] - middle
+                u = u / np.linalg.norm(u)
+                v = np.cross(normal, u)
+                order = on[np.argsort(np.arctan2((face - middle) @ v, (face - middle) @ u))]
+                for a, b in zip(order[1:-1], order[2:]):
+                    triangles.append([int(order[0]), int(a), int(b)])
+    return pts, np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
+
+
+def obstacle_outline(obstacle: Obstacle, samples: int = 256) -> NDArray[np.float64]:
+    """The boundary of a 2D obstacle as a closed polygon's vertices, shape (m, 2): a
+    superellipse from its parametric form, a disc or a capsule (stadium) sampled by angle, a
+    rectangle's corners, a polygon's hull; any other convex shape from its surface points
+    over ``samples`` directions.
+
+    >>> import hypersnake as hs
+    >>> outline = obstacle_outline(hs.Capsule([0, 0], [2, 0], 0.5), 64)
+    >>> bool(np.allclose(hs.Capsule([0, 0], [2, 0], 0.5).gauge(outline), 1))
+    True
+    >>> obstacle_outline(hs.Cuboid([0, 0], [2.0, 1.0])).tolist()
+    [[-2.0, -1.0], [2.0, -1.0], [2.0, 1.0], [-2.0, 1.0]]
+    """
+    if obstacle.dim != 2:
+        raise ValueError(f"obstacle: expected a 2D obstacle, got a {obstacle.dim}D one")
+    if isinstance(obstacle, Superellipse):
+        return superellipse_boundary(obstacle, samples)
+    if isinstance(obstacle, Cuboid):
+        return obstacle.corners
+    if isinstance(obstacle, ConvexPolytope):
+        return _hull_2d(obstacle.points)
+    if isinstance(obstacle, Capsule):
+        axis = obstacle.end - obstacle.start
+        angle = float(np.arctan2(axis[1], axis[0])) if np.any(axis) else 0.0
+        half = max(samples // 2, 4)
+        t = np.linspace(-np.pi / 2, np.pi / 2, half)
+        arc = np.stack([np.cos(t), np.sin(t)], axis=1) * obstacle.radius
+        turn = np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
+        return np.concatenate([obstacle.end + arc @ turn.T, obstacle.start - arc @ turn.T])
+    t = np.linspace(0.0, 2.0 * np.pi, samples, endpoint=False)
+    return obstacle.surface_points(np.stack([np.cos(t), np.sin(t)], axis=1))
+
+
+def _revolution(
+    start: NDArray[np.float64], end: NDArray[np.float64], profile: NDArray[np.float64], samples: int
+) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
+    """Grids of the surface swept by ``profile`` (rows ``(height along the axis, radius)``,
+    heights from ``start``) turned about the axis from ``start`` to ``end``."""
+    axis = end - start
+    length = float(np.linalg.norm(axis))
+    w = axis / length if length > 0 else np.array([0.0, 0.0, 1.0])
+    helper = np.array([1.0, 0.0, 0.0]) if abs(w[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
+    u = np.cross(w, helper)
+    u /= np.linalg.norm(u)
+    v = np.cross(w, u)
+    phi = np.linspace(0.0, 2.0 * np.pi, 2 * samples)[None, :, None]
+    height = profile[:, 0][:, None, None]
+    radius = profile[:, 1][:, None, None]
+    world = start + height * w + radius * (np.cos(phi) * u + np.sin(phi) * v)
+    return world[..., 0], world[..., 1], world[..., 2]
+
+
+def obstacle_surface(
+    obstacle: Obstacle, samples: int = 32
+) -> Union[
+    tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]],
+    tuple[NDArray[np.float64], NDArray[np.int64]],
+]:
+    """What a 3D obstacle is drawn from: grids ``(X, Y, Z)`` (for ``plot_surface``) of a
+    superellipsoid, ball, capsule or cylinder, or ``(vertices, triangles)`` (for
+    ``plot_trisurf`` / ``Poly3DCollection``) of a box, a convex polyhedron (its hull) or a
+    triangle mesh.
+
+    >>> import hypersnake as hs
+    >>> rod = hs.Cylinder([0, 0, 0], [0, 0, 2], 0.5)
+    >>> X, Y, Z = obstacle_surface(rod, 16)
+    >>> bool(np.allclose(rod.gauge(np.stack([X.ravel(), Y.ravel(), Z.ravel()], 1)), 1))
+    True
+    >>> vertices, triangles = obstacle_surface(hs.Cuboid([0, 0, 0], [1, 1, 1]))
+    >>> vertices.shape, triangles.shape
+    ((8, 3), (12, 3))
+    """
+    if obstacle.dim != 3:
+        raise ValueError(f"obstacle: expected a 3D obstacle, got a {obstacle.dim}D one")
+    if isinstance(obstacle, Superellipsoid):
+        return superellipsoid_surface(obstacle, samples)
+    if isinstance(obstacle, TriangleMesh):
+        return obstacle.vertices, obstacle.triangles
+    if isinstance(obstacle, Cuboid):
+        return _hull_3d(obstacle.corners)
+    if isinstance(obstacle, ConvexPolytope):
+        return _hull_3d(obstacle.points)
+    if isinstance(obstacle, (Capsule, Cylinder, Ball)):
+        if isinstance(obstacle, Ball):
+            start = end = obstacle.centre
+        else:
+            start, end = obstacle.start, obstacle.end
+        r = obstacle.radius
+        length = float(np.linalg.norm(end - start))
+        if isinstance(obstacle, Cylinder):
+            profile = np.array([[0.0, 0.0], [0.0, r], [length, r], [length, 0.0]])
+        else:
+            t = np.linspace(-np.pi / 2, 0.0, max(samples // 2, 3))
+            cap = np.stack([r * np.sin(t), r * np.cos(t)], axis=1)
+            profile = np.concatenate([cap, (cap * [-1.0, 1.0])[::-1] + [length, 0.0]])
+        return _revolution(start, end, profile, samples)
+    eta = np.linspace(-np.pi / 2, np.pi / 2, samples)[:, None]
+    omega = np.linspace(-np.pi, np.pi, 2 * samples)[None, :]
+    directions = np.stack(np.broadcast_arrays(np.cos(eta) * np.cos(omega), np.cos(eta) * np.sin(omega), np.sin(eta)), axis=-1)
+    world = obstacle.surface_points(directions.reshape(-1, 3)).reshape(directions.shape)
+    return world[..., 0], world[..., 1], world[..., 2]
+
+
 def _draw_scene_2d(ax: Any, scene: Scene) -> None:
     for obstacle in scene.obstacles:
-        boundary = superellipse_boundary(obstacle)
+        boundary = obstacle_outline(obstacle)
         ax.fill(boundary[:, 0], boundary[:, 1], facecolor="0.72", edgecolor="0.35", linewidth=1.0, zorder=1)
 
 
 def _draw_scene_3d(ax: Any, scene: Scene, samples: int = 24) -> None:
     for obstacle in scene.obstacles:
-        X, Y, Z = superellipsoid_surface(obstacle, samples)
-        ax.plot_surface(X, Y, Z, color="tab:gray", alpha=0.5, linewidth=0, antialiased=True, shade=True)
+        surface = obstacle_surface(obstacle, samples)
+        if len(surface) == 3:
+            X, Y, Z = surface
+            ax.plot_surface(X, Y, Z, color="tab:gray", alpha=0.5, linewidth=0, antialiased=True, shade=True)
+        else:
+            vertices, triangles = surface
+            ax.plot_trisurf(
+                vertices[:, 0], vertices[:, 1], vertices[:, 2], triangles=triangles,
+                color="tab:gray", alpha=0.5, linewidth=0.2, edgecolor="0.4", antialiased=True, shade=True,
+            )
 
 
 def _limits(points: NDArray[np.float64], scene: Scene, margin: float = 0.05) -> NDArray[np.float64]:
     corners = [points.reshape(-1, points.shape[-1])]
     for obstacle in scene.obstacles:
-        reach = float(np.max(obstacle.semi_axes))
-        corners.append(np.stack([obstacle.centre - reach, obstacle.centre + reach]))
+        corners.append(obstacle.bounds)
     allpoints = np.concatenate(corners)
     lo, hi = allpoints.min(axis=0), allpoints.max(axis=0)
     pad = margin * float(np.max(hi - lo))
@@ -148,8 +339,8 @@ def plot_snapshots(
     """The body at chosen steps (default: 8 spread evenly), the head path and the obstacles.
 
     2D: obstacles filled grey, the head path dashed, each snapshot a polyline with its joints
-    marked, coloured in sequence (as the paper's Fig. 3-4). 3D: the superellipsoid surfaces
-    and the bodies (Fig. 5-6). ``path`` defaults to the head's positions in ``result``.
+    marked, coloured in sequence (as the paper's Fig. 3-4). 3D: the obstacles' surfaces (of
+    every shape, see :func:`obstacle_surface`) and the bodies (Fig. 5-6). ``path`` defaults to the head's positions in ``result``.
     Writes the figure to ``out`` (PNG, or any format matplotlib knows) when given; returns it.
 
     >>> import hypersnake as hs, tempfile, os

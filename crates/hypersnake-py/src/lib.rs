@@ -13,6 +13,7 @@ mod kinematics;
 mod link_step;
 mod objects;
 mod run;
+mod shapes;
 
 /// A value of the 2D crate or of the 3D crate.
 #[derive(Clone, Debug)]

@@ -8,9 +8,10 @@ use pyo3::prelude::*;
 use pyo3::types::{PyList, PyTuple};
 
 use crate::errors::{invalid, to_py_err, Failure};
+use crate::shapes::{CoreObstacle, Obstacle, Spec};
 use crate::{dim, dims, input, Dim};
 
-/// The core obstacle of either dimension.
+/// The core superquadric of either dimension.
 pub type ObstacleKind = Dim<hypersnake2d::Superquadric, hypersnake3d::Superquadric>;
 /// The core scene of either dimension.
 pub type SceneKind = Dim<hypersnake2d::Scene, hypersnake3d::Scene>;
@@ -35,13 +36,6 @@ pub fn array2<'py>(py: Python<'py>, values: Vec<f64>, cols: usize) -> Bound<'py,
     Array2::from_shape_vec((rows, cols), values)
         .expect("row-major values of a whole number of rows")
         .into_pyarray(py)
-}
-
-/// Wraps a core obstacle of the dimension in scope (`hs`) into an [`ObstacleKind`].
-macro_rules! wrap_obstacle {
-    ($o:expr) => {
-        <ObstacleKind as $crate::objects::FromCore<hs::Superquadric>>::from_core($o)
-    };
 }
 
 /// Puts a core value of either crate into its [`Dim`].
@@ -74,24 +68,6 @@ impl_from_core!(ChainKind, hypersnake2d::Chain, hypersnake3d::Chain);
 // ---------------------------------------------------------------------------------------
 // Obstacles
 
-fn obstacle_gauge<'py>(
-    obstacle: &ObstacleKind,
-    points: &Bound<'py, PyAny>,
-) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let py = points.py();
-    let (values, _) = input::matrix(points, "points", None, Some(obstacle.dim()))?;
-    let gauges: Vec<f64> = dim!(obstacle, o => values
-        .chunks_exact(hs::DIM)
-        .map(|p| o.gauge(&hs::Point::from_slice(p)))
-        .collect());
-    Ok(gauges.into_pyarray(py))
-}
-
-fn obstacle_contains(obstacle: &ObstacleKind, point: &Bound<'_, PyAny>) -> PyResult<bool> {
-    let values = input::vector(point, "point", obstacle.dim())?;
-    Ok(dim!(obstacle, o => o.contains(&hs::Point::from_slice(&values))))
-}
-
 /// The parts every obstacle is rebuilt from, bit for bit: centre, semi-axes, exponents and the
 /// raw rotation (a unit complex number `[re, im]` in 2D, a unit quaternion `[w, x, y, z]` in 3D).
 fn obstacle_state(obstacle: &ObstacleKind) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec<f64>) {
@@ -105,13 +81,18 @@ fn obstacle_state(obstacle: &ObstacleKind) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec
 
 /// A rotation's own numbers: `[re, im]` of a unit complex number, `[w, x, y, z]` of a unit
 /// quaternion.
-trait RawRotation {
+pub(crate) trait RawRotation {
     fn raw(&self) -> Vec<f64>;
+    /// The rotation of these numbers, taken as they are (no normalising).
+    fn from_raw(raw: &[f64]) -> Self;
 }
 
 impl RawRotation for hypersnake2d::Rotation {
     fn raw(&self) -> Vec<f64> {
         vec![self.re, self.im]
+    }
+    fn from_raw(raw: &[f64]) -> Self {
+        Self::new_unchecked(nalgebra::Complex::new(raw[0], raw[1]))
     }
 }
 
@@ -119,6 +100,9 @@ impl RawRotation for hypersnake3d::Rotation {
     fn raw(&self) -> Vec<f64> {
         let q = self.coords;
         vec![q[3], q[0], q[1], q[2]]
+    }
+    fn from_raw(raw: &[f64]) -> Self {
+        Self::new_unchecked(nalgebra::Quaternion::new(raw[0], raw[1], raw[2], raw[3]))
     }
 }
 
@@ -167,7 +151,7 @@ pub fn restore_obstacle(
                 [exponents[0]],
             )
             .map_err(|e| core_err(py, &e))?;
-            Ok(Py::new(py, Superellipse { inner })?.into_any())
+            Obstacle::object(py, Dim::D2(inner.into()), Arc::new(Spec::Superquadric))
         }
         (3, 3, 2, 4) => {
             use hypersnake3d as hs;
@@ -182,7 +166,7 @@ pub fn restore_obstacle(
                 [exponents[0], exponents[1]],
             )
             .map_err(|e| core_err(py, &e))?;
-            Ok(Py::new(py, Superellipsoid { inner })?.into_any())
+            Obstacle::object(py, Dim::D3(inner.into()), Arc::new(Spec::Superquadric))
         }
         _ => Err(bad()),
     }
@@ -197,7 +181,7 @@ pub fn restore_obstacle(
 /// >>> block = hs.Superellipse(centre=[3.0, 0.0], semi_axes=[1.0, 0.5], exponent=0.2, angle=0.3)
 /// >>> block.contains([3.0, 0.1]), round(float(block.gauge([[5.0, 0.0]])[0]), 3) > 1
 /// (True, True)
-#[pyclass(frozen, module = "hypersnake._core")]
+#[pyclass(extends = Obstacle, frozen, module = "hypersnake._core")]
 #[derive(Clone)]
 pub struct Superellipse {
     pub inner: hypersnake2d::Superquadric,
@@ -212,7 +196,7 @@ impl Superellipse {
         semi_axes: &Bound<'_, PyAny>,
         exponent: f64,
         angle: f64,
-    ) -> PyResult<Self> {
+    ) -> PyResult<PyClassInitializer<Self>> {
         let py = centre.py();
         let centre = input::vector(centre, "centre", 2)?;
         let semi_axes = input::vector(semi_axes, "semi_axes", 2)?;
@@ -223,19 +207,7 @@ impl Superellipse {
             exponent,
         )
         .map_err(|e| core_err(py, &e))?;
-        Ok(Self { inner })
-    }
-
-    /// 2.
-    #[getter]
-    fn dim(&self) -> usize {
-        2
-    }
-
-    /// The centre, shape (2,).
-    #[getter]
-    fn centre<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        flat(py, self.inner.centre().coords.as_slice())
+        Ok(superquadric_base(Dim::D2(inner.into())).add_subclass(Self { inner }))
     }
 
     /// The semi-axes ``[a1, a2]``, shape (2,).
@@ -254,31 +226,6 @@ impl Superellipse {
     #[getter]
     fn angle(&self) -> f64 {
         self.inner.pose().rotation.angle()
-    }
-
-    /// The rotation as a 2x2 matrix (columns: the obstacle's axes in world coordinates).
-    #[getter]
-    fn rotation_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let m = self.inner.pose().rotation.to_rotation_matrix().into_inner();
-        array2(py, vec![m[(0, 0)], m[(0, 1)], m[(1, 0)], m[(1, 1)]], 2)
-    }
-
-    /// The gauge at each of ``points`` (shape (n, 2)): < 1 inside, 1 on the boundary.
-    ///
-    /// >>> import hypersnake as hs
-    /// >>> hs.Superellipse([0, 0], [1, 1], 1.0).gauge([[3.0, 4.0]])
-    /// array([5.])
-    fn gauge<'py>(&self, points: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        obstacle_gauge(&Dim::D2(self.inner), points)
-    }
-
-    /// Whether ``point`` (shape (2,)) lies strictly inside.
-    ///
-    /// >>> import hypersnake as hs
-    /// >>> hs.Superellipse([0, 0], [1, 1], 1.0).contains([0.5, 0.0])
-    /// True
-    fn contains(&self, point: &Bound<'_, PyAny>) -> PyResult<bool> {
-        obstacle_contains(&Dim::D2(self.inner), point)
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
@@ -373,7 +320,7 @@ pub(crate) fn rotation3(value: &Bound<'_, PyAny>) -> PyResult<hypersnake3d::Rota
 /// >>> cylinder = hs.Superellipsoid([0, 0, 5], [1, 1, 3], [1.0, 0.1])
 /// >>> cylinder.contains([0.0, 0.9, 7.5])
 /// True
-#[pyclass(frozen, module = "hypersnake._core")]
+#[pyclass(extends = Obstacle, frozen, module = "hypersnake._core")]
 #[derive(Clone)]
 pub struct Superellipsoid {
     pub inner: hypersnake3d::Superquadric,
@@ -388,7 +335,7 @@ impl Superellipsoid {
         semi_axes: &Bound<'_, PyAny>,
         exponents: &Bound<'_, PyAny>,
         rotation: Option<&Bound<'_, PyAny>>,
-    ) -> PyResult<Self> {
+    ) -> PyResult<PyClassInitializer<Self>> {
         let py = centre.py();
         let centre = input::vector(centre, "centre", 3)?;
         let semi_axes = input::vector(semi_axes, "semi_axes", 3)?;
@@ -404,19 +351,7 @@ impl Superellipsoid {
             [exponents[0], exponents[1]],
         )
         .map_err(|e| core_err(py, &e))?;
-        Ok(Self { inner })
-    }
-
-    /// 3.
-    #[getter]
-    fn dim(&self) -> usize {
-        3
-    }
-
-    /// The centre, shape (3,).
-    #[getter]
-    fn centre<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        flat(py, self.inner.centre().coords.as_slice())
+        Ok(superquadric_base(Dim::D3(inner.into())).add_subclass(Self { inner }))
     }
 
     /// The semi-axes ``[a1, a2, a3]``, shape (3,).
@@ -436,34 +371,6 @@ impl Superellipsoid {
     fn quaternion<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
         let q = self.inner.pose().rotation.coords;
         flat(py, &[q[3], q[0], q[1], q[2]])
-    }
-
-    /// The rotation as a 3x3 matrix (columns: the obstacle's axes in world coordinates).
-    #[getter]
-    fn rotation_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let m = self.inner.pose().rotation.to_rotation_matrix().into_inner();
-        let rows: Vec<f64> = (0..3)
-            .flat_map(|r| (0..3).map(move |c| m[(r, c)]))
-            .collect();
-        array2(py, rows, 3)
-    }
-
-    /// The gauge at each of ``points`` (shape (n, 3)): < 1 inside, 1 on the surface.
-    ///
-    /// >>> import hypersnake as hs
-    /// >>> hs.Superellipsoid([0, 0, 0], [1, 1, 1], [1, 1]).gauge([[0, 0, 2.0]])
-    /// array([2.])
-    fn gauge<'py>(&self, points: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        obstacle_gauge(&Dim::D3(self.inner), points)
-    }
-
-    /// Whether ``point`` (shape (3,)) lies strictly inside.
-    ///
-    /// >>> import hypersnake as hs
-    /// >>> hs.Superellipsoid([0, 0, 0], [1, 1, 1], [1, 1]).contains([0, 0, 1.5])
-    /// False
-    fn contains(&self, point: &Bound<'_, PyAny>) -> PyResult<bool> {
-        obstacle_contains(&Dim::D3(self.inner), point)
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
@@ -488,11 +395,11 @@ impl Superellipsoid {
     }
 }
 
-/// The Python object for a core obstacle.
-pub fn obstacle_object(py: Python<'_>, obstacle: ObstacleKind) -> PyResult<Py<PyAny>> {
-    Ok(match obstacle {
-        Dim::D2(inner) => Py::new(py, Superellipse { inner })?.into_any(),
-        Dim::D3(inner) => Py::new(py, Superellipsoid { inner })?.into_any(),
+/// The base part of a superquadric's Python object.
+fn superquadric_base(core: CoreObstacle) -> PyClassInitializer<Obstacle> {
+    PyClassInitializer::from(Obstacle {
+        core: Arc::new(core),
+        spec: Arc::new(Spec::Superquadric),
     })
 }
 
@@ -772,17 +679,42 @@ macro_rules! py_report {
 // ---------------------------------------------------------------------------------------
 // Scene
 
-/// The obstacles of a simulation: all :class:`Superellipse` (a 2D scene) or all
-/// :class:`Superellipsoid` (3D). An empty scene needs ``dim=2`` or ``dim=3``. Immutable;
-/// picklable; shared without a copy by every simulation that uses it.
+/// The obstacles of a simulation: any mix of :class:`Obstacle` shapes of one dimension
+/// (:class:`Superellipse`, :class:`Ball`, :class:`Cuboid`, :class:`Capsule`,
+/// :class:`ConvexPolytope` in 2D; :class:`Superellipsoid`, :class:`Ball`, :class:`Cuboid`,
+/// :class:`Capsule`, :class:`Cylinder`, :class:`ConvexPolytope`, :class:`TriangleMesh` in 3D).
+/// An empty scene needs ``dim=2`` or ``dim=3``. Immutable; picklable; shared without a copy by
+/// every simulation that uses it.
 ///
 /// >>> import hypersnake as hs
-/// >>> scene = hs.Scene([hs.Superellipse([2, 0], [0.5, 0.5], 1.0)])
+/// >>> scene = hs.Scene([hs.Superellipse([2, 0], [0.5, 0.5], 1.0), hs.Ball([0, 3], 0.5)])
 /// >>> scene.dim, len(scene), len(hs.Scene([], dim=3))
-/// (2, 1, 0)
+/// (2, 2, 0)
+/// >>> [type(o).__name__ for o in scene.obstacles]
+/// ['Superellipse', 'Ball']
 #[pyclass(frozen, module = "hypersnake._core")]
 pub struct Scene {
     pub inner: Arc<SceneKind>,
+    /// The parameters of each obstacle, in order (see `shapes::Spec`).
+    pub specs: Arc<Vec<Arc<Spec>>>,
+}
+
+impl Scene {
+    /// A scene of core obstacles with their specs.
+    pub fn from_parts(inner: SceneKind, specs: Vec<Arc<Spec>>) -> Self {
+        Self {
+            inner: Arc::new(inner),
+            specs: Arc::new(specs),
+        }
+    }
+
+    /// The core obstacles, each of its dimension.
+    pub fn core_obstacles(&self) -> Vec<CoreObstacle> {
+        match &*self.inner {
+            Dim::D2(s) => s.obstacles().iter().cloned().map(Dim::D2).collect(),
+            Dim::D3(s) => s.obstacles().iter().cloned().map(Dim::D3).collect(),
+        }
+    }
 }
 
 #[pymethods]
@@ -796,32 +728,37 @@ impl Scene {
     ) -> PyResult<Self> {
         let mut two = Vec::new();
         let mut three = Vec::new();
+        let mut specs = Vec::new();
         if let Some(obstacles) = obstacles.filter(|o| !o.is_none()) {
             let items = obstacles.try_iter().map_err(|_| {
                 invalid(
                     py,
-                    "obstacles: expected a sequence of Superellipse or Superellipsoid",
+                    "obstacles: expected a sequence of obstacles (Superellipse, Ball, Cuboid, ...)",
                 )
             })?;
             for (k, item) in items.enumerate() {
                 let item = item?;
-                if let Ok(o) = item.cast::<Superellipse>() {
-                    two.push(o.get().inner);
-                } else if let Ok(o) = item.cast::<Superellipsoid>() {
-                    three.push(o.get().inner);
-                } else {
+                let Ok(obstacle) = item.cast::<Obstacle>() else {
                     return Err(invalid(
                         py,
                         format!(
-                            "obstacles[{k}]: expected a Superellipse or a Superellipsoid, got {}",
+                            "obstacles[{k}]: expected an obstacle (Superellipse, Superellipsoid, Ball, Cuboid, Capsule, Cylinder, ConvexPolytope or TriangleMesh), got {}",
                             item.get_type().name()?
                         ),
                     ));
+                };
+                let obstacle = obstacle.get();
+                match &*obstacle.core {
+                    Dim::D2(o) => two.push(o.clone()),
+                    Dim::D3(o) => three.push(o.clone()),
                 }
+                specs.push(Arc::clone(&obstacle.spec));
                 if !two.is_empty() && !three.is_empty() {
                     return Err(invalid(
                         py,
-                        format!("obstacles[{k}]: a scene is all Superellipse (2D) or all Superellipsoid (3D), not both"),
+                        format!(
+                            "obstacles[{k}]: a scene is all 2D obstacles or all 3D ones, not both"
+                        ),
                     ));
                 }
             }
@@ -852,9 +789,7 @@ impl Scene {
         } else {
             Dim::D3(hypersnake3d::Scene::new(three))
         };
-        Ok(Self {
-            inner: Arc::new(inner),
-        })
+        Ok(Self::from_parts(inner, specs))
     }
 
     /// 2 or 3.
@@ -863,14 +798,16 @@ impl Scene {
         self.inner.dim()
     }
 
-    /// The obstacles, in the order given (new Python objects, equal to the originals).
+    /// The obstacles, in the order given (new Python objects of their own classes, equal to
+    /// the originals).
     #[getter]
     fn obstacles<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyList>> {
-        let objects: Vec<Py<PyAny>> = dim!(&*self.inner, s => s
-            .obstacles()
-            .iter()
-            .map(|o| obstacle_object(py, wrap_obstacle!(*o)))
-            .collect::<PyResult<_>>()?);
+        let objects: Vec<Py<PyAny>> = self
+            .core_obstacles()
+            .into_iter()
+            .zip(self.specs.iter())
+            .map(|(core, spec)| Obstacle::object(py, core, Arc::clone(spec)))
+            .collect::<PyResult<_>>()?;
         PyList::new(py, objects)
     }
 
@@ -1405,6 +1342,7 @@ pub fn restore_chain(
 }
 
 pub fn register(module: &Bound<'_, PyModule>) -> PyResult<()> {
+    crate::shapes::register(module)?;
     module.add_class::<Superellipse>()?;
     module.add_class::<Superellipsoid>()?;
     module.add_class::<LinkStepSettings>()?;

@@ -515,21 +515,33 @@ type Experiment = (Scene, Chain, Py<PyArray2<f64>>);
 
 fn experiment_objects(
     py: Python<'_>,
-    scene: SceneKind,
+    scene: Scene,
     chain: ChainKind,
     path: Vec<f64>,
     dim: usize,
 ) -> Experiment {
     (
-        Scene {
-            inner: Arc::new(scene),
-        },
+        scene,
         Chain {
             inner: chain,
             offset: 0,
         },
         array2(py, path, dim).unbind(),
     )
+}
+
+/// The Python scene of a core scene, its obstacles' parameters read by `specs` (given the
+/// core obstacles).
+fn scene_object(
+    scene: SceneKind,
+    specs: impl FnOnce(&[crate::shapes::CoreObstacle]) -> PyResult<Vec<Arc<crate::shapes::Spec>>>,
+) -> PyResult<Scene> {
+    let bare = Scene::from_parts(scene, Vec::new());
+    let specs = specs(&bare.core_obstacles())?;
+    Ok(Scene {
+        inner: bare.inner,
+        specs: Arc::new(specs),
+    })
 }
 
 macro_rules! paper {
@@ -542,7 +554,9 @@ macro_rules! paper {
             .collect();
         experiment_objects(
             $py,
-            SceneKind::from_core(experiment.scene),
+            scene_object(SceneKind::from_core(experiment.scene), |o| {
+                crate::shapes::core_specs($py, o)
+            })?,
             ChainKind::from_core(experiment.chain),
             path,
             hs::DIM,
@@ -559,9 +573,9 @@ macro_rules! paper {
 /// >>> scene.dim, chain.links, path.shape
 /// (2, 30, (540, 2))
 #[pyfunction]
-fn paper_experiment_2d(py: Python<'_>) -> Experiment {
+fn paper_experiment_2d(py: Python<'_>) -> PyResult<Experiment> {
     use hypersnake2d as hs;
-    paper!(py)
+    Ok(paper!(py))
 }
 
 /// The paper's 3D experiment (Fig. 5-6) as ``(scene, chain, path)``: a body of length 30 with
@@ -573,9 +587,9 @@ fn paper_experiment_2d(py: Python<'_>) -> Experiment {
 /// >>> scene.dim, chain.links, path.shape
 /// (3, 40, (400, 3))
 #[pyfunction]
-fn paper_experiment_3d(py: Python<'_>) -> Experiment {
+fn paper_experiment_3d(py: Python<'_>) -> PyResult<Experiment> {
     use hypersnake3d as hs;
-    paper!(py)
+    Ok(paper!(py))
 }
 
 macro_rules! loaded {
@@ -588,7 +602,9 @@ macro_rules! loaded {
             .collect();
         experiment_objects(
             $py,
-            SceneKind::from_core(loaded.scene),
+            scene_object(SceneKind::from_core(loaded.scene), |o| {
+                crate::shapes::file_specs($py, $text, o)
+            })?,
             ChainKind::from_core(loaded.chain),
             path,
             hs::DIM,
