@@ -200,9 +200,39 @@ mod two {
                 points.push(Point::from((corners[0].coords + corners[2].coords) * 0.5));
                 Obstacle::convex_hull(&points)
             }
-            other => panic!("no 2D obstacle for {other:?}"),
+            other => panic!("no 2D obstacle for {other:?} (polygons are built by l_polygon)"),
         }
         .unwrap()
+    }
+
+    /// An L-shaped polygon: the union of two boxes.
+    pub fn l_polygon(origin: Point, size: Real) -> (Reference, Obstacle) {
+        let outline = [
+            (0.0, 0.0),
+            (2.0, 0.0),
+            (2.0, 1.0),
+            (1.0, 1.0),
+            (1.0, 2.0),
+            (0.0, 2.0),
+        ];
+        let vertices = outline
+            .iter()
+            .map(|&(x, y)| origin + Vector::new(x, y) * size)
+            .collect();
+        let boxes = vec![
+            (
+                Isometry::translation(origin.x + size, origin.y + 0.5 * size),
+                Vector::new(size, 0.5 * size),
+            ),
+            (
+                Isometry::translation(origin.x + 0.5 * size, origin.y + 1.5 * size),
+                Vector::new(0.5 * size, 0.5 * size),
+            ),
+        ];
+        (
+            Reference::Union { boxes },
+            Obstacle::polygon(vertices).unwrap(),
+        )
     }
 
     pub fn random_shape(g: &mut impl rand::Rng, centre: Point) -> Reference {
@@ -390,6 +420,7 @@ fn two_dimensional_link_steps_around_every_shape_match_the_scan() {
     use two::*;
     let mut g = rng(71);
     let (mut solved, mut worst_excess, mut worst_gap) = (0, 0.0f64, f64::INFINITY);
+    let (mut polygon_body, mut polygon_misses) = (0, 0);
     for case in 0..240 {
         let anchor = Point::origin();
         let length = g.random_range(0.5..1.5);
@@ -397,12 +428,22 @@ fn two_dimensional_link_steps_around_every_shape_match_the_scan() {
         let old =
             anchor + Vector::new(angle.cos(), angle.sin()) * length * g.random_range(0.8..1.3);
         let count = 1 + case % 2;
-        let shapes: Vec<Reference> = (0..count)
-            .map(|_| {
-                let offset = Vector::new(g.random_range(-0.6..0.6), g.random_range(-0.6..0.6));
-                random_shape(&mut g, old + offset * length)
-            })
-            .collect();
+        let polygon_case = case % 4 == 3;
+        let (shapes, obstacles): (Vec<Reference>, Vec<_>) = if polygon_case {
+            let size = length * g.random_range(0.3..0.7);
+            let shift = Vector::new(g.random_range(0.2..1.8), g.random_range(0.2..1.8));
+            let (reference, polygon) = l_polygon(old - shift * size, size);
+            (vec![reference], vec![polygon])
+        } else {
+            let shapes: Vec<Reference> = (0..count)
+                .map(|_| {
+                    let offset = Vector::new(g.random_range(-0.6..0.6), g.random_range(-0.6..0.6));
+                    random_shape(&mut g, old + offset * length)
+                })
+                .collect();
+            let obstacles = obstacles(&shapes);
+            (shapes, obstacles)
+        };
         let body = if case % 3 == 0 {
             None
         } else {
@@ -425,7 +466,7 @@ fn two_dimensional_link_steps_around_every_shape_match_the_scan() {
                 ..LinkStepSettings::default()
             },
         };
-        let scene = Scene::new(obstacles(&shapes));
+        let scene = Scene::new(obstacles);
         let mut solver = LinkStepSolver::new(settings).unwrap();
         let outcome = solver
             .solve(&scene, &anchor, &old, length, &Vector::x())
@@ -473,15 +514,23 @@ fn two_dimensional_link_steps_around_every_shape_match_the_scan() {
             "case {case}: answer {gap:e} inside ({shapes:?}, {body:?})"
         );
         let excess = ((x - old).norm() - reference) / length;
-        assert!(
-            excess <= 1e-6,
-            "case {case}: {excess:e} l worse than the scan ({shapes:?}, {body:?})"
-        );
-        worst_excess = worst_excess.max(excess);
+        if polygon_case && body.is_some() {
+            // Not convex: whole-body answers are clear, but need not be the nearest.
+            polygon_body += 1;
+            if excess > 1e-6 {
+                polygon_misses += 1;
+            }
+        } else {
+            assert!(
+                excess <= 1e-6,
+                "case {case}: {excess:e} l worse than the scan ({shapes:?}, {body:?})"
+            );
+            worst_excess = worst_excess.max(excess);
+        }
         worst_gap = worst_gap.min(gap / length);
         solved += 1;
     }
-    println!("2D shapes: {solved} link steps, worst excess over the scan {worst_excess:e} l, smallest gap {worst_gap:e} l");
+    println!("2D shapes: {solved} link steps, worst excess over the scan {worst_excess:e} l (all but the L polygon in whole-body mode), smallest gap {worst_gap:e} l; L polygon, whole body: {polygon_misses} of {polygon_body} not the nearest");
     assert!(solved > 120, "only {solved} cases solved");
 }
 
@@ -661,6 +710,12 @@ fn chains_through_fields_of_every_shape_keep_clear() {
                 && s.segment_distance(&Point::new(-2.0, 0.0), &Point::origin()) > 0.1
         });
         assert!(shapes.len() >= 8, "{} shapes left", shapes.len());
+        let mut obstacles_2d = obstacles(&shapes);
+        // An L polygon whose notch holds the inside of the bend.
+        let (l_reference, l_shape) = l_polygon(Point::new(7.6, 0.2), 0.55);
+        assert!(path.iter().all(|p| l_reference.distance(p) > 0.1));
+        shapes.push(l_reference);
+        obstacles_2d.push(l_shape);
         for (rule, body) in [(Clearance::Joints, None), (Clearance::Body, Some(0.03))] {
             let settings = LinkStepSettings {
                 clearance: rule,
@@ -671,7 +726,7 @@ fn chains_through_fields_of_every_shape_keep_clear() {
                 .unwrap()
                 .with_settings(settings)
                 .unwrap();
-            let scene = Scene::new(obstacles(&shapes));
+            let scene = Scene::new(obstacles_2d.clone());
             let trajectory =
                 simulate(&scene, &mut chain, &path).unwrap_or_else(|e| panic!("{rule:?}: {e}"));
             assert_eq!(trajectory.steps(), path.len());

@@ -1,14 +1,14 @@
 //! Obstacles of every shape behind one type: the paper's superquadrics, and parry's ball,
-//! cuboid, capsule, cylinder (3D), convex polygon / polyhedron and (3D) a closed triangle mesh
-//! taken as a solid.
+//! cuboid, capsule, cylinder (3D), convex polygon / polyhedron, a closed triangle mesh taken as
+//! a solid (3D) and a simple polygon taken as an area (2D).
 //!
 //! The link step asks every obstacle the same questions (DESIGN §2):
 //! - a **gauge** `g` (< 1 inside, 1 on the surface, > 1 outside) and its gradient. For a convex
 //!   shape `K` about its centre `c` this is the Minkowski gauge `g(x) = min { t >= 0 : x in c +
 //!   t (K - c) }`, in closed form per shape; it is sublinear (subadditive, positively
-//!   homogeneous), which is what the link step's certified walk needs. A mesh is not convex and
-//!   has no gauge: there `g = 1 + sd / s`, with `sd` the signed Euclidean distance to the surface
-//!   (negative inside) and `s` the mesh's [`Obstacle::inradius`].
+//!   homogeneous), which is what the link step's certified walk needs. A mesh or a polygon is not
+//!   convex and has no gauge: there `g = 1 + sd / s`, with `sd` the signed Euclidean distance
+//!   to the boundary (negative inside) and `s` its [`Obstacle::inradius`].
 //! - an **inradius** `r`: `1 / r` bounds `|grad g|`, so a point of gauge `g < 1` lies at least
 //!   `(1 - g) r` inside;
 //! - a **support map** for parry's GJK (the whole-body rule);
@@ -21,7 +21,7 @@ use crate::superquadric::Superquadric;
 use nalgebra::SMatrix;
 
 #[cfg(feature = "dim2")]
-use crate::math::parry::shape::ConvexPolygon as ParryPolytope;
+use crate::math::parry::shape::{ConvexPolygon as ParryPolytope, Polyline};
 #[cfg(feature = "dim3")]
 use crate::math::parry::shape::{
     ConvexPolyhedron as ParryPolytope, Cylinder, TriMesh, TriMeshFlags,
@@ -45,6 +45,8 @@ pub enum ObstacleKind {
     ConvexPolytope,
     /// A closed, consistently oriented triangle mesh, taken as the solid it bounds (3D only).
     TriangleMesh,
+    /// A simple polygon, not necessarily convex, taken as the area it bounds (2D only).
+    Polygon,
 }
 
 impl ObstacleKind {
@@ -63,6 +65,7 @@ impl ObstacleKind {
             ObstacleKind::Cylinder => "cylinder",
             ObstacleKind::ConvexPolytope => "convex_polytope",
             ObstacleKind::TriangleMesh => "triangle_mesh",
+            ObstacleKind::Polygon => "polygon",
         }
     }
 }
@@ -84,6 +87,14 @@ struct Mesh {
     mesh: TriMesh,
 }
 
+/// A simple polygon as an area, in the obstacle's frame (the world frame translated to the
+/// polygon's bounding-box centre): its boundary as a closed, counter-clockwise polyline.
+#[cfg(feature = "dim2")]
+#[derive(Clone, Debug)]
+struct Polygon {
+    boundary: Polyline,
+}
+
 #[derive(Clone, Debug)]
 enum Shape {
     Superquadric(Superquadric),
@@ -95,6 +106,8 @@ enum Shape {
     Polytope(Box<Polytope>),
     #[cfg(feature = "dim3")]
     Mesh(Box<Mesh>),
+    #[cfg(feature = "dim2")]
+    Polygon(Box<Polygon>),
 }
 
 /// An obstacle: any of the shapes of [`ObstacleKind`] with a pose. What a [`Scene`](crate::Scene)
@@ -149,6 +162,10 @@ impl PartialEq for Obstacle {
                 a.half_height == b.half_height && a.radius == b.radius
             }
             (Shape::Polytope(a), Shape::Polytope(b)) => a.hull.points() == b.hull.points(),
+            #[cfg(feature = "dim2")]
+            (Shape::Polygon(a), Shape::Polygon(b)) => {
+                a.boundary.vertices() == b.boundary.vertices()
+            }
             #[cfg(feature = "dim3")]
             (Shape::Mesh(a), Shape::Mesh(b)) => {
                 a.mesh.vertices() == b.mesh.vertices() && a.mesh.indices() == b.mesh.indices()
@@ -229,6 +246,8 @@ impl Obstacle {
             Shape::Polytope(s) => s.hull.compute_aabb(&pose),
             #[cfg(feature = "dim3")]
             Shape::Mesh(s) => s.mesh.compute_aabb(&pose),
+            #[cfg(feature = "dim2")]
+            Shape::Polygon(s) => s.boundary.aabb(&pose),
         };
         Obstacle {
             pose,
@@ -383,6 +402,8 @@ impl Obstacle {
             Shape::Polytope(_) => ObstacleKind::ConvexPolytope,
             #[cfg(feature = "dim3")]
             Shape::Mesh(_) => ObstacleKind::TriangleMesh,
+            #[cfg(feature = "dim2")]
+            Shape::Polygon(_) => ObstacleKind::Polygon,
         }
     }
 
@@ -407,6 +428,10 @@ impl Obstacle {
     pub fn is_convex(&self) -> bool {
         #[cfg(feature = "dim3")]
         if let Shape::Mesh(_) = self.shape {
+            return false;
+        }
+        #[cfg(feature = "dim2")]
+        if let Shape::Polygon(_) = self.shape {
             return false;
         }
         true
@@ -491,6 +516,10 @@ impl Obstacle {
         if let Shape::Mesh(mesh) = &self.shape {
             return self.mesh_gauge(mesh, point);
         }
+        #[cfg(feature = "dim2")]
+        if let Shape::Polygon(polygon) = &self.shape {
+            return self.polygon_gauge(polygon, point);
+        }
         let (gauge, local_gradient) = self.local_gauge(&self.local_point(point));
         (gauge, self.rotation_matrix * local_gradient)
     }
@@ -511,6 +540,8 @@ impl Obstacle {
             Shape::Superquadric(s) => s.gauge_of_direction(direction),
             #[cfg(feature = "dim3")]
             Shape::Mesh(_) => Real::INFINITY,
+            #[cfg(feature = "dim2")]
+            Shape::Polygon(_) => Real::INFINITY,
             Shape::Polytope(_) => {
                 let local = self.local_vector(direction);
                 self.local_gauge(&local).0.max(self.local_gauge(&-local).0)
@@ -596,6 +627,8 @@ impl Obstacle {
             Shape::Superquadric(_) => unreachable!("superquadrics have their own gauge"),
             #[cfg(feature = "dim3")]
             Shape::Mesh(_) => unreachable!("a mesh has no Minkowski gauge"),
+            #[cfg(feature = "dim2")]
+            Shape::Polygon(_) => unreachable!("a polygon has no Minkowski gauge"),
         }
     }
 
@@ -617,6 +650,15 @@ impl Obstacle {
         match &self.shape {
             Shape::Superquadric(s) => s.local_support(direction).0,
             _ => direction.dot(&self.local_support_point(direction).coords),
+        }
+    }
+
+    /// The polygon's boundary, in the obstacle's frame, if this obstacle is one.
+    #[cfg(feature = "dim2")]
+    pub(crate) fn as_polygon(&self) -> Option<&Polyline> {
+        match &self.shape {
+            Shape::Polygon(polygon) => Some(&polygon.boundary),
+            _ => None,
         }
     }
 
@@ -699,6 +741,18 @@ impl SupportMap for Obstacle {
             #[cfg(feature = "dim3")]
             Shape::Cylinder(s) => s.local_support_point(direction),
             Shape::Polytope(s) => s.hull.local_support_point(direction),
+            #[cfg(feature = "dim2")]
+            Shape::Polygon(s) => s
+                .boundary
+                .vertices()
+                .iter()
+                .copied()
+                .max_by(|a, b| {
+                    direction
+                        .dot(&a.coords)
+                        .total_cmp(&direction.dot(&b.coords))
+                })
+                .unwrap_or_else(Point::origin),
             #[cfg(feature = "dim3")]
             Shape::Mesh(s) => s
                 .mesh
@@ -712,6 +766,161 @@ impl SupportMap for Obstacle {
                 })
                 .unwrap_or_else(Point::origin),
         }
+    }
+}
+
+#[cfg(feature = "dim2")]
+impl Obstacle {
+    /// The area bounded by a simple polygon: its `vertices` in order (either way round; the
+    /// closing edge from the last back to the first is implied). At least three vertices, no
+    /// two equal, no two edges crossing or touching except neighbours at their shared vertex
+    /// (checked pairwise: quadratic in the number of edges). Not convex in general: see
+    /// [`Obstacle::is_convex`].
+    ///
+    /// ```
+    /// # use hypersnake2d::{Obstacle, Point};
+    /// // An L: the notch at the top right is outside.
+    /// let l = Obstacle::polygon(vec![
+    ///     Point::new(0.0, 0.0), Point::new(2.0, 0.0), Point::new(2.0, 1.0),
+    ///     Point::new(1.0, 1.0), Point::new(1.0, 2.0), Point::new(0.0, 2.0),
+    /// ]).unwrap();
+    /// assert!(l.contains(&Point::new(0.5, 1.5)) && l.contains(&Point::new(1.5, 0.5)));
+    /// assert!(!l.contains(&Point::new(1.5, 1.5)));
+    /// ```
+    pub fn polygon(vertices: Vec<Point>) -> Result<Self, Error> {
+        if vertices.len() < 3 {
+            return Err(invalid(
+                "vertices",
+                vertices.len() as Real,
+                "at least 3 vertices",
+            ));
+        }
+        for vertex in &vertices {
+            check_point(vertex, "vertices")?;
+        }
+        let n = vertices.len();
+        let edge = |i: usize| (vertices[i], vertices[(i + 1) % n]);
+        for i in 0..n {
+            for j in i + 1..n {
+                if vertices[i] == vertices[j] {
+                    return Err(invalid("vertices", j as Real, "distinct vertices"));
+                }
+                let neighbours = j == i + 1 || (i == 0 && j == n - 1);
+                if !neighbours && segments_meet(edge(i), edge(j)) {
+                    return Err(invalid(
+                        "vertices",
+                        j as Real,
+                        "a simple polygon (this edge meets an earlier one)",
+                    ));
+                }
+            }
+        }
+        let lower = vertices.iter().fold(vertices[0], |m, v| m.inf(v));
+        let upper = vertices.iter().fold(vertices[0], |m, v| m.sup(v));
+        let centre = nalgebra::center(&lower, &upper);
+        let mut local: Vec<Point> = vertices.iter().map(|v| Point::from(v - centre)).collect();
+        let area: Real = (0..n)
+            .map(|i| {
+                let (a, b) = (local[i], local[(i + 1) % n]);
+                a.x * b.y - a.y * b.x
+            })
+            .sum::<Real>()
+            / 2.0;
+        let scale = (upper - lower).max();
+        if area.is_nan() || area.abs() <= 1e-12 * scale * scale {
+            return Err(invalid("vertices", area, "a polygon enclosing an area"));
+        }
+        if area < 0.0 {
+            local.reverse();
+        }
+        let indices = (0..n as u32).map(|i| [i, (i + 1) % n as u32]).collect();
+        let boundary = Polyline::new(local, Some(indices));
+        let inradius = polygon_half_thickness(&boundary, scale);
+        Ok(Self::from_shape(
+            Isometry::from(centre.coords),
+            Shape::Polygon(Box::new(Polygon { boundary })),
+            inradius,
+        ))
+    }
+
+    /// The polygon's stand-in gauge `1 + sd / s`, as the mesh's.
+    fn polygon_gauge(&self, polygon: &Polygon, point: &Point) -> (Real, Vector) {
+        let local = Point::from(self.local_point(point));
+        let (projection, (segment, _)) = polygon
+            .boundary
+            .project_local_point_assuming_solid_interior_ccw(local);
+        let offset = local - projection.point;
+        let distance = offset.norm();
+        let sign = if projection.is_inside { -1.0 } else { 1.0 };
+        let local_gradient = if distance > 1e-14 * self.inradius {
+            offset * (sign / distance)
+        } else {
+            polygon
+                .boundary
+                .segment(segment)
+                .normal()
+                .map_or(Vector::zeros(), |n| n.into_inner())
+        };
+        (
+            1.0 + sign * distance / self.inradius,
+            self.rotation_matrix * local_gradient / self.inradius,
+        )
+    }
+}
+
+/// Whether two closed segments share a point (orientation tests, collinear overlaps included).
+#[cfg(feature = "dim2")]
+fn segments_meet((a, b): (Point, Point), (c, d): (Point, Point)) -> bool {
+    let cross =
+        |o: &Point, p: &Point, q: &Point| (p.x - o.x) * (q.y - o.y) - (p.y - o.y) * (q.x - o.x);
+    let within = |o: &Point, p: &Point, q: &Point| {
+        q.x >= o.x.min(p.x) && q.x <= o.x.max(p.x) && q.y >= o.y.min(p.y) && q.y <= o.y.max(p.y)
+    };
+    let (d1, d2) = (cross(&c, &d, &a), cross(&c, &d, &b));
+    let (d3, d4) = (cross(&a, &b, &c), cross(&a, &b, &d));
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
+        return true;
+    }
+    (d1 == 0.0 && within(&c, &d, &a))
+        || (d2 == 0.0 && within(&c, &d, &b))
+        || (d3 == 0.0 && within(&a, &b, &c))
+        || (d4 == 0.0 && within(&a, &b, &d))
+}
+
+/// Half the thinnest part of a polygon, as ray casts inward from every vertex (along the
+/// bisector) and every edge's middle (along its normal) find it.
+#[cfg(feature = "dim2")]
+fn polygon_half_thickness(boundary: &Polyline, scale: Real) -> Real {
+    use crate::math::parry::query::{Ray, RayCast};
+    let nudge = 1e-9 * scale;
+    let mut thinnest = Real::INFINITY;
+    let mut cast = |origin: Point, outward: Vector| {
+        let Some(inward) = nalgebra::Unit::try_new(-outward, 1e-300) else {
+            return;
+        };
+        let ray = Ray::new(origin + inward.into_inner() * nudge, inward.into_inner());
+        if let Some(toi) = boundary.cast_local_ray(&ray, 2.0 * scale, false) {
+            thinnest = thinnest.min(toi + nudge);
+        }
+    };
+    let count = boundary.num_segments() as u32;
+    for index in 0..count {
+        let segment = boundary.segment(index);
+        let next = boundary.segment((index + 1) % count);
+        if let (Some(normal), Some(next_normal)) = (segment.normal(), next.normal()) {
+            cast(
+                nalgebra::center(&segment.a, &segment.b),
+                normal.into_inner(),
+            );
+            cast(segment.b, normal.into_inner() + next_normal.into_inner());
+        }
+    }
+    if thinnest.is_finite() {
+        0.5 * thinnest
+    } else {
+        0.5 * scale
     }
 }
 
@@ -1122,6 +1331,77 @@ mod tests {
             .collect();
         assert_eq!(field(Obstacle::convex_hull(&flat)), "points");
         assert_eq!(field(Obstacle::convex_hull(&flat[..2])), "points");
+    }
+
+    #[cfg(feature = "dim2")]
+    #[test]
+    fn an_l_polygon_matches_its_two_boxes() {
+        let l = [
+            (0.0, 0.0),
+            (2.0, 0.0),
+            (2.0, 1.0),
+            (1.0, 1.0),
+            (1.0, 2.0),
+            (0.0, 2.0),
+        ];
+        let vertices: Vec<Point> = l
+            .iter()
+            .map(|&(x, y)| Point::new(x - 0.7, y - 0.4))
+            .collect();
+        let polygon = Obstacle::polygon(vertices.clone()).unwrap();
+        let clockwise = Obstacle::polygon(vertices.iter().rev().copied().collect()).unwrap();
+        let boxes = [
+            Obstacle::cuboid(Isometry::translation(0.3, 0.1), Vector::new(1.0, 0.5)).unwrap(),
+            Obstacle::cuboid(Isometry::translation(-0.2, 1.1), Vector::new(0.5, 0.5)).unwrap(),
+        ];
+        assert!(!polygon.is_convex());
+        assert!(
+            (polygon.inradius() - 0.5).abs() < 1e-6,
+            "{}",
+            polygon.inradius()
+        );
+        for point in sample_points() {
+            let inside = boxes.iter().any(|b| b.gauge(&point) < 1.0);
+            assert_eq!(polygon.contains(&point), inside, "{point}");
+            assert_eq!(clockwise.contains(&point), inside, "{point}");
+            if !inside {
+                // Outside, the stand-in gauge is 1 + distance / s.
+                let distance = boxes
+                    .iter()
+                    .map(|b| {
+                        let q = b.local_point(&point);
+                        let h = match &b.shape {
+                            Shape::Cuboid(c) => c.half_extents,
+                            _ => unreachable!(),
+                        };
+                        (q.abs() - h).map(|v| v.max(0.0)).norm()
+                    })
+                    .fold(Real::INFINITY, Real::min);
+                let expected = 1.0 + distance / polygon.inradius();
+                assert!((polygon.gauge(&point) - expected).abs() < 1e-9, "{point}");
+            }
+        }
+        let field = |result: Result<Obstacle, Error>| match result {
+            Err(Error::InvalidObstacle { field, .. }) => field,
+            other => panic!("{other:?}"),
+        };
+        let bowtie = vec![
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 1.0),
+            Point::new(1.0, 0.0),
+            Point::new(0.0, 1.0),
+        ];
+        assert_eq!(field(Obstacle::polygon(bowtie)), "vertices");
+        let mut repeated = vertices.clone();
+        repeated.push(vertices[2]);
+        assert_eq!(field(Obstacle::polygon(repeated)), "vertices");
+        let line = vec![
+            Point::new(0.0, 0.0),
+            Point::new(1.0, 0.0),
+            Point::new(2.0, 0.0),
+        ];
+        assert_eq!(field(Obstacle::polygon(line)), "vertices");
+        assert_eq!(field(Obstacle::polygon(vertices[..2].to_vec())), "vertices");
     }
 
     #[cfg(feature = "dim3")]

@@ -26,7 +26,8 @@
 //!   - `"ball"`: `centre`, `radius`; `"cuboid"`: `centre`, `half_extents`, a rotation;
 //!   - `"capsule"`, `"cylinder"` (3D): `start`, `end` (the axis), `radius`;
 //!   - `"convex_hull"`: `points`; `"triangle_mesh"` (3D, closed): `vertices`, `triangles`
-//!     (three vertex indices each).
+//!     (three vertex indices each); `"polygon"` (2D, simple, not necessarily convex):
+//!     `vertices` in order.
 //!
 //!   A rotation is `angle` (radians, 2D), or `quaternion` (`[w, x, y, z]`, normalised on
 //!   reading) or `euler` (`[roll, pitch, yaw]` radians, nalgebra's convention) in 3D; none
@@ -73,7 +74,7 @@ use crate::superquadric::Superquadric;
 #[serde(deny_unknown_fields)]
 pub struct ObstacleSpec {
     /// `"superquadric"` (the default), `"ball"`, `"cuboid"`, `"capsule"`, `"cylinder"` (3D),
-    /// `"convex_hull"` or `"triangle_mesh"` (3D).
+    /// `"convex_hull"`, `"triangle_mesh"` (3D) or `"polygon"` (2D).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub shape: Option<String>,
     /// Superquadric, ball, cuboid: the centre (DIM numbers).
@@ -110,7 +111,7 @@ pub struct ObstacleSpec {
     /// Convex hull: the points (at least DIM + 1).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub points: Option<Vec<Vec<Real>>>,
-    /// Triangle mesh: the vertices.
+    /// Triangle mesh, polygon: the vertices.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub vertices: Option<Vec<Vec<Real>>>,
     /// Triangle mesh: three vertex indices per triangle.
@@ -275,7 +276,7 @@ fn in_field(field: &str, error: Error) -> Error {
 }
 
 /// The fields each shape takes (beside `shape`).
-const SHAPE_FIELDS: [(&str, &[&str]); 7] = [
+const SHAPE_FIELDS: [(&str, &[&str]); 8] = [
     (
         "superquadric",
         &[
@@ -296,6 +297,7 @@ const SHAPE_FIELDS: [(&str, &[&str]); 7] = [
     ("cylinder", &["start", "end", "radius"]),
     ("convex_hull", &["points"]),
     ("triangle_mesh", &["vertices", "triangles"]),
+    ("polygon", &["vertices"]),
 ];
 
 impl ObstacleSpec {
@@ -405,9 +407,15 @@ impl ObstacleSpec {
                 let triangles = self.triangles.clone().ok_or_else(|| missing("triangles"))?;
                 Obstacle::triangle_mesh(vertices, triangles).map_err(in_obstacle)
             }
+            #[cfg(feature = "dim2")]
+            "polygon" => {
+                let rows = self.vertices.as_ref().ok_or_else(|| missing("vertices"))?;
+                Obstacle::polygon(points(&field("vertices"), rows)?).map_err(in_obstacle)
+            }
             _ => Err(file_error(format!(
-                "`{}`: a {shape} exists only in 3D scenes",
-                field("shape")
+                "`{}`: a {shape} exists only in {} scenes",
+                field("shape"),
+                if DIM == 2 { "3D" } else { "2D" }
             ))),
         }
     }
@@ -646,7 +654,8 @@ mod tests {
         {"shape": "ball", "centre": [3, 3], "radius": 0.5},
         {"shape": "cuboid", "centre": [6, 3], "half_extents": [0.5, 0.2], "angle": 0.3},
         {"shape": "capsule", "start": [9, 3], "end": [10, 4], "radius": 0.2},
-        {"shape": "convex_hull", "points": [[12, 3], [13, 3], [12, 4]]}]"#;
+        {"shape": "convex_hull", "points": [[12, 3], [13, 3], [12, 4]]},
+        {"shape": "polygon", "vertices": [[15, 3], [17, 3], [17, 4], [16, 4], [16, 5], [15, 5]]}]"#;
     #[cfg(feature = "dim3")]
     const SHAPES: &str = r#"[
         {"shape": "ball", "centre": [3, 3, 0], "radius": 0.5},
@@ -674,7 +683,10 @@ mod tests {
             .map(|o| o.kind().name())
             .collect();
         #[cfg(feature = "dim2")]
-        assert_eq!(kinds, ["ball", "cuboid", "capsule", "convex_polytope"]);
+        assert_eq!(
+            kinds,
+            ["ball", "cuboid", "capsule", "convex_polytope", "polygon"]
+        );
         #[cfg(feature = "dim3")]
         assert_eq!(
             kinds,

@@ -10,9 +10,7 @@
 
 use crate::math::parry::query::gjk::{self, CSOPoint, GJKResult, VoronoiSimplex};
 use crate::math::parry::shape::{Segment, SupportMap};
-#[cfg(feature = "dim3")]
-use crate::math::Aabb;
-use crate::math::{Isometry, Point, Real, Vector};
+use crate::math::{Aabb, Isometry, Point, Real, Vector};
 use crate::obstacle::Obstacle;
 
 /// The distance between a segment and an obstacle, as [`segment_distance`] finds it.
@@ -79,9 +77,8 @@ pub fn segment_distance(
     let pose = obstacle.pose();
     let local_start = pose.inverse_transform_point(start);
     let local_end = pose.inverse_transform_point(end);
-    #[cfg(feature = "dim3")]
     if !obstacle.is_convex() {
-        return mesh_segment_distance(obstacle, &local_start, &local_end, max_distance);
+        return boundary_segment_distance(obstacle, &local_start, &local_end, max_distance);
     }
     let found = gjk_segment_distance(
         obstacle,
@@ -108,12 +105,11 @@ fn to_world(found: SegmentDistance, pose: &Isometry) -> SegmentDistance {
     }
 }
 
-/// A closed mesh as a solid: the segment keeps out of it when it keeps out of every facet (a
-/// triangle: convex, so GJK's certified bound holds for each) and does not lie wholly inside.
-/// parry's distance to the whole mesh (a best-first walk of its BVH) first bounds which
-/// facets can be nearest.
-#[cfg(feature = "dim3")]
-fn mesh_segment_distance(
+/// A closed mesh (3D) or polygon (2D) as a solid: the segment keeps out of it when it keeps
+/// out of every facet or edge (convex, so GJK's certified bound holds for each) and does not
+/// lie wholly inside. parry's distance to the whole boundary (a best-first walk of its BVH)
+/// first bounds which parts can be nearest.
+fn boundary_segment_distance(
     obstacle: &Obstacle,
     local_start: &Point,
     local_end: &Point,
@@ -121,14 +117,20 @@ fn mesh_segment_distance(
 ) -> SegmentDistance {
     use crate::math::parry::bounding_volume::BoundingVolume;
     use crate::math::parry::query;
-    let Some(mesh) = obstacle.as_mesh() else {
+    #[cfg(feature = "dim3")]
+    let Some(boundary) = obstacle.as_mesh() else {
+        return SegmentDistance::Beyond;
+    };
+    #[cfg(feature = "dim2")]
+    let Some(boundary) = obstacle.as_polygon() else {
         return SegmentDistance::Beyond;
     };
     let inside = || obstacle.contains(&(obstacle.pose() * local_start));
     let segment = Segment::new(*local_start, *local_end);
     let identity = Isometry::identity();
-    let surface = query::distance(&identity, &segment, &identity, mesh).unwrap_or(Real::INFINITY);
-    // GJK's relative accuracy is ~5e-8: the slack keeps every facet that could be nearest.
+    let surface =
+        query::distance(&identity, &segment, &identity, boundary).unwrap_or(Real::INFINITY);
+    // GJK's relative accuracy is ~5e-8: the slack keeps every part that could be nearest.
     let reach = (surface * (1.0 + 1e-6) + 1e-12 * obstacle.inradius()).min(max_distance.min(1e300));
     if surface > max_distance {
         return if inside() {
@@ -140,15 +142,22 @@ fn mesh_segment_distance(
     let query_box =
         Aabb::new(local_start.inf(local_end), local_start.sup(local_end)).loosened(reach);
     let mut nearest = SegmentDistance::Beyond;
-    for index in mesh.bvh().intersect_aabb(&query_box) {
-        let triangle = mesh.triangle(index);
+    for index in boundary.bvh().intersect_aabb(&query_box) {
+        #[cfg(feature = "dim3")]
+        let part = boundary.triangle(index);
+        #[cfg(feature = "dim3")]
+        let corners = [part.a, part.b, part.c];
+        #[cfg(feature = "dim2")]
+        let part = boundary.segment(index);
+        #[cfg(feature = "dim2")]
+        let corners = [part.a, part.b];
         let support = |normal: &Vector| {
-            [triangle.a, triangle.b, triangle.c]
+            corners
                 .iter()
                 .map(|vertex| normal.dot(&vertex.coords))
                 .fold(Real::NEG_INFINITY, Real::max)
         };
-        let found = gjk_segment_distance(&triangle, support, local_start, local_end, max_distance);
+        let found = gjk_segment_distance(&part, support, local_start, local_end, max_distance);
         if found == SegmentDistance::Intersecting {
             return found;
         }
@@ -156,7 +165,7 @@ fn mesh_segment_distance(
             nearest = found;
         }
     }
-    // No facet is met: the segment is wholly inside or wholly outside; its start decides.
+    // No part is met: the segment is wholly inside or wholly outside; its start decides.
     if inside() {
         return SegmentDistance::Intersecting;
     }
