@@ -3,8 +3,8 @@
 A body is a chain of joints ``p_0`` (the head) ... ``p_n`` joined by rigid links. The head
 follows a prescribed path; at every step each follower point moves to the point of its
 sphere of reach nearest its old position that is clear of every obstacle (the paper's
-superellipses and superellipsoids, and balls, boxes, capsules, cylinders, convex polytopes
-and closed triangle meshes), after Menon & Ghosal, *Obstacle avoidance for hyper-redundant
+superellipses and superellipsoids, and balls, boxes, capsules, cylinders, convex polytopes,
+simple polygons and closed triangle meshes), after Menon & Ghosal, *Obstacle avoidance for hyper-redundant
 snake robots and one dimensional flexible bodies using optimization*. The work is done in
 Rust (``hypersnake._core``); this package re-exports it and adds pictures and a command line.
 
@@ -32,6 +32,7 @@ from ._core import (
     JointAngles,
     LinkStepSettings,
     Obstacle,
+    Polygon,
     ReachReport,
     Scene,
     SolverError,
@@ -70,6 +71,7 @@ __all__ = [
     "JointAngles",
     "LinkStepSettings",
     "Obstacle",
+    "Polygon",
     "ReachReport",
     "Scene",
     "SolverError",

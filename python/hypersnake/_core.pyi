@@ -23,6 +23,7 @@ __all__ = [
     "Cylinder",
     "ConvexPolytope",
     "TriangleMesh",
+    "Polygon",
     "_restore_shape",
     "Superellipse",
     "Superellipsoid",
@@ -55,7 +56,14 @@ _Follow = Literal["projection", "exact_tractrix"]
 _ReachStatus = Literal["reached", "out_of_reach", "not_converged"]
 _Clearance = Literal["body", "joints"]
 _ObstacleKind = Literal[
-    "superquadric", "ball", "cuboid", "capsule", "cylinder", "convex_polytope", "triangle_mesh"
+    "superquadric",
+    "ball",
+    "cuboid",
+    "capsule",
+    "cylinder",
+    "convex_polytope",
+    "triangle_mesh",
+    "polygon",
 ]
 
 _Experiment = Tuple["Scene", "Chain", NDArray[np.float64]]
@@ -184,6 +192,12 @@ class TriangleMesh(Obstacle):
     def vertices(self) -> NDArray[np.float64]: ...
     @property
     def triangles(self) -> NDArray[np.int64]: ...
+
+@final
+class Polygon(Obstacle):
+    def __new__(cls, vertices: ArrayLike) -> "Polygon": ...
+    @property
+    def vertices(self) -> NDArray[np.float64]: ...
 
 _Obstacle = Obstacle
 

@@ -4,7 +4,7 @@
   chosen steps in a colour sequence; 3D (Fig. 5-6): the obstacles' surfaces and the bodies.
 - :func:`obstacle_outline` (2D) and :func:`obstacle_surface` (3D): the points every obstacle
   shape is drawn from (superquadrics parametric, balls, capsules and cylinders as surfaces of
-  revolution, boxes, convex polytopes and meshes as polygons / triangles).
+  revolution, boxes, polygons, convex polytopes and meshes as polygons / triangles).
 - :func:`animate`: the whole motion as a GIF (Pillow).
 - :func:`plot_reach`: a fixed-base arm (:class:`FixedBaseChain`) at its poses for a sequence
   of targets, with the base and the targets marked.
@@ -36,6 +36,7 @@ from ._core import (
     Cuboid,
     Cylinder,
     Obstacle,
+    Polygon,
     Scene,
     Superellipse,
     Superellipsoid,
@@ -186,7 +187,7 @@ def _hull_3d(points: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[
 def obstacle_outline(obstacle: Obstacle, samples: int = 256) -> NDArray[np.float64]:
     """The boundary of a 2D obstacle as a closed polygon's vertices, shape (m, 2): a
     superellipse from its parametric form, a disc or a capsule (stadium) sampled by angle, a
-    rectangle's corners, a polygon's hull; any other convex shape from its surface points
+    rectangle's corners, a convex polygon's hull, a simple polygon's vertices; any other convex shape from its surface points
     over ``samples`` directions.
 
     >>> import hypersnake as hs
@@ -204,6 +205,8 @@ def obstacle_outline(obstacle: Obstacle, samples: int = 256) -> NDArray[np.float
         return obstacle.corners
     if isinstance(obstacle, ConvexPolytope):
         return _hull_2d(obstacle.points)
+    if isinstance(obstacle, Polygon):
+        return obstacle.vertices
     if isinstance(obstacle, Capsule):
         axis = obstacle.end - obstacle.start
         angle = float(np.arctan2(axis[1], axis[0])) if np.any(axis) else 0.0

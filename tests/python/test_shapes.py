@@ -205,6 +205,21 @@ def voxel_distance(points: np.ndarray, voxels, size: float = 1.0, origin=(0.0, 0
     return np.min([box_distance(points, c, np.eye(3), np.full(3, size / 2)) for c in boxes], axis=0)
 
 
+L_POLYGON = np.array([[0.0, 0.0], [2.0, 0.0], [2.0, 1.0], [1.0, 1.0], [1.0, 2.0], [0.0, 2.0]])
+
+
+def polygon_signed_distance(points: np.ndarray, vertices: np.ndarray) -> np.ndarray:
+    """Signed distance to a simple polygon's boundary (negative inside), inside by
+    matplotlib's even-odd point-in-path test."""
+    from matplotlib.path import Path
+
+    points = np.atleast_2d(points)
+    edges = [point_segment_distance(points, vertices[i], vertices[(i + 1) % len(vertices)]) for i in range(len(vertices))]
+    distance = np.min(edges, axis=0)
+    inside = Path(vertices).contains_points(points)
+    return np.where(inside, -distance, distance)
+
+
 def grid(dim: int, low: float, high: float, count: int) -> np.ndarray:
     axes = [np.linspace(low, high, count)] * dim
     return np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, dim)
@@ -351,6 +366,21 @@ def test_l_shaped_mesh_is_a_solid_that_is_not_convex():
     assert mesh.inradius == pytest.approx(0.25, rel=1e-6)
 
 
+def test_l_shaped_polygon_is_a_solid_that_is_not_convex():
+    polygon = hs.Polygon(L_POLYGON)
+    reversed_polygon = hs.Polygon(L_POLYGON[::-1])
+    points = grid(2, -0.6, 2.6, 41) + 0.0137  # off the edges
+    sd = polygon_signed_distance(points, L_POLYGON)
+    assert (sd < 0).sum() > 100 and (sd > 0).sum() > 100
+    assert [polygon.contains(p) for p in points] == list(sd < 0)
+    assert [reversed_polygon.contains(p) for p in points] == list(sd < 0)
+    assert polygon.inradius == pytest.approx(0.5, rel=1e-6)
+    np.testing.assert_allclose(polygon.gauge(points), 1 + sd / polygon.inradius, rtol=1e-9, atol=1e-12)
+    assert not polygon.contains([1.5, 1.5]) and not polygon.is_convex and polygon.kind == "polygon"
+    np.testing.assert_array_equal(polygon.vertices, L_POLYGON)
+    np.testing.assert_allclose(polygon.bounds, [[0, 0], [2, 2]], atol=1e-12)
+
+
 # ---------------------------------------------------------------------------------------
 # Simulations around each shape, clearance checked here
 
@@ -424,6 +454,21 @@ def shape_cases():
         return np.where(inside, 0.0, np.min(edges, axis=0))
 
     cases.append((hs.ConvexPolytope(tri), 0.75, tri_d, lambda a, b, d=tri_d: segment_convex_distance(a, b, d)))
+    # The L-shaped polygon (scaled, about the origin), reached round its outer side.
+    l_vertices = L_POLYGON * 0.3 - 0.3
+
+    def l_point(p, v=l_vertices):
+        return np.maximum(polygon_signed_distance(p, v), 0.0)
+
+    def l_segment(a, b, v=l_vertices):
+        # Outside the polygon a segment's distance is the least over the edges; a segment with
+        # an end inside is at distance 0.
+        edges = np.min([[segment_segment_distance(p, q, v[i], v[(i + 1) % len(v)]) for i in range(len(v))]
+                        for p, q in zip(a, b)], axis=1)
+        inside = (polygon_signed_distance(a, v) < 0) | (polygon_signed_distance(b, v) < 0)
+        return np.where(inside, 0.0, edges)
+
+    cases.append((hs.Polygon(l_vertices), 0.6, l_point, l_segment))
     # The L-shaped mesh, reached round its outer side.
     vertices, triangles = voxel_mesh(L_VOXELS, size=0.3, origin=(-0.45, -0.45, -0.15))
     mesh = hs.TriangleMesh(vertices, triangles)
@@ -567,6 +612,11 @@ BAD = [
     ("vertices", lambda: hs.TriangleMesh(cube_mesh(0.5)[0][:, :2], cube_mesh(0.5)[1])),
     ("vertices", lambda: hs.TriangleMesh(np.where(cube_mesh(0.5)[0] > 0, np.inf, -0.5), cube_mesh(0.5)[1])),
     ("vertices", lambda: hs.TriangleMesh(cube_mesh(0.5)[0] * [1, 1, 0], cube_mesh(0.5)[1])),
+    ("vertices", lambda: hs.Polygon([[0, 0], [1, 0]])),
+    ("vertices", lambda: hs.Polygon([[0, 0], [1, 1], [1, 0], [0, 1]])),  # a bow tie
+    ("vertices", lambda: hs.Polygon([[0, 0], [1, 0], [0, float("nan")]])),
+    ("vertices", lambda: hs.Polygon([[0, 0, 0], [1, 0, 0], [0, 1, 0]])),
+    ("vertices", lambda: hs.Polygon([[0, 0], [1, 0], [1, 0], [0, 1]])),
 ]
 
 
@@ -613,6 +663,7 @@ def every_shape():
         hs.ConvexPolytope(np.random.default_rng(6).normal(size=(12, 3))),
         hs.TriangleMesh(vertices, triangles),
         hs.TriangleMesh(*voxel_mesh(L_VOXELS, size=0.3)),
+        hs.Polygon(L_POLYGON + 0.5),
     ]
 
 
@@ -634,7 +685,7 @@ def test_shapes_pickle_exactly_and_compare_by_value():
     assert hs.Capsule([0, 0], [0, 0], 1.0) != hs.Ball([0, 0], 1.0)
     assert hs.Ball([0, 0], 1.0) != "ball"
     # The simple shapes' reprs rebuild them.
-    for shape in (shapes[0], shapes[1], shapes[5], shapes[6], shapes[7], shapes[8]):
+    for shape in (shapes[0], shapes[1], shapes[5], shapes[6], shapes[7], shapes[8], shapes[12]):
         rebuilt = eval(repr(shape), {k: getattr(hs, k) for k in hs.__all__})
         assert rebuilt == shape
 
@@ -680,12 +731,14 @@ def test_scene_files_with_every_shape_load_as_the_same_obstacles(tmp_path):
             {"shape": "capsule", "start": [-1, 0], "end": [-1, 1], "radius": 0.2},
             {"shape": "convex_hull", "points": [[1, 1], [2, 1], [1.5, 2]]},
             {"centre": [-2, -2], "semi_axes": [0.5, 0.5], "exponents": [0.5]},
+            {"shape": "polygon", "vertices": (L_POLYGON - 5.0).tolist()},
         ], [
             hs.Ball([0, 1], 0.5),
             hs.Cuboid([0, -1], [0.5, 0.25], angle=0.3),
             hs.Capsule([-1, 0], [-1, 1], 0.2),
             hs.ConvexPolytope([[1, 1], [2, 1], [1.5, 2]]),
             hs.Superellipse([-2, -2], [0.5, 0.5], 0.5),
+            hs.Polygon(L_POLYGON - 5.0),
         ]),
         3: ([
             {"shape": "ball", "centre": [0, 1, 0], "radius": 0.5},

@@ -681,7 +681,7 @@ macro_rules! py_report {
 
 /// The obstacles of a simulation: any mix of :class:`Obstacle` shapes of one dimension
 /// (:class:`Superellipse`, :class:`Ball`, :class:`Cuboid`, :class:`Capsule`,
-/// :class:`ConvexPolytope` in 2D; :class:`Superellipsoid`, :class:`Ball`, :class:`Cuboid`,
+/// :class:`ConvexPolytope`, :class:`Polygon` in 2D; :class:`Superellipsoid`, :class:`Ball`, :class:`Cuboid`,
 /// :class:`Capsule`, :class:`Cylinder`, :class:`ConvexPolytope`, :class:`TriangleMesh` in 3D).
 /// An empty scene needs ``dim=2`` or ``dim=3``. Immutable; picklable; shared without a copy by
 /// every simulation that uses it.
@@ -742,7 +742,7 @@ impl Scene {
                     return Err(invalid(
                         py,
                         format!(
-                            "obstacles[{k}]: expected an obstacle (Superellipse, Superellipsoid, Ball, Cuboid, Capsule, Cylinder, ConvexPolytope or TriangleMesh), got {}",
+                            "obstacles[{k}]: expected an obstacle (Superellipse, Superellipsoid, Ball, Cuboid, Capsule, Cylinder, ConvexPolytope, TriangleMesh or Polygon), got {}",
                             item.get_type().name()?
                         ),
                     ));
