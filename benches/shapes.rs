@@ -99,7 +99,7 @@ fn shape_2d(
     rng: &mut ChaCha8Rng,
 ) -> hypersnake2d::Obstacle {
     use hypersnake2d::{Isometry, Obstacle, Superquadric, Vector};
-    let angle: f64 = rng.random_range(0.0..6.28);
+    let angle: f64 = rng.random_range(0.0..std::f64::consts::TAU);
     let across = Vector::new(angle.cos(), angle.sin());
     match kind {
         "superquadric" => Superquadric::superellipse(centre, angle, [size, 0.7 * size], 0.5)
@@ -117,7 +117,7 @@ fn shape_2d(
         _ => {
             let corners: Vec<_> = (0..6)
                 .map(|k| {
-                    let a = angle + k as f64 * 1.047;
+                    let a = angle + k as f64 * std::f64::consts::FRAC_PI_3;
                     centre + Vector::new(a.cos(), a.sin()) * size
                 })
                 .collect();
@@ -198,9 +198,9 @@ fn shape_3d(
 ) -> hypersnake3d::Obstacle {
     use hypersnake3d::{Isometry, Obstacle, Rotation, Superquadric, Vector};
     let rotation = Rotation::from_euler_angles(
-        rng.random_range(0.0..6.28),
-        rng.random_range(0.0..6.28),
-        rng.random_range(0.0..6.28),
+        rng.random_range(0.0..std::f64::consts::TAU),
+        rng.random_range(0.0..std::f64::consts::TAU),
+        rng.random_range(0.0..std::f64::consts::TAU),
     );
     let axis = rotation * Vector::x() * size;
     match kind {

@@ -511,3 +511,45 @@ fn scene_files_carry_the_clearance_rule_and_radius() {
         "{error}"
     );
 }
+
+/// An anchor within GJK's noise of the body radius (found by the Python shape tests: a body
+/// wrapping round a circle): the certified distance of every segment from it dips below the
+/// radius, yet half the directions are clear. The step must find the nearest one, not report
+/// infeasible.
+#[test]
+fn an_anchor_at_the_body_radius_to_rounding_is_not_infeasible() {
+    use hypersnake2d::{
+        LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Scene, Superquadric, Vector,
+    };
+    let circle = Superquadric::superellipse(Point::new(1.0, 0.0), 0.0, [0.3, 0.3], 1.0).unwrap();
+    let scene = Scene::new(vec![circle]);
+    let anchor = Point::new(1.1895136433090807, 0.29425257688955325);
+    let old = Point::new(1.0908726669928714, 0.34205878847747656);
+    let settings = LinkStepSettings {
+        body_radius: 0.05,
+        ..LinkStepSettings::default()
+    };
+    let mut solver = LinkStepSolver::new(settings).unwrap();
+    let outcome = solver
+        .solve(&scene, &anchor, &old, 0.08, &Vector::x())
+        .unwrap();
+    let x = outcome.position;
+    let gap = two::distance(&circle, &anchor, &x) - 0.05;
+    println!(
+        "status {:?}, gap {gap:e}, |x - q| {}",
+        outcome.status,
+        (x - old).norm()
+    );
+    assert_eq!(outcome.status, LinkStepStatus::Contact);
+    // The step is solved again with the radius lowered by twice GJK's noise (1e-7 r + 1e-9 l).
+    let noise = 1e-7 * 0.05 + 1e-9 * 0.08;
+    assert!(gap >= -2.0 * noise - 1e-15, "gap {gap:e}");
+    assert!(
+        outcome.clearance < 0.0,
+        "the outcome reports the gap against the true radius"
+    );
+    assert!(((x - anchor).norm() - 0.08).abs() < 1e-12);
+    let reference = two::brute_force(&[circle], &anchor, &old, 0.08, 0.05).unwrap();
+    let excess = ((x - old).norm() - reference) / 0.08;
+    assert!(excess <= 1e-6, "{excess:e} l worse than the scan");
+}

@@ -509,6 +509,15 @@ impl BodyModel<'_> {
         {
             return BodyProbe::Far;
         }
+        // An end point inside is blocked, certified by its depth, without GJK (which would
+        // have to enclose the origin to say so, and then find the same depth).
+        let end_gauge = obstacle.gauge(end);
+        if end_gauge < 1.0 - GAUGE_TOLERANCE {
+            return BodyProbe::Blocked {
+                gap: -(self.radius + (1.0 - end_gauge) * obstacle.inradius()),
+                gradient: None,
+            };
+        }
         match segment_distance(obstacle, &self.anchor, end, reach) {
             SegmentDistance::Beyond => BodyProbe::Far,
             SegmentDistance::Apart {
@@ -1160,7 +1169,31 @@ impl LinkStepSolver {
             return self.body_outcome(&model, free_point, LinkStepStatus::Free, 0);
         }
         let mut iterations = 0;
-        let found = self.search_limited(&model, limit, anchor, length, start, &mut iterations);
+        let mut found = self.search_limited(&model, limit, anchor, length, start, &mut iterations);
+        if matches!(found, Search::Infeasible) && radius > 0.0 {
+            // An anchor at the radius to within GJK's noise (pressed against an obstacle by the
+            // link behind): the certified distance of a segment nearest at the anchor can dip
+            // below the radius for every direction, and nothing looks clear. Search again with
+            // the radius lowered by the noise; the outcome still reports the gap against the
+            // true radius (at worst about -noise).
+            let noise = BODY_GAP_NOISE * radius + BODY_GAP_FLOOR * length;
+            let anchor_gap = model
+                .candidates
+                .iter()
+                .map(|&index| {
+                    let obstacle = &model.obstacles[index as usize];
+                    segment_distance(obstacle, anchor, anchor, radius + noise).distance() - radius
+                })
+                .fold(Real::INFINITY, Real::min);
+            if anchor_gap.abs() <= noise {
+                let lowered = BodyModel {
+                    radius: (radius - 2.0 * noise).max(0.0),
+                    ..model
+                };
+                found =
+                    self.search_limited(&lowered, limit, anchor, length, start, &mut iterations);
+            }
+        }
         let (position, status) = match found {
             Search::Found(direction) => (anchor + direction * length, LinkStepStatus::Contact),
             Search::Infeasible => (free_point, LinkStepStatus::Infeasible),
