@@ -13,6 +13,9 @@
 //! every n (the motion dies down along the body, so the far part of a long body hardly presses
 //! on its obstacles: 2D 2.5%, 33%, 13%, 1.7% and 3D 2.5%, 17%, 19%, 2.4% for n = 10 ... 10,000),
 //! which is why `free` is the clean check that the cost per link does not grow with n.
+//! `free` and `field` run the paper's joints-only rule (`LinkStepSettings::paper()`);
+//! `field_body` is the field with whole-body clearance (`Clearance::Body`, the default, body
+//! radius 0).
 //!
 //! Run (from the repository root):
 //!
@@ -34,14 +37,18 @@ const WARM_UP: usize = 60;
 const STATES: usize = 8;
 
 macro_rules! chain_step_group {
-    ($criterion:expr, $dim:ident, $group:literal) => {{
+    ($criterion:expr, $dim:ident, $crate_name:ident, $group:literal) => {{
         use hypersnake_benches::$dim as workload;
+        use $crate_name::LinkStepSettings;
         let mut group = $criterion.benchmark_group($group);
         group.sampling_mode(SamplingMode::Flat);
-        for field in [false, true] {
-            let kind = if field { "field" } else { "free" };
+        for (kind, field, settings) in [
+            ("free", false, LinkStepSettings::paper()),
+            ("field", true, LinkStepSettings::paper()),
+            ("field_body", true, LinkStepSettings::default()),
+        ] {
             for links in LINKS {
-                let snapshots = workload::meander(links, field, WARM_UP, STATES);
+                let snapshots = workload::meander_with(links, field, WARM_UP, STATES, settings);
                 eprintln!(
                     "{} {kind} n = {links}: {:.2}% of link steps end in contact, {} fallbacks",
                     $group,
@@ -68,11 +75,11 @@ macro_rules! chain_step_group {
 }
 
 fn chain_steps_2d(criterion: &mut Criterion) {
-    chain_step_group!(criterion, dim2, "chain_step_2d");
+    chain_step_group!(criterion, dim2, hypersnake2d, "chain_step_2d");
 }
 
 fn chain_steps_3d(criterion: &mut Criterion) {
-    chain_step_group!(criterion, dim3, "chain_step_3d");
+    chain_step_group!(criterion, dim3, hypersnake3d, "chain_step_3d");
 }
 
 criterion_group! {

@@ -11,7 +11,9 @@ point blocked. Every method solves every problem of the set in each round; the r
 interleaved so that drift of the machine's speed hits all alike. Methods:
 
 - ``hypersnake (Rust-timed)``: ``hypersnake._core._time_link_steps(..., "solver")``, one
-  ``LinkStepSolver`` over the set, timed in Rust around the loop alone;
+  ``LinkStepSolver`` over the set, timed in Rust around the loop alone; hypersnake runs the
+  paper's joints-only rule (``LinkStepSettings.paper()``), the formulation the references
+  solve;
 - ``hypersnake (Python loop)``: ``hypersnake.solve_link_step`` called once per problem from a
   Python loop (``time.perf_counter`` around the loop): what a Python user pays per call;
 - ``clarabel SOCP (Rust-timed)``: the solver's fallback, ``solve_link_step_socp``, started
@@ -53,6 +55,9 @@ from hypersnake import _core
 
 FEASIBILITY = 1e-8  # relative length error and gauge deficit accepted as feasible
 AGREEMENT = 1e-6  # in units of l
+# SLSQP and clarabel solve the paper's formulation (only the joints keep out), so hypersnake
+# runs the paper's rule here too; the whole-body default would answer a different problem.
+PAPER = hs.LinkStepSettings.paper()
 
 
 # ---------------------------------------------------------------------------------------
@@ -223,7 +228,7 @@ def run_python_loop(problems: Problems) -> tuple[np.ndarray, list[str], float]:
     scenes, anchors, olds, lengths = problems.scenes, problems.anchors, problems.olds, problems.lengths.tolist()
     start = time.perf_counter()
     for k in range(len(scenes)):
-        x, status = solve(scenes[k], anchors[k], olds[k], lengths[k])
+        x, status = solve(scenes[k], anchors[k], olds[k], lengths[k], settings=PAPER)
         positions[k] = x
         statuses.append(status)
     return positions, statuses, time.perf_counter() - start
@@ -231,7 +236,7 @@ def run_python_loop(problems: Problems) -> tuple[np.ndarray, list[str], float]:
 
 def run_rust(problems: Problems, method: str) -> tuple[np.ndarray, list[str], float]:
     positions, statuses, seconds = _core._time_link_steps(
-        problems.scenes, problems.anchors, problems.olds, problems.lengths, method, 1
+        problems.scenes, problems.anchors, problems.olds, problems.lengths, method, 1, PAPER
     )
     return positions, statuses, seconds[0]
 

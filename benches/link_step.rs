@@ -10,6 +10,10 @@
 //! - `clarabel/blocked_one`, `clarabel/blocked_wedge`: the same blocked problems solved by the
 //!   clarabel sequential SOCP (`solve_link_step_socp`, the solver's fallback and cross-check),
 //!   started from the free direction, with the same broad phase;
+//! - `body/...`: the same four sets solved with whole-body clearance (`Clearance::Body`, the
+//!   default, body radius 0: the segment from the anchor keeps clear, by parry's GJK). The
+//!   `solver/...` rows use the paper's joints-only rule (`LinkStepSettings::paper()`), the rule
+//!   the sets are selected with and the rule SLSQP and clarabel solve;
 //! - `closed_form`: the bare closed-form free step `a + l (q - a)/|q - a|` in a loop over the
 //!   free problems (the floor).
 //!
@@ -22,6 +26,7 @@
 //! ```sh
 //! CARGO_TARGET_DIR=target cargo bench -p hypersnake-benches --bench link_step
 //! CARGO_TARGET_DIR=target cargo bench -p hypersnake-benches --bench link_step -- 'link_step_3d/solver'
+//! CARGO_TARGET_DIR=target cargo bench -p hypersnake-benches --bench link_step -- 'link_step_3d/body'
 //! ```
 
 use criterion::{
@@ -44,22 +49,30 @@ macro_rules! link_step_group {
         let wedge = workload::wedge_problems(PROBLEMS, 14);
         let mut group = $criterion.benchmark_group($group);
         group.throughput(Throughput::Elements(PROBLEMS as u64));
-        let mut solver =
-            hs::LinkStepSolver::new(hs::LinkStepSettings::default()).expect("default settings");
-        for (name, problems) in [
-            ("free_far", &free_far),
-            ("free_near", &free_near),
-            ("blocked_one", &one),
-            ("blocked_wedge", &wedge),
+        for (rule, settings) in [
+            ("solver", hs::LinkStepSettings::paper()),
+            ("body", hs::LinkStepSettings::default()),
         ] {
-            eprintln!("{} {name}: {}", $group, workload::describe(problems));
-            group.bench_function(BenchmarkId::new("solver", name), |b| {
-                b.iter(|| {
-                    for problem in black_box(&problems[..]) {
-                        black_box(problem.solve(&mut solver));
-                    }
-                })
-            });
+            let mut solver = hs::LinkStepSolver::new(settings).expect("valid settings");
+            for (name, problems) in [
+                ("free_far", &free_far),
+                ("free_near", &free_near),
+                ("blocked_one", &one),
+                ("blocked_wedge", &wedge),
+            ] {
+                eprintln!(
+                    "{} {rule} {name}: {}",
+                    $group,
+                    workload::describe(problems, settings)
+                );
+                group.bench_function(BenchmarkId::new(rule, name), |b| {
+                    b.iter(|| {
+                        for problem in black_box(&problems[..]) {
+                            black_box(problem.solve(&mut solver));
+                        }
+                    })
+                });
+            }
         }
         group.bench_function("closed_form", |b| {
             let mut out = vec![hs::Point::origin(); PROBLEMS];

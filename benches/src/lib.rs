@@ -89,10 +89,10 @@ macro_rules! shared {
             }
         }
 
-        /// What the solver does on a set: counts of statuses, of contacts at the solution,
-        /// and the mean iterations, as one line.
-        pub fn describe(problems: &[Problem]) -> String {
-            let mut solver = solver();
+        /// What the solver with `settings` does on a set: counts of statuses, of contacts at
+        /// the solution, and the mean iterations, as one line.
+        pub fn describe(problems: &[Problem], settings: LinkStepSettings) -> String {
+            let mut solver = LinkStepSolver::new(settings).expect("valid settings");
             let mut statuses = std::collections::BTreeMap::new();
             let mut contacts = std::collections::BTreeMap::new();
             let mut iterations = 0_u64;
@@ -140,8 +140,10 @@ macro_rules! shared {
             )
         }
 
+        /// The solver that selects the link-step problems: the paper's joints-only rule (the
+        /// rule the sets were first built with, so that they stay the same problems).
         fn solver() -> LinkStepSolver {
-            LinkStepSolver::new(LinkStepSettings::default()).expect("default settings")
+            LinkStepSolver::new(LinkStepSettings::paper()).expect("paper settings")
         }
 
         /// `count` free link steps whose only obstacle is 100 lengths away: the broad phase
@@ -278,6 +280,8 @@ macro_rules! shared {
             pub contacts: u64,
             /// Links solved by the clarabel fallback in the measured steps.
             pub fallbacks: u64,
+            /// The link-step settings the chains run with.
+            pub settings: LinkStepSettings,
         }
 
         impl Snapshots {
@@ -289,8 +293,8 @@ macro_rules! shared {
                     .map(|chain| {
                         chain
                             .clone()
-                            .with_settings(LinkStepSettings::default())
-                            .expect("default settings")
+                            .with_settings(self.settings)
+                            .expect("valid settings")
                     })
                     .collect()
             }
@@ -365,6 +369,17 @@ macro_rules! shared {
         /// obstacle sits on the inside of every turn; without, the same obstacles are moved
         /// 1,000 away on every axis (so the broad phase still has a tree to query).
         pub fn meander(links: usize, field: bool, warm_up: usize, count: usize) -> Snapshots {
+            meander_with(links, field, warm_up, count, LinkStepSettings::paper())
+        }
+
+        /// [`meander`] with the chains running on `settings` (the warm-up too).
+        pub fn meander_with(
+            links: usize,
+            field: bool,
+            warm_up: usize,
+            count: usize,
+            settings: LinkStepSettings,
+        ) -> Snapshots {
             use super::{MEANDER_LINK, MEANDER_STEP};
             let ratio = (MEANDER_LINK / MEANDER_STEP).round() as usize;
             let head = links * ratio;
@@ -379,7 +394,9 @@ macro_rules! shared {
             }
             let scene = Scene::new(obstacles);
             let joints: Vec<Point> = (0..=links).map(|k| path[head - k * ratio]).collect();
-            let mut chain = Chain::from_points(joints).expect("a valid chain");
+            let mut chain = Chain::from_points(joints)
+                .and_then(|chain| chain.with_settings(settings))
+                .expect("a valid chain");
             chain.check_clear(&scene).expect("the chain starts clear");
             let mut next = head + 1;
             for _ in 0..warm_up {
@@ -395,6 +412,7 @@ macro_rules! shared {
                 links,
                 contacts: 0,
                 fallbacks: 0,
+                settings,
             };
             for _ in 0..count {
                 snapshots.chains.push(chain.clone());
@@ -421,6 +439,7 @@ macro_rules! shared {
                 links: chain.links(),
                 contacts: 0,
                 fallbacks: 0,
+                settings: *chain.settings(),
             };
             for (k, head) in experiment.path.iter().enumerate() {
                 let keep = k % every == 0;

@@ -199,6 +199,7 @@ macro_rules! count_chain_steps {
 macro_rules! chain_steps_allocate_nothing {
     ($dim:ident, $crate_name:ident) => {{
         use hypersnake_benches::$dim as workload;
+        use $crate_name::LinkStepSettings;
         // The paper experiment, whole.
         let mut experiment = $crate_name::paper_experiment();
         let steps = experiment.path.len();
@@ -221,7 +222,7 @@ macro_rules! chain_steps_allocate_nothing {
         );
         assert!(clean >= (steps - 5) * 9 / 10, "counted {clean} of {steps}");
         // The meander field: 200 links, 120 consecutive steps after 20 of warm-up.
-        let snapshots = workload::meander(200, true, 20, 120);
+        let snapshots = workload::meander_with(200, true, 20, 120, LinkStepSettings::default());
         let mut chain = snapshots.fresh_chains().swap_remove(0);
         let (clean, allocated, with_fallback) =
             count_chain_steps!(&snapshots.scene, &mut chain, &snapshots.heads, 5);
