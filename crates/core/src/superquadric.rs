@@ -52,10 +52,6 @@ fn scaled_p_norm(u: Real, v: Real, p: Real) -> (Real, Real, Real) {
     if largest == 0.0 {
         return (0.0, 0.0, 0.0);
     }
-    if p == 2.0 {
-        let norm = abs_u.hypot(abs_v);
-        return (norm, u / norm, v / norm);
-    }
     let smallest = abs_u.min(abs_v);
     let ratio = if largest.is_infinite() {
         if smallest.is_infinite() {
@@ -66,8 +62,18 @@ fn scaled_p_norm(u: Real, v: Real, p: Real) -> (Real, Real, Real) {
     } else {
         smallest / largest
     };
+    if p == 2.0 {
+        // The Euclidean norm without `hypot` (ratio <= 1: nothing over- or underflows).
+        let norm = largest * (1.0 + ratio * ratio).sqrt();
+        return (norm, u / norm, v / norm);
+    }
     let ratio_p = ratio.powf(p);
-    let scale = (1.0 + ratio_p).powf(1.0 / p);
+    // Below half an ulp of 1 the sum rounds to 1, whose every power is 1: no second `powf`.
+    let scale = if ratio_p <= 0.5 * Real::EPSILON {
+        1.0
+    } else {
+        (1.0 + ratio_p).powf(1.0 / p)
+    };
     let norm = largest * scale;
     // d norm / d largest = (largest / norm)^(p-1) = scale / (1 + ratio^p);
     // d norm / d smallest = ratio^(p-1) times that.
