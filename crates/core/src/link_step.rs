@@ -323,6 +323,13 @@ const JOINT_REFINE_TOLERANCE: Real = 1e-10;
 #[cfg(feature = "dim3")]
 const SAMPLE_SLACK: Real = 1.6;
 
+/// 3D: Newton steps allowed to the wedge-corner solve, and the step (radians) at which it has
+/// converged.
+#[cfg(feature = "dim3")]
+const CORNER_STEPS: usize = 12;
+#[cfg(feature = "dim3")]
+const CORNER_TOLERANCE: Real = 1e-13;
+
 /// Samples that check the last, uncertified stretch before a grazing exit.
 const GRAZING_SAMPLES: usize = 16;
 
@@ -364,6 +371,9 @@ fn chord_certified(
         && gauge_start.max(gauge_end) + sagitta / obstacle.inradius() < 1.0 - GAUGE_TOLERANCE
 }
 
+/// The most violated candidate at a point: (index, gauge, gradient, certified angular step).
+type Violation = (u32, Real, Vector, Real);
+
 /// The most violated candidate at a point: (index, gauge, gradient), or None when clear.
 #[inline]
 fn most_violated(
@@ -387,6 +397,35 @@ fn most_violated(
     best
 }
 
+/// [`most_violated`], and the gauge of candidate `of` at the same point (from the same pass;
+/// evaluated on its own if `of` is not a candidate).
+#[inline]
+fn most_violated_and_gauge(
+    obstacles: &[Superquadric],
+    candidates: &[u32],
+    point: &Point,
+    length: Real,
+    of: u32,
+) -> (Option<Violation>, Real) {
+    let mut best: Option<Violation> = None;
+    let mut gauge_of = None;
+    for &index in candidates {
+        let obstacle = &obstacles[index as usize];
+        let (gauge, gradient) = obstacle.gauge_and_gradient(point);
+        if index == of {
+            gauge_of = Some(gauge);
+        }
+        if gauge < 1.0 - GAUGE_TOLERANCE {
+            let certified = (1.0 - gauge) * obstacle.inradius() / length;
+            if best.is_none_or(|b| certified > b.3) {
+                best = Some((index, gauge, gradient, certified));
+            }
+        }
+    }
+    let gauge_of = gauge_of.unwrap_or_else(|| obstacles[of as usize].gauge(point));
+    (best, gauge_of)
+}
+
 /// What the direction search needs to know of the constraints: where an arc from the free
 /// direction first clears them, and the gradient (with respect to the link's end point) of
 /// the constraint active at an exit. One implementation per [`Clearance`] rule.
@@ -397,6 +436,13 @@ trait ArcModel {
     /// the end point (only its direction matters).
     #[cfg_attr(feature = "dim2", allow(dead_code))]
     fn exit_gradient(&self, obstacle: u32, arc: &Arc, t: Real) -> Vector;
+    /// 3D: the value of obstacle `obstacle`'s constraint at angle `t` of `arc` (zero on its
+    /// surface, positive outside) and its gradient with respect to the end point, for the
+    /// wedge-corner solve; None where the model has no such smooth value (the default).
+    #[cfg_attr(feature = "dim2", allow(dead_code))]
+    fn constraint(&self, _obstacle: u32, _arc: &Arc, _t: Real) -> Option<(Real, Vector)> {
+        None
+    }
     /// 3D: a gradient whose tangential part points out of the blocked set at the free point.
     #[cfg_attr(feature = "dim2", allow(dead_code))]
     fn escape_gradient(&self, free_point: &Point) -> Option<Vector>;
@@ -423,6 +469,14 @@ impl ArcModel for JointModel<'_> {
             Some(obstacle) => obstacle.gauge_and_gradient(&arc.point(t)).1,
             None => Vector::zeros(),
         }
+    }
+
+    fn constraint(&self, obstacle: u32, arc: &Arc, t: Real) -> Option<(Real, Vector)> {
+        let (gauge, gradient) = self
+            .obstacles
+            .get(obstacle as usize)?
+            .gauge_and_gradient(&arc.point(t));
+        Some((gauge - 1.0, gradient))
     }
 
     fn escape_gradient(&self, free_point: &Point) -> Option<Vector> {
@@ -1035,8 +1089,25 @@ impl LinkStepSolver {
         let obstacles = scene.obstacles();
         let candidates = &self.candidates[..];
         let within_limit = limit.is_none_or(|l| l.allows(&start));
-        if within_limit && most_violated(obstacles, candidates, &free_point, length).is_none() {
-            return self.outcome(obstacles, free_point, LinkStepStatus::Free, 0);
+        if within_limit {
+            // The free check and the free outcome's clearance from one gauge per candidate.
+            let mut clearance = Real::INFINITY;
+            let mut clear = true;
+            for &index in candidates {
+                let gauge = obstacles[index as usize].gauge(&free_point);
+                clear &= gauge >= 1.0 - GAUGE_TOLERANCE;
+                clearance = clearance.min(gauge - 1.0);
+            }
+            if clear {
+                return LinkStepOutcome {
+                    position: free_point,
+                    status: LinkStepStatus::Free,
+                    contacts: Contacts::default(),
+                    clearance,
+                    iterations: 0,
+                    at_bend_limit: false,
+                };
+            }
         }
         let mut iterations = 0;
         let model = JointModel {
@@ -1216,38 +1287,59 @@ impl LinkStepSolver {
         let mut budget = self.settings.max_iterations;
         let mut t = 0.0;
         let mut last = u32::MAX;
+        // The most violated candidate at a Newton jump's landing point and, when worked out,
+        // its certified reach there: the next iteration starts at that point when the jump is
+        // taken, and would otherwise evaluate the same gauges again.
+        let mut landing: Option<(Real, Option<Violation>, Option<Real>)> = None;
         loop {
             if budget == 0 {
                 return Exit::Unconverged;
             }
             budget -= 1;
             *iterations += 1;
-            let point = arc.point(t);
-            let Some((index, gauge, gradient, _)) =
-                most_violated(obstacles, candidates, &point, arc.length)
-            else {
+            let (violated, known_reach) = match landing.take() {
+                Some((at, violated, reach)) if at == t => (violated, reach),
+                _ => (
+                    most_violated(obstacles, candidates, &arc.point(t), arc.length),
+                    None,
+                ),
+            };
+            let Some((index, gauge, gradient, _)) = violated else {
                 return Exit::Clear { t, obstacle: last };
             };
             last = index;
             let obstacle = &obstacles[index as usize];
-            let mut next = t + certified_reach(obstacle, arc, t, gauge);
+            // Worked out once: the test below of whether a jump moved `next` compares with it.
+            let reached =
+                t + known_reach.unwrap_or_else(|| certified_reach(obstacle, arc, t, gauge));
+            let mut next = reached;
             let slope = gradient.dot(&arc.velocity(t));
             if slope > 0.0 {
                 let newton = t + (1.0 - gauge) / slope;
                 if newton > next {
                     let trial = newton.min(t_max + self.settings.angle_tolerance);
                     let trial_point = arc.point(trial);
-                    let trial_gauge = obstacle.gauge(&trial_point);
+                    // One pass over the candidates gives both this obstacle's gauge at the
+                    // landing point and the most violated candidate there.
+                    let (blocker, trial_gauge) = most_violated_and_gauge(
+                        obstacles,
+                        candidates,
+                        &trial_point,
+                        arc.length,
+                        index,
+                    );
                     // A jump is certified when the landing point is blocked (by any obstacle)
                     // and that obstacle's reach backwards meets the reach forwards.
-                    let blocker = most_violated(obstacles, candidates, &trial_point, arc.length);
+                    let mut blocker_reach = None;
                     let certified_jump = (trial_gauge < 1.0
                         && chord_certified(obstacle, arc.length, gauge, trial_gauge, trial - t))
                         || blocker.is_some_and(|(other, other_gauge, _, _)| {
                             let other = &obstacles[other as usize];
-                            trial - certified_reach(other, arc, trial, other_gauge)
-                                <= next + JUMP_TOLERANCE
+                            let reach = certified_reach(other, arc, trial, other_gauge);
+                            blocker_reach = Some(reach);
+                            trial - reach <= next + JUMP_TOLERANCE
                         });
+                    landing = Some((trial, blocker, blocker_reach));
                     if certified_jump {
                         next = trial;
                     } else if trial_gauge >= 1.0 {
@@ -1259,7 +1351,7 @@ impl LinkStepSolver {
                     }
                 }
             }
-            if next == t + certified_reach(obstacle, arc, t, gauge) {
+            if next == reached {
                 // No Newton jump (the arc runs along the surface, or Newton undershot): probe
                 // as far as the chord certificate can reach from this depth.
                 let slack = 1.0 - gauge;
@@ -1314,6 +1406,9 @@ impl LinkStepSolver {
         let tolerance = self.settings.angle_tolerance;
         let (mut outside_gauge, mut outside_gradient) =
             obstacle.gauge_and_gradient(&arc.point(outside));
+        // The gauge, gradient and certified reach at a probe that becomes the blocked end:
+        // the next iteration starts there.
+        let mut known: Option<(Real, Real, Vector, Real)> = None;
         loop {
             if outside - inside <= tolerance {
                 return Some(outside);
@@ -1323,11 +1418,20 @@ impl LinkStepSolver {
             }
             *budget -= 1;
             *iterations += 1;
-            let (gauge, gradient) = obstacle.gauge_and_gradient(&arc.point(inside));
+            let (gauge, gradient, reach) = match known.take() {
+                Some((at, gauge, gradient, reach)) if at == inside => {
+                    (gauge, gradient, Some(reach))
+                }
+                _ => {
+                    let (gauge, gradient) = obstacle.gauge_and_gradient(&arc.point(inside));
+                    (gauge, gradient, None)
+                }
+            };
             if gauge >= 1.0 - GAUGE_TOLERANCE {
                 return Some(inside);
             }
-            let certified = (inside + certified_reach(obstacle, arc, inside, gauge)).min(outside);
+            let reach = reach.unwrap_or_else(|| certified_reach(obstacle, arc, inside, gauge));
+            let certified = (inside + reach).min(outside);
             if outside - certified <= EXIT_CERTIFICATE {
                 return Some(outside);
             }
@@ -1371,12 +1475,15 @@ impl LinkStepSolver {
                 outside = probe;
                 outside_gauge = probe_gauge;
                 outside_gradient = probe_gradient;
-            } else if probe - certified_reach(obstacle, arc, probe, probe_gauge)
-                <= certified + JUMP_TOLERANCE
-                || chord_certified(obstacle, arc.length, gauge, probe_gauge, probe - inside)
-            {
-                inside = probe;
-                continue;
+            } else {
+                let probe_reach = certified_reach(obstacle, arc, probe, probe_gauge);
+                if probe - probe_reach <= certified + JUMP_TOLERANCE
+                    || chord_certified(obstacle, arc.length, gauge, probe_gauge, probe - inside)
+                {
+                    inside = probe;
+                    known = Some((probe, probe_gauge, probe_gradient, probe_reach));
+                    continue;
+                }
             }
             // Newton from the blocked end, kept only where certified.
             let slope = gradient.dot(&arc.velocity(inside));
@@ -1392,11 +1499,20 @@ impl LinkStepSolver {
                     outside = newton;
                     outside_gauge = trial_gauge;
                     outside_gradient = trial_gradient;
-                } else if newton - certified_reach(obstacle, arc, newton, trial_gauge)
-                    <= certified + JUMP_TOLERANCE
-                    || chord_certified(obstacle, arc.length, gauge, trial_gauge, newton - inside)
-                {
-                    inside = newton;
+                } else {
+                    let trial_reach = certified_reach(obstacle, arc, newton, trial_gauge);
+                    if newton - trial_reach <= certified + JUMP_TOLERANCE
+                        || chord_certified(
+                            obstacle,
+                            arc.length,
+                            gauge,
+                            trial_gauge,
+                            newton - inside,
+                        )
+                    {
+                        inside = newton;
+                        known = Some((newton, trial_gauge, trial_gradient, trial_reach));
+                    }
                 }
             }
         }
@@ -1620,14 +1736,15 @@ impl LinkStepSolver {
         let (t0, psi0, obstacle0) = start;
         // Probes whose exit lies far beyond the start's are of no use: stop walking them.
         let cutoff = (1.5 * t0 + 0.01).min(PI);
-        let probe = |psi: Real, iterations: &mut u32| -> Option<(Real, Real, Real)> {
+        // (psi, exit angle, slope, obstacle left last) of a probe.
+        let probe = |psi: Real, iterations: &mut u32| -> Option<(Real, Real, Real, u32)> {
             match model.first_exit(&arc_at(psi), cutoff, iterations) {
-                Exit::Clear { t, obstacle } => Some((psi, t, slope_at(t, psi, obstacle))),
+                Exit::Clear { t, obstacle } => Some((psi, t, slope_at(t, psi, obstacle), obstacle)),
                 _ => None,
             }
         };
         let mut best = (psi0, t0);
-        let mut a = (psi0, t0, slope_at(t0, psi0, obstacle0));
+        let mut a = (psi0, t0, slope_at(t0, psi0, obstacle0), obstacle0);
         // E(psi) - E* <= |E'| |psi - psi*|: stop once that bound is below the accuracy asked.
         let (accuracy, refine_tolerance) = model.refine_accuracy();
         if a.2.abs() * spacing < accuracy {
@@ -1672,14 +1789,47 @@ impl LinkStepSolver {
         let Some((low, high)) = bracket else {
             return (best.1, best.0);
         };
-        // Illinois iteration on E' within the bracket: (psi, weighted slope, true slope).
-        let mut low = (low.0, low.2, low.2);
-        let mut high = (high.0, high.2, high.2);
+        // Illinois iteration on E' within the bracket: (psi, weighted slope, true slope, exit
+        // angle, obstacle left last).
+        let mut low = (low.0, low.2, low.2, low.1, low.3);
+        let mut high = (high.0, high.2, high.2, high.1, high.3);
         let mut side = 0i8;
+        let mut corner_tried = false;
         for _ in 0..self.settings.max_iterations.min(60) {
             let width = (high.0 - low.0).abs();
             if width < refine_tolerance || low.2.abs().min(high.2.abs()) * width < accuracy {
                 break;
+            }
+            // A wedge: the ends leave different obstacles, so E has a kink in between, where
+            // the secant only creeps. Solve for the corner (both surfaces on the sphere) by
+            // Newton, and keep it where walks just either side of it bracket E' = 0.
+            if !corner_tried && low.4 != high.4 {
+                corner_tried = true;
+                let ends = ((low.0, low.3, low.4), (high.0, high.3, high.4));
+                if let Some(psi) = corner(model, arc_at, second, first, ends, iterations) {
+                    let toward_high = (high.0 - low.0).signum();
+                    let step = 0.25 * refine_tolerance * toward_high;
+                    let inside = |x: Real| {
+                        (x - low.0) * toward_high > 0.0 && (high.0 - x) * toward_high > 0.0
+                    };
+                    if inside(psi - step) && inside(psi + step) {
+                        let before = probe(psi - step, iterations);
+                        let after = probe(psi + step, iterations);
+                        for c in [before, after].into_iter().flatten() {
+                            if c.1 < best.1 {
+                                best = (c.0, c.1);
+                            }
+                        }
+                        if let (Some(b), Some(c)) = (before, after) {
+                            if b.2.signum() == low.2.signum() && c.2.signum() == high.2.signum() {
+                                low = (b.0, b.2, b.2, b.1, b.3);
+                                high = (c.0, c.2, c.2, c.1, c.3);
+                                side = 0;
+                                continue;
+                            }
+                        }
+                    }
+                }
             }
             let secant = low.0 - low.1 * (high.0 - low.0) / (high.1 - low.1);
             let inner = low.0.min(high.0) + 0.05 * width..=low.0.max(high.0) - 0.05 * width;
@@ -1695,13 +1845,13 @@ impl LinkStepSolver {
                 best = (c.0, c.1);
             }
             if c.2.signum() == low.2.signum() {
-                low = (c.0, c.2, c.2);
+                low = (c.0, c.2, c.2, c.1, c.3);
                 if side == -1 {
                     high.1 *= 0.5;
                 }
                 side = -1;
             } else {
-                high = (c.0, c.2, c.2);
+                high = (c.0, c.2, c.2, c.1, c.3);
                 if side == 1 {
                     low.1 *= 0.5;
                 }
@@ -1710,4 +1860,50 @@ impl LinkStepSolver {
         }
         (best.1, best.0)
     }
+}
+
+/// 3D: the direction where two constraints are active at once on the sphere of reach (a
+/// wedge's corner), by Newton's method on `(psi, t)` from the midpoint of two exits
+/// `(psi, t, obstacle)` that leave different obstacles: `psi` of the corner, or None when the
+/// model has no constraint values or Newton does not settle.
+#[cfg(feature = "dim3")]
+fn corner(
+    model: &impl ArcModel,
+    arc_at: &dyn Fn(Real) -> Arc,
+    second: &Vector,
+    first: &Vector,
+    ends: ((Real, Real, u32), (Real, Real, u32)),
+    iterations: &mut u32,
+) -> Option<Real> {
+    let ((psi_a, t_a, a), (psi_b, t_b, b)) = ends;
+    let (mut psi, mut t) = (0.5 * (psi_a + psi_b), 0.5 * (t_a + t_b));
+    for _ in 0..CORNER_STEPS {
+        *iterations += 1;
+        let arc = arc_at(psi);
+        let (value_a, gradient_a) = model.constraint(a, &arc, t)?;
+        let (value_b, gradient_b) = model.constraint(b, &arc, t)?;
+        let along = arc.velocity(t);
+        let (sin_psi, cos_psi) = psi.sin_cos();
+        let sideways = (second * cos_psi - first * sin_psi) * (arc.length * t.sin());
+        let (j11, j12) = (gradient_a.dot(&sideways), gradient_a.dot(&along));
+        let (j21, j22) = (gradient_b.dot(&sideways), gradient_b.dot(&along));
+        let determinant = j11 * j22 - j12 * j21;
+        if determinant == 0.0 || determinant.is_nan() {
+            return None;
+        }
+        let d_psi = (-value_a * j22 + value_b * j12) / determinant;
+        let d_t = (-value_b * j11 + value_a * j21) / determinant;
+        if !(d_psi.is_finite() && d_t.is_finite()) {
+            return None;
+        }
+        psi += d_psi;
+        t += d_t;
+        if !(t > 0.0 && t < std::f64::consts::PI) {
+            return None;
+        }
+        if d_psi.abs() <= CORNER_TOLERANCE && d_t.abs() <= CORNER_TOLERANCE {
+            return Some(psi);
+        }
+    }
+    None
 }
