@@ -403,7 +403,7 @@ fn most_violated(
 /// evaluated on its own if `of` is not a candidate).
 #[inline]
 fn most_violated_and_gauge(
-    obstacles: &[Superquadric],
+    obstacles: &[Obstacle],
     candidates: &[u32],
     point: &Point,
     length: Real,
