@@ -843,28 +843,15 @@ impl Obstacle {
         ))
     }
 
-    /// The polygon's stand-in gauge `1 + sd / s`, as the mesh's.
+    /// The polygon's stand-in gauge `1 + sd / s` (see [`Obstacle::distance_gauge`]).
     fn polygon_gauge(&self, polygon: &Polygon, point: &Point) -> (Real, Vector) {
         let local = Point::from(self.local_point(point));
         let (projection, (segment, _)) = polygon
             .boundary
             .project_local_point_assuming_solid_interior_ccw(local);
-        let offset = local - projection.point;
-        let distance = offset.norm();
-        let sign = if projection.is_inside { -1.0 } else { 1.0 };
-        let local_gradient = if distance > 1e-14 * self.inradius {
-            offset * (sign / distance)
-        } else {
-            polygon
-                .boundary
-                .segment(segment)
-                .normal()
-                .map_or(Vector::zeros(), |n| n.into_inner())
-        };
-        (
-            1.0 + sign * distance / self.inradius,
-            self.rotation_matrix * local_gradient / self.inradius,
-        )
+        self.distance_gauge(&local, &projection, || {
+            polygon.boundary.segment(segment).normal()
+        })
     }
 }
 
@@ -889,39 +876,26 @@ fn segments_meet((a, b): (Point, Point), (c, d): (Point, Point)) -> bool {
         || (d4 == 0.0 && within(&a, &b, &d))
 }
 
-/// Half the thinnest part of a polygon, as ray casts inward from every vertex (along the
-/// bisector) and every edge's middle (along its normal) find it.
+/// Half the thinnest part of a polygon: ray casts inward from every edge's middle (along its
+/// normal) and every vertex (along the bisector).
 #[cfg(feature = "dim2")]
 fn polygon_half_thickness(boundary: &Polyline, scale: Real) -> Real {
-    use crate::math::parry::query::{Ray, RayCast};
-    let nudge = 1e-9 * scale;
-    let mut thinnest = Real::INFINITY;
-    let mut cast = |origin: Point, outward: Vector| {
-        let Some(inward) = nalgebra::Unit::try_new(-outward, 1e-300) else {
-            return;
-        };
-        let ray = Ray::new(origin + inward.into_inner() * nudge, inward.into_inner());
-        if let Some(toi) = boundary.cast_local_ray(&ray, 2.0 * scale, false) {
-            thinnest = thinnest.min(toi + nudge);
-        }
-    };
     let count = boundary.num_segments() as u32;
-    for index in 0..count {
-        let segment = boundary.segment(index);
-        let next = boundary.segment((index + 1) % count);
-        if let (Some(normal), Some(next_normal)) = (segment.normal(), next.normal()) {
-            cast(
-                nalgebra::center(&segment.a, &segment.b),
-                normal.into_inner(),
-            );
-            cast(segment.b, normal.into_inner() + next_normal.into_inner());
-        }
-    }
-    if thinnest.is_finite() {
-        0.5 * thinnest
-    } else {
-        0.5 * scale
-    }
+    let casts = (0..count)
+        .filter_map(|index| {
+            let segment = boundary.segment(index);
+            let next = boundary.segment((index + 1) % count);
+            let (normal, next_normal) = (segment.normal()?, next.normal()?);
+            Some([
+                (
+                    nalgebra::center(&segment.a, &segment.b),
+                    normal.into_inner(),
+                ),
+                (segment.b, normal.into_inner() + next_normal.into_inner()),
+            ])
+        })
+        .flatten();
+    half_thinnest_wall(boundary, casts, scale)
 }
 
 #[cfg(feature = "dim3")]
@@ -1054,68 +1028,92 @@ impl Obstacle {
         ))
     }
 
-    /// The mesh's stand-in gauge `1 + sd / s` (module docs) and its gradient: the signed
-    /// distance grows along the unit vector from the nearest surface point (outward), and
-    /// along the facet normal on the surface itself.
+    /// The mesh's stand-in gauge `1 + sd / s` (see [`Obstacle::distance_gauge`]), inside
+    /// and outside told by parry's pseudo-normals.
     fn mesh_gauge(&self, mesh: &Mesh, point: &Point) -> (Real, Vector) {
         use crate::math::parry::query::PointQueryWithLocation;
         let local = Point::from(self.local_point(point));
         let (projection, (triangle, _)) = mesh
             .mesh
             .project_local_point_and_get_location(&local, false);
+        self.distance_gauge(&local, &projection, || {
+            mesh.mesh.triangle(triangle).normal()
+        })
+    }
+}
+
+/// Half the thinnest wall of a mesh: ray casts inward from every facet centre (along its
+/// normal) and every vertex (along its pseudo-normal).
+#[cfg(feature = "dim3")]
+fn mesh_half_thickness(mesh: &TriMesh, scale: Real) -> Real {
+    let facets = (0..mesh.indices().len() as u32).filter_map(|index| {
+        let triangle = mesh.triangle(index);
+        triangle
+            .normal()
+            .map(|normal| (triangle.center(), normal.into_inner()))
+    });
+    let vertices = mesh
+        .pseudo_normals()
+        .into_iter()
+        .flat_map(|pseudo_normals| {
+            mesh.vertices()
+                .iter()
+                .copied()
+                .zip(pseudo_normals.vertices_pseudo_normal.iter().copied())
+        });
+    half_thinnest_wall(mesh, facets.chain(vertices), scale)
+}
+
+/// Half the shortest of the inward ray casts from boundary points `(origin, outward)` to the
+/// far side of a closed boundary (half of `scale`, the boundary's extent, if none hits): the
+/// stand-in inradius of a mesh or polygon. A sample, not a bound: a wall thinner between the
+/// samples goes unseen.
+fn half_thinnest_wall(
+    boundary: &impl crate::math::parry::query::RayCast,
+    casts: impl Iterator<Item = (Point, Vector)>,
+    scale: Real,
+) -> Real {
+    use crate::math::parry::query::Ray;
+    // Start just inside, so that the cast does not stop at its own boundary point.
+    let nudge = 1e-9 * scale;
+    let thinnest = casts
+        .filter_map(|(origin, outward)| {
+            let inward = nalgebra::Unit::try_new(-outward, 1e-300)?.into_inner();
+            let ray = Ray::new(origin + inward * nudge, inward);
+            boundary
+                .cast_local_ray(&ray, 2.0 * scale, false)
+                .map(|toi| toi + nudge)
+        })
+        .fold(Real::INFINITY, Real::min);
+    if thinnest.is_finite() {
+        0.5 * thinnest
+    } else {
+        0.5 * scale
+    }
+}
+
+impl Obstacle {
+    /// The stand-in gauge of a mesh or polygon, `1 + sd / s`, from the projection of a point
+    /// (in the obstacle's frame) onto the boundary; its gradient is the unit vector from the
+    /// nearest boundary point, outward (the facet's normal on the boundary itself), over `s`.
+    fn distance_gauge(
+        &self,
+        local: &Point,
+        projection: &crate::math::parry::query::PointProjection,
+        facet_normal: impl FnOnce() -> Option<nalgebra::Unit<Vector>>,
+    ) -> (Real, Vector) {
         let offset = local - projection.point;
         let distance = offset.norm();
         let sign = if projection.is_inside { -1.0 } else { 1.0 };
         let local_gradient = if distance > 1e-14 * self.inradius {
             offset * (sign / distance)
         } else {
-            mesh.mesh
-                .triangle(triangle)
-                .normal()
-                .map_or(Vector::zeros(), |n| n.into_inner())
+            facet_normal().map_or(Vector::zeros(), |n| n.into_inner())
         };
         (
             1.0 + sign * distance / self.inradius,
             self.rotation_matrix * local_gradient / self.inradius,
         )
-    }
-}
-
-/// Half the thinnest wall of a mesh, as ray casts inward from every vertex (along its
-/// pseudo-normal) and every facet centre (along its normal) find it.
-#[cfg(feature = "dim3")]
-fn mesh_half_thickness(mesh: &TriMesh, scale: Real) -> Real {
-    use crate::math::parry::query::{Ray, RayCast};
-    let nudge = 1e-9 * scale;
-    let mut thinnest = Real::INFINITY;
-    let mut cast = |origin: Point, outward: Vector| {
-        let Some(inward) = nalgebra::Unit::try_new(-outward, 1e-300) else {
-            return;
-        };
-        let ray = Ray::new(origin + inward.into_inner() * nudge, inward.into_inner());
-        if let Some(toi) = mesh.cast_local_ray(&ray, 2.0 * scale, false) {
-            thinnest = thinnest.min(toi + nudge);
-        }
-    };
-    for index in 0..mesh.indices().len() as u32 {
-        let triangle = mesh.triangle(index);
-        if let Some(normal) = triangle.normal() {
-            cast(triangle.center(), normal.into_inner());
-        }
-    }
-    if let Some(pseudo_normals) = mesh.pseudo_normals() {
-        for (vertex, normal) in mesh
-            .vertices()
-            .iter()
-            .zip(&pseudo_normals.vertices_pseudo_normal)
-        {
-            cast(*vertex, *normal);
-        }
-    }
-    if thinnest.is_finite() {
-        0.5 * thinnest
-    } else {
-        0.5 * scale
     }
 }
 
