@@ -158,6 +158,53 @@ macro_rules! references {
                 .fold(Real::INFINITY, Real::min)
         }
 
+        /// Simulates a body of `links` links, 2 long, from the origin along -x over `path`
+        /// under both rules (whole body with r = 0.03): every link at every step keeps clear
+        /// of `shapes` by the reference, and some link touches one.
+        pub fn check_field(
+            label: &str,
+            shapes: &[Reference],
+            obstacles: &[Obstacle],
+            path: &[Point],
+            links: usize,
+        ) {
+            use $hs::{simulate, Chain, Clearance, LinkStepSettings, Scene};
+            for (rule, body) in [(Clearance::Joints, None), (Clearance::Body, Some(0.03))] {
+                let settings = LinkStepSettings {
+                    clearance: rule,
+                    body_radius: body.unwrap_or(0.0),
+                    ..LinkStepSettings::default()
+                };
+                let mut chain = Chain::straight(Point::origin(), -Vector::x(), 2.0, links)
+                    .unwrap()
+                    .with_settings(settings)
+                    .unwrap();
+                let scene = Scene::new(obstacles.to_vec());
+                let trajectory = simulate(&scene, &mut chain, path)
+                    .unwrap_or_else(|e| panic!("{label} {rule:?}: {e}"));
+                assert_eq!(trajectory.steps(), path.len());
+                let mut worst = Real::INFINITY;
+                for step in 0..trajectory.steps() {
+                    for joint in 1..=trajectory.links() {
+                        let (a, x) = (
+                            trajectory.joint(step, joint - 1),
+                            trajectory.joint(step, joint),
+                        );
+                        worst = worst.min(gap(shapes, &a, &x, body));
+                    }
+                }
+                println!(
+                    "{label} field, {rule:?}: {} steps, smallest clearance {worst:e}",
+                    trajectory.steps()
+                );
+                assert!(worst >= -1e-9, "{label} {rule:?}: clearance {worst:e}");
+                assert!(
+                    worst < 1e-6,
+                    "{label} {rule:?}: the body never touched an obstacle ({worst:e})"
+                );
+            }
+        }
+
         #[allow(dead_code)]
         pub fn obstacles(shapes: &[Reference]) -> Vec<Obstacle> {
             shapes.iter().map(to_obstacle).collect()
@@ -661,9 +708,7 @@ fn three_dimensional_link_steps_around_every_shape_are_clear_and_nearest() {
 fn chains_through_fields_of_every_shape_keep_clear() {
     // 2D: a row of shapes above and below a straight head path with a bend.
     {
-        use hypersnake2d::{
-            rounded_polyline, simulate, Chain, Clearance, LinkStepSettings, Point, Scene, Vector,
-        };
+        use hypersnake2d::{rounded_polyline, Point, Vector};
         use two::*;
         let mut g = rng(75);
         let mut shapes = Vec::new();
@@ -716,46 +761,11 @@ fn chains_through_fields_of_every_shape_keep_clear() {
         assert!(path.iter().all(|p| l_reference.distance(p) > 0.1));
         shapes.push(l_reference);
         obstacles_2d.push(l_shape);
-        for (rule, body) in [(Clearance::Joints, None), (Clearance::Body, Some(0.03))] {
-            let settings = LinkStepSettings {
-                clearance: rule,
-                body_radius: body.unwrap_or(0.0),
-                ..LinkStepSettings::default()
-            };
-            let mut chain = Chain::straight(Point::origin(), -Vector::x(), 2.0, 20)
-                .unwrap()
-                .with_settings(settings)
-                .unwrap();
-            let scene = Scene::new(obstacles_2d.clone());
-            let trajectory =
-                simulate(&scene, &mut chain, &path).unwrap_or_else(|e| panic!("{rule:?}: {e}"));
-            assert_eq!(trajectory.steps(), path.len());
-            let mut worst = f64::INFINITY;
-            for step in 0..trajectory.steps() {
-                for joint in 1..=trajectory.links() {
-                    let (a, x) = (
-                        trajectory.joint(step, joint - 1),
-                        trajectory.joint(step, joint),
-                    );
-                    worst = worst.min(gap(&shapes, &a, &x, body));
-                }
-            }
-            println!(
-                "2D field, {rule:?}: {} steps, smallest clearance {worst:e}",
-                trajectory.steps()
-            );
-            assert!(worst >= -1e-9, "{rule:?}: clearance {worst:e}");
-            assert!(
-                worst < 1e-6,
-                "{rule:?}: the body never touched an obstacle ({worst:e})"
-            );
-        }
+        check_field("2D", &shapes, &obstacles_2d, &path, 20);
     }
     // 3D: shapes of every kind, the L-shaped mesh among them, around a bent head path.
     {
-        use hypersnake3d::{
-            rounded_polyline, simulate, Chain, Clearance, LinkStepSettings, Point, Scene, Vector,
-        };
+        use hypersnake3d::{rounded_polyline, Point};
         use three::*;
         let mut g = rng(77);
         let mut shapes = Vec::new();
@@ -821,40 +831,7 @@ fn chains_through_fields_of_every_shape_keep_clear() {
             .filter(|(_, k)| **k)
             .map(|(o, _)| o)
             .collect();
-        for (rule, body) in [(Clearance::Joints, None), (Clearance::Body, Some(0.03))] {
-            let settings = LinkStepSettings {
-                clearance: rule,
-                body_radius: body.unwrap_or(0.0),
-                ..LinkStepSettings::default()
-            };
-            let mut chain = Chain::straight(Point::origin(), -Vector::x(), 2.0, 16)
-                .unwrap()
-                .with_settings(settings)
-                .unwrap();
-            let scene = Scene::new(obstacles_3d.clone());
-            let trajectory =
-                simulate(&scene, &mut chain, &path).unwrap_or_else(|e| panic!("{rule:?}: {e}"));
-            assert_eq!(trajectory.steps(), path.len());
-            let mut worst = f64::INFINITY;
-            for step in 0..trajectory.steps() {
-                for joint in 1..=trajectory.links() {
-                    let (a, x) = (
-                        trajectory.joint(step, joint - 1),
-                        trajectory.joint(step, joint),
-                    );
-                    worst = worst.min(gap(&shapes, &a, &x, body));
-                }
-            }
-            println!(
-                "3D field, {rule:?}: {} steps, smallest clearance {worst:e}",
-                trajectory.steps()
-            );
-            assert!(worst >= -1e-9, "{rule:?}: clearance {worst:e}");
-            assert!(
-                worst < 1e-6,
-                "{rule:?}: the body never touched an obstacle ({worst:e})"
-            );
-        }
+        check_field("3D", &shapes, &obstacles_3d, &path, 16);
     }
 }
 

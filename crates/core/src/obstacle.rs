@@ -208,6 +208,16 @@ fn check_pose(pose: &Isometry) -> Result<(), Error> {
     }
 }
 
+/// The frame of a mesh or polygon: the centre of its vertices' bounding box, the vertices
+/// relative to it, and the box's largest extent (the scale of its tolerances).
+fn box_frame(vertices: &[Point]) -> (Point, Vec<Point>, Real) {
+    let lower = vertices.iter().fold(vertices[0], |m, v| m.inf(v));
+    let upper = vertices.iter().fold(vertices[0], |m, v| m.sup(v));
+    let centre = nalgebra::center(&lower, &upper);
+    let local = vertices.iter().map(|v| Point::from(v - centre)).collect();
+    (centre, local, (upper - lower).max())
+}
+
 /// The rotation that turns the local y axis (a capsule's or cylinder's axis) onto `axis`.
 fn rotation_onto_y(axis: &Vector) -> Rotation {
     #[cfg(feature = "dim2")]
@@ -815,10 +825,7 @@ impl Obstacle {
                 }
             }
         }
-        let lower = vertices.iter().fold(vertices[0], |m, v| m.inf(v));
-        let upper = vertices.iter().fold(vertices[0], |m, v| m.sup(v));
-        let centre = nalgebra::center(&lower, &upper);
-        let mut local: Vec<Point> = vertices.iter().map(|v| Point::from(v - centre)).collect();
+        let (centre, mut local, scale) = box_frame(&vertices);
         let area: Real = (0..n)
             .map(|i| {
                 let (a, b) = (local[i], local[(i + 1) % n]);
@@ -826,7 +833,6 @@ impl Obstacle {
             })
             .sum::<Real>()
             / 2.0;
-        let scale = (upper - lower).max();
         if area.is_nan() || area.abs() <= 1e-12 * scale * scale {
             return Err(invalid("vertices", area, "a polygon enclosing an area"));
         }
@@ -997,10 +1003,7 @@ impl Obstacle {
                 "a closed, consistently wound surface (edges without an opposite twin counted)",
             ));
         }
-        let lower = vertices.iter().fold(vertices[0], |m, v| m.inf(v));
-        let upper = vertices.iter().fold(vertices[0], |m, v| m.sup(v));
-        let centre = nalgebra::center(&lower, &upper);
-        let local: Vec<Point> = vertices.iter().map(|v| Point::from(v - centre)).collect();
+        let (centre, local, scale) = box_frame(&vertices);
         let volume: Real = triangles
             .iter()
             .map(|t| {
@@ -1009,7 +1012,6 @@ impl Obstacle {
             })
             .sum::<Real>()
             / 6.0;
-        let scale = (upper - lower).max();
         if volume.is_nan() || volume.abs() <= 1e-12 * scale * scale * scale {
             return Err(invalid("vertices", volume, "a mesh enclosing a volume"));
         }
