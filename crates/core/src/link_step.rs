@@ -336,7 +336,8 @@ const GRAZING_SAMPLES: usize = 16;
 /// How far along the arc from angle `t` (either way) the point stays inside `obstacle`, given
 /// its gauge there: the gauge is a norm about the centre, so
 /// `g(x(t + s)) <= g(x(t)) + g(chord)` and the chord `l((cos s - 1) u + sin s w)` has gauge at
-/// most `l (s G + s^2 U / 2)` with `G`, `U` the gauges of the unit tangent `w` and radius `u`.
+/// most `l (s G + s^2 U / 2)` with `G`, `U` (bounds on) the gauges of the unit tangent `w` and
+/// radius `u`.
 /// The 1/inradius Lipschitz bound is taken too, whichever reaches further.
 #[inline]
 fn certified_reach(obstacle: &Obstacle, arc: &Arc, t: Real, gauge: Real) -> Real {
@@ -346,8 +347,10 @@ fn certified_reach(obstacle: &Obstacle, arc: &Arc, t: Real, gauge: Real) -> Real
     }
     let per_length = slack / arc.length;
     let lipschitz = per_length * obstacle.inradius();
-    let tangent = obstacle.gauge_of_direction(&(arc.velocity(t) / arc.length));
-    let radial = obstacle.gauge_of_direction(&arc.direction(t));
+    // Upper bounds on the two gauges keep the reach certified (a smaller reach) at a fraction
+    // of the cost of the exact ones.
+    let tangent = obstacle.gauge_of_direction_bound(&(arc.velocity(t) / arc.length));
+    let radial = obstacle.gauge_of_direction_bound(&arc.direction(t));
     // Positive root of (U/2) s^2 + G s - slack/l = 0, in the cancellation-free form.
     let quadratic =
         2.0 * per_length / (tangent + (tangent * tangent + 2.0 * radial * per_length).sqrt());
@@ -371,6 +374,45 @@ fn chord_certified(
     obstacle.is_convex()
         && angle <= std::f64::consts::PI
         && gauge_start.max(gauge_end) + sagitta / obstacle.inradius() < 1.0 - GAUGE_TOLERANCE
+}
+
+/// How far before its outside end the arc is certified to stay inside `obstacle`, between a
+/// point inside (gauge `gauge_inside < 1`) and one on or outside its surface
+/// (`gauge_outside >= 1`), `angle` apart: the uncertified stretch (radians) at the outside end,
+/// or infinity when this argument certifies nothing.
+///
+/// The argument, with `h = angle / 2` and `d` the angle still to go to the outside end: the
+/// arc's point is the chord's point at parameter `lambda` (seen from the anchor), with
+/// `1 - lambda >= sin d / (2 sin h)`, pushed out from it by at most `2 l tan h sin(d / 2)`.
+/// The gauge is convex, so at the chord's point it is at most
+/// `g_out - (1 - lambda)(g_out - g_in)`, and moving by `v` raises it by at most
+/// `|v| / inradius`. So the arc's point is inside wherever
+/// `sin(d / 2) ((g_out - g_in) / tan h - 2 (l / inradius) tan h) > g_out - 1`. Where the
+/// plain certified reach closes a bracket around a transversal exit only geometrically (each
+/// step a fixed fraction of what is left), this leaves uncertified only about
+/// `(g_out - 1) / slope`, so the bracket closes as fast as Newton's method brings the outside
+/// end onto the surface.
+#[inline]
+fn uncertified_before_exit(
+    obstacle: &Obstacle,
+    length: Real,
+    gauge_inside: Real,
+    gauge_outside: Real,
+    angle: Real,
+) -> Real {
+    if !(obstacle.is_convex() && angle > 0.0 && angle < FRAC_PI_2 && gauge_inside < 1.0) {
+        return Real::INFINITY;
+    }
+    let tan_half = (0.5 * angle).tan();
+    let margin =
+        (gauge_outside - gauge_inside) / tan_half - 2.0 * (length / obstacle.inradius()) * tan_half;
+    // Rounding in the gauges is covered by GAUGE_TOLERANCE.
+    let sine = ((gauge_outside - 1.0).max(0.0) + GAUGE_TOLERANCE) / margin;
+    if margin > 0.0 && sine < 1.0 {
+        2.0 * sine.asin()
+    } else {
+        Real::INFINITY
+    }
 }
 
 /// The most violated candidate at a point: (index, gauge, gradient, certified angular step).
@@ -434,6 +476,13 @@ fn most_violated_and_gauge(
 trait ArcModel {
     /// The first angle along `arc` (from 0) at which the link is clear, up to `t_max`.
     fn first_exit(&self, arc: &Arc, t_max: Real, iterations: &mut u32) -> Exit;
+    /// [`first_exit`](Self::first_exit) with a guess of the exit angle (the exit of a nearby
+    /// arc): a model may try it as its first jump, which saves most of a walk when the guess
+    /// is good. Only a hint: the answer is the certified first exit either way.
+    #[cfg_attr(feature = "dim2", allow(dead_code))]
+    fn first_exit_near(&self, arc: &Arc, t_max: Real, _hint: Real, iterations: &mut u32) -> Exit {
+        self.first_exit(arc, t_max, iterations)
+    }
     /// The gradient of obstacle `obstacle`'s constraint at angle `t` of `arc`, with respect to
     /// the end point (only its direction matters).
     #[cfg_attr(feature = "dim2", allow(dead_code))]
@@ -458,12 +507,23 @@ trait ArcModel {
 struct JointModel<'a> {
     solver: &'a LinkStepSolver,
     obstacles: &'a [Obstacle],
+    /// The free direction and the most violated candidate at the free point: where every arc
+    /// of the search starts, so every walk's first iteration would evaluate it again.
+    start: Vector,
+    at_start: Option<Violation>,
 }
 
 impl ArcModel for JointModel<'_> {
     fn first_exit(&self, arc: &Arc, t_max: Real, iterations: &mut u32) -> Exit {
+        let start = (arc.start == self.start).then_some(self.at_start);
         self.solver
-            .first_exit(self.obstacles, arc, t_max, iterations)
+            .first_exit(self.obstacles, arc, t_max, start, None, iterations)
+    }
+
+    fn first_exit_near(&self, arc: &Arc, t_max: Real, hint: Real, iterations: &mut u32) -> Exit {
+        let start = (arc.start == self.start).then_some(self.at_start);
+        self.solver
+            .first_exit(self.obstacles, arc, t_max, start, Some(hint), iterations)
     }
 
     fn exit_gradient(&self, obstacle: u32, arc: &Arc, t: Real) -> Vector {
@@ -1151,6 +1211,8 @@ impl LinkStepSolver {
         let model = JointModel {
             solver: self,
             obstacles,
+            start,
+            at_start: most_violated(obstacles, candidates, &free_point, length),
         };
         let found = self.search_limited(&model, limit, anchor, length, &start, &mut iterations);
         match found {
@@ -1343,6 +1405,8 @@ impl LinkStepSolver {
         obstacles: &[Obstacle],
         arc: &Arc,
         t_max: Real,
+        at_start: Option<Option<Violation>>,
+        mut hint: Option<Real>,
         iterations: &mut u32,
     ) -> Exit {
         let candidates = &self.candidates[..];
@@ -1352,7 +1416,8 @@ impl LinkStepSolver {
         // The most violated candidate at a Newton jump's landing point and, when worked out,
         // its certified reach there: the next iteration starts at that point when the jump is
         // taken, and would otherwise evaluate the same gauges again.
-        let mut landing: Option<(Real, Option<Violation>, Option<Real>)> = None;
+        let mut landing: Option<(Real, Option<Violation>, Option<Real>)> =
+            at_start.map(|violated| (0.0, violated, None));
         loop {
             if budget == 0 {
                 return Exit::Unconverged;
@@ -1376,8 +1441,14 @@ impl LinkStepSolver {
                 t + known_reach.unwrap_or_else(|| certified_reach(obstacle, arc, t, gauge));
             let mut next = reached;
             let slope = gradient.dot(&arc.velocity(t));
-            if slope > 0.0 {
-                let newton = t + (1.0 - gauge) / slope;
+            // The first jump goes to the hint, if it lies ahead: any landing point is handled
+            // (and certified) the same way as a Newton point.
+            let jump = match hint.take() {
+                Some(guess) if guess > next => Some(guess),
+                _ if slope > 0.0 => Some(t + (1.0 - gauge) / slope),
+                _ => None,
+            };
+            if let Some(newton) = jump {
                 if newton > next {
                     let trial = newton.min(t_max + self.settings.angle_tolerance);
                     let trial_point = arc.point(trial);
@@ -1493,8 +1564,39 @@ impl LinkStepSolver {
                 return Some(inside);
             }
             let reach = reach.unwrap_or_else(|| certified_reach(obstacle, arc, inside, gauge));
-            let certified = (inside + reach).min(outside);
+            let uncertified = uncertified_before_exit(
+                obstacle,
+                arc.length,
+                gauge,
+                outside_gauge,
+                outside - inside,
+            );
+            let certified = (inside + reach).max(outside - uncertified).min(outside);
             if outside - certified <= EXIT_CERTIFICATE {
+                // Certified, but the clear end may still sit up to EXIT_CERTIFICATE past the
+                // surface: settle it by Newton from it, then regula falsi once a probe lands
+                // blocked. Only clear points are ever taken, so the certificate still holds.
+                let mut blocked = (inside, gauge);
+                for _ in 0..6 {
+                    let slope = outside_gradient.dot(&arc.velocity(outside));
+                    let candidate = if blocked.0 == inside && slope > 0.0 {
+                        outside - (outside_gauge - 1.0) / slope
+                    } else {
+                        blocked.0
+                            + (1.0 - blocked.1) * (outside - blocked.0)
+                                / (outside_gauge - blocked.1)
+                    };
+                    if !(candidate > blocked.0 && outside - candidate > tolerance) {
+                        break;
+                    }
+                    let (gauge, gradient) = obstacle.gauge_and_gradient(&arc.point(candidate));
+                    if gauge >= 1.0 {
+                        outside = candidate;
+                        (outside_gauge, outside_gradient) = (gauge, gradient);
+                    } else {
+                        blocked = (candidate, gauge);
+                    }
+                }
                 return Some(outside);
             }
             if outside_gauge - 1.0 <= GRAZING_GAUGE {
@@ -1574,6 +1676,27 @@ impl LinkStepSolver {
                     {
                         inside = newton;
                         known = Some((newton, trial_gauge, trial_gradient, trial_reach));
+                    } else {
+                        // Where the gauge is concave along the arc, Newton from the blocked
+                        // end lands just short of the exit, too near the surface to certify,
+                        // and the blocked end would creep by tiny certified reaches. A point a
+                        // little past the next Newton step is then clear: it closes the bracket
+                        // from outside, and `uncertified_before_exit` certifies what is left.
+                        let trial_slope = trial_gradient.dot(&arc.velocity(newton));
+                        if trial_slope > 0.0 {
+                            let beyond = newton
+                                + 2.0 * (1.0 - trial_gauge) / trial_slope
+                                + 0.25 * EXIT_CERTIFICATE;
+                            if beyond < outside {
+                                let (beyond_gauge, beyond_gradient) =
+                                    obstacle.gauge_and_gradient(&arc.point(beyond));
+                                if beyond_gauge >= 1.0 {
+                                    outside = beyond;
+                                    outside_gauge = beyond_gauge;
+                                    outside_gradient = beyond_gradient;
+                                }
+                            }
+                        }
                     }
                 }
             }
@@ -1684,6 +1807,7 @@ impl LinkStepSolver {
                     &first,
                     (t, offset, obstacle),
                     spacing,
+                    0.0,
                     iterations,
                 ));
             }
@@ -1725,6 +1849,14 @@ impl LinkStepSolver {
             if !(here.is_finite() && here <= before && here <= after) {
                 continue;
             }
+            // A sample next to the minimum already refined, and no lower than it, sits in that
+            // minimum's basin: refining it would find the same minimum again.
+            if let Some((best_t, best_psi)) = best {
+                let apart = (offset + spacing * k as Real - best_psi).rem_euclid(TAU);
+                if here > best_t && apart.min(TAU - apart) < spacing {
+                    continue;
+                }
+            }
             let mut slot = k;
             for seed in seeds.iter_mut() {
                 if *seed == usize::MAX || exits[slot] < exits[*seed] {
@@ -1737,6 +1869,14 @@ impl LinkStepSolver {
         }
         for &seed in seeds.iter().filter(|&&k| k != usize::MAX) {
             let psi = offset + spacing * seed as Real;
+            // E'' from the neighbouring samples (exits[0] is the refined minimum, not the
+            // sample at `offset`, so it does not count).
+            let (before, after) = (seed - 1, (seed + 1) % directions);
+            let curvature = if before != 0 && after != 0 {
+                (exits[before] - 2.0 * exits[seed] + exits[after]) / (spacing * spacing)
+            } else {
+                0.0
+            };
             let (t, psi) = self.refine_direction(
                 model,
                 &arc_at,
@@ -1744,6 +1884,11 @@ impl LinkStepSolver {
                 &first,
                 (exits[seed], psi, obstacles_at[seed]),
                 spacing,
+                if curvature.is_finite() {
+                    curvature
+                } else {
+                    0.0
+                },
                 iterations,
             );
             if best.is_none_or(|b| t < b.0) {
@@ -1779,6 +1924,7 @@ impl LinkStepSolver {
         first: &Vector,
         start: (Real, Real, u32),
         spacing: Real,
+        curvature: Real,
         iterations: &mut u32,
     ) -> (Real, Real) {
         use std::f64::consts::PI;
@@ -1799,8 +1945,11 @@ impl LinkStepSolver {
         // Probes whose exit lies far beyond the start's are of no use: stop walking them.
         let cutoff = (1.5 * t0 + 0.01).min(PI);
         // (psi, exit angle, slope, obstacle left last) of a probe.
-        let probe = |psi: Real, iterations: &mut u32| -> Option<(Real, Real, Real, u32)> {
-            match model.first_exit(&arc_at(psi), cutoff, iterations) {
+        let probe = |psi: Real,
+                     hint: Real,
+                     iterations: &mut u32|
+         -> Option<(Real, Real, Real, u32)> {
+            match model.first_exit_near(&arc_at(psi), cutoff, hint, iterations) {
                 Exit::Clear { t, obstacle } => Some((psi, t, slope_at(t, psi, obstacle), obstacle)),
                 _ => None,
             }
@@ -1816,7 +1965,13 @@ impl LinkStepSolver {
         // fails (no exit within the cut-off, or no descent: E jumps there), then bisecting
         // towards the failure, which is where the minimum sits when E is discontinuous.
         let direction = -a.2.signum();
-        let mut step = spacing / 32.0;
+        // With E'' estimated, the first step goes a little past the minimum of the parabola
+        // (so that the probe brackets it); without, small and doubling.
+        let mut step = if curvature > 0.0 {
+            (1.5 * a.2.abs() / curvature).clamp(spacing / 64.0, spacing)
+        } else {
+            spacing / 32.0
+        };
         let mut failure: Option<Real> = None; // distance from a.0 to the nearest failed probe
         let mut bracket = None;
         for _ in 0..60 {
@@ -1827,7 +1982,8 @@ impl LinkStepSolver {
                 step = 0.5 * limit;
             }
             let psi = a.0 + direction * step;
-            match probe(psi, iterations) {
+            // Downhill the exit comes earlier: the current one is a guess just beyond it.
+            match probe(psi, a.1, iterations) {
                 Some(b) if b.2.signum() != a.2.signum() => {
                     if b.1 < best.1 {
                         best = (b.0, b.1);
@@ -1839,9 +1995,15 @@ impl LinkStepSolver {
                     if b.1 < best.1 {
                         best = (b.0, b.1);
                     }
+                    // The secant of E' estimates E'': step a little past its zero when it is
+                    // convex there, else double the step.
+                    let curvature = (b.2 - a.2) / (b.0 - a.0);
                     a = b;
                     match failure.as_mut() {
                         Some(limit) => *limit -= step,
+                        None if curvature > 0.0 => {
+                            step = (1.5 * a.2.abs() / curvature).clamp(0.5 * step, spacing);
+                        }
                         None => step = (2.0 * step).min(spacing),
                     }
                 }
@@ -1875,32 +2037,88 @@ impl LinkStepSolver {
                         (x - low.0) * toward_high > 0.0 && (high.0 - x) * toward_high > 0.0
                     };
                     if inside(psi - step) && inside(psi + step) {
-                        let before = probe(psi - step, iterations);
-                        let after = probe(psi + step, iterations);
+                        let guess = low.3.max(high.3);
+                        let before = probe(psi - step, guess, iterations);
+                        let after = probe(psi + step, guess, iterations);
                         for c in [before, after].into_iter().flatten() {
                             if c.1 < best.1 {
                                 best = (c.0, c.1);
                             }
                         }
-                        if let (Some(b), Some(c)) = (before, after) {
-                            if b.2.signum() == low.2.signum() && c.2.signum() == high.2.signum() {
-                                low = (b.0, b.2, b.2, b.1, b.3);
-                                high = (c.0, c.2, c.2, c.1, c.3);
-                                side = 0;
-                                continue;
+                        // Walked probes bracket E' = 0 whether or not they confirm the
+                        // corner: keep the first sign change along low, before, after, high.
+                        let mut previous = low;
+                        for c in [before, after].into_iter().flatten() {
+                            let c = (c.0, c.2, c.2, c.1, c.3);
+                            if c.2.signum() == low.2.signum() {
+                                previous = c;
+                            } else {
+                                high = c;
+                                break;
                             }
                         }
+                        low = previous;
+                        // Both on one side: E jumps near the corner (the later obstacle covers
+                        // the earlier one's exit on one side), not at it. Search outwards from
+                        // the corner by growing steps, towards the end the probes are not on.
+                        let near_high = (high.0 - psi).abs() <= 2.0 * step.abs();
+                        let near_low = (low.0 - psi).abs() <= 2.0 * step.abs();
+                        if near_high != near_low {
+                            let away = if near_high { -toward_high } else { toward_high };
+                            let far = if near_high { low.0 } else { high.0 };
+                            let mut offset = 1e-8;
+                            while offset < (far - psi).abs() {
+                                let Some(c) = probe(psi + away * offset, guess, iterations) else {
+                                    break;
+                                };
+                                if c.1 < best.1 {
+                                    best = (c.0, c.1);
+                                }
+                                let c = (c.0, c.2, c.2, c.1, c.3);
+                                let on_high = c.2.signum() == high.2.signum();
+                                match (near_high, on_high) {
+                                    (true, true) => high = c,
+                                    (true, false) => {
+                                        low = c;
+                                        break;
+                                    }
+                                    (false, false) => low = c,
+                                    (false, true) => {
+                                        high = c;
+                                        break;
+                                    }
+                                }
+                                offset *= 10.0;
+                            }
+                        }
+                        side = 0;
+                        continue;
                     }
                 }
             }
-            let secant = low.0 - low.1 * (high.0 - low.0) / (high.1 - low.1);
-            let inner = low.0.min(high.0) + 0.05 * width..=low.0.max(high.0) - 0.05 * width;
-            let psi = if secant.is_finite() && inner.contains(&secant) {
-                secant
+            // Once the corner has been tried, ends that leave different obstacles enclose a
+            // kink or a jump of E, where secants on E' creep: bisect.
+            let secant = if corner_tried && low.4 != high.4 {
+                Real::NAN
             } else {
-                0.5 * (low.0 + high.0)
+                low.0 - low.1 * (high.0 - low.0) / (high.1 - low.1)
             };
-            let Some(c) = probe(psi, iterations) else {
+            let (left, right) = (low.0.min(high.0), low.0.max(high.0));
+            let margin = 0.05 * width;
+            let psi = if !(secant.is_finite() && secant > left && secant < right) {
+                0.5 * (low.0 + high.0)
+            } else if secant < left + margin {
+                // The secant hugs an end: that end is nearly the zero. Twice as far from it
+                // brackets the zero tightly, where a midpoint would only halve the bracket.
+                left + 2.0 * (secant - left)
+            } else if secant > right - margin {
+                right - 2.0 * (right - secant)
+            } else {
+                secant
+            };
+            // Near a minimum E lies below its chord: the chord's value is a guess just beyond.
+            let guess = low.3 + (high.3 - low.3) * (psi - low.0) / (high.0 - low.0);
+            let Some(c) = probe(psi, guess, iterations) else {
                 break;
             };
             if c.1 < best.1 {
@@ -1925,9 +2143,9 @@ impl LinkStepSolver {
 }
 
 /// 3D: the direction where two constraints are active at once on the sphere of reach (a
-/// wedge's corner), by Newton's method on `(psi, t)` from the midpoint of two exits
-/// `(psi, t, obstacle)` that leave different obstacles: `psi` of the corner, or None when the
-/// model has no constraint values or Newton does not settle.
+/// wedge's corner), by Newton's method on `(psi, t)` from two exits `(psi, t, obstacle)` that
+/// leave different obstacles: `psi` of the corner, or None when the model has no constraint
+/// values or Newton does not settle.
 #[cfg(feature = "dim3")]
 fn corner(
     model: &impl ArcModel,
@@ -1938,7 +2156,31 @@ fn corner(
     iterations: &mut u32,
 ) -> Option<Real> {
     let ((psi_a, t_a, a), (psi_b, t_b, b)) = ends;
-    let (mut psi, mut t) = (0.5 * (psi_a + psi_b), 0.5 * (t_a + t_b));
+    // Where E jumps (the later obstacle covers the earlier one's exit on one side), the
+    // corner lies on the lower branch: start from the lower end, then from the midpoint.
+    let lower = if t_a <= t_b {
+        (psi_a, t_a)
+    } else {
+        (psi_b, t_b)
+    };
+    let middle = (0.5 * (psi_a + psi_b), 0.5 * (t_a + t_b));
+    [lower, middle]
+        .into_iter()
+        .find_map(|start| corner_from(model, arc_at, second, first, (a, b), start, iterations))
+}
+
+/// [`corner`]'s Newton iteration on `(psi, t)` from `start`, for obstacles `a` and `b`.
+#[cfg(feature = "dim3")]
+fn corner_from(
+    model: &impl ArcModel,
+    arc_at: &dyn Fn(Real) -> Arc,
+    second: &Vector,
+    first: &Vector,
+    (a, b): (u32, u32),
+    start: (Real, Real),
+    iterations: &mut u32,
+) -> Option<Real> {
+    let (mut psi, mut t) = start;
     for _ in 0..CORNER_STEPS {
         *iterations += 1;
         let arc = arc_at(psi);

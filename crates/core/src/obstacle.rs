@@ -560,6 +560,17 @@ impl Obstacle {
         }
     }
 
+    /// An upper bound on [`gauge_of_direction`](Self::gauge_of_direction), cheaper for a
+    /// superquadric (no `powf`, see `Superquadric::gauge_of_direction_bound`); the gauge itself
+    /// for the other shapes, whose gauges are cheap already.
+    #[inline]
+    pub(crate) fn gauge_of_direction_bound(&self, direction: &Vector) -> Real {
+        match &self.shape {
+            Shape::Superquadric(s) => s.gauge_of_direction_bound(direction),
+            _ => self.gauge_of_direction(direction),
+        }
+    }
+
     /// Where the ray from the centre along `direction` leaves a convex obstacle (its surface
     /// point in that direction); `None` for a mesh or a zero direction. For drawing.
     ///

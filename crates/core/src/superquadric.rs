@@ -39,6 +39,8 @@ pub struct Superquadric {
     powers: Exponents,
     // The dual exponents q = p/(p-1) of the support function (the dual nested norm).
     dual_powers: Exponents,
+    // 2^(1/p) per level: `||(u, v)||_p <= 2^(1/p) max(|u|, |v|)`, for the cheap gauge bound.
+    max_norm_factors: Exponents,
     rotation_matrix: SMatrix<Real, DIM, DIM>,
     inradius: Real,
 }
@@ -159,6 +161,10 @@ impl Superquadric {
         for power in dual_powers.iter_mut() {
             *power = *power / (*power - 1.0);
         }
+        let mut max_norm_factors = powers;
+        for factor in max_norm_factors.iter_mut() {
+            *factor = Real::powf(2.0, 1.0 / *factor);
+        }
         Ok(Self {
             pose,
             semi_axes,
@@ -166,6 +172,7 @@ impl Superquadric {
             inverse_axes: semi_axes.map(|a| 1.0 / a),
             powers,
             dual_powers,
+            max_norm_factors,
             rotation_matrix,
             // With every exponent <= 1 the body contains the ellipsoid of the same semi-axes,
             // so it contains the ball of the smallest semi-axis: 1/inradius bounds |grad g|.
@@ -246,6 +253,38 @@ impl Superquadric {
             .tr_mul(direction)
             .component_mul(&self.inverse_axes);
         self.scaled_gauge(&scaled).0
+    }
+
+    /// An upper bound on [`gauge_of_direction`](Self::gauge_of_direction) without `powf`, at
+    /// most `2^(1/2 - 1/p)` above it per level of the nested norm (exact along the axes). Every
+    /// `p = 2/eps >= 2`, so `||(u, v)||_p` is at most both `||(u, v)||_2` and
+    /// `2^(1/p) max(|u|, |v|)`; both bounds grow with `|u|` and `|v|`, so they compose through
+    /// the nesting. The arc walk's certified reaches only need an upper bound, and take two
+    /// directions' gauges an iteration: the exact ones were most of a walk's `powf` calls.
+    #[inline]
+    pub(crate) fn gauge_of_direction_bound(&self, direction: &Vector) -> Real {
+        let scaled = self
+            .rotation_matrix
+            .tr_mul(direction)
+            .component_mul(&self.inverse_axes);
+        let bound = |u: Real, v: Real, factor: Real| {
+            let (u, v) = (u.abs(), v.abs());
+            let largest = u.max(v);
+            if largest == 0.0 {
+                return 0.0;
+            }
+            let ratio = u.min(v) / largest;
+            largest * (1.0 + ratio * ratio).sqrt().min(factor)
+        };
+        #[cfg(feature = "dim2")]
+        {
+            bound(scaled.x, scaled.y, self.max_norm_factors[0])
+        }
+        #[cfg(feature = "dim3")]
+        {
+            let inner = bound(scaled.x, scaled.y, self.max_norm_factors[0]);
+            bound(inner, scaled.z, self.max_norm_factors[1])
+        }
     }
 
     /// The clearance `g - 1` of a point: negative inside, zero on the surface.
