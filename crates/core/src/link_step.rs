@@ -37,6 +37,7 @@ use crate::math::{Point, Real, Vector};
 use crate::obstacle::Obstacle;
 use crate::scene::Scene;
 use crate::segment_distance::{segment_distance, smallest_gauge_on_segment, SegmentDistance};
+use std::cell::Cell;
 use std::f64::consts::FRAC_PI_2;
 
 /// Which part of the body must keep clear of the obstacles.
@@ -261,18 +262,42 @@ pub struct LinkStepSolver {
 }
 
 /// A great-circle arc of the link's sphere of reach: `a + l (cos t d + sin t v)`.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Debug)]
 struct Arc {
     anchor: Point,
     length: Real,
     start: Vector,
     turn: Vector,
+    /// The last `(t, sin t, cos t)` worked out: a walk asks for the point, the velocity and
+    /// the direction at the same angle in turn, and `sin_cos` was a tenth of a step's time.
+    last_sin_cos: Cell<(Real, Real, Real)>,
 }
 
 impl Arc {
+    fn new(anchor: Point, length: Real, start: Vector, turn: Vector) -> Self {
+        Self {
+            anchor,
+            length,
+            start,
+            turn,
+            last_sin_cos: Cell::new((0.0, 0.0, 1.0)),
+        }
+    }
+
+    #[inline]
+    fn sin_cos(&self, t: Real) -> (Real, Real) {
+        let (at, sin, cos) = self.last_sin_cos.get();
+        if at == t {
+            return (sin, cos);
+        }
+        let (sin, cos) = t.sin_cos();
+        self.last_sin_cos.set((t, sin, cos));
+        (sin, cos)
+    }
+
     #[inline]
     fn direction(&self, t: Real) -> Vector {
-        let (sin, cos) = t.sin_cos();
+        let (sin, cos) = self.sin_cos(t);
         self.start * cos + self.turn * sin
     }
 
@@ -283,7 +308,7 @@ impl Arc {
 
     #[inline]
     fn velocity(&self, t: Real) -> Vector {
-        let (sin, cos) = t.sin_cos();
+        let (sin, cos) = self.sin_cos(t);
         (self.turn * cos - self.start * sin) * self.length
     }
 }
@@ -441,8 +466,8 @@ fn most_violated(
     best
 }
 
-/// [`most_violated`], and the gauge of candidate `of` at the same point (from the same pass;
-/// evaluated on its own if `of` is not a candidate).
+/// [`most_violated`], and the gauge and gradient of candidate `of` at the same point (from
+/// the same pass; evaluated on its own if `of` is not a candidate).
 #[inline]
 fn most_violated_and_gauge(
     obstacles: &[Obstacle],
@@ -450,14 +475,14 @@ fn most_violated_and_gauge(
     point: &Point,
     length: Real,
     of: u32,
-) -> (Option<Violation>, Real) {
+) -> (Option<Violation>, (Real, Vector)) {
     let mut best: Option<Violation> = None;
     let mut gauge_of = None;
     for &index in candidates {
         let obstacle = &obstacles[index as usize];
         let (gauge, gradient) = obstacle.gauge_and_gradient(point);
         if index == of {
-            gauge_of = Some(gauge);
+            gauge_of = Some((gauge, gradient));
         }
         if gauge < 1.0 - GAUGE_TOLERANCE {
             let certified = (1.0 - gauge) * obstacle.inradius() / length;
@@ -466,7 +491,7 @@ fn most_violated_and_gauge(
             }
         }
     }
-    let gauge_of = gauge_of.unwrap_or_else(|| obstacles[of as usize].gauge(point));
+    let gauge_of = gauge_of.unwrap_or_else(|| obstacles[of as usize].gauge_and_gradient(point));
     (best, gauge_of)
 }
 
@@ -921,12 +946,12 @@ impl<M: ArcModel> ArcModel for BendLimited<'_, M> {
             count
         };
         for &(enter, leave) in &intervals[..count] {
-            let shifted = Arc {
-                anchor: arc.anchor,
-                length: arc.length,
-                start: arc.direction(enter),
-                turn: arc.velocity(enter) / arc.length,
-            };
+            let shifted = Arc::new(
+                arc.anchor,
+                arc.length,
+                arc.direction(enter),
+                arc.velocity(enter) / arc.length,
+            );
             let end = t_max.min(leave) - enter;
             match self.inner.first_exit(&shifted, end, iterations) {
                 Exit::Clear { t, obstacle } if enter + t <= leave + 1e-12 => {
@@ -1454,7 +1479,7 @@ impl LinkStepSolver {
                     let trial_point = arc.point(trial);
                     // One pass over the candidates gives both this obstacle's gauge at the
                     // landing point and the most violated candidate there.
-                    let (blocker, trial_gauge) = most_violated_and_gauge(
+                    let (blocker, (trial_gauge, trial_gradient)) = most_violated_and_gauge(
                         obstacles,
                         candidates,
                         &trial_point,
@@ -1476,8 +1501,15 @@ impl LinkStepSolver {
                     if certified_jump {
                         next = trial;
                     } else if trial_gauge >= 1.0 {
-                        match self.refine_exit(obstacle, arc, next, trial, &mut budget, iterations)
-                        {
+                        let clear_end = (trial, trial_gauge, trial_gradient);
+                        match self.refine_exit(
+                            obstacle,
+                            arc,
+                            next,
+                            clear_end,
+                            &mut budget,
+                            iterations,
+                        ) {
                             Some(exit) => next = exit,
                             None => return Exit::Unconverged,
                         }
@@ -1497,14 +1529,22 @@ impl LinkStepSolver {
                     .min(FRAC_PI_2)
                     .min(t_max + self.settings.angle_tolerance - t);
                 if probe > next {
-                    let probe_gauge = obstacle.gauge(&arc.point(probe));
+                    let (probe_gauge, probe_gradient) =
+                        obstacle.gauge_and_gradient(&arc.point(probe));
                     if probe_gauge < 1.0 {
                         if chord_certified(obstacle, arc.length, gauge, probe_gauge, probe - t) {
                             next = probe;
                         }
                     } else {
-                        match self.refine_exit(obstacle, arc, next, probe, &mut budget, iterations)
-                        {
+                        let clear_end = (probe, probe_gauge, probe_gradient);
+                        match self.refine_exit(
+                            obstacle,
+                            arc,
+                            next,
+                            clear_end,
+                            &mut budget,
+                            iterations,
+                        ) {
                             Some(exit) => next = exit,
                             None => return Exit::Unconverged,
                         }
@@ -1520,7 +1560,8 @@ impl LinkStepSolver {
     }
 
     /// The first exit of `obstacle` along the arc in `(inside, outside]`, where `[0, inside]`
-    /// is certified blocked and `outside` is clear of the obstacle.
+    /// is certified blocked and `outside` is clear of the obstacle; `clear_end` is `outside`
+    /// with the obstacle's gauge and gradient there.
     ///
     /// The clear end moves in by Newton steps (any clear point before it keeps the first exit
     /// in the bracket), converging fast from the outside; the blocked end moves out by certified
@@ -1532,13 +1573,13 @@ impl LinkStepSolver {
         obstacle: &Obstacle,
         arc: &Arc,
         mut inside: Real,
-        mut outside: Real,
+        clear_end: (Real, Real, Vector),
         budget: &mut u32,
         iterations: &mut u32,
     ) -> Option<Real> {
         let tolerance = self.settings.angle_tolerance;
-        let (mut outside_gauge, mut outside_gradient) =
-            obstacle.gauge_and_gradient(&arc.point(outside));
+        // The clear end comes with its gauge and gradient: the caller has just evaluated them.
+        let (mut outside, mut outside_gauge, mut outside_gradient) = clear_end;
         // The gauge, gradient and certified reach at a probe that becomes the blocked end:
         // the next iteration starts there.
         let mut known: Option<(Real, Real, Vector, Real)> = None;
@@ -1639,6 +1680,13 @@ impl LinkStepSolver {
                 outside = probe;
                 outside_gauge = probe_gauge;
                 outside_gradient = probe_gradient;
+                if probe == newton && uncertified.is_finite() {
+                    // Newton from the clear end converges, and the chord certificate applies
+                    // to this bracket: it closes as the clear end settles, without Newton
+                    // from the blocked end.
+                    known = Some((inside, gauge, gradient, reach));
+                    continue;
+                }
             } else {
                 let probe_reach = certified_reach(obstacle, arc, probe, probe_gauge);
                 if probe - probe_reach <= certified + JUMP_TOLERANCE
@@ -1727,12 +1775,7 @@ impl LinkStepSolver {
         let mut best: Option<(Real, Vector)> = None;
         let mut unconverged = false;
         for turn in [perpendicular, -perpendicular] {
-            let arc = Arc {
-                anchor: *anchor,
-                length,
-                start: *start,
-                turn,
-            };
+            let arc = Arc::new(*anchor, length, *start, turn);
             let t_max = best.map_or(std::f64::consts::PI, |b| b.0);
             match model.first_exit(&arc, t_max, iterations) {
                 Exit::Clear { t, .. } => {
@@ -1773,12 +1816,7 @@ impl LinkStepSolver {
             let (sin, cos) = psi.sin_cos();
             first * cos + second * sin
         };
-        let arc_at = |psi: Real| Arc {
-            anchor: *anchor,
-            length,
-            start: *start,
-            turn: turn_at(psi),
-        };
+        let arc_at = |psi: Real| Arc::new(*anchor, length, *start, turn_at(psi));
         // Start the sampling at the steepest way out of the most violated obstacle.
         let free_point = anchor + start * length;
         let offset = match model.escape_gradient(&free_point) {
@@ -2210,4 +2248,148 @@ fn corner_from(
         }
     }
     None
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::{Isometry, Rotation};
+    use crate::Superquadric;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    fn random_unit(rng: &mut ChaCha8Rng) -> Vector {
+        loop {
+            let v = Vector::from_fn(|_, _| rng.random_range(-1.0..1.0));
+            let norm = v.norm();
+            if norm > 0.1 && norm <= 1.0 {
+                return v / norm;
+            }
+        }
+    }
+
+    fn random_rotation(rng: &mut ChaCha8Rng) -> Rotation {
+        #[cfg(feature = "dim2")]
+        {
+            Rotation::new(rng.random_range(0.0..std::f64::consts::TAU))
+        }
+        #[cfg(feature = "dim3")]
+        {
+            Rotation::from_scaled_axis(random_unit(rng) * rng.random_range(0.0..3.0))
+        }
+    }
+
+    /// Random convex obstacles about the origin: superquadrics over the whole exponent range,
+    /// balls, boxes, capsules and hulls.
+    fn random_obstacle(rng: &mut ChaCha8Rng) -> Obstacle {
+        let centre = Point::from(Vector::from_fn(|_, _| rng.random_range(-0.5..0.5)));
+        match rng.random_range(0..5) {
+            0 | 1 => {
+                let semi_axes = Vector::from_fn(|_, _| rng.random_range(0.1..1.5));
+                let exponents = [(); crate::math::DIM - 1].map(|_| rng.random_range(0.1..=1.0));
+                let pose = Isometry::from_parts(centre.coords.into(), random_rotation(rng));
+                Superquadric::new(pose, semi_axes, exponents)
+                    .unwrap()
+                    .into()
+            }
+            2 => Obstacle::ball(centre, rng.random_range(0.1..1.5)).unwrap(),
+            3 => Obstacle::cuboid(
+                Isometry::from_parts(centre.coords.into(), random_rotation(rng)),
+                Vector::from_fn(|_, _| rng.random_range(0.1..1.5)),
+            )
+            .unwrap(),
+            _ => {
+                let end = centre + random_unit(rng) * rng.random_range(0.1..1.5);
+                Obstacle::capsule(centre, end, rng.random_range(0.1..0.8)).unwrap()
+            }
+        }
+    }
+
+    #[test]
+    fn the_direction_gauge_bound_is_an_upper_bound_within_a_factor_of_two() {
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        for _ in 0..20_000 {
+            let obstacle = random_obstacle(&mut rng);
+            let direction = random_unit(&mut rng) * rng.random_range(1e-3..1e3);
+            let exact = obstacle.gauge_of_direction(&direction);
+            let bound = obstacle.gauge_of_direction_bound(&direction);
+            assert!(
+                bound >= exact * (1.0 - 1e-15),
+                "{bound} < {exact} for {obstacle:?}"
+            );
+            assert!(
+                bound <= 2.0 * exact,
+                "{bound} > 2 x {exact} for {obstacle:?}"
+            );
+        }
+    }
+
+    /// `uncertified_before_exit` against dense sampling: every sampled point of the arc from the
+    /// inside end up to the uncertified stretch is inside the obstacle.
+    #[test]
+    fn the_exit_certificate_never_covers_a_clear_point() {
+        let mut rng = ChaCha8Rng::seed_from_u64(12);
+        let (mut certified, mut tried) = (0, 0);
+        while certified < 3_000 {
+            tried += 1;
+            assert!(
+                tried < 1_000_000,
+                "too few certificates to test: {certified}"
+            );
+            let obstacle = random_obstacle(&mut rng);
+            let length = rng.random_range(0.2..3.0);
+            // An arc from a point inside the obstacle; the anchor anywhere outside.
+            let inside_point =
+                obstacle.centre() + random_unit(&mut rng) * rng.random_range(0.0..0.5);
+            if obstacle.gauge(&inside_point) >= 1.0 {
+                continue;
+            }
+            let start = random_unit(&mut rng);
+            let anchor = inside_point - start * length;
+            if obstacle.gauge(&anchor) < 1.0 {
+                continue;
+            }
+            let mut turn = random_unit(&mut rng);
+            turn -= start * start.dot(&turn);
+            if turn.norm() < 1e-3 {
+                continue;
+            }
+            let arc = Arc::new(anchor, length, start, turn.normalize());
+            // The first sampled clear point, then points just around the exit.
+            let samples = 400;
+            let Some(k) = (1..=samples)
+                .find(|&k| obstacle.gauge(&arc.point(k as Real * 1.5 / samples as Real)) >= 1.0)
+            else {
+                continue;
+            };
+            let outside = k as Real * 1.5 / samples as Real + rng.random_range(0.0..0.01);
+            let gauge_outside = obstacle.gauge(&arc.point(outside));
+            let inside = rng.random_range(0.0..outside);
+            let gauge_inside = obstacle.gauge(&arc.point(inside));
+            if gauge_inside >= 1.0 || gauge_outside < 1.0 {
+                continue;
+            }
+            let uncertified = uncertified_before_exit(
+                &obstacle,
+                length,
+                gauge_inside,
+                gauge_outside,
+                outside - inside,
+            );
+            let end = outside - uncertified;
+            // Only a certificate that reaches past the inside end claims anything.
+            if !(end > inside) {
+                continue;
+            }
+            certified += 1;
+            for j in 0..=1_000 {
+                let t = inside + (end - inside) * j as Real / 1_000.0;
+                let gauge = obstacle.gauge(&arc.point(t));
+                assert!(
+                    gauge < 1.0 + 1e-12,
+                    "clear at {t} in [{inside}, {end}] (gauge {gauge}) of {obstacle:?}"
+                );
+            }
+        }
+    }
 }
