@@ -2378,7 +2378,7 @@ mod tests {
             );
             let end = outside - uncertified;
             // Only a certificate that reaches past the inside end claims anything.
-            if !(end > inside) {
+            if end <= inside || end.is_nan() {
                 continue;
             }
             certified += 1;
