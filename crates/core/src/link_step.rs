@@ -16,8 +16,10 @@
 //! 1. walks such arcs out of the blocked set (`first_exit`): along an arc, a projected Newton
 //!    step on the most violated constraint `g_j = 1`, safeguarded by a certified step
 //!    (`g_j` is 1/inradius-Lipschitz, so `(1 - g_j) inradius / l` radians never leave
-//!    obstacle `j`) and closed by a bracketed root refinement; the exit must clear every
-//!    obstacle at once, which handles wedges between overlapping obstacles;
+//!    obstacle `j`) and closed by a bracketed root refinement, whose blocked stretch is
+//!    certified by the gauge's convexity on the chord between its ends (`uncertified_before_exit`);
+//!    the exit must clear every obstacle at once, which handles wedges between overlapping
+//!    obstacles;
 //! 2. in 2D takes the nearer of the two exits (clockwise and counter-clockwise): exact;
 //! 3. in 3D samples `search_directions` arcs around `d`, keeps the shortest exit, and refines
 //!    the arc's direction by a safeguarded secant iteration on the stationarity condition
