@@ -3,7 +3,7 @@
 use crate::error::Error;
 use crate::link_step::{BendLimit, Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus};
 use crate::math::{Point, Real, Vector};
-use crate::scene::Scene;
+use crate::scene::{NearCache, Scene};
 use crate::tractrix::{tractrix_end_unchecked, Follow};
 
 /// What one chain step did.
@@ -42,6 +42,10 @@ pub struct Chain {
     next_positions: Vec<Point>,
     lengths: Vec<Real>,
     link_contacts: Vec<u8>,
+    // Each link's broad-phase cache. Exact whatever the chain does (a cache answers only
+    // queries inside the region it was filled for, from the scene it was filled from), so
+    // nothing that moves the chain or changes its settings needs to reset it.
+    near: Vec<NearCache>,
     solver: LinkStepSolver,
     follow: Follow,
     max_substeps: u32,
@@ -174,6 +178,7 @@ impl Chain {
             next_positions: points.clone(),
             step_start: points.clone(),
             link_contacts: vec![0; lengths.len()],
+            near: vec![NearCache::default(); lengths.len()],
             step_start_contacts: vec![0; lengths.len()],
             positions: points,
             lengths,
@@ -505,12 +510,15 @@ impl Chain {
             Clearance::Body => self.solver.settings().body_radius,
             Clearance::Joints => 0.0,
         };
-        let mut moved = (head - self.positions[0]).norm();
+        // The largest move, squared: a square root is monotone and correctly rounded, so the
+        // root of the largest square is the largest root, with one root a step, not one a link.
+        let mut moved_squared = (head - self.positions[0]).norm_squared();
         let mut safe = Real::INFINITY;
         self.next_positions[0] = *head;
+        // The anchor is the last link's answer: kept in registers rather than read back.
+        let mut anchor = *head;
         for link in 0..self.lengths.len() {
             let length = self.lengths[link];
-            let anchor = self.next_positions[link];
             let old_position = self.positions[link + 1];
             let previous_direction = (old_position - self.positions[link]) / length;
             // The link step projects its target onto the clear part of the sphere of reach;
@@ -529,7 +537,8 @@ impl Chain {
                 &target,
                 length,
                 &previous_direction,
-                limit,
+                limit.as_ref(),
+                Some(&mut self.near[link]),
             );
             match outcome.status {
                 LinkStepStatus::Infeasible
@@ -566,7 +575,8 @@ impl Chain {
                 LinkStepStatus::Free | LinkStepStatus::Contact => {}
             }
             self.next_positions[link + 1] = outcome.position;
-            moved = moved.max((outcome.position - old_position).norm());
+            anchor = outcome.position;
+            moved_squared = moved_squared.max((outcome.position - old_position).norm_squared());
             for &index in self.solver.nearby_obstacles() {
                 safe = safe.min(scene.obstacles()[index as usize].inradius() + body_radius);
             }
@@ -580,7 +590,7 @@ impl Chain {
         std::mem::swap(&mut self.positions, &mut self.next_positions);
         Ok(Advance {
             report,
-            moved,
+            moved: moved_squared.sqrt(),
             safe,
         })
     }

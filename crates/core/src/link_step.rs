@@ -35,7 +35,7 @@ use crate::math::parry::bounding_volume::BoundingVolume;
 use crate::math::Aabb;
 use crate::math::{Point, Real, Vector};
 use crate::obstacle::Obstacle;
-use crate::scene::Scene;
+use crate::scene::{NearCache, Scene};
 use crate::segment_distance::{segment_distance, smallest_gauge_on_segment, SegmentDistance};
 use std::f64::consts::FRAC_PI_2;
 
@@ -189,8 +189,11 @@ pub enum LinkStepStatus {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Contacts {
     indices: [u32; 4],
-    count: u8,
-    overflow: u8,
+    // Two bytes each, though neither passes 255, so that the struct has no padding: with
+    // padding, an outcome was built on the stack and copied out by loads wider than the
+    // stores that wrote it, which stall.
+    count: u16,
+    overflow: u16,
 }
 
 impl Contacts {
@@ -198,8 +201,8 @@ impl Contacts {
         if (self.count as usize) < self.indices.len() {
             self.indices[self.count as usize] = index;
             self.count += 1;
-        } else {
-            self.overflow = self.overflow.saturating_add(1);
+        } else if self.overflow < u8::MAX as u16 {
+            self.overflow += 1;
         }
     }
 
@@ -938,20 +941,23 @@ fn check_step_input(
             value: length,
         });
     }
-    if previous_direction.norm() == 0.0 {
+    // A norm is the square root of the squared norm, which is 0 or infinite exactly when the
+    // norm is: the same tests without the roots.
+    let squared = previous_direction.norm_squared();
+    if squared == 0.0 {
         return Err(Error::InvalidSize {
             field: "previous_direction",
             reason: String::from("must be non-zero"),
         });
     }
     // Beyond ~1e154 a squared norm overflows: say so rather than solve with an infinity.
-    if !previous_direction.norm().is_finite() {
+    if !squared.is_finite() {
         return Err(Error::InvalidSize {
             field: "previous_direction",
             reason: String::from("is so long (beyond ~1e154) that its norm overflows"),
         });
     }
-    if !(old_position - anchor).norm().is_finite() {
+    if !(old_position - anchor).norm_squared().is_finite() {
         return Err(Error::InvalidSize {
             field: "old_position",
             reason: String::from(
@@ -1053,7 +1059,8 @@ impl LinkStepSolver {
             old_position,
             length,
             previous_direction,
-            Some(limit),
+            Some(&limit),
+            None,
         ))
     }
 
@@ -1073,10 +1080,18 @@ impl LinkStepSolver {
             length,
             previous_direction,
             None,
+            None,
         )
     }
 
-    /// [`solve_unchecked`](Self::solve_unchecked) with a joint limit on the link's direction.
+    /// [`solve_unchecked`](Self::solve_unchecked) with a joint limit on the link's direction,
+    /// and the broad phase through `near` (the link's own cache) when given: the same answer.
+    //
+    // The limit comes by reference and the outcome without a limit is the inner one itself:
+    // a limit copied by value, or an outcome copied out of the inner call's frame, was read
+    // back in wider words than it was written, and the stalled loads were most of a free step.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
     pub(crate) fn solve_limited(
         &mut self,
         scene: &Scene,
@@ -1084,24 +1099,39 @@ impl LinkStepSolver {
         old_position: &Point,
         length: Real,
         previous_direction: &Vector,
-        limit: Option<BendLimit>,
+        limit: Option<&BendLimit>,
+        near: Option<&mut NearCache>,
     ) -> LinkStepOutcome {
+        let Some(limit) = limit else {
+            return self.solve_limited_inner(
+                scene,
+                anchor,
+                old_position,
+                length,
+                previous_direction,
+                None,
+                near,
+            );
+        };
         let mut outcome = self.solve_limited_inner(
             scene,
             anchor,
             old_position,
             length,
             previous_direction,
-            limit,
+            Some(limit),
+            near,
         );
-        if let Some(limit) = limit {
+        // Every inner outcome has `at_bend_limit` false; only a contact can be on the limit.
+        if outcome.status == LinkStepStatus::Contact {
             let direction = (outcome.position - anchor) / length;
-            outcome.at_bend_limit = outcome.status == LinkStepStatus::Contact
-                && (direction.dot(&limit.axis) - limit.cos_max).abs() <= 1e-9;
+            outcome.at_bend_limit = (direction.dot(&limit.axis) - limit.cos_max).abs() <= 1e-9;
         }
         outcome
     }
 
+    #[allow(clippy::too_many_arguments)]
+    #[inline(never)]
     fn solve_limited_inner(
         &mut self,
         scene: &Scene,
@@ -1109,8 +1139,18 @@ impl LinkStepSolver {
         old_position: &Point,
         length: Real,
         previous_direction: &Vector,
-        limit: Option<BendLimit>,
+        limit: Option<&BendLimit>,
+        near: Option<&mut NearCache>,
     ) -> LinkStepOutcome {
+        // The link's ball of reach: the segment's end in joints mode, the capsule in body mode.
+        let reach = match self.settings.clearance {
+            Clearance::Body => length + self.settings.body_radius,
+            Clearance::Joints => length,
+        };
+        match near {
+            Some(cache) => scene.obstacles_near_cached(anchor, reach, cache, &mut self.candidates),
+            None => scene.obstacles_near(anchor, reach, &mut self.candidates),
+        }
         let offset = old_position - anchor;
         let distance = offset.norm();
         // q == a leaves the direction undefined: the link keeps the direction it had.
@@ -1120,10 +1160,9 @@ impl LinkStepSolver {
             previous_direction.normalize()
         };
         if self.settings.clearance == Clearance::Body {
-            return self.solve_body(scene, anchor, length, &start, limit);
+            return self.solve_body(scene, anchor, length, &start, limit.copied());
         }
         let free_point = anchor + start * length;
-        scene.obstacles_near(anchor, length, &mut self.candidates);
         let obstacles = scene.obstacles();
         let candidates = &self.candidates[..];
         let within_limit = limit.is_none_or(|l| l.allows(&start));
@@ -1147,6 +1186,7 @@ impl LinkStepSolver {
                 };
             }
         }
+        let limit = limit.copied();
         let mut iterations = 0;
         let model = JointModel {
             solver: self,
@@ -1227,7 +1267,7 @@ impl LinkStepSolver {
     ) -> LinkStepOutcome {
         let radius = self.settings.body_radius;
         let free_point = anchor + start * length;
-        scene.obstacles_near(anchor, length + radius, &mut self.candidates);
+        // The candidates are those near the capsule (`length + radius`), found by the caller.
         let model = BodyModel {
             obstacles: scene.obstacles(),
             candidates: &self.candidates,

@@ -3,9 +3,36 @@
 
 use crate::math::parry::bounding_volume::BoundingVolume;
 use crate::math::parry::partitioning::{Bvh, BvhBuildStrategy};
-use crate::math::{Aabb, Point, Real, Vector};
+use crate::math::{Aabb, Point, Real, Vector, DIM};
 use crate::obstacle::Obstacle;
 use crate::segment_distance::{segment_distance, SegmentDistance};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// The identity the next scene made gets (0 is no scene's: an empty [`NearCache`]).
+static NEXT_SCENE_ID: AtomicU64 = AtomicU64::new(1);
+
+/// Scenes of at most this many obstacles are queried by testing every bounding box in turn,
+/// which is cheaper than descending the tree for so few and needs no sort.
+const LINEAR_SCAN_MAX: usize = 8;
+
+/// The obstacles a [`NearCache`] entry holds at most; a region that meets more is not cached.
+const NEAR_CACHE_CAPACITY: usize = 5;
+
+/// How far a cached region reaches beyond the query that filled it, in multiples of that
+/// query's radius: a link may move this far before its region must be queried again.
+const NEAR_CACHE_MARGIN: Real = 3.0;
+
+/// parry's `Aabb::intersects` (every `a.mins <= b.maxs` and every `a.maxs >= b.mins`), written
+/// without its short-circuits so that it compiles to a few packed compares.
+#[inline(always)]
+fn boxes_meet(a: &Aabb, b: &Aabb) -> bool {
+    let mut meet = true;
+    for axis in 0..DIM {
+        meet &= a.mins[axis] <= b.maxs[axis];
+        meet &= a.maxs[axis] >= b.mins[axis];
+    }
+    meet
+}
 
 /// Obstacles and the bounding-volume hierarchy over them.
 ///
@@ -22,7 +49,48 @@ use crate::segment_distance::{segment_distance, SegmentDistance};
 #[derive(Clone, Debug)]
 pub struct Scene {
     obstacles: Vec<Obstacle>,
+    // The obstacles' bounding boxes, exactly as the tree holds them at its leaves, so that a
+    // linear scan or a filter answers exactly as the tree would.
+    aabbs: Vec<Aabb>,
     bvh: Bvh,
+    // Unique to each scene made; a clone shares it, which is sound because a scene never
+    // changes once made. Keys the [`NearCache`]s filled from this scene.
+    id: u64,
+}
+
+/// One link's broad-phase cache: a cube known to meet only the obstacles listed (their
+/// bounding boxes, ascending), filled by one tree query and reused while the link's query cube
+/// stays inside it. Allocation-free: the list is inline, and a region that meets more than it
+/// holds is simply not cached.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct NearCache {
+    // The scene it was filled from (0: empty).
+    scene: u64,
+    centre: Point,
+    half_extent: Real,
+    count: u8,
+    indices: [u32; NEAR_CACHE_CAPACITY],
+}
+
+impl Default for NearCache {
+    fn default() -> Self {
+        Self {
+            scene: 0,
+            centre: Point::origin(),
+            half_extent: 0.0,
+            count: 0,
+            indices: [0; NEAR_CACHE_CAPACITY],
+        }
+    }
+}
+
+impl NearCache {
+    // Recomputed the same way at every use, so the fill and the containment test agree to
+    // the bit.
+    #[inline]
+    fn region(&self) -> Aabb {
+        Aabb::from_half_extents(self.centre, Vector::repeat(self.half_extent))
+    }
 }
 
 impl Default for Scene {
@@ -38,7 +106,12 @@ impl Scene {
         let obstacles: Vec<Obstacle> = obstacles.into_iter().map(Into::into).collect();
         let aabbs: Vec<Aabb> = obstacles.iter().map(Obstacle::aabb).collect();
         let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &aabbs);
-        Self { obstacles, bvh }
+        Self {
+            obstacles,
+            aabbs,
+            bvh,
+            id: NEXT_SCENE_ID.fetch_add(1, Ordering::Relaxed),
+        }
     }
 
     /// The obstacles, in the order given.
@@ -51,14 +124,62 @@ impl Scene {
     /// `out`'s storage: no allocation once it has grown to the largest answer.
     pub fn obstacles_near(&self, centre: &Point, radius: Real, out: &mut Vec<u32>) {
         out.clear();
-        if self.obstacles.is_empty() {
+        let query = Aabb::from_half_extents(*centre, Vector::repeat(radius));
+        self.meeting(&query, out);
+    }
+
+    /// Appends to `out` the indices, ascending, of the obstacles whose bounding box meets
+    /// `query` (parry's test, `Aabb::intersects`, which the tree applies at its leaves).
+    #[inline(always)]
+    fn meeting(&self, query: &Aabb, out: &mut Vec<u32>) {
+        if self.aabbs.len() <= LINEAR_SCAN_MAX {
+            for (index, aabb) in self.aabbs.iter().enumerate() {
+                if boxes_meet(aabb, query) {
+                    out.push(index as u32);
+                }
+            }
             return;
         }
-        let query = Aabb::from_half_extents(*centre, Vector::repeat(radius));
-        out.extend(self.bvh.intersect_aabb(&query));
-        if out.len() > 1 {
-            out.sort_unstable();
+        let first = out.len();
+        out.extend(self.bvh.intersect_aabb(query));
+        if out.len() > first + 1 {
+            out[first..].sort_unstable();
         }
+    }
+
+    /// [`obstacles_near`](Self::obstacles_near), the same answer, through a link's cache:
+    /// while the query cube lies inside the cached region, the obstacles listed there are a
+    /// superset of the answer and are filtered by the same box test; otherwise a region
+    /// `NEAR_CACHE_MARGIN` radii wider is queried, kept if it fits, and filtered.
+    pub(crate) fn obstacles_near_cached(
+        &self,
+        centre: &Point,
+        radius: Real,
+        cache: &mut NearCache,
+        out: &mut Vec<u32>,
+    ) {
+        out.clear();
+        let query = Aabb::from_half_extents(*centre, Vector::repeat(radius));
+        if cache.scene == self.id && cache.region().contains(&query) {
+            for &index in &cache.indices[..cache.count as usize] {
+                if boxes_meet(&self.aabbs[index as usize], &query) {
+                    out.push(index);
+                }
+            }
+            return;
+        }
+        cache.centre = *centre;
+        cache.half_extent = radius * (1.0 + NEAR_CACHE_MARGIN);
+        self.meeting(&cache.region(), out);
+        if out.len() <= NEAR_CACHE_CAPACITY {
+            cache.scene = self.id;
+            cache.count = out.len() as u8;
+            cache.indices[..out.len()].copy_from_slice(out);
+        } else {
+            cache.scene = 0;
+        }
+        let aabbs = &self.aabbs;
+        out.retain(|&index| boxes_meet(&aabbs[index as usize], &query));
     }
 
     /// The obstacle that contains the point most deeply (smallest gauge below 1), if any.
@@ -124,5 +245,117 @@ impl Scene {
             .iter()
             .map(|obstacle| obstacle.clearance(point))
             .fold(Real::INFINITY, Real::min)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    fn random_point(rng: &mut ChaCha8Rng, half_width: Real) -> Point {
+        Point::from(Vector::from_fn(|_, _| {
+            rng.random_range(-half_width..half_width)
+        }))
+    }
+
+    /// Every obstacle whose bounding box meets the cube, by parry's own test: the reference.
+    fn brute_force(scene: &Scene, centre: &Point, radius: Real) -> Vec<u32> {
+        let query = Aabb::from_half_extents(*centre, Vector::repeat(radius));
+        (0..scene.obstacles().len() as u32)
+            .filter(|&index| scene.obstacles()[index as usize].aabb().intersects(&query))
+            .collect()
+    }
+
+    fn random_scene(rng: &mut ChaCha8Rng, count: usize) -> Scene {
+        Scene::new((0..count).map(|_| {
+            let centre = random_point(rng, 10.0);
+            Obstacle::ball(centre, rng.random_range(0.05..1.5)).unwrap()
+        }))
+    }
+
+    #[test]
+    fn boxes_meet_is_parrys_test() {
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        for _ in 0..20_000 {
+            // Coarse coordinates, so that touching faces and shared corners are common.
+            let corner = |rng: &mut ChaCha8Rng| {
+                Point::from(Vector::from_fn(|_, _| {
+                    rng.random_range(-4..4) as Real * 0.5
+                }))
+            };
+            let (a, b) = (corner(&mut rng), corner(&mut rng));
+            let (c, d) = (corner(&mut rng), corner(&mut rng));
+            let first = Aabb::new(a.inf(&b), a.sup(&b));
+            let second = Aabb::new(c.inf(&d), c.sup(&d));
+            assert_eq!(boxes_meet(&first, &second), first.intersects(&second));
+        }
+    }
+
+    /// A cached query answers exactly what the uncached one and the brute force answer, for
+    /// queries that wander off the cached region, jump, change radius, and switch between
+    /// scenes (a cache filled from one scene must not answer for another; a clone may share).
+    #[test]
+    fn a_cached_query_is_never_stale() {
+        let mut rng = ChaCha8Rng::seed_from_u64(17);
+        // Small scenes take the linear scan, large ones the tree.
+        let scenes = [
+            random_scene(&mut rng, 3),
+            random_scene(&mut rng, 40),
+            random_scene(&mut rng, 400),
+        ];
+        let clone = scenes[2].clone();
+        let mut cache = NearCache::default();
+        let (mut cached, mut uncached) = (Vec::new(), Vec::new());
+        let mut centre = Point::origin();
+        let mut radius: Real = 0.3;
+        let (mut hits, mut refills, mut nonempty) = (0, 0, 0);
+        for step in 0..50_000 {
+            let scene = match step / 500 % 4 {
+                3 => &clone,
+                k => {
+                    &scenes[if rng.random_range(0..8) == 0 {
+                        rng.random_range(0..3)
+                    } else {
+                        k
+                    }]
+                }
+            };
+            match rng.random_range(0..100) {
+                0 => centre = random_point(&mut rng, 11.0),
+                1 => radius = rng.random_range(0.01..2.0),
+                _ => centre += Vector::from_fn(|_, _| rng.random_range(-0.1..0.1)),
+            }
+            let was_cached = cache.scene == scene.id
+                && cache
+                    .region()
+                    .contains(&Aabb::from_half_extents(centre, Vector::repeat(radius)));
+            scene.obstacles_near_cached(&centre, radius, &mut cache, &mut cached);
+            scene.obstacles_near(&centre, radius, &mut uncached);
+            assert_eq!(cached, uncached, "step {step}");
+            assert_eq!(cached, brute_force(scene, &centre, radius), "step {step}");
+            if was_cached {
+                hits += 1;
+            } else {
+                refills += 1;
+            }
+            nonempty += usize::from(!cached.is_empty());
+        }
+        // The test covers both paths and answers that are not empty.
+        assert!(
+            hits > 10_000 && refills > 1_000,
+            "hits {hits}, refills {refills}"
+        );
+        assert!(nonempty > 5_000, "non-empty answers {nonempty}");
+    }
+
+    #[test]
+    fn scenes_have_their_own_identity() {
+        let first = Scene::default();
+        let second = Scene::default();
+        assert_ne!(first.id, second.id);
+        assert_eq!(first.clone().id, first.id);
+        assert_ne!(first.id, NearCache::default().scene);
     }
 }
