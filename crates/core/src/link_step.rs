@@ -914,6 +914,7 @@ impl<M: ArcModel> ArcModel for BendLimited<'_, M> {
 
 /// The input checks of [`LinkStepSolver::solve`]: finite points, a positive finite length and a
 /// finite, non-zero fallback direction; the error names the argument.
+#[inline]
 fn check_step_input(
     anchor: &Point,
     old_position: &Point,
@@ -992,6 +993,8 @@ impl LinkStepSolver {
     /// Solves one link step after checking its input: finite points, a positive finite
     /// length, and a fallback direction (used when `old_position == anchor`) that is finite
     /// and non-zero.
+    // Inlined into the caller's loop, as the closed form it mostly is.
+    #[inline]
     pub fn solve(
         &mut self,
         scene: &Scene,
@@ -1001,7 +1004,16 @@ impl LinkStepSolver {
         previous_direction: &Vector,
     ) -> Result<LinkStepOutcome, Error> {
         check_step_input(anchor, old_position, length, previous_direction)?;
-        Ok(self.solve_unchecked(scene, anchor, old_position, length, previous_direction))
+        // Not through `solve_unchecked`, which stays out of line for the chain's rare use.
+        Ok(self.solve_limited(
+            scene,
+            anchor,
+            old_position,
+            length,
+            previous_direction,
+            None,
+            None,
+        ))
     }
 
     /// [`solve`](Self::solve) with a joint limit: the link's direction must stay within
@@ -1087,11 +1099,12 @@ impl LinkStepSolver {
     /// [`solve_unchecked`](Self::solve_unchecked) with a joint limit on the link's direction,
     /// and the broad phase through `near` (the link's own cache) when given: the same answer.
     //
-    // The limit comes by reference and the outcome without a limit is the inner one itself:
-    // a limit copied by value, or an outcome copied out of the inner call's frame, was read
-    // back in wider words than it was written, and the stalled loads were most of a free step.
+    // The free step is inlined into the caller (a chain's loop, `solve`); only a blocked step
+    // calls the solver proper. The limit comes by reference: a limit copied by value, or an
+    // outcome copied out of a callee's frame, was read back in wider words than it was
+    // written, and those stalled loads were most of a free step.
     #[allow(clippy::too_many_arguments)]
-    #[inline]
+    #[inline(always)]
     pub(crate) fn solve_limited(
         &mut self,
         scene: &Scene,
@@ -1102,37 +1115,34 @@ impl LinkStepSolver {
         limit: Option<&BendLimit>,
         near: Option<&mut NearCache>,
     ) -> LinkStepOutcome {
-        let Some(limit) = limit else {
-            return self.solve_limited_inner(
-                scene,
-                anchor,
-                old_position,
-                length,
-                previous_direction,
-                None,
-                near,
-            );
-        };
-        let mut outcome = self.solve_limited_inner(
+        let start = match self.free_step(
             scene,
             anchor,
             old_position,
             length,
             previous_direction,
-            Some(limit),
+            limit,
             near,
-        );
+        ) {
+            Ok(free) => return free,
+            Err(start) => start,
+        };
+        let mut outcome = self.solve_limited_inner(scene, anchor, length, start, limit);
         // Every inner outcome has `at_bend_limit` false; only a contact can be on the limit.
-        if outcome.status == LinkStepStatus::Contact {
-            let direction = (outcome.position - anchor) / length;
-            outcome.at_bend_limit = (direction.dot(&limit.axis) - limit.cos_max).abs() <= 1e-9;
+        if let Some(limit) = limit {
+            if outcome.status == LinkStepStatus::Contact {
+                let direction = (outcome.position - anchor) / length;
+                outcome.at_bend_limit = (direction.dot(&limit.axis) - limit.cos_max).abs() <= 1e-9;
+            }
         }
         outcome
     }
 
+    /// The broad phase (into `candidates`) and, with the paper's rule, the free check: the
+    /// free outcome, or the free direction `d` to search from.
     #[allow(clippy::too_many_arguments)]
-    #[inline(never)]
-    fn solve_limited_inner(
+    #[inline(always)]
+    fn free_step(
         &mut self,
         scene: &Scene,
         anchor: &Point,
@@ -1141,7 +1151,7 @@ impl LinkStepSolver {
         previous_direction: &Vector,
         limit: Option<&BendLimit>,
         near: Option<&mut NearCache>,
-    ) -> LinkStepOutcome {
+    ) -> Result<LinkStepOutcome, Vector> {
         // The link's ball of reach: the segment's end in joints mode, the capsule in body mode.
         let reach = match self.settings.clearance {
             Clearance::Body => length + self.settings.body_radius,
@@ -1159,33 +1169,64 @@ impl LinkStepSolver {
         } else {
             previous_direction.normalize()
         };
-        if self.settings.clearance == Clearance::Body {
-            return self.solve_body(scene, anchor, length, &start, limit.copied());
-        }
         let free_point = anchor + start * length;
-        let obstacles = scene.obstacles();
-        let candidates = &self.candidates[..];
         let within_limit = limit.is_none_or(|l| l.allows(&start));
+        if self.settings.clearance == Clearance::Body {
+            // With nothing near, the whole-body step is free with infinite clearance, as
+            // `solve_body` finds; anything near is its to check.
+            return if within_limit && self.candidates.is_empty() {
+                Ok(LinkStepOutcome {
+                    position: free_point,
+                    status: LinkStepStatus::Free,
+                    contacts: Contacts::default(),
+                    clearance: Real::INFINITY,
+                    iterations: 0,
+                    at_bend_limit: false,
+                })
+            } else {
+                Err(start)
+            };
+        }
+        let obstacles = scene.obstacles();
         if within_limit {
             // The free check and the free outcome's clearance from one gauge per candidate.
             let mut clearance = Real::INFINITY;
             let mut clear = true;
-            for &index in candidates {
+            for &index in &self.candidates {
                 let gauge = obstacles[index as usize].gauge(&free_point);
                 clear &= gauge >= 1.0 - GAUGE_TOLERANCE;
                 clearance = clearance.min(gauge - 1.0);
             }
             if clear {
-                return LinkStepOutcome {
+                return Ok(LinkStepOutcome {
                     position: free_point,
                     status: LinkStepStatus::Free,
                     contacts: Contacts::default(),
                     clearance,
                     iterations: 0,
                     at_bend_limit: false,
-                };
+                });
             }
         }
+        Err(start)
+    }
+
+    /// A step that [`free_step`](Self::free_step) did not settle, from its candidates and free
+    /// direction `start`.
+    #[inline(never)]
+    fn solve_limited_inner(
+        &mut self,
+        scene: &Scene,
+        anchor: &Point,
+        length: Real,
+        start: Vector,
+        limit: Option<&BendLimit>,
+    ) -> LinkStepOutcome {
+        if self.settings.clearance == Clearance::Body {
+            return self.solve_body(scene, anchor, length, &start, limit.copied());
+        }
+        let free_point = anchor + start * length;
+        let obstacles = scene.obstacles();
         let limit = limit.copied();
         let mut iterations = 0;
         let model = JointModel {

@@ -122,6 +122,7 @@ impl Scene {
     /// Replaces `out` by the indices, ascending, of the obstacles whose bounding box meets the
     /// ball of `radius` about `centre` (a superset of those that meet the ball). Reuses
     /// `out`'s storage: no allocation once it has grown to the largest answer.
+    #[inline]
     pub fn obstacles_near(&self, centre: &Point, radius: Real, out: &mut Vec<u32>) {
         out.clear();
         let query = Aabb::from_half_extents(*centre, Vector::repeat(radius));
@@ -151,6 +152,7 @@ impl Scene {
     /// while the query cube lies inside the cached region, the obstacles listed there are a
     /// superset of the answer and are filtered by the same box test; otherwise a region
     /// `NEAR_CACHE_MARGIN` radii wider is queried, kept if it fits, and filtered.
+    #[inline]
     pub(crate) fn obstacles_near_cached(
         &self,
         centre: &Point,
@@ -168,6 +170,20 @@ impl Scene {
             }
             return;
         }
+        self.refill(centre, radius, &query, cache, out);
+    }
+
+    /// The miss of [`obstacles_near_cached`](Self::obstacles_near_cached), out of line so that
+    /// the hit inlines small into a chain's loop.
+    #[inline(never)]
+    fn refill(
+        &self,
+        centre: &Point,
+        radius: Real,
+        query: &Aabb,
+        cache: &mut NearCache,
+        out: &mut Vec<u32>,
+    ) {
         cache.centre = *centre;
         cache.half_extent = radius * (1.0 + NEAR_CACHE_MARGIN);
         self.meeting(&cache.region(), out);
@@ -179,7 +195,7 @@ impl Scene {
             cache.scene = 0;
         }
         let aabbs = &self.aabbs;
-        out.retain(|&index| boxes_meet(&aabbs[index as usize], &query));
+        out.retain(|&index| boxes_meet(&aabbs[index as usize], query));
     }
 
     /// The obstacle that contains the point most deeply (smallest gauge below 1), if any.
