@@ -12,7 +12,9 @@
 //! Arguments: dimension (2 or 3), workload (`free`: the meander's obstacles 1,000 away;
 //! `field`: an obstacle inside every turn), links, rule (`paper` or `body`), passes. Only the
 //! steps are timed: the copies are made before each pass's clock starts. A second line gives
-//! the floor: the same steps by the bare closed form `a + l (q - a)/|q - a|`, link after link.
+//! the floor: the same steps by the bare closed form `a + l (q - a)/|q - a|`, link after link;
+//! a third a digest of the steps' results (positions, contacts, reports), equal for two builds
+//! exactly when they step the chains the same to the bit.
 
 use std::time::Instant;
 
@@ -39,6 +41,22 @@ macro_rules! run {
         }
         times.sort_unstable_by(f64::total_cmp);
         let per_link = 1e9 / snapshots.link_steps() as f64;
+        // A digest of everything the steps produce, to compare two builds bit for bit.
+        let mut digest = Digest::default();
+        let mut chains = snapshots.fresh_chains();
+        for (chain, head) in chains.iter_mut().zip(&snapshots.heads) {
+            let report = chain.step(&snapshots.scene, head).expect("the workload is feasible");
+            digest.add(report.min_clearance.to_bits());
+            digest.add(u64::from(report.links_in_contact));
+            digest.add(u64::from(report.iterations));
+            digest.add(u64::from(report.fallbacks));
+            digest.add(u64::from(report.substeps));
+            for point in chain.positions() {
+                point.coords.iter().for_each(|x| digest.add(x.to_bits()));
+            }
+            chain.link_contacts().iter().for_each(|&c| digest.add(u64::from(c)));
+        }
+        println!("digest {:016x}", digest.0);
         // The floor: the same chains stepped by the bare closed form, link after link (each
         // anchor is the link in front's answer, so the links do not overlap as independent
         // closed-form steps do).
@@ -83,6 +101,23 @@ macro_rules! run {
             100.0 * contacts as f64 / ($passes as f64 * snapshots.link_steps() as f64)
         );
     }};
+}
+
+/// FNV-1a over 64-bit words.
+struct Digest(u64);
+
+impl Default for Digest {
+    fn default() -> Self {
+        Self(0xcbf2_9ce4_8422_2325)
+    }
+}
+
+impl Digest {
+    fn add(&mut self, word: u64) {
+        for byte in word.to_le_bytes() {
+            self.0 = (self.0 ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
+        }
+    }
 }
 
 fn main() {

@@ -46,6 +46,29 @@ macro_rules! run {
             start.elapsed().as_secs_f64() * 1e6 / steps,
             iterations as f64 / steps
         );
+        // A digest of every field of one pass's outcomes, to compare two builds bit for bit.
+        let mut digest = 0xcbf2_9ce4_8422_2325_u64;
+        for problem in &problems {
+            let outcome = problem.solve(&mut solver);
+            let fields = format!(
+                "{:?}{:?}{:x}{}{}{:?}",
+                outcome.status,
+                outcome
+                    .position
+                    .coords
+                    .iter()
+                    .map(|x| x.to_bits())
+                    .collect::<Vec<_>>(),
+                outcome.clearance.to_bits(),
+                outcome.iterations,
+                outcome.at_bend_limit,
+                outcome.contacts.indices()
+            ) + &outcome.contacts.len().to_string();
+            for byte in fields.bytes() {
+                digest = (digest ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
+            }
+        }
+        println!("digest {digest:016x}");
     }};
 }
 
