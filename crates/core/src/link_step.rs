@@ -37,7 +37,7 @@ use crate::math::parry::bounding_volume::BoundingVolume;
 use crate::math::Aabb;
 use crate::math::{Point, Real, Vector};
 use crate::obstacle::Obstacle;
-use crate::scene::Scene;
+use crate::scene::{NearCache, Scene};
 use crate::segment_distance::{segment_distance, smallest_gauge_on_segment, SegmentDistance};
 use std::cell::Cell;
 use std::f64::consts::FRAC_PI_2;
@@ -192,8 +192,11 @@ pub enum LinkStepStatus {
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct Contacts {
     indices: [u32; 4],
-    count: u8,
-    overflow: u8,
+    // Two bytes each, though neither passes 255, so that the struct has no padding: with
+    // padding, an outcome was built on the stack and copied out by loads wider than the
+    // stores that wrote it, which stall.
+    count: u16,
+    overflow: u16,
 }
 
 impl Contacts {
@@ -201,8 +204,8 @@ impl Contacts {
         if (self.count as usize) < self.indices.len() {
             self.indices[self.count as usize] = index;
             self.count += 1;
-        } else {
-            self.overflow = self.overflow.saturating_add(1);
+        } else if self.overflow < u8::MAX as u16 {
+            self.overflow += 1;
         }
     }
 
@@ -998,6 +1001,7 @@ impl<M: ArcModel> ArcModel for BendLimited<'_, M> {
 
 /// The input checks of [`LinkStepSolver::solve`]: finite points, a positive finite length and a
 /// finite, non-zero fallback direction; the error names the argument.
+#[inline]
 fn check_step_input(
     anchor: &Point,
     old_position: &Point,
@@ -1025,20 +1029,23 @@ fn check_step_input(
             value: length,
         });
     }
-    if previous_direction.norm() == 0.0 {
+    // A norm is the square root of the squared norm, which is 0 or infinite exactly when the
+    // norm is: the same tests without the roots.
+    let squared = previous_direction.norm_squared();
+    if squared == 0.0 {
         return Err(Error::InvalidSize {
             field: "previous_direction",
             reason: String::from("must be non-zero"),
         });
     }
     // Beyond ~1e154 a squared norm overflows: say so rather than solve with an infinity.
-    if !previous_direction.norm().is_finite() {
+    if !squared.is_finite() {
         return Err(Error::InvalidSize {
             field: "previous_direction",
             reason: String::from("is so long (beyond ~1e154) that its norm overflows"),
         });
     }
-    if !(old_position - anchor).norm().is_finite() {
+    if !(old_position - anchor).norm_squared().is_finite() {
         return Err(Error::InvalidSize {
             field: "old_position",
             reason: String::from(
@@ -1073,6 +1080,8 @@ impl LinkStepSolver {
     /// Solves one link step after checking its input: finite points, a positive finite
     /// length, and a fallback direction (used when `old_position == anchor`) that is finite
     /// and non-zero.
+    // Inlined into the caller's loop, as the closed form it mostly is.
+    #[inline]
     pub fn solve(
         &mut self,
         scene: &Scene,
@@ -1082,7 +1091,16 @@ impl LinkStepSolver {
         previous_direction: &Vector,
     ) -> Result<LinkStepOutcome, Error> {
         check_step_input(anchor, old_position, length, previous_direction)?;
-        Ok(self.solve_unchecked(scene, anchor, old_position, length, previous_direction))
+        // Not through `solve_unchecked`, which stays out of line for the chain's rare use.
+        Ok(self.solve_limited(
+            scene,
+            anchor,
+            old_position,
+            length,
+            previous_direction,
+            None,
+            None,
+        ))
     }
 
     /// [`solve`](Self::solve) with a joint limit: the link's direction must stay within
@@ -1140,7 +1158,8 @@ impl LinkStepSolver {
             old_position,
             length,
             previous_direction,
-            Some(limit),
+            Some(&limit),
+            None,
         ))
     }
 
@@ -1160,10 +1179,19 @@ impl LinkStepSolver {
             length,
             previous_direction,
             None,
+            None,
         )
     }
 
-    /// [`solve_unchecked`](Self::solve_unchecked) with a joint limit on the link's direction.
+    /// [`solve_unchecked`](Self::solve_unchecked) with a joint limit on the link's direction,
+    /// and the broad phase through `near` (the link's own cache) when given: the same answer.
+    //
+    // The free step is inlined into the caller (a chain's loop, `solve`); only a blocked step
+    // calls the solver proper. The limit comes by reference: a limit copied by value, or an
+    // outcome copied out of a callee's frame, was read back in wider words than it was
+    // written, and those stalled loads were most of a free step.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
     pub(crate) fn solve_limited(
         &mut self,
         scene: &Scene,
@@ -1171,33 +1199,55 @@ impl LinkStepSolver {
         old_position: &Point,
         length: Real,
         previous_direction: &Vector,
-        limit: Option<BendLimit>,
+        limit: Option<&BendLimit>,
+        near: Option<&mut NearCache>,
     ) -> LinkStepOutcome {
-        let mut outcome = self.solve_limited_inner(
+        let start = match self.free_step(
             scene,
             anchor,
             old_position,
             length,
             previous_direction,
             limit,
-        );
+            near,
+        ) {
+            Ok(free) => return free,
+            Err(start) => start,
+        };
+        let mut outcome = self.solve_limited_inner(scene, anchor, length, start, limit);
+        // Every inner outcome has `at_bend_limit` false; only a contact can be on the limit.
         if let Some(limit) = limit {
-            let direction = (outcome.position - anchor) / length;
-            outcome.at_bend_limit = outcome.status == LinkStepStatus::Contact
-                && (direction.dot(&limit.axis) - limit.cos_max).abs() <= 1e-9;
+            if outcome.status == LinkStepStatus::Contact {
+                let direction = (outcome.position - anchor) / length;
+                outcome.at_bend_limit = (direction.dot(&limit.axis) - limit.cos_max).abs() <= 1e-9;
+            }
         }
         outcome
     }
 
-    fn solve_limited_inner(
+    /// The broad phase (into `candidates`) and, with the paper's rule, the free check: the
+    /// free outcome, or the free direction `d` to search from.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn free_step(
         &mut self,
         scene: &Scene,
         anchor: &Point,
         old_position: &Point,
         length: Real,
         previous_direction: &Vector,
-        limit: Option<BendLimit>,
-    ) -> LinkStepOutcome {
+        limit: Option<&BendLimit>,
+        near: Option<&mut NearCache>,
+    ) -> Result<LinkStepOutcome, Vector> {
+        // The link's ball of reach: the segment's end in joints mode, the capsule in body mode.
+        let reach = match self.settings.clearance {
+            Clearance::Body => length + self.settings.body_radius,
+            Clearance::Joints => length,
+        };
+        match near {
+            Some(cache) => scene.obstacles_near_cached(anchor, reach, cache, &mut self.candidates),
+            None => scene.obstacles_near(anchor, reach, &mut self.candidates),
+        }
         let offset = old_position - anchor;
         let distance = offset.norm();
         // q == a leaves the direction undefined: the link keeps the direction it had.
@@ -1206,34 +1256,65 @@ impl LinkStepSolver {
         } else {
             previous_direction.normalize()
         };
-        if self.settings.clearance == Clearance::Body {
-            return self.solve_body(scene, anchor, length, &start, limit);
-        }
         let free_point = anchor + start * length;
-        scene.obstacles_near(anchor, length, &mut self.candidates);
-        let obstacles = scene.obstacles();
-        let candidates = &self.candidates[..];
         let within_limit = limit.is_none_or(|l| l.allows(&start));
+        if self.settings.clearance == Clearance::Body {
+            // With nothing near, the whole-body step is free with infinite clearance, as
+            // `solve_body` finds; anything near is its to check.
+            return if within_limit && self.candidates.is_empty() {
+                Ok(LinkStepOutcome {
+                    position: free_point,
+                    status: LinkStepStatus::Free,
+                    contacts: Contacts::default(),
+                    clearance: Real::INFINITY,
+                    iterations: 0,
+                    at_bend_limit: false,
+                })
+            } else {
+                Err(start)
+            };
+        }
+        let obstacles = scene.obstacles();
         if within_limit {
             // The free check and the free outcome's clearance from one gauge per candidate.
             let mut clearance = Real::INFINITY;
             let mut clear = true;
-            for &index in candidates {
+            for &index in &self.candidates {
                 let gauge = obstacles[index as usize].gauge(&free_point);
                 clear &= gauge >= 1.0 - GAUGE_TOLERANCE;
                 clearance = clearance.min(gauge - 1.0);
             }
             if clear {
-                return LinkStepOutcome {
+                return Ok(LinkStepOutcome {
                     position: free_point,
                     status: LinkStepStatus::Free,
                     contacts: Contacts::default(),
                     clearance,
                     iterations: 0,
                     at_bend_limit: false,
-                };
+                });
             }
         }
+        Err(start)
+    }
+
+    /// A step that [`free_step`](Self::free_step) did not settle, from its candidates and free
+    /// direction `start`.
+    #[inline(never)]
+    fn solve_limited_inner(
+        &mut self,
+        scene: &Scene,
+        anchor: &Point,
+        length: Real,
+        start: Vector,
+        limit: Option<&BendLimit>,
+    ) -> LinkStepOutcome {
+        if self.settings.clearance == Clearance::Body {
+            return self.solve_body(scene, anchor, length, &start, limit.copied());
+        }
+        let free_point = anchor + start * length;
+        let obstacles = scene.obstacles();
+        let limit = limit.copied();
         let mut iterations = 0;
         let model = JointModel {
             solver: self,
@@ -1316,7 +1397,7 @@ impl LinkStepSolver {
     ) -> LinkStepOutcome {
         let radius = self.settings.body_radius;
         let free_point = anchor + start * length;
-        scene.obstacles_near(anchor, length + radius, &mut self.candidates);
+        // The candidates are those near the capsule (`length + radius`), found by the caller.
         let model = BodyModel {
             obstacles: scene.obstacles(),
             candidates: &self.candidates,
