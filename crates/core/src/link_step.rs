@@ -1320,7 +1320,7 @@ impl LinkStepSolver {
             solver: self,
             obstacles,
             start,
-            at_start: most_violated(obstacles, candidates, &free_point, length),
+            at_start: most_violated(obstacles, &self.candidates, &free_point, length),
         };
         let found = self.search_limited(&model, limit, anchor, length, &start, &mut iterations);
         match found {
