@@ -349,7 +349,7 @@ const GRAZING_GAUGE: Real = 1e-9;
 /// The 3D direction refinement stops when its step in psi is below this (radians).
 const JOINT_REFINE_TOLERANCE: Real = 1e-10;
 
-/// 3D: sampled arcs are walked up to this multiple of the best exit found so far.
+/// 3D: sampled arcs are walked up to this multiple of the steepest arc's exit.
 #[cfg(feature = "dim3")]
 const SAMPLE_SLACK: Real = 1.6;
 
@@ -1913,34 +1913,30 @@ impl LinkStepSolver {
             }
             None => 0.0,
         };
-        // 1. Local: the steepest way out, refined. In a body's usual contact (a shallow
-        //    penetration of one obstacle) this is already the answer.
+        // 1. The steepest way out, walked: in a body's usual contact (a shallow penetration of
+        //    one obstacle) its exit is close to the answer, and it bounds how far the other
+        //    sampled arcs need walking.
         let mut directions = (self.settings.search_directions as usize).min(MAX_SAMPLES / 8);
         let mut spacing = TAU / directions as Real;
         let mut unconverged = false;
-        let mut best: Option<(Real, Real)> = None;
+        let mut exits = [Real::INFINITY; MAX_SAMPLES];
+        let mut obstacles_at = [u32::MAX; MAX_SAMPLES];
         match model.first_exit(&arc_at(offset), PI, iterations) {
             Exit::Clear { t, obstacle } => {
-                best = Some(self.refine_direction(
-                    model,
-                    &arc_at,
-                    &second,
-                    &first,
-                    (t, offset, obstacle),
-                    spacing,
-                    0.0,
-                    iterations,
-                ));
+                exits[0] = t;
+                obstacles_at[0] = obstacle;
             }
             Exit::Blocked => {}
             Exit::Unconverged => unconverged = true,
         }
         // 2. Global: the other sampled arcs, each walked only as far as could matter (a
         //    basin whose sample exits a little later than the best may still refine lower).
-        let mut exits = [Real::INFINITY; MAX_SAMPLES];
-        let mut obstacles_at = [u32::MAX; MAX_SAMPLES];
         for attempt in 0..2 {
-            let cutoff = best.map_or(PI, |b| (SAMPLE_SLACK * b.0 + 1e-3).min(PI));
+            let cutoff = if exits[0].is_finite() {
+                (SAMPLE_SLACK * exits[0] + 1e-3).min(PI)
+            } else {
+                PI
+            };
             for k in 1..directions {
                 let psi = offset + spacing * k as Real;
                 match model.first_exit(&arc_at(psi), cutoff, iterations) {
@@ -1952,7 +1948,7 @@ impl LinkStepSolver {
                     Exit::Unconverged => unconverged = true,
                 }
             }
-            let found = best.is_some() || exits[..directions].iter().any(|t| t.is_finite());
+            let found = exits[..directions].iter().any(|t| t.is_finite());
             if found || unconverged || attempt == 1 {
                 break;
             }
@@ -1960,23 +1956,15 @@ impl LinkStepSolver {
             directions = (directions * 8).min(MAX_SAMPLES);
             spacing = TAU / directions as Real;
         }
-        // 3. Refine the three lowest sampled local minima that the cut-off let through.
-        exits[0] = best.map_or(Real::INFINITY, |b| b.0);
+        // 3. Refine the three lowest sampled local minima, each from its sample with E''
+        //    estimated from its neighbours.
         let mut seeds = [usize::MAX; 3];
-        for k in 1..directions {
+        for k in 0..directions {
             let here = exits[k];
-            let before = exits[k - 1];
+            let before = exits[(k + directions - 1) % directions];
             let after = exits[(k + 1) % directions];
             if !(here.is_finite() && here <= before && here <= after) {
                 continue;
-            }
-            // A sample next to the minimum already refined, and no lower than it, sits in that
-            // minimum's basin: refining it would find the same minimum again.
-            if let Some((best_t, best_psi)) = best {
-                let apart = (offset + spacing * k as Real - best_psi).rem_euclid(TAU);
-                if here > best_t && apart.min(TAU - apart) < spacing {
-                    continue;
-                }
             }
             let mut slot = k;
             for seed in seeds.iter_mut() {
@@ -1988,16 +1976,15 @@ impl LinkStepSolver {
                 }
             }
         }
+        let mut best: Option<(Real, Real)> = None;
         for &seed in seeds.iter().filter(|&&k| k != usize::MAX) {
             let psi = offset + spacing * seed as Real;
-            // E'' from the neighbouring samples (exits[0] is the refined minimum, not the
-            // sample at `offset`, so it does not count).
-            let (before, after) = (seed - 1, (seed + 1) % directions);
-            let curvature = if before != 0 && after != 0 {
-                (exits[before] - 2.0 * exits[seed] + exits[after]) / (spacing * spacing)
-            } else {
-                0.0
-            };
+            let (before, after) = (
+                (seed + directions - 1) % directions,
+                (seed + 1) % directions,
+            );
+            let curvature =
+                (exits[before] - 2.0 * exits[seed] + exits[after]) / (spacing * spacing);
             let (t, psi) = self.refine_direction(
                 model,
                 &arc_at,
