@@ -107,6 +107,44 @@ def test_vectors_reject_wrong_shapes_dtypes_and_non_finite_values(name, call, va
         assert f"{name}[1]" in str(error)
 
 
+@pytest.mark.parametrize("name, call, valid", VECTORS, ids=ids(VECTORS))
+def test_plain_lists_and_tuples_read_as_their_arrays_would(name, call, valid):
+    # Small lists and tuples of Python numbers skip numpy; whatever they hold, they must be
+    # accepted or refused exactly as np.asarray of them is, with the same answers.
+    def via_numpy(value):
+        array = np.asarray(value)
+        if array.dtype.kind not in "iuf":
+            return "refused"
+        return call(array.astype(float))
+
+    as_ints = [int(round(x)) for x in valid]
+    cases = [
+        list(valid), tuple(valid), as_ints, tuple(as_ints),
+        [np.float64(x) for x in valid],             # float subclasses
+        [np.float32(x) for x in valid],             # numpy scalars that are not floats
+        [True, *valid[1:]],                         # a bool among floats: numpy makes floats
+        [True] * len(valid),                        # bools only: numpy's dtype is bool
+        [2**70, *valid[1:]],                        # an int beyond 64 bits among floats
+        [2**70, *as_ints[1:]],                      # ... among ints: numpy's dtype is object
+        [*valid[:-1], None],
+    ]
+    for value in cases:
+        try:
+            expected = via_numpy(value)
+        except hs.InvalidInputError:
+            expected = "refused"
+        if expected == "refused":
+            raises_naming(call, value, name)
+        else:
+            assert same_result(call(value), expected), f"{value!r} read differently"
+    for special in (np.nan, np.inf, -np.inf):
+        bad = list(valid)
+        bad[1] = special
+        assert f"{name}[1]" in str(raises_naming(call, bad, name))
+    raises_naming(call, [*valid, 1.0], name)
+    raises_naming(call, list(valid[:-1]), name)
+
+
 @pytest.mark.parametrize("name, call, valid", MATRICES, ids=ids(MATRICES))
 def test_matrices_reject_wrong_shapes_dtypes_and_non_finite_values(name, call, valid):
     call(valid)

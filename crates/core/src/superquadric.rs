@@ -366,20 +366,87 @@ impl crate::math::parry::shape::SupportMap for Superquadric {
     }
 }
 
+/// [`scaled_p_norm`] worked from `log2 |u|` and `log2 |v|` as well: `ratio^p` as
+/// `exp2(p (log2 small - log2 large))` rather than a division and then a logarithm, and
+/// `log2` of the norm handed back with it (the next level's logarithm, free). Returns the norm,
+/// its `log2` and its two partial derivatives.
+///
+/// A gauge is evaluated at every probe of a walk, and each probe waits for the one before: the
+/// latency of the chain of dependent steps is what counts. From the three components'
+/// logarithms (side by side) the 3D gauge is six transcendental steps in a row instead of eight
+/// and two divisions. Accuracy: each logarithm is off by about an ulp of itself, so the
+/// exponent `p (log2 small - log2 large)` by about `p |log2 large|` ulps, which shifts
+/// `1 + ratio^p` by at most that over `e` ulps: a few ulps of the gauge for components within
+/// many orders of magnitude of 1 (`the_p_norm_matches_the_powf_formula`).
+#[inline]
+fn p_norm_from_logs(
+    u: Real,
+    v: Real,
+    log_u: Real,
+    log_v: Real,
+    p: Real,
+) -> (Real, Real, Real, Real) {
+    let (abs_u, abs_v) = (u.abs(), v.abs());
+    let largest = abs_u.max(abs_v);
+    // The Euclidean case needs no power; zero and infinite sizes take the scaled form's care.
+    if p == 2.0 || !(largest > 0.0 && largest < Real::INFINITY) {
+        let (norm, du, dv) = scaled_p_norm(u, v, p);
+        return (norm, norm.log2(), du, dv);
+    }
+    let smallest = abs_u.min(abs_v);
+    let (log_largest, log_smallest) = if abs_u >= abs_v {
+        (log_u, log_v)
+    } else {
+        (log_v, log_u)
+    };
+    let ratio_p = (p * (log_smallest - log_largest)).exp2();
+    // `1 / p` is worked out alongside, off the chain.
+    let inverse_p = 1.0 / p;
+    // Below half an ulp of 1 the sum rounds to 1, whose every power is 1.
+    let log_scale = if ratio_p <= 0.5 * Real::EPSILON {
+        0.0
+    } else {
+        (1.0 + ratio_p).log2() * inverse_p
+    };
+    let scale = log_scale.exp2();
+    let norm = largest * scale;
+    // As in `scaled_p_norm`: d norm / d largest = scale / (1 + ratio^p), and the smallest's
+    // derivative is ratio^(p-1) = ratio^p (largest / smallest) times that.
+    let weight_largest = scale / (1.0 + ratio_p);
+    let weight_smallest = if smallest > 0.0 {
+        ratio_p * (largest / smallest) * weight_largest
+    } else {
+        0.0
+    };
+    let (du, dv) = if abs_u >= abs_v {
+        (weight_largest, weight_smallest)
+    } else {
+        (weight_smallest, weight_largest)
+    };
+    (
+        norm,
+        log_largest + log_scale,
+        du.copysign(u),
+        dv.copysign(v),
+    )
+}
+
 /// The nested p-norm of the superquadric's gauge (2D: one p-norm; 3D: a p2-norm of a p1-norm
-/// and the third component) and its gradient, with every norm scaled as in [`scaled_p_norm`].
+/// and the third component) and its gradient, by [`p_norm_from_logs`].
 #[cfg(feature = "dim2")]
 #[inline]
 fn nested_norm(v: &Vector, powers: &Exponents) -> (Real, Vector) {
-    let (norm, d1, d2) = scaled_p_norm(v.x, v.y, powers[0]);
+    let (log_x, log_y) = (v.x.abs().log2(), v.y.abs().log2());
+    let (norm, _, d1, d2) = p_norm_from_logs(v.x, v.y, log_x, log_y, powers[0]);
     (norm, Vector::new(d1, d2))
 }
 
 #[cfg(feature = "dim3")]
 #[inline]
 fn nested_norm(v: &Vector, powers: &Exponents) -> (Real, Vector) {
-    let (inner, d1, d2) = scaled_p_norm(v.x, v.y, powers[0]);
-    let (norm, d_inner, d3) = scaled_p_norm(inner, v.z, powers[1]);
+    let (log_x, log_y, log_z) = (v.x.abs().log2(), v.y.abs().log2(), v.z.abs().log2());
+    let (inner, log_inner, d1, d2) = p_norm_from_logs(v.x, v.y, log_x, log_y, powers[0]);
+    let (norm, _, d_inner, d3) = p_norm_from_logs(inner, v.z, log_inner, log_z, powers[1]);
     (norm, Vector::new(d_inner * d1, d_inner * d2, d3))
 }
 
@@ -512,6 +579,49 @@ mod tests {
             let double = obstacle.gauge(&(centre + direction * 2.0));
             assert!((double - 2.0 * unit).abs() <= 1e-12 * double);
         }
+    }
+
+    #[test]
+    fn the_p_norm_matches_the_powf_formula() {
+        // The norm from logarithms against `powf` written out: (|u|^p + |v|^p)^(1/p), both
+        // partial derivatives (|u| / norm)^(p-1) sign(u), over magnitudes 1e-6 .. 1e6 and the
+        // exponents of every eps in [0.05, 1] (p = 2/eps and its dual p/(p-1)).
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut uniform = || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as Real / (1u64 << 53) as Real
+        };
+        let (mut worst_norm, mut worst_log, mut worst_gradient): (Real, Real, Real) =
+            (0.0, 0.0, 0.0);
+        for _ in 0..100_000 {
+            let u = (10.0 as Real).powf(12.0 * uniform() - 6.0) * (uniform() - 0.5).signum();
+            let v = (10.0 as Real).powf(12.0 * uniform() - 6.0) * (uniform() - 0.5).signum();
+            let eps = 0.05 + 0.95 * uniform();
+            let primal = 2.0 / eps;
+            for p in [primal, primal / (primal - 1.0)] {
+                let (norm, log_norm, du, dv) =
+                    p_norm_from_logs(u, v, u.abs().log2(), v.abs().log2(), p);
+                let largest = u.abs().max(v.abs());
+                let ratio = u.abs().min(v.abs()) / largest;
+                let reference = largest * (1.0 + ratio.powf(p)).powf(1.0 / p);
+                worst_norm = worst_norm.max((norm / reference - 1.0).abs());
+                worst_log = worst_log.max((log_norm - reference.log2()).abs());
+                for (derivative, x) in [(du, u), (dv, v)] {
+                    let expected = (x.abs() / reference).powf(p - 1.0).copysign(x);
+                    if expected.abs() > 1e-300 {
+                        worst_gradient = worst_gradient.max((derivative / expected - 1.0).abs());
+                    }
+                }
+            }
+        }
+        assert!(worst_norm <= 4e-15, "norm off by {worst_norm:e} (relative)");
+        assert!(worst_log <= 1e-14, "log2 of the norm off by {worst_log:e}");
+        assert!(
+            worst_gradient <= 1e-12,
+            "gradient off by {worst_gradient:e} (relative)"
+        );
     }
 
     #[test]

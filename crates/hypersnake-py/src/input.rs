@@ -4,7 +4,7 @@
 use numpy::{PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use pyo3::sync::PyOnceLock;
-use pyo3::types::PyModule;
+use pyo3::types::{PyFloat, PyInt, PyList, PyModule, PyTuple};
 
 use crate::errors::invalid;
 
@@ -67,8 +67,52 @@ fn check_finite(py: Python<'_>, name: &str, values: &[f64], row: usize) -> PyRes
     Ok(())
 }
 
+/// A list or tuple of one of `lengths` Python floats or ints, read without numpy: `asarray`
+/// and its dtype checks were three quarters of a small call's time (a link step from a list
+/// took 9.2 us against 1.9 us from an array). None for anything else (other lengths, bools,
+/// numpy scalars, ints beyond 64 bits, nested sequences), which takes numpy's path and its
+/// errors, so both paths accept and reject the same inputs.
+fn plain_numbers(value: &Bound<'_, PyAny>, lengths: &[usize]) -> Option<Vec<f64>> {
+    let read = |item: Bound<'_, PyAny>| -> Option<f64> {
+        if let Ok(float) = item.cast::<PyFloat>() {
+            return Some(float.value());
+        }
+        // Exact ints only: a bool is an int to Python but not a number to numpy's dtype check.
+        if item.is_exact_instance_of::<PyInt>() {
+            // numpy reads such an int as int64 and converts it with the same rounding.
+            return item.extract::<i64>().ok().map(|integer| integer as f64);
+        }
+        None
+    };
+    if let Ok(list) = value.cast::<PyList>() {
+        if !lengths.contains(&list.len()) {
+            return None;
+        }
+        list.iter().map(read).collect()
+    } else if let Ok(tuple) = value.cast::<PyTuple>() {
+        if !lengths.contains(&tuple.len()) {
+            return None;
+        }
+        tuple.iter().map(read).collect()
+    } else {
+        None
+    }
+}
+
+/// The values of a small array: a contiguous one copied as a slice (`to_vec`, without the
+/// borrow tracking that `readonly` costs, a fifth of a small call), any other by iteration.
+fn small_array_values(array: &Bound<'_, PyArrayDyn<f64>>) -> Vec<f64> {
+    array
+        .to_vec()
+        .unwrap_or_else(|_| array.readonly().as_array().iter().copied().collect())
+}
+
 /// A vector of exactly `len` finite numbers (shape `(len,)`).
 pub fn vector(value: &Bound<'_, PyAny>, name: &str, len: usize) -> PyResult<Vec<f64>> {
+    if let Some(values) = plain_numbers(value, &[len]) {
+        check_finite(value.py(), name, &values, 0)?;
+        return Ok(values);
+    }
     let expected = format!("an array of shape ({len},)");
     let array = float_array(value, name, &expected)?;
     let py = value.py();
@@ -81,13 +125,17 @@ pub fn vector(value: &Bound<'_, PyAny>, name: &str, len: usize) -> PyResult<Vec<
             ),
         ));
     }
-    let values: Vec<f64> = array.readonly().as_array().iter().copied().collect();
+    let values = small_array_values(&array);
     check_finite(py, name, &values, 0)?;
     Ok(values)
 }
 
 /// A vector of 2 or 3 finite numbers (a point of either dimension).
 pub fn any_point(value: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
+    if let Some(values) = plain_numbers(value, &[2, 3]) {
+        check_finite(value.py(), name, &values, 0)?;
+        return Ok(values);
+    }
     let array = float_array(value, name, "an array of shape (2,) or (3,)")?;
     let py = value.py();
     let shape = array.shape();
@@ -100,7 +148,7 @@ pub fn any_point(value: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
             ),
         ));
     }
-    let values: Vec<f64> = array.readonly().as_array().iter().copied().collect();
+    let values = small_array_values(&array);
     check_finite(py, name, &values, 0)?;
     Ok(values)
 }
