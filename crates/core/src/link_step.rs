@@ -448,16 +448,21 @@ fn uncertified_before_exit(
 /// The most violated candidate at a point: (index, gauge, gradient, certified angular step).
 type Violation = (u32, Real, Vector, Real);
 
-/// The most violated candidate at a point: (index, gauge, gradient), or None when clear.
+/// The most violated candidate at a point: (index, gauge, gradient), or None when clear;
+/// candidate `known_clear` is taken as clear there without evaluating it (`u32::MAX`: none).
 #[inline]
 fn most_violated(
     obstacles: &[Obstacle],
     candidates: &[u32],
     point: &Point,
     length: Real,
+    known_clear: u32,
 ) -> Option<(u32, Real, Vector, Real)> {
     let mut best: Option<(u32, Real, Vector, Real)> = None;
     for &index in candidates {
+        if index == known_clear {
+            continue;
+        }
         let obstacle = &obstacles[index as usize];
         let (gauge, gradient) = obstacle.gauge_and_gradient(point);
         if gauge < 1.0 - GAUGE_TOLERANCE {
@@ -541,22 +546,60 @@ struct JointModel<'a> {
     /// of the search starts, so every walk's first iteration would evaluate it again.
     start: Vector,
     at_start: Option<Violation>,
+    /// The last walk's exit and the exited obstacle's gradient there: the direction search
+    /// asks for that gradient next, and the walk has just worked it out.
+    last_exit: Cell<Option<KnownGradient>>,
+}
+
+/// An obstacle's gradient at angle `t` of the arc from `start` turning towards `turn`.
+#[derive(Clone, Copy, Debug)]
+struct KnownGradient {
+    start: Vector,
+    turn: Vector,
+    t: Real,
+    obstacle: u32,
+    gradient: Vector,
+}
+
+impl JointModel<'_> {
+    fn remember(&self, arc: &Arc, (exit, gradient): (Exit, Option<Vector>)) -> Exit {
+        if let (Exit::Clear { t, obstacle }, Some(gradient)) = (exit, gradient) {
+            self.last_exit.set(Some(KnownGradient {
+                start: arc.start,
+                turn: arc.turn,
+                t,
+                obstacle,
+                gradient,
+            }));
+        }
+        exit
+    }
 }
 
 impl ArcModel for JointModel<'_> {
     fn first_exit(&self, arc: &Arc, t_max: Real, iterations: &mut u32) -> Exit {
         let start = (arc.start == self.start).then_some(self.at_start);
-        self.solver
-            .first_exit(self.obstacles, arc, t_max, start, None, iterations)
+        let found = self
+            .solver
+            .first_exit(self.obstacles, arc, t_max, start, None, iterations);
+        self.remember(arc, found)
     }
 
     fn first_exit_near(&self, arc: &Arc, t_max: Real, hint: Real, iterations: &mut u32) -> Exit {
         let start = (arc.start == self.start).then_some(self.at_start);
-        self.solver
-            .first_exit(self.obstacles, arc, t_max, start, Some(hint), iterations)
+        let found =
+            self.solver
+                .first_exit(self.obstacles, arc, t_max, start, Some(hint), iterations);
+        self.remember(arc, found)
     }
 
     fn exit_gradient(&self, obstacle: u32, arc: &Arc, t: Real) -> Vector {
+        if let Some(known) = self.last_exit.get() {
+            let same_arc = known.start == arc.start && known.turn == arc.turn;
+            if same_arc && known.t == t && known.obstacle == obstacle {
+                return known.gradient;
+            }
+        }
         match self.obstacles.get(obstacle as usize) {
             Some(obstacle) => obstacle.gauge_and_gradient(&arc.point(t)).1,
             None => Vector::zeros(),
@@ -577,6 +620,7 @@ impl ArcModel for JointModel<'_> {
             &self.solver.candidates,
             free_point,
             self.solver.settings.body_radius.max(1.0),
+            u32::MAX,
         )
         .map(|(_, _, gradient, _)| gradient)
     }
@@ -1320,7 +1364,8 @@ impl LinkStepSolver {
             solver: self,
             obstacles,
             start,
-            at_start: most_violated(obstacles, &self.candidates, &free_point, length),
+            at_start: most_violated(obstacles, &self.candidates, &free_point, length, u32::MAX),
+            last_exit: Cell::new(None),
         };
         let found = self.search_limited(&model, limit, anchor, length, &start, &mut iterations);
         match found {
@@ -1501,7 +1546,8 @@ impl LinkStepSolver {
     }
 
     /// Walks along `arc` from `t = 0` to the first angle at which the point clears every
-    /// candidate, giving up at `t_max`.
+    /// candidate, giving up at `t_max`; with a clear exit, the gradient there of the obstacle
+    /// left last when the walk has it.
     ///
     /// Invariant: every angle in `[0, t)` is certified blocked. A step advances `t` either by a
     /// certified reach (a bound on the gauge along the arc, see [`certified_reach`]) or by a
@@ -1516,7 +1562,7 @@ impl LinkStepSolver {
         at_start: Option<Option<Violation>>,
         mut hint: Option<Real>,
         iterations: &mut u32,
-    ) -> Exit {
+    ) -> (Exit, Option<Vector>) {
         let candidates = &self.candidates[..];
         let mut budget = self.settings.max_iterations;
         let mut t = 0.0;
@@ -1526,21 +1572,34 @@ impl LinkStepSolver {
         // taken, and would otherwise evaluate the same gauges again.
         let mut landing: Option<(Real, Option<Violation>, Option<Real>)> =
             at_start.map(|violated| (0.0, violated, None));
+        // The obstacle just exited and where: clear there, so not evaluated there again (with
+        // one candidate, the exit is the answer without another gauge).
+        let mut exited: Option<(Real, u32, Vector)> = None;
         loop {
             if budget == 0 {
-                return Exit::Unconverged;
+                return (Exit::Unconverged, None);
             }
             budget -= 1;
             *iterations += 1;
             let (violated, known_reach) = match landing.take() {
                 Some((at, violated, reach)) if at == t => (violated, reach),
-                _ => (
-                    most_violated(obstacles, candidates, &arc.point(t), arc.length),
-                    None,
-                ),
+                _ => {
+                    let known_clear = match exited {
+                        Some((at, index, _)) if at == t => index,
+                        _ => u32::MAX,
+                    };
+                    let point = arc.point(t);
+                    (
+                        most_violated(obstacles, candidates, &point, arc.length, known_clear),
+                        None,
+                    )
+                }
             };
             let Some((index, gauge, gradient, _)) = violated else {
-                return Exit::Clear { t, obstacle: last };
+                let gradient = exited
+                    .filter(|&(at, index, _)| at == t && index == last)
+                    .map(|(_, _, gradient)| gradient);
+                return (Exit::Clear { t, obstacle: last }, gradient);
             };
             last = index;
             let obstacle = &obstacles[index as usize];
@@ -1593,8 +1652,11 @@ impl LinkStepSolver {
                             &mut budget,
                             iterations,
                         ) {
-                            Some(exit) => next = exit,
-                            None => return Exit::Unconverged,
+                            Some((exit, exit_gradient)) => {
+                                next = exit;
+                                exited = Some((exit, index, exit_gradient));
+                            }
+                            None => return (Exit::Unconverged, None),
                         }
                     }
                 }
@@ -1628,14 +1690,17 @@ impl LinkStepSolver {
                             &mut budget,
                             iterations,
                         ) {
-                            Some(exit) => next = exit,
-                            None => return Exit::Unconverged,
+                            Some((exit, exit_gradient)) => {
+                                next = exit;
+                                exited = Some((exit, index, exit_gradient));
+                            }
+                            None => return (Exit::Unconverged, None),
                         }
                     }
                 }
             }
             if next > t_max {
-                return Exit::Blocked;
+                return (Exit::Blocked, None);
             }
             // Guarantee progress where the certified reach underflows.
             t = next.max(t + self.settings.angle_tolerance);
@@ -1644,7 +1709,8 @@ impl LinkStepSolver {
 
     /// The first exit of `obstacle` along the arc in `(inside, outside]`, where `[0, inside]`
     /// is certified blocked and `outside` is clear of the obstacle; `clear_end` is `outside`
-    /// with the obstacle's gauge and gradient there.
+    /// with the obstacle's gauge and gradient there. Returns the exit with the obstacle's
+    /// gradient there.
     ///
     /// The clear end moves in by Newton steps (any clear point before it keeps the first exit
     /// in the bracket), converging fast from the outside; the blocked end moves out by certified
@@ -1659,7 +1725,7 @@ impl LinkStepSolver {
         clear_end: (Real, Real, Vector),
         budget: &mut u32,
         iterations: &mut u32,
-    ) -> Option<Real> {
+    ) -> Option<(Real, Vector)> {
         let tolerance = self.settings.angle_tolerance;
         // The clear end comes with its gauge and gradient: the caller has just evaluated them.
         let (mut outside, mut outside_gauge, mut outside_gradient) = clear_end;
@@ -1668,7 +1734,7 @@ impl LinkStepSolver {
         let mut known: Option<(Real, Real, Vector, Real)> = None;
         loop {
             if outside - inside <= tolerance {
-                return Some(outside);
+                return Some((outside, outside_gradient));
             }
             if *budget == 0 {
                 return None;
@@ -1685,7 +1751,7 @@ impl LinkStepSolver {
                 }
             };
             if gauge >= 1.0 - GAUGE_TOLERANCE {
-                return Some(inside);
+                return Some((inside, gradient));
             }
             let reach = reach.unwrap_or_else(|| certified_reach(obstacle, arc, inside, gauge));
             let uncertified = uncertified_before_exit(
@@ -1721,7 +1787,7 @@ impl LinkStepSolver {
                         blocked = (candidate, gauge);
                     }
                 }
-                return Some(outside);
+                return Some((outside, outside_gradient));
             }
             if outside_gauge - 1.0 <= GRAZING_GAUGE {
                 // The clear end sits on the surface but the blocked end cannot be certified up
@@ -1740,7 +1806,7 @@ impl LinkStepSolver {
                 }
                 *iterations += 1;
                 match earlier {
-                    None => return Some(outside),
+                    None => return Some((outside, outside_gradient)),
                     Some((sample, sample_gauge, sample_gradient)) => {
                         outside = sample;
                         outside_gauge = sample_gauge;
@@ -1787,6 +1853,9 @@ impl LinkStepSolver {
             } else {
                 Real::INFINITY
             };
+            // The gauge is known at `evaluated`, not at `certified` (only certified to stay
+            // below 1 up to it): the chord certificate below runs from there.
+            let evaluated = inside;
             inside = certified;
             if newton > certified && newton < outside {
                 let (trial_gauge, trial_gradient) = obstacle.gauge_and_gradient(&arc.point(newton));
@@ -1802,7 +1871,7 @@ impl LinkStepSolver {
                             arc.length,
                             gauge,
                             trial_gauge,
-                            newton - inside,
+                            newton - evaluated,
                         )
                     {
                         inside = newton;
@@ -2352,7 +2421,12 @@ mod tests {
     /// Random convex obstacles about the origin: superquadrics over the whole exponent range,
     /// balls, boxes, capsules and hulls.
     fn random_obstacle(rng: &mut ChaCha8Rng) -> Obstacle {
-        let centre = Point::from(Vector::from_fn(|_, _| rng.random_range(-0.5..0.5)));
+        random_obstacle_about(rng, &Point::origin())
+    }
+
+    /// [`random_obstacle`] about `point` instead of the origin.
+    fn random_obstacle_about(rng: &mut ChaCha8Rng, point: &Point) -> Obstacle {
+        let centre = point + Vector::from_fn(|_, _| rng.random_range(-0.5..0.5));
         match rng.random_range(0..5) {
             0 | 1 => {
                 let semi_axes = Vector::from_fn(|_, _| rng.random_range(0.1..1.5));
@@ -2391,6 +2465,72 @@ mod tests {
                 bound <= 2.0 * exact,
                 "{bound} > 2 x {exact} for {obstacle:?}"
             );
+        }
+    }
+
+    /// `first_exit` against dense sampling, on arcs from inside one obstacle past up to three
+    /// more strewn along the arc (overlapping, or with gaps between them): the walk's exit is
+    /// clear of every obstacle, no sampled point before it is clear (the walk jumps over no
+    /// clear stretch), and the gradient it hands back is the exited obstacle's.
+    #[test]
+    fn the_first_exit_is_clear_and_no_clear_point_comes_before_it() {
+        let mut rng = ChaCha8Rng::seed_from_u64(13);
+        let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
+        let mut walks = 0;
+        while walks < 1_500 {
+            let length = rng.random_range(0.2..3.0);
+            let start = random_unit(&mut rng);
+            let mut turn = random_unit(&mut rng);
+            turn -= start * start.dot(&turn);
+            if turn.norm() < 1e-3 {
+                continue;
+            }
+            let arc = Arc::new(Point::origin(), length, start, turn.normalize());
+            let mut obstacles = vec![random_obstacle_about(&mut rng, &arc.point(0.0))];
+            for _ in 0..rng.random_range(0..=3) {
+                let along = arc.point(rng.random_range(0.1..2.5));
+                obstacles.push(random_obstacle_about(&mut rng, &along));
+            }
+            let blocked = |point: &Point| obstacles.iter().any(|o| o.gauge(point) < 1.0);
+            if !blocked(&arc.point(0.0)) || blocked(&arc.anchor) {
+                continue;
+            }
+            solver.candidates = (0..obstacles.len() as u32).collect();
+            let mut iterations = 0;
+            let (exit, gradient) = solver.first_exit(
+                &obstacles,
+                &arc,
+                std::f64::consts::PI,
+                None,
+                None,
+                &mut iterations,
+            );
+            let Exit::Clear { t, obstacle } = exit else {
+                continue;
+            };
+            walks += 1;
+            let exit_point = arc.point(t);
+            for (index, o) in obstacles.iter().enumerate() {
+                let gauge = o.gauge(&exit_point);
+                assert!(
+                    gauge >= 1.0 - GAUGE_TOLERANCE,
+                    "exit {t} inside obstacle {index} (gauge {gauge})"
+                );
+            }
+            let samples = 20_000;
+            for k in 0..samples {
+                let s = t * k as Real / samples as Real;
+                assert!(
+                    blocked(&arc.point(s)),
+                    "clear at {s}, before the exit {t}, of {obstacles:?}"
+                );
+            }
+            if let Some(gradient) = gradient {
+                let expected = obstacles[obstacle as usize]
+                    .gauge_and_gradient(&exit_point)
+                    .1;
+                assert_eq!(gradient, expected, "the exit's gradient");
+            }
         }
     }
 
