@@ -14,6 +14,10 @@ Times the same work two ways and prints the medians and their ratio:
 The two are interleaved in rounds so that drift of the machine's speed hits both alike.
 Target: Python / Rust <= 1.10 on the 3D scene.
 
+Then the cost of one small call: ``hs.solve_link_step`` on a free 2D step (nothing near, so
+the call is nearly all conversion) with its points given as float64 arrays, as lists and as
+tuples (best of 5 repeats of 100,000 calls, ``timeit``).
+
     python3 benches/python_overhead.py [--rounds 7] [--dim 3] [--check]
 """
 
@@ -23,6 +27,9 @@ import argparse
 import statistics
 import sys
 import time
+import timeit
+
+import numpy as np
 
 import hypersnake as hs
 from hypersnake import _core
@@ -66,6 +73,17 @@ def main(argv: list[str] | None = None) -> int:
         print(f"  ratio Python / Rust      {ratio:9.4f}   (overhead {(p - r) * 1e6:+.1f} us per call)")
         if dim == 3:
             worst = max(worst, ratio)
+    scene = hs.Scene([hs.Superellipse([100.0, 100.0], [1.0, 1.0], 1.0)])
+    points = {
+        "float64 arrays": (np.array([0.0, 0.0]), np.array([0.5, -1.2])),
+        "lists": ([0.0, 0.0], [0.5, -1.2]),
+        "tuples": ((0.0, 0.0), (0.5, -1.2)),
+    }
+    print("solve_link_step, one free 2D step per call:")
+    for name, (anchor, old) in points.items():
+        seconds = min(timeit.repeat(lambda: hs.solve_link_step(scene, anchor, old, 1.0),
+                                    number=100_000, repeat=5)) / 100_000
+        print(f"  from {name:15} {seconds * 1e6:6.3f} us per call")
     if args.check and worst > 1.10:
         print(f"FAIL: 3D ratio {worst:.4f} > 1.10", file=sys.stderr)
         return 1
