@@ -85,12 +85,25 @@ fn scaled_p_norm(u: Real, v: Real, p: Real) -> (Real, Real, Real) {
     } else {
         0.0
     };
-    let (du, dv) = if abs_u >= abs_v {
+    let (du, dv) = signed_derivatives(u, v, weight_largest, weight_smallest);
+    (norm, du, dv)
+}
+
+/// The partial derivatives of `||(u, v)||_p` in `u` and `v` from those with respect to the
+/// larger and the smaller magnitude.
+#[inline]
+fn signed_derivatives(
+    u: Real,
+    v: Real,
+    weight_largest: Real,
+    weight_smallest: Real,
+) -> (Real, Real) {
+    let (du, dv) = if u.abs() >= v.abs() {
         (weight_largest, weight_smallest)
     } else {
         (weight_smallest, weight_largest)
     };
-    (norm, du.copysign(u), dv.copysign(v))
+    (du.copysign(u), dv.copysign(v))
 }
 
 fn check_exponent(value: Real, field: &'static str) -> Result<(), Error> {
@@ -418,17 +431,8 @@ fn p_norm_from_logs(
     } else {
         0.0
     };
-    let (du, dv) = if abs_u >= abs_v {
-        (weight_largest, weight_smallest)
-    } else {
-        (weight_smallest, weight_largest)
-    };
-    (
-        norm,
-        log_largest + log_scale,
-        du.copysign(u),
-        dv.copysign(v),
-    )
+    let (du, dv) = signed_derivatives(u, v, weight_largest, weight_smallest);
+    (norm, log_largest + log_scale, du, dv)
 }
 
 /// The nested p-norm of the superquadric's gauge (2D: one p-norm; 3D: a p2-norm of a p1-norm
