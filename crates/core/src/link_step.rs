@@ -1607,6 +1607,11 @@ impl LinkStepSolver {
             let reached =
                 t + known_reach.unwrap_or_else(|| certified_reach(obstacle, arc, t, gauge));
             let mut next = reached;
+            // Both brackets below are refined from `reached`, the end of the certified reach
+            // (a bracket is refined only while `next` is still there).
+            let mut refine = |clear_end| {
+                self.refine_exit(obstacle, arc, reached, clear_end, &mut budget, iterations)
+            };
             let slope = gradient.dot(&arc.velocity(t));
             // The first jump goes to the hint, if it lies ahead: any landing point is handled
             // (and certified) the same way as a Newton point.
@@ -1644,20 +1649,11 @@ impl LinkStepSolver {
                         next = trial;
                     } else if trial_gauge >= 1.0 {
                         let clear_end = (trial, trial_gauge, trial_gradient);
-                        match self.refine_exit(
-                            obstacle,
-                            arc,
-                            next,
-                            clear_end,
-                            &mut budget,
-                            iterations,
-                        ) {
-                            Some((exit, exit_gradient)) => {
-                                next = exit;
-                                exited = Some((exit, index, exit_gradient));
-                            }
-                            None => return (Exit::Unconverged, None),
-                        }
+                        let Some((exit, exit_gradient)) = refine(clear_end) else {
+                            return (Exit::Unconverged, None);
+                        };
+                        next = exit;
+                        exited = Some((exit, index, exit_gradient));
                     }
                 }
             }
@@ -1682,20 +1678,11 @@ impl LinkStepSolver {
                         }
                     } else {
                         let clear_end = (probe, probe_gauge, probe_gradient);
-                        match self.refine_exit(
-                            obstacle,
-                            arc,
-                            next,
-                            clear_end,
-                            &mut budget,
-                            iterations,
-                        ) {
-                            Some((exit, exit_gradient)) => {
-                                next = exit;
-                                exited = Some((exit, index, exit_gradient));
-                            }
-                            None => return (Exit::Unconverged, None),
-                        }
+                        let Some((exit, exit_gradient)) = refine(clear_end) else {
+                            return (Exit::Unconverged, None);
+                        };
+                        next = exit;
+                        exited = Some((exit, index, exit_gradient));
                     }
                 }
             }
