@@ -513,9 +513,10 @@ fn scene_files_carry_the_clearance_rule_and_radius() {
 }
 
 /// An anchor within GJK's noise of the body radius (found by the Python shape tests: a body
-/// wrapping round a circle): the certified distance of every segment from it dips below the
-/// radius, yet half the directions are clear. The step must find the nearest one, not report
-/// infeasible.
+/// wrapping round a circle; by the reference it is 9e-12 clear of the radius): GJK's certified
+/// distance of every segment from it dips below the radius, yet half the directions are clear.
+/// The step must find the nearest one, not report infeasible, and report its clearance as the
+/// reference finds it.
 #[test]
 fn an_anchor_at_the_body_radius_to_rounding_is_not_infeasible() {
     use hypersnake2d::{
@@ -541,12 +542,14 @@ fn an_anchor_at_the_body_radius_to_rounding_is_not_infeasible() {
         (x - old).norm()
     );
     assert_eq!(outcome.status, LinkStepStatus::Contact);
-    // The step is solved again with the radius lowered by twice GJK's noise (1e-7 r + 1e-9 l).
+    // Were every direction to look blocked, the step would be solved again with the radius
+    // lowered by twice GJK's noise (1e-7 r + 1e-9 l): never further inside than that.
     let noise = 1e-7 * 0.05 + 1e-9 * 0.08;
     assert!(gap >= -2.0 * noise - 1e-15, "gap {gap:e}");
     assert!(
-        outcome.clearance < 0.0,
-        "the outcome reports the gap against the true radius"
+        (outcome.clearance - gap).abs() <= 1e-11,
+        "the outcome reports clearance {:e}, the reference {gap:e}",
+        outcome.clearance
     );
     assert!(((x - anchor).norm() - 0.08).abs() < 1e-12);
     let reference = two::brute_force(&[circle], &anchor, &old, 0.08, 0.05).unwrap();

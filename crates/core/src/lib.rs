@@ -60,6 +60,8 @@ mod link_step_socp;
 pub mod math;
 mod obstacle;
 mod paper_scenes;
+#[cfg(test)]
+mod random_geometry;
 mod scene;
 mod scene_file;
 mod segment_distance;

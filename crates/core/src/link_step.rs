@@ -38,7 +38,9 @@ use crate::math::Aabb;
 use crate::math::{Point, Real, Vector};
 use crate::obstacle::Obstacle;
 use crate::scene::{NearCache, Scene};
-use crate::segment_distance::{segment_distance, smallest_gauge_on_segment, SegmentDistance};
+use crate::segment_distance::{
+    segment_distance, smallest_gauge_on_segment, warm_segment_distance, SegmentDistance,
+};
 use std::cell::Cell;
 use std::f64::consts::FRAC_PI_2;
 
@@ -663,7 +665,14 @@ struct BodyModel<'a> {
     anchor: Point,
     radius: Real,
     settings: &'a LinkStepSettings,
+    /// The normals of the last few distances found (obstacle, end point, normal), the oldest
+    /// replaced: a probe starts its warm distance iteration from the normal found for the
+    /// nearest end point on the same obstacle (a walk's last probe, or the arcs' common start).
+    normals: Cell<[Option<(u32, Point, Vector)>; NORMALS_KEPT]>,
 }
+
+/// How many recent normals a whole-body step keeps to start its distances from.
+const NORMALS_KEPT: usize = 4;
 
 /// GJK's relative accuracy (parry stops at about 5e-8): a gap this small, relative to the body
 /// radius, is as close to the surface as the distance can tell.
@@ -706,20 +715,54 @@ impl BodyModel<'_> {
                 gradient: None,
             };
         }
-        match segment_distance(obstacle, &self.anchor, end, reach) {
+        let guess = self.normal_near(index, end);
+        // Iterated from a nearby segment's normal, most probes of a walk settle in a few
+        // support points; where not, a segment that enters the obstacle is told by its gauge
+        // at once, and GJK (polished by the same iteration) decides the rest. The warm
+        // iteration's upper bound certifies a blocked gap; a lower bound does so only to its
+        // accuracy.
+        let mut deepest = None;
+        let mut upper = None;
+        let found = match warm_segment_distance(obstacle, &self.anchor, end, reach, guess.as_ref())
+        {
+            Ok((found, bound, normal)) => {
+                upper = Some(bound);
+                self.keep_normal(index, end, normal);
+                found
+            }
+            Err(unsettled) => {
+                if unsettled.may_meet && obstacle.is_convex() {
+                    let (gauge, witness) = smallest_gauge_on_segment(obstacle, &self.anchor, end);
+                    if gauge < 1.0 {
+                        let depth = (1.0 - gauge) * obstacle.inradius();
+                        return BodyProbe::Blocked {
+                            gap: -(self.radius + depth).max(Real::MIN_POSITIVE),
+                            gradient: None,
+                        };
+                    }
+                    deepest = Some((gauge, witness));
+                }
+                segment_distance(obstacle, &self.anchor, end, reach)
+            }
+        };
+        match found {
             SegmentDistance::Beyond => BodyProbe::Far,
             SegmentDistance::Apart {
                 distance,
                 normal,
                 witness,
             } => {
+                if upper.is_none() {
+                    self.keep_normal(index, end, normal);
+                }
                 let gap = distance - self.radius;
                 let gradient = normal * witness;
                 if gap >= 0.0 {
                     BodyProbe::Clear { gap, gradient }
                 } else {
+                    let certain = upper.map(|bound| bound - self.radius).filter(|g| *g < 0.0);
                     BodyProbe::Blocked {
-                        gap,
+                        gap: certain.unwrap_or(gap),
                         gradient: Some(gradient),
                     }
                 }
@@ -739,7 +782,8 @@ impl BodyModel<'_> {
             SegmentDistance::Intersecting => {
                 // The deepest point of the segment bounds its penetration depth from below (a
                 // translation that frees the segment frees that point): a certified gap.
-                let (gauge, witness) = smallest_gauge_on_segment(obstacle, &self.anchor, end);
+                let (gauge, witness) = deepest
+                    .unwrap_or_else(|| smallest_gauge_on_segment(obstacle, &self.anchor, end));
                 if gauge < 1.0 {
                     let depth = (1.0 - gauge) * obstacle.inradius();
                     return BodyProbe::Blocked {
@@ -767,6 +811,42 @@ impl BodyModel<'_> {
                 }
             }
         }
+    }
+
+    /// The certified distance of obstacle `index` from the segment to `end` (zero where they
+    /// meet): from the normal the walk found nearest `end` when there is one, so that an
+    /// outcome reports the clearance its walk certified, else GJK's (polished).
+    fn distance(&self, index: u32, end: &Point) -> Real {
+        let obstacle = &self.obstacles[index as usize];
+        let guess = self.normal_near(index, end);
+        match warm_segment_distance(obstacle, &self.anchor, end, Real::INFINITY, guess.as_ref()) {
+            Ok((found, _, _)) => found.distance(),
+            Err(_) => segment_distance(obstacle, &self.anchor, end, Real::INFINITY).distance(),
+        }
+    }
+
+    /// Keeps the normal found for obstacle `index` and the segment to `end`, replacing the
+    /// oldest.
+    fn keep_normal(&self, index: u32, end: &Point, normal: Vector) {
+        let mut normals = self.normals.get();
+        normals.rotate_right(1);
+        normals[0] = Some((index, *end, normal));
+        self.normals.set(normals);
+    }
+
+    /// The normal kept for obstacle `index` whose segment's end lies nearest `end`.
+    fn normal_near(&self, index: u32, end: &Point) -> Option<Vector> {
+        self.normals
+            .get()
+            .into_iter()
+            .flatten()
+            .filter(|(kept, _, _)| *kept == index)
+            .min_by(|a, b| {
+                (a.1 - end)
+                    .norm_squared()
+                    .total_cmp(&(b.1 - end).norm_squared())
+            })
+            .map(|(_, _, normal)| normal)
     }
 
     /// The candidate that blocks the segment to `end` furthest (most negative gap), if any.
@@ -1449,6 +1529,7 @@ impl LinkStepSolver {
             anchor: *anchor,
             radius,
             settings: &self.settings,
+            normals: Cell::new([None; NORMALS_KEPT]),
         };
         let within_limit = limit.is_none_or(|l| l.allows(start));
         if within_limit && model.most_blocking(&free_point).is_none() {
@@ -1474,6 +1555,7 @@ impl LinkStepSolver {
             if anchor_gap.abs() <= noise {
                 let lowered = BodyModel {
                     radius: (radius - 2.0 * noise).max(0.0),
+                    normals: Cell::new(model.normals.get()),
                     ..model
                 };
                 found =
@@ -1497,11 +1579,10 @@ impl LinkStepSolver {
         status: LinkStepStatus,
         iterations: u32,
     ) -> LinkStepOutcome {
-        let gaps = model.candidates.iter().map(|&index| {
-            let obstacle = &model.obstacles[index as usize];
-            let distance = segment_distance(obstacle, &model.anchor, &position, Real::INFINITY);
-            (index, distance.distance() - model.radius)
-        });
+        let gaps = model
+            .candidates
+            .iter()
+            .map(|&index| (index, model.distance(index, &position) - model.radius));
         self.collect_outcome(position, status, iterations, gaps)
     }
 
@@ -2379,31 +2460,11 @@ fn corner_from(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::{Isometry, Rotation};
+    use crate::math::Isometry;
+    use crate::random_geometry::{random_rotation, random_unit};
     use crate::Superquadric;
     use rand::{Rng, SeedableRng};
     use rand_chacha::ChaCha8Rng;
-
-    fn random_unit(rng: &mut ChaCha8Rng) -> Vector {
-        loop {
-            let v = Vector::from_fn(|_, _| rng.random_range(-1.0..1.0));
-            let norm = v.norm();
-            if norm > 0.1 && norm <= 1.0 {
-                return v / norm;
-            }
-        }
-    }
-
-    fn random_rotation(rng: &mut ChaCha8Rng) -> Rotation {
-        #[cfg(feature = "dim2")]
-        {
-            Rotation::new(rng.random_range(0.0..std::f64::consts::TAU))
-        }
-        #[cfg(feature = "dim3")]
-        {
-            Rotation::from_scaled_axis(random_unit(rng) * rng.random_range(0.0..3.0))
-        }
-    }
 
     /// Random convex obstacles about the origin: superquadrics over the whole exponent range,
     /// balls, boxes, capsules and hulls.

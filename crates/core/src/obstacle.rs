@@ -674,6 +674,52 @@ impl Obstacle {
         }
     }
 
+    /// The support function and support point together, in the obstacle's frame, for the
+    /// shapes whose support point moves smoothly with the direction (superquadrics and balls,
+    /// [`has_smooth_support`](Self::has_smooth_support)); NaN for the others.
+    #[inline]
+    pub(crate) fn local_smooth_support(&self, direction: &Vector) -> (Real, Vector) {
+        match &self.shape {
+            Shape::Superquadric(s) => s.local_support(direction),
+            Shape::Ball(ball) => {
+                let norm = direction.norm();
+                let point = if norm > 0.0 {
+                    direction * (ball.radius / norm)
+                } else {
+                    Vector::zeros()
+                };
+                (norm * ball.radius, point)
+            }
+            _ => (Real::NAN, Vector::repeat(Real::NAN)),
+        }
+    }
+
+    /// The gauge and its gradient at a point in the obstacle's frame, for the shapes of
+    /// [`local_smooth_support`](Self::local_smooth_support) (NaN for the others).
+    #[inline]
+    pub(crate) fn local_smooth_gauge(&self, local: &Vector) -> (Real, Vector) {
+        match &self.shape {
+            Shape::Superquadric(s) => s.local_gauge_and_gradient(local),
+            Shape::Ball(ball) => {
+                let norm = local.norm();
+                let gradient = if norm > 0.0 {
+                    local / (norm * ball.radius)
+                } else {
+                    Vector::zeros()
+                };
+                (norm / ball.radius, gradient)
+            }
+            _ => (Real::NAN, Vector::repeat(Real::NAN)),
+        }
+    }
+
+    /// Whether [`local_smooth_support`](Self::local_smooth_support) and
+    /// [`local_smooth_gauge`](Self::local_smooth_gauge) answer for this obstacle.
+    #[inline]
+    pub(crate) fn has_smooth_support(&self) -> bool {
+        matches!(self.shape, Shape::Superquadric(_) | Shape::Ball(_))
+    }
+
     /// The polygon's boundary, in the obstacle's frame, if this obstacle is one.
     #[cfg(feature = "dim2")]
     pub(crate) fn as_polygon(&self) -> Option<&Polyline> {

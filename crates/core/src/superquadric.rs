@@ -268,6 +268,14 @@ impl Superquadric {
         self.scaled_gauge(&scaled).0
     }
 
+    /// The gauge and its gradient at a point given in the superquadric's own frame (centred,
+    /// unrotated), the gradient in that frame.
+    #[inline]
+    pub(crate) fn local_gauge_and_gradient(&self, local: &Vector) -> (Real, Vector) {
+        let (gauge, gradient) = self.scaled_gauge(&local.component_mul(&self.inverse_axes));
+        (gauge, gradient.component_mul(&self.inverse_axes))
+    }
+
     /// An upper bound on [`gauge_of_direction`](Self::gauge_of_direction) without `powf`, at
     /// most `2^(1/2 - 1/p)` above it per level of the nested norm (exact along the axes). Every
     /// `p = 2/eps >= 2`, so `||(u, v)||_p` is at most both `||(u, v)||_2` and
