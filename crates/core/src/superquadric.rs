@@ -434,8 +434,16 @@ fn p_norm_from_logs(
     // As in `scaled_p_norm`: d norm / d largest = scale / (1 + ratio^p), and the smallest's
     // derivative is ratio^(p-1) = ratio^p (largest / smallest) times that.
     let weight_largest = scale / (1.0 + ratio_p);
+    // Far apart in size (a subnormal beside 1), ratio^p underflows (or keeps only a few bits,
+    // subnormal) and largest / smallest overflows: ratio^(p-1) from the logarithms then, which
+    // stays finite and exact and, for p near 1 (a box-like dual norm), far from 0.
     let weight_smallest = if smallest > 0.0 {
-        ratio_p * (largest / smallest) * weight_largest
+        let direct = ratio_p * (largest / smallest);
+        if ratio_p >= Real::MIN_POSITIVE && direct.is_finite() {
+            direct * weight_largest
+        } else {
+            ((p - 1.0) * (log_smallest - log_largest)).exp2() * weight_largest
+        }
     } else {
         0.0
     };
@@ -634,6 +642,68 @@ mod tests {
             worst_gradient <= 1e-12,
             "gradient off by {worst_gradient:e} (relative)"
         );
+    }
+
+    #[test]
+    fn the_p_norm_stays_finite_and_right_over_every_magnitude() {
+        // Components from subnormal (1e-320) to 1e300, and zero: the norm and both derivatives
+        // finite, and the derivatives (|x| / norm)^(p-1) as worked out in logarithms (the
+        // direct product ratio^p (largest / smallest) is 0 * inf there). Found by the
+        // whole-body chain bench: a support direction with a subnormal z made GJK assert.
+        let mut state = 0x2545_f491_4f6c_dd1d_u64;
+        let mut uniform = || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as Real / (1u64 << 53) as Real
+        };
+        let mut worst: Real = 0.0;
+        for case in 0..100_000 {
+            let mut magnitude = || match (uniform() * 10.0) as u32 {
+                0 => 0.0,
+                1 => 5e-324 * (1.0 + 1e6 * uniform()),
+                _ => (10.0 as Real).powf(620.0 * uniform() - 320.0),
+            };
+            let (u, v) = (magnitude(), -magnitude());
+            let eps = 0.01 + 0.99 * uniform();
+            let primal = 2.0 / eps;
+            for p in [primal, primal / (primal - 1.0)] {
+                let (norm, _, du, dv) = p_norm_from_logs(u, v, u.abs().log2(), v.abs().log2(), p);
+                assert!(
+                    norm.is_finite() && du.is_finite() && dv.is_finite(),
+                    "case {case}: ({u:e}, {v:e}), p {p}: {norm:e}, {du:e}, {dv:e}"
+                );
+                for (derivative, x) in [(du, u), (dv, v)] {
+                    if x != 0.0 {
+                        let expected = ((p - 1.0) * (x.abs().log2() - norm.log2())).exp2();
+                        let error = (derivative.abs() - expected).abs() / expected.max(1e-300);
+                        // A subnormal norm keeps too few bits to check against.
+                        if expected > 1e-290 && norm >= Real::MIN_POSITIVE {
+                            worst = worst.max(error);
+                        }
+                    }
+                }
+            }
+        }
+        assert!(worst <= 1e-10, "derivative off by {worst:e} (relative)");
+    }
+
+    /// The direction that made GJK assert in the whole-body chain bench (a chain in the plane
+    /// z = 0): its support point must be finite.
+    #[cfg(feature = "dim3")]
+    #[test]
+    fn the_support_point_is_finite_for_a_direction_with_a_subnormal_component() {
+        use crate::math::parry::shape::SupportMap;
+        let obstacle = Superquadric::new(
+            Isometry::translation(2.8, 1.2, 0.0),
+            Vector::repeat(1.1102619999999999),
+            [0.8537414051452237, 0.6345721570111791],
+        )
+        .unwrap();
+        let direction = Vector::new(-0.2799999997143032, -0.9600000000833282, 5e-324);
+        let point = obstacle.local_support_point(&direction);
+        assert!(point.coords.iter().all(|x| x.is_finite()), "{point:?}");
+        assert!((obstacle.gauge(&(obstacle.pose() * point)) - 1.0).abs() < 1e-12);
     }
 
     #[test]
