@@ -601,18 +601,23 @@ mod tests {
         }
     }
 
+    /// Uniform numbers in [0, 1) from a 64-bit linear congruential generator.
+    fn uniform_numbers(seed: u64) -> impl FnMut() -> Real {
+        let mut state = seed;
+        move || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 11) as Real / (1u64 << 53) as Real
+        }
+    }
+
     #[test]
     fn the_p_norm_matches_the_powf_formula() {
         // The norm from logarithms against `powf` written out: (|u|^p + |v|^p)^(1/p), both
         // partial derivatives (|u| / norm)^(p-1) sign(u), over magnitudes 1e-6 .. 1e6 and the
         // exponents of every eps in [0.05, 1] (p = 2/eps and its dual p/(p-1)).
-        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut uniform = || {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            (state >> 11) as Real / (1u64 << 53) as Real
-        };
+        let mut uniform = uniform_numbers(0x9e37_79b9_7f4a_7c15_u64);
         let (mut worst_norm, mut worst_log, mut worst_gradient): (Real, Real, Real) =
             (0.0, 0.0, 0.0);
         for _ in 0..100_000 {
@@ -650,13 +655,7 @@ mod tests {
         // finite, and the derivatives (|x| / norm)^(p-1) as worked out in logarithms (the
         // direct product ratio^p (largest / smallest) is 0 * inf there). Found by the
         // whole-body chain bench: a support direction with a subnormal z made GJK assert.
-        let mut state = 0x2545_f491_4f6c_dd1d_u64;
-        let mut uniform = || {
-            state = state
-                .wrapping_mul(6_364_136_223_846_793_005)
-                .wrapping_add(1_442_695_040_888_963_407);
-            (state >> 11) as Real / (1u64 << 53) as Real
-        };
+        let mut uniform = uniform_numbers(0x2545_f491_4f6c_dd1d_u64);
         let mut worst: Real = 0.0;
         for case in 0..100_000 {
             let mut magnitude = || match (uniform() * 10.0) as u32 {
