@@ -345,6 +345,14 @@ const GAUGE_TOLERANCE: Real = 1e-12;
 /// is never further than this from the true first exit.
 const EXIT_CERTIFICATE: Real = 1e-8;
 
+/// 3D: the sampled arcs' exits are bracketed only this closely (radians). The samples choose
+/// the basins to refine and the refinement's first step, which need no more; a seed's exit is
+/// sharpened to `EXIT_CERTIFICATE` before it is refined. Saves the last certification steps
+/// and the Newton polish of every sampled walk. (On 8,000 cases of the brute-force test,
+/// 1e-3 and 1e-4 miss the same 12 as certified samples do; 1e-2 misses 14.)
+#[cfg(feature = "dim3")]
+const COARSE_CERTIFICATE: Real = 1e-3;
+
 /// A clear end this close to the surface counts as converged for the grazing check.
 const GRAZING_GAUGE: Real = 1e-9;
 
@@ -466,6 +474,9 @@ fn most_violated(
             continue;
         }
         let obstacle = &obstacles[index as usize];
+        if !obstacle.aabb().contains_local_point(point) {
+            continue;
+        }
         let (gauge, gradient) = obstacle.gauge_and_gradient(point);
         if gauge < 1.0 - GAUGE_TOLERANCE {
             // Certified angular step: obstacle `index` still blocks the arc for this long.
@@ -492,6 +503,9 @@ fn most_violated_and_gauge(
     let mut gauge_of = None;
     for &index in candidates {
         let obstacle = &obstacles[index as usize];
+        if index != of && !obstacle.aabb().contains_local_point(point) {
+            continue;
+        }
         let (gauge, gradient) = obstacle.gauge_and_gradient(point);
         if index == of {
             gauge_of = Some((gauge, gradient));
@@ -519,6 +533,32 @@ trait ArcModel {
     #[cfg_attr(feature = "dim2", allow(dead_code))]
     fn first_exit_near(&self, arc: &Arc, t_max: Real, _hint: Real, iterations: &mut u32) -> Exit {
         self.first_exit(arc, t_max, iterations)
+    }
+    /// 3D: [`first_exit`](Self::first_exit) for a sampled arc, where a coarse exit will do:
+    /// the exit and the angle before which the arc is certified blocked; the first exit lies
+    /// between them. The default is the certified first exit itself (both angles equal).
+    #[cfg_attr(feature = "dim2", allow(dead_code))]
+    fn first_exit_coarse(&self, arc: &Arc, t_max: Real, iterations: &mut u32) -> (Exit, Real) {
+        let exit = self.first_exit(arc, t_max, iterations);
+        let t = match exit {
+            Exit::Clear { t, .. } => t,
+            _ => 0.0,
+        };
+        (exit, t)
+    }
+    /// 3D: the certified first exit of `arc`, from a coarse one of
+    /// [`first_exit_coarse`](Self::first_exit_coarse) (`exit`, clear, and `blocked_before`),
+    /// for about the price of the certification left undone.
+    #[cfg_attr(feature = "dim2", allow(dead_code))]
+    fn sharpen_exit(
+        &self,
+        _arc: &Arc,
+        _t_max: Real,
+        exit: Exit,
+        _blocked_before: Real,
+        _iterations: &mut u32,
+    ) -> Exit {
+        exit
     }
     /// The gradient of obstacle `obstacle`'s constraint at angle `t` of `arc`, with respect to
     /// the end point (only its direction matters).
@@ -593,6 +633,69 @@ impl ArcModel for JointModel<'_> {
             self.solver
                 .first_exit(self.obstacles, arc, t_max, start, Some(hint), iterations);
         self.remember(arc, found)
+    }
+
+    #[cfg(feature = "dim3")]
+    fn first_exit_coarse(&self, arc: &Arc, t_max: Real, iterations: &mut u32) -> (Exit, Real) {
+        let start = (arc.start == self.start).then_some(self.at_start);
+        let (exit, gradient, blocked_before) = self.solver.walk(
+            self.obstacles,
+            arc,
+            t_max,
+            start,
+            None,
+            0.0,
+            COARSE_CERTIFICATE,
+            iterations,
+        );
+        (self.remember(arc, (exit, gradient)), blocked_before)
+    }
+
+    #[cfg(feature = "dim3")]
+    fn sharpen_exit(
+        &self,
+        arc: &Arc,
+        t_max: Real,
+        exit: Exit,
+        blocked_before: Real,
+        iterations: &mut u32,
+    ) -> Exit {
+        let Exit::Clear {
+            t,
+            obstacle: coarse_obstacle,
+        } = exit
+        else {
+            return exit;
+        };
+        if blocked_before >= t {
+            return exit;
+        }
+        // The walk resumes where the certificate ends and jumps straight to the clear end: the
+        // stretch left in between is bracketed and refined as any exit is.
+        let start = (arc.start == self.start && blocked_before == 0.0).then_some(self.at_start);
+        let (exit, gradient, _) = self.solver.walk(
+            self.obstacles,
+            arc,
+            t_max,
+            start,
+            Some(t),
+            blocked_before,
+            EXIT_CERTIFICATE,
+            iterations,
+        );
+        // Clear already where the certificate ends: that is the exit, and the obstacle whose
+        // exit was being bracketed there is the one left.
+        let exit = match exit {
+            Exit::Clear {
+                t,
+                obstacle: u32::MAX,
+            } => Exit::Clear {
+                t,
+                obstacle: coarse_obstacle,
+            },
+            other => other,
+        };
+        self.remember(arc, (exit, gradient))
     }
 
     fn exit_gradient(&self, obstacle: u32, arc: &Arc, t: Real) -> Vector {
@@ -1641,12 +1744,45 @@ impl LinkStepSolver {
         arc: &Arc,
         t_max: Real,
         at_start: Option<Option<Violation>>,
-        mut hint: Option<Real>,
+        hint: Option<Real>,
         iterations: &mut u32,
     ) -> (Exit, Option<Vector>) {
+        let (exit, gradient, _) = self.walk(
+            obstacles,
+            arc,
+            t_max,
+            at_start,
+            hint,
+            0.0,
+            EXIT_CERTIFICATE,
+            iterations,
+        );
+        (exit, gradient)
+    }
+
+    /// [`first_exit`](Self::first_exit) from angle `from` (the arc is certified blocked before
+    /// it), with each obstacle's exit bracketed to `certificate` radians: also returns the
+    /// angle before which the arc is certified blocked, which is the exit itself when
+    /// `certificate` is `EXIT_CERTIFICATE` and otherwise may lie up to `certificate` before the
+    /// exit, or before an earlier obstacle's bracket that the walk passed on (a later obstacle
+    /// covering its clear end).
+    #[allow(clippy::too_many_arguments)]
+    fn walk(
+        &self,
+        obstacles: &[Obstacle],
+        arc: &Arc,
+        t_max: Real,
+        at_start: Option<Option<Violation>>,
+        mut hint: Option<Real>,
+        from: Real,
+        certificate: Real,
+        iterations: &mut u32,
+    ) -> (Exit, Option<Vector>, Real) {
         let candidates = &self.candidates[..];
         let mut budget = self.settings.max_iterations;
-        let mut t = 0.0;
+        let mut t = from;
+        // Where the first bracket left uncertified began.
+        let mut first_gap = Real::INFINITY;
         let mut last = u32::MAX;
         // The most violated candidate at a Newton jump's landing point and, when worked out,
         // its certified reach there: the next iteration starts at that point when the jump is
@@ -1658,7 +1794,7 @@ impl LinkStepSolver {
         let mut exited: Option<(Real, u32, Vector)> = None;
         loop {
             if budget == 0 {
-                return (Exit::Unconverged, None);
+                return (Exit::Unconverged, None, 0.0);
             }
             budget -= 1;
             *iterations += 1;
@@ -1680,7 +1816,11 @@ impl LinkStepSolver {
                 let gradient = exited
                     .filter(|&(at, index, _)| at == t && index == last)
                     .map(|(_, _, gradient)| gradient);
-                return (Exit::Clear { t, obstacle: last }, gradient);
+                return (
+                    Exit::Clear { t, obstacle: last },
+                    gradient,
+                    first_gap.min(t),
+                );
             };
             last = index;
             let obstacle = &obstacles[index as usize];
@@ -1691,7 +1831,21 @@ impl LinkStepSolver {
             // Both brackets below are refined from `reached`, the end of the certified reach
             // (a bracket is refined only while `next` is still there).
             let mut refine = |clear_end| {
-                self.refine_exit(obstacle, arc, reached, clear_end, &mut budget, iterations)
+                let found = self.refine_exit(
+                    obstacle,
+                    arc,
+                    reached,
+                    clear_end,
+                    certificate,
+                    &mut budget,
+                    iterations,
+                );
+                found.map(|(exit, gradient, blocked_before)| {
+                    if blocked_before < exit {
+                        first_gap = first_gap.min(blocked_before);
+                    }
+                    (exit, gradient)
+                })
             };
             let slope = gradient.dot(&arc.velocity(t));
             // The first jump goes to the hint, if it lies ahead: any landing point is handled
@@ -1731,7 +1885,7 @@ impl LinkStepSolver {
                     } else if trial_gauge >= 1.0 {
                         let clear_end = (trial, trial_gauge, trial_gradient);
                         let Some((exit, exit_gradient)) = refine(clear_end) else {
-                            return (Exit::Unconverged, None);
+                            return (Exit::Unconverged, None, 0.0);
                         };
                         next = exit;
                         exited = Some((exit, index, exit_gradient));
@@ -1760,7 +1914,7 @@ impl LinkStepSolver {
                     } else {
                         let clear_end = (probe, probe_gauge, probe_gradient);
                         let Some((exit, exit_gradient)) = refine(clear_end) else {
-                            return (Exit::Unconverged, None);
+                            return (Exit::Unconverged, None, 0.0);
                         };
                         next = exit;
                         exited = Some((exit, index, exit_gradient));
@@ -1768,7 +1922,7 @@ impl LinkStepSolver {
                 }
             }
             if next > t_max {
-                return (Exit::Blocked, None);
+                return (Exit::Blocked, None, 0.0);
             }
             // Guarantee progress where the certified reach underflows.
             t = next.max(t + self.settings.angle_tolerance);
@@ -1777,23 +1931,27 @@ impl LinkStepSolver {
 
     /// The first exit of `obstacle` along the arc in `(inside, outside]`, where `[0, inside]`
     /// is certified blocked and `outside` is clear of the obstacle; `clear_end` is `outside`
-    /// with the obstacle's gauge and gradient there. Returns the exit with the obstacle's
-    /// gradient there.
+    /// with the obstacle's gauge and gradient there. Returns the exit, the obstacle's gradient
+    /// there and the angle before which the arc is certified blocked.
     ///
     /// The clear end moves in by Newton steps (any clear point before it keeps the first exit
     /// in the bracket), converging fast from the outside; the blocked end moves out by certified
     /// reaches and certified Newton jumps. The exit is accepted once the stretch not yet
-    /// certified is narrower than `EXIT_CERTIFICATE`: a clear gap could hide only there, so the
-    /// answer is never more than that angle from the true first exit.
+    /// certified is narrower than `certificate`: a clear gap could hide only there, so the
+    /// answer is never more than that angle from the true first exit. With `EXIT_CERTIFICATE`
+    /// the exit is then settled onto the surface and counts as certified (the angle returned is
+    /// the exit); with a coarser certificate it is returned as it stands, with the blocked end.
+    #[allow(clippy::too_many_arguments)]
     fn refine_exit(
         &self,
         obstacle: &Obstacle,
         arc: &Arc,
         mut inside: Real,
         clear_end: (Real, Real, Vector),
+        certificate: Real,
         budget: &mut u32,
         iterations: &mut u32,
-    ) -> Option<(Real, Vector)> {
+    ) -> Option<(Real, Vector, Real)> {
         let tolerance = self.settings.angle_tolerance;
         // The clear end comes with its gauge and gradient: the caller has just evaluated them.
         let (mut outside, mut outside_gauge, mut outside_gradient) = clear_end;
@@ -1802,7 +1960,7 @@ impl LinkStepSolver {
         let mut known: Option<(Real, Real, Vector, Real)> = None;
         loop {
             if outside - inside <= tolerance {
-                return Some((outside, outside_gradient));
+                return Some((outside, outside_gradient, outside));
             }
             if *budget == 0 {
                 return None;
@@ -1819,7 +1977,7 @@ impl LinkStepSolver {
                 }
             };
             if gauge >= 1.0 - GAUGE_TOLERANCE {
-                return Some((inside, gradient));
+                return Some((inside, gradient, inside));
             }
             let reach = reach.unwrap_or_else(|| certified_reach(obstacle, arc, inside, gauge));
             let uncertified = uncertified_before_exit(
@@ -1830,7 +1988,10 @@ impl LinkStepSolver {
                 outside - inside,
             );
             let certified = (inside + reach).max(outside - uncertified).min(outside);
-            if outside - certified <= EXIT_CERTIFICATE {
+            if outside - certified <= certificate {
+                if certificate > EXIT_CERTIFICATE {
+                    return Some((outside, outside_gradient, certified));
+                }
                 // Certified, but the clear end may still sit up to EXIT_CERTIFICATE past the
                 // surface: settle it by Newton from it, then regula falsi once a probe lands
                 // blocked. Only clear points are ever taken, so the certificate still holds.
@@ -1855,7 +2016,7 @@ impl LinkStepSolver {
                         blocked = (candidate, gauge);
                     }
                 }
-                return Some((outside, outside_gradient));
+                return Some((outside, outside_gradient, outside));
             }
             if outside_gauge - 1.0 <= GRAZING_GAUGE {
                 // The clear end sits on the surface but the blocked end cannot be certified up
@@ -1874,7 +2035,7 @@ impl LinkStepSolver {
                 }
                 *iterations += 1;
                 match earlier {
-                    None => return Some((outside, outside_gradient)),
+                    None => return Some((outside, outside_gradient, outside)),
                     Some((sample, sample_gauge, sample_gradient)) => {
                         outside = sample;
                         outside_gauge = sample_gauge;
@@ -2058,13 +2219,16 @@ impl LinkStepSolver {
         let mut unconverged = false;
         let mut exits = [Real::INFINITY; MAX_SAMPLES];
         let mut obstacles_at = [u32::MAX; MAX_SAMPLES];
-        match model.first_exit(&arc_at(offset), PI, iterations) {
-            Exit::Clear { t, obstacle } => {
+        // The samples' exits are coarse (COARSE_CERTIFICATE): certified blocked before these.
+        let mut blocked_before = [0.0; MAX_SAMPLES];
+        match model.first_exit_coarse(&arc_at(offset), PI, iterations) {
+            (Exit::Clear { t, obstacle }, before) => {
                 exits[0] = t;
                 obstacles_at[0] = obstacle;
+                blocked_before[0] = before;
             }
-            Exit::Blocked => {}
-            Exit::Unconverged => unconverged = true,
+            (Exit::Blocked, _) => {}
+            (Exit::Unconverged, _) => unconverged = true,
         }
         // 2. Global: the other sampled arcs, each walked only as far as could matter (a
         //    basin whose sample exits a little later than the best may still refine lower).
@@ -2074,15 +2238,24 @@ impl LinkStepSolver {
             } else {
                 PI
             };
-            for k in 1..directions {
+            // Looking harder (nothing clear at first) is done with certified walks, the steepest
+            // arc's again too: an infeasible step must not rest on a coarse certificate.
+            let first_sample = if attempt == 0 { 1 } else { 0 };
+            for k in first_sample..directions {
                 let psi = offset + spacing * k as Real;
-                match model.first_exit(&arc_at(psi), cutoff, iterations) {
-                    Exit::Clear { t, obstacle } => {
+                let walked = if attempt == 0 {
+                    model.first_exit_coarse(&arc_at(psi), cutoff, iterations)
+                } else {
+                    (model.first_exit(&arc_at(psi), cutoff, iterations), 0.0)
+                };
+                match walked {
+                    (Exit::Clear { t, obstacle }, before) => {
                         exits[k] = t;
                         obstacles_at[k] = obstacle;
+                        blocked_before[k] = if attempt == 0 { before } else { t };
                     }
-                    Exit::Blocked => {}
-                    Exit::Unconverged => unconverged = true,
+                    (Exit::Blocked, _) => {}
+                    (Exit::Unconverged, _) => unconverged = true,
                 }
             }
             let found = exits[..directions].iter().any(|t| t.is_finite());
@@ -2116,6 +2289,25 @@ impl LinkStepSolver {
         let mut best: Option<(Real, Real)> = None;
         for &seed in seeds.iter().filter(|&&k| k != usize::MAX) {
             let psi = offset + spacing * seed as Real;
+            // The refinement starts from a certified exit.
+            if blocked_before[seed] < exits[seed] {
+                let coarse = Exit::Clear {
+                    t: exits[seed],
+                    obstacle: obstacles_at[seed],
+                };
+                match model.sharpen_exit(&arc_at(psi), PI, coarse, blocked_before[seed], iterations)
+                {
+                    Exit::Clear { t, obstacle } => {
+                        exits[seed] = t;
+                        obstacles_at[seed] = obstacle;
+                    }
+                    Exit::Blocked => continue,
+                    Exit::Unconverged => {
+                        unconverged = true;
+                        continue;
+                    }
+                }
+            }
             let (before, after) = (
                 (seed + directions - 1) % directions,
                 (seed + 1) % directions,
@@ -2134,6 +2326,8 @@ impl LinkStepSolver {
                 } else {
                     0.0
                 },
+                // Seeds come lowest first: a later one is refined only if it may beat the best.
+                best.map_or(Real::INFINITY, |b| b.0),
                 iterations,
             );
             if best.is_none_or(|b| t < b.0) {
@@ -2160,6 +2354,12 @@ impl LinkStepSolver {
     /// `E'(psi) = -(grad g . dx/dpsi) / (grad g . dx/dt)`. The bracket is found by stepping
     /// downhill with growing steps; where `E` has a kink (two obstacles exchanging the exit, a
     /// wedge) the sign change of `E'` is still bracketed and the iteration closes on it.
+    ///
+    /// `beat` is the lowest exit found so far: the basin is not refined when its tangent line
+    /// at the start, `E(psi0) - |E'(psi0)| spacing`, stays above it over the basin (the
+    /// neighbouring samples either side are higher). That is a bound only where `E` is convex
+    /// there; on the benches' sets no seed it skipped would have won, and the brute-force test
+    /// misses the same cases as without it.
     #[allow(clippy::too_many_arguments)]
     fn refine_direction(
         &self,
@@ -2170,6 +2370,7 @@ impl LinkStepSolver {
         start: (Real, Real, u32),
         spacing: Real,
         curvature: Real,
+        beat: Real,
         iterations: &mut u32,
     ) -> (Real, Real) {
         use std::f64::consts::PI;
@@ -2204,6 +2405,9 @@ impl LinkStepSolver {
         // E(psi) - E* <= |E'| |psi - psi*|: stop once that bound is below the accuracy asked.
         let (accuracy, refine_tolerance) = model.refine_accuracy();
         if a.2.abs() * spacing < accuracy {
+            return (t0, psi0);
+        }
+        if t0 - a.2.abs() * spacing >= beat {
             return (t0, psi0);
         }
         // Bracket a sign change of E' by stepping downhill, doubling the step until a probe
@@ -2580,6 +2784,97 @@ mod tests {
                 assert_eq!(gradient, expected, "the exit's gradient");
             }
         }
+    }
+
+    /// A walk with the samples' coarse certificate against the certified walk on the same arcs:
+    /// the coarse exit is clear, the arc is blocked (densely sampled) before the angle it
+    /// reports as certified, the certified exit lies between the two, and resuming from there
+    /// with the coarse exit as the hint (what `sharpen_exit` does) gives the certified exit.
+    #[cfg(feature = "dim3")]
+    #[test]
+    fn a_coarse_exit_brackets_the_certified_one_and_sharpens_to_it() {
+        let mut rng = ChaCha8Rng::seed_from_u64(14);
+        let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
+        let (mut walks, mut coarse_gaps) = (0, 0);
+        while walks < 1_500 {
+            let length = rng.random_range(0.2..3.0);
+            let start = random_unit(&mut rng);
+            let mut turn = random_unit(&mut rng);
+            turn -= start * start.dot(&turn);
+            if turn.norm() < 1e-3 {
+                continue;
+            }
+            let arc = Arc::new(Point::origin(), length, start, turn.normalize());
+            let mut obstacles = vec![random_obstacle_about(&mut rng, &arc.point(0.0))];
+            for _ in 0..rng.random_range(0..=3) {
+                let along = arc.point(rng.random_range(0.1..2.5));
+                obstacles.push(random_obstacle_about(&mut rng, &along));
+            }
+            let blocked = |point: &Point| obstacles.iter().any(|o| o.gauge(point) < 1.0);
+            if !blocked(&arc.point(0.0)) || blocked(&arc.anchor) {
+                continue;
+            }
+            solver.candidates = (0..obstacles.len() as u32).collect();
+            let pi = std::f64::consts::PI;
+            let mut iterations = 0;
+            let walk = |from: Real, hint: Option<Real>, certificate: Real, iterations: &mut u32| {
+                solver.walk(
+                    &obstacles,
+                    &arc,
+                    pi,
+                    None,
+                    hint,
+                    from,
+                    certificate,
+                    iterations,
+                )
+            };
+            let (certified, _, _) = walk(0.0, None, EXIT_CERTIFICATE, &mut iterations);
+            let (coarse, _, blocked_before) = walk(0.0, None, COARSE_CERTIFICATE, &mut iterations);
+            let (Exit::Clear { t: exact, .. }, Exit::Clear { t: rough, .. }) = (certified, coarse)
+            else {
+                continue;
+            };
+            walks += 1;
+            if blocked_before < rough {
+                coarse_gaps += 1;
+            }
+            assert!(
+                obstacles
+                    .iter()
+                    .all(|o| o.gauge(&arc.point(rough)) >= 1.0 - GAUGE_TOLERANCE),
+                "the coarse exit {rough} is blocked"
+            );
+            for k in 0..2_000 {
+                let s = blocked_before * k as Real / 2_000.0;
+                assert!(
+                    blocked(&arc.point(s)),
+                    "clear at {s}, before {blocked_before}"
+                );
+            }
+            assert!(
+                blocked_before <= exact && exact <= rough + EXIT_CERTIFICATE,
+                "certified exit {exact} outside [{blocked_before}, {rough}]"
+            );
+            let (sharpened, _, _) = walk(
+                blocked_before,
+                Some(rough),
+                EXIT_CERTIFICATE,
+                &mut iterations,
+            );
+            let Exit::Clear { t: sharp, .. } = sharpened else {
+                panic!("sharpening [{blocked_before}, {rough}] gave {sharpened:?}");
+            };
+            assert!(
+                (sharp - exact).abs() <= 2.0 * EXIT_CERTIFICATE,
+                "sharpened {sharp}, certified {exact}"
+            );
+        }
+        // Most coarse walks stop short of the certified exit: the test sees real brackets.
+        assert!(
+            coarse_gaps > walks / 2,
+            "{coarse_gaps} coarse brackets of {walks}"
+        );
     }
 
     /// `uncertified_before_exit` against dense sampling: every sampled point of the arc from the
