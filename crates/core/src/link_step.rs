@@ -2355,11 +2355,12 @@ impl LinkStepSolver {
     /// downhill with growing steps; where `E` has a kink (two obstacles exchanging the exit, a
     /// wedge) the sign change of `E'` is still bracketed and the iteration closes on it.
     ///
-    /// `beat` is the lowest exit found so far: the basin is not refined when its tangent line
-    /// at the start, `E(psi0) - |E'(psi0)| spacing`, stays above it over the basin (the
-    /// neighbouring samples either side are higher). That is a bound only where `E` is convex
-    /// there; on the benches' sets no seed it skipped would have won, and the brute-force test
-    /// misses the same cases as without it.
+    /// `beat` is the lowest exit found so far (infinite for the first seed): the basin is given
+    /// up once the tangent at the current point, at the start and on the way down, stays above
+    /// that over what is left of the basin (`E(psi) - |E'(psi)|` times the distance to the
+    /// neighbouring sample, which is higher). That is a bound where `E` is convex; it need not
+    /// be, but on 8,000 cases of the brute-force test the search misses the same 12 cases with
+    /// it as without. (The tangents at a bracket's two ends, where they meet, made that 20.)
     #[allow(clippy::too_many_arguments)]
     fn refine_direction(
         &self,
@@ -2424,6 +2425,10 @@ impl LinkStepSolver {
         let mut failure: Option<Real> = None; // distance from a.0 to the nearest failed probe
         let mut bracket = None;
         for _ in 0..60 {
+            // As at the start: the tangent over what is left of the basin.
+            if beat.is_finite() && a.1 - a.2.abs() * (spacing - (a.0 - psi0).abs()) >= beat {
+                break;
+            }
             if let Some(limit) = failure {
                 if limit < refine_tolerance || a.2.abs() * limit < accuracy {
                     break;
@@ -2720,6 +2725,27 @@ mod tests {
         }
     }
 
+    /// A random arc of a random link's sphere of reach and one to four random obstacles, the
+    /// first about the arc's start, the others along it: None unless the arc starts blocked and
+    /// the anchor is clear.
+    fn random_blocked_arc(rng: &mut ChaCha8Rng) -> Option<(Arc, Vec<Obstacle>)> {
+        let length = rng.random_range(0.2..3.0);
+        let start = random_unit(rng);
+        let mut turn = random_unit(rng);
+        turn -= start * start.dot(&turn);
+        if turn.norm() < 1e-3 {
+            return None;
+        }
+        let arc = Arc::new(Point::origin(), length, start, turn.normalize());
+        let mut obstacles = vec![random_obstacle_about(rng, &arc.point(0.0))];
+        for _ in 0..rng.random_range(0..=3) {
+            let along = arc.point(rng.random_range(0.1..2.5));
+            obstacles.push(random_obstacle_about(rng, &along));
+        }
+        let blocked = |point: &Point| obstacles.iter().any(|o| o.gauge(point) < 1.0);
+        (blocked(&arc.point(0.0)) && !blocked(&arc.anchor)).then_some((arc, obstacles))
+    }
+
     /// `first_exit` against dense sampling, on arcs from inside one obstacle past up to three
     /// more strewn along the arc (overlapping, or with gaps between them): the walk's exit is
     /// clear of every obstacle, no sampled point before it is clear (the walk jumps over no
@@ -2730,23 +2756,10 @@ mod tests {
         let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
         let mut walks = 0;
         while walks < 1_500 {
-            let length = rng.random_range(0.2..3.0);
-            let start = random_unit(&mut rng);
-            let mut turn = random_unit(&mut rng);
-            turn -= start * start.dot(&turn);
-            if turn.norm() < 1e-3 {
+            let Some((arc, obstacles)) = random_blocked_arc(&mut rng) else {
                 continue;
-            }
-            let arc = Arc::new(Point::origin(), length, start, turn.normalize());
-            let mut obstacles = vec![random_obstacle_about(&mut rng, &arc.point(0.0))];
-            for _ in 0..rng.random_range(0..=3) {
-                let along = arc.point(rng.random_range(0.1..2.5));
-                obstacles.push(random_obstacle_about(&mut rng, &along));
-            }
+            };
             let blocked = |point: &Point| obstacles.iter().any(|o| o.gauge(point) < 1.0);
-            if !blocked(&arc.point(0.0)) || blocked(&arc.anchor) {
-                continue;
-            }
             solver.candidates = (0..obstacles.len() as u32).collect();
             let mut iterations = 0;
             let (exit, gradient) = solver.first_exit(
@@ -2797,23 +2810,10 @@ mod tests {
         let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
         let (mut walks, mut coarse_gaps) = (0, 0);
         while walks < 1_500 {
-            let length = rng.random_range(0.2..3.0);
-            let start = random_unit(&mut rng);
-            let mut turn = random_unit(&mut rng);
-            turn -= start * start.dot(&turn);
-            if turn.norm() < 1e-3 {
+            let Some((arc, obstacles)) = random_blocked_arc(&mut rng) else {
                 continue;
-            }
-            let arc = Arc::new(Point::origin(), length, start, turn.normalize());
-            let mut obstacles = vec![random_obstacle_about(&mut rng, &arc.point(0.0))];
-            for _ in 0..rng.random_range(0..=3) {
-                let along = arc.point(rng.random_range(0.1..2.5));
-                obstacles.push(random_obstacle_about(&mut rng, &along));
-            }
+            };
             let blocked = |point: &Point| obstacles.iter().any(|o| o.gauge(point) < 1.0);
-            if !blocked(&arc.point(0.0)) || blocked(&arc.anchor) {
-                continue;
-            }
             solver.candidates = (0..obstacles.len() as u32).collect();
             let pi = std::f64::consts::PI;
             let mut iterations = 0;
