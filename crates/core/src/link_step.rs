@@ -683,8 +683,9 @@ impl ArcModel for JointModel<'_> {
             EXIT_CERTIFICATE,
             iterations,
         );
-        // Clear already where the certificate ends: that is the exit, and the obstacle whose
-        // exit was being bracketed there is the one left.
+        // Clear already where the certificate ends: that is the exit. The obstacle left is
+        // taken to be the coarse walk's last (the one bracketed there, unless the walk passed
+        // an earlier bracket on; then only the refinement's first slope is off).
         let exit = match exit {
             Exit::Clear {
                 t,
