@@ -1466,10 +1466,6 @@ impl LinkStepSolver {
             Clearance::Body => length + self.settings.body_radius,
             Clearance::Joints => length,
         };
-        match near {
-            Some(cache) => scene.obstacles_near_cached(anchor, reach, cache, &mut self.candidates),
-            None => scene.obstacles_near(anchor, reach, &mut self.candidates),
-        }
         let offset = old_position - anchor;
         let distance = offset.norm();
         // q == a leaves the direction undefined: the link keeps the direction it had.
@@ -1479,6 +1475,12 @@ impl LinkStepSolver {
             previous_direction.normalize()
         };
         let free_point = anchor + start * length;
+        // The broad phase after the closed form, which it does not need: the square root and
+        // the division, long in latency, then run alongside it.
+        match near {
+            Some(cache) => scene.obstacles_near_cached(anchor, reach, cache, &mut self.candidates),
+            None => scene.obstacles_near(anchor, reach, &mut self.candidates),
+        }
         let within_limit = limit.is_none_or(|l| l.allows(&start));
         if self.settings.clearance == Clearance::Body {
             // With nothing near, the whole-body step is free with infinite clearance, as
