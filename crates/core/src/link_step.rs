@@ -20,7 +20,8 @@
 //!    certified by the gauge's convexity on the chord between its ends (`uncertified_before_exit`);
 //!    the exit must clear every obstacle at once, which handles wedges between overlapping
 //!    obstacles;
-//! 2. in 2D takes the nearer of the two exits (clockwise and counter-clockwise): exact;
+//! 2. in 2D takes the nearer of the two exits (clockwise and counter-clockwise; the way out of
+//!    the most violated obstacle walked first, the other walk stopped at its exit): exact;
 //! 3. in 3D samples `search_directions` arcs around `d`, keeps the shortest exit, and refines
 //!    the arc's direction by a safeguarded secant iteration on the stationarity condition
 //!    `dE/dpsi = 0` of the exit angle `E(psi)` (the Lagrange condition: `d` lies in the plane of
@@ -2140,7 +2141,7 @@ enum Search {
 
 #[cfg(feature = "dim2")]
 impl LinkStepSolver {
-    /// 2D: the two arcs from `d`, counter-clockwise and clockwise; the nearer exit wins. Exact.
+    /// 2D: the two arcs from `d`, clockwise and counter-clockwise; the nearer exit wins. Exact.
     fn search(
         &self,
         model: &impl ArcModel,
