@@ -9,8 +9,9 @@
 //!
 //! Cases per target: `HYPERSNAKE_FUZZ_CASES` (default `DEFAULT_CASES`, `DEFAULT_CHAIN_CASES`
 //! for the chain targets: 18,600 cases in 6.4 s in release on the 2-core CI machine); seed
-//! `HYPERSNAKE_FUZZ_SEED` (fixed by default, so that a CI run is reproducible). The long run,
-//! done once on 2026-12-13 (800,000 cases, all passed, 235 s):
+//! `HYPERSNAKE_FUZZ_SEED` (fixed by default, so that a CI run is reproducible). The long run
+//! (800,000 cases), done on 2026-12-13 with seed 7 (all passed, 235 s) and on 2026-12-17 with
+//! seed 8 (all passed, 1,102 s, most of it the 3D chain target's whole-body steps):
 //!
 //! ```sh
 //! HYPERSNAKE_FUZZ_CASES=100000 HYPERSNAKE_FUZZ_SEED=7 cargo test -p hypersnake-tests --release --test fuzz
