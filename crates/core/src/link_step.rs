@@ -321,6 +321,17 @@ impl Arc {
     }
 }
 
+/// A certified exit in the form of a coarse one ([`ArcModel::first_exit_coarse`]): certified
+/// blocked up to the exit itself.
+#[cfg_attr(feature = "dim2", allow(dead_code))]
+fn as_coarse(exit: Exit) -> (Exit, Real) {
+    let t = match exit {
+        Exit::Clear { t, .. } => t,
+        _ => 0.0,
+    };
+    (exit, t)
+}
+
 /// Where an arc walk ended.
 #[derive(Clone, Copy, Debug)]
 // 2D needs only the angle; the 3D refinement differentiates the exit's obstacle.
@@ -540,12 +551,7 @@ trait ArcModel {
     /// between them. The default is the certified first exit itself (both angles equal).
     #[cfg_attr(feature = "dim2", allow(dead_code))]
     fn first_exit_coarse(&self, arc: &Arc, t_max: Real, iterations: &mut u32) -> (Exit, Real) {
-        let exit = self.first_exit(arc, t_max, iterations);
-        let t = match exit {
-            Exit::Clear { t, .. } => t,
-            _ => 0.0,
-        };
-        (exit, t)
+        as_coarse(self.first_exit(arc, t_max, iterations))
     }
     /// 3D: the certified first exit of `arc`, from a coarse one of
     /// [`first_exit_coarse`](Self::first_exit_coarse) (`exit`, clear, and `blocked_before`),
@@ -2253,13 +2259,13 @@ impl LinkStepSolver {
                 let walked = if attempt == 0 {
                     model.first_exit_coarse(&arc_at(psi), cutoff, iterations)
                 } else {
-                    (model.first_exit(&arc_at(psi), cutoff, iterations), 0.0)
+                    as_coarse(model.first_exit(&arc_at(psi), cutoff, iterations))
                 };
                 match walked {
                     (Exit::Clear { t, obstacle }, before) => {
                         exits[k] = t;
                         obstacles_at[k] = obstacle;
-                        blocked_before[k] = if attempt == 0 { before } else { t };
+                        blocked_before[k] = before;
                     }
                     (Exit::Blocked, _) => {}
                     (Exit::Unconverged, _) => unconverged = true,
