@@ -22,6 +22,10 @@ interleaved so that drift of the machine's speed hits all alike. Methods:
   ``min |x - q|^2`` s.t. ``|x - a|^2 = l^2`` and ``g_j(x) >= 1`` (the superquadric gauge, in
   numpy, with analytic gradients for the objective and every constraint; ``ftol`` 1e-12),
   started from the free solution: what a Python user would write;
+- ``scipy SLSQP, K starts`` (with ``--slsqp-starts K``): the same from the free solution and
+  ``K - 1`` more points spread over the sphere of reach, the best feasible answer kept. One
+  start is a local method and ends at a worse local minimum, or infeasible, on some problems;
+  this is what SLSQP costs when asked for hypersnake's (global) answer;
 - ``closed form (Rust-timed)``: ``a + l (q - a)/|q - a|`` (``_time_link_steps(..., "free")``),
   which ignores the obstacles: the floor.
 
@@ -35,7 +39,7 @@ reference's by more than 1e-6 l, or if it calls a step infeasible that a referen
 ``--check-targets`` also exits 1 if a speed target of issue 4 is missed (SLSQP / hypersnake
 >= 1000, clarabel / hypersnake >= 20).
 
-    python3 benches/compare_solvers.py [--problems 256] [--rounds 5] [--dim 2 --dim 3] [--check-targets]
+    python3 benches/compare_solvers.py [--problems 256] [--rounds 5] [--dim 2 --dim 3] [--check-targets] [--slsqp-starts K]
 """
 
 from __future__ import annotations
@@ -188,8 +192,46 @@ def check_gauges(problems: Problems, rng: np.random.Generator) -> None:
 # Methods
 
 
-def slsqp(group: list[Obstacle], a: np.ndarray, q: np.ndarray, l: float) -> tuple[np.ndarray, bool]:
-    x0 = a + l * (q - a) / np.linalg.norm(q - a)
+def start_directions(d: np.ndarray, count: int) -> np.ndarray:
+    """``count`` unit directions spread evenly over the circle (2D) or the sphere (3D, a
+    Fibonacci lattice, from near the free direction outwards), turned so that the lattice's pole
+    is ``d``: the extra starts of the multi-start SLSQP."""
+    i = np.arange(count) + 0.5
+    if len(d) == 2:
+        turn = 2.0 * np.pi * i / count
+        return np.stack([d[0] * np.cos(turn) - d[1] * np.sin(turn), d[1] * np.cos(turn) + d[0] * np.sin(turn)], 1)
+    z = 1.0 - 2.0 * i / count
+    r = np.sqrt(1.0 - z * z)
+    phi = np.pi * (1.0 + 5.0**0.5) * i
+    least = np.eye(3)[int(np.argmin(np.abs(d)))]
+    first = np.cross(d, least)
+    first /= np.linalg.norm(first)
+    second = np.cross(d, first)
+    return np.outer(r * np.cos(phi), first) + np.outer(r * np.sin(phi), second) + np.outer(z, d)
+
+
+def slsqp(
+    group: list[Obstacle], a: np.ndarray, q: np.ndarray, l: float, starts: int = 1
+) -> tuple[np.ndarray, bool]:
+    """SLSQP from the free solution and, with ``starts > 1``, from ``starts - 1`` more points
+    of the sphere of reach (``start_directions``): the feasible answer nearest ``q``, or the
+    first start's when none is feasible."""
+    d = (q - a) / np.linalg.norm(q - a)
+    first, first_ok = slsqp_from(group, a, q, l, a + l * d)
+    if starts == 1:
+        return first, first_ok
+    best, best_ok = first, first_ok
+    best_distance = np.linalg.norm(first - q) if feasible(group, a, first, l) else np.inf
+    for u in start_directions(d, starts - 1):
+        x, ok = slsqp_from(group, a, q, l, a + l * u)
+        if feasible(group, a, x, l) and np.linalg.norm(x - q) < best_distance:
+            best, best_ok, best_distance = x, ok, np.linalg.norm(x - q)
+    return best, best_ok
+
+
+def slsqp_from(
+    group: list[Obstacle], a: np.ndarray, q: np.ndarray, l: float, x0: np.ndarray
+) -> tuple[np.ndarray, bool]:
     constraints = [
         {"type": "eq", "fun": lambda x: (x - a) @ (x - a) - l * l, "jac": lambda x: 2.0 * (x - a)}
     ]
@@ -208,14 +250,14 @@ def slsqp(group: list[Obstacle], a: np.ndarray, q: np.ndarray, l: float) -> tupl
     return np.asarray(result.x, float), bool(result.success)
 
 
-def run_slsqp(problems: Problems) -> tuple[np.ndarray, list[bool], float]:
+def run_slsqp(problems: Problems, starts: int = 1) -> tuple[np.ndarray, list[bool], float]:
     positions = np.empty_like(problems.anchors)
     successes = []
     start = time.perf_counter()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         for k, group in enumerate(problems.obstacles):
-            x, ok = slsqp(group, problems.anchors[k], problems.olds[k], float(problems.lengths[k]))
+            x, ok = slsqp(group, problems.anchors[k], problems.olds[k], float(problems.lengths[k]), starts)
             positions[k] = x
             successes.append(ok)
     return positions, successes, time.perf_counter() - start
@@ -292,13 +334,13 @@ def compare(problems: Problems, hs_x: np.ndarray, hs_status: list[str], name: st
 # ---------------------------------------------------------------------------------------
 
 
-def measure(dim: int, count: int, rounds: int, seed: int) -> tuple[dict[str, float], list[str]]:
+def measure(dim: int, count: int, rounds: int, seed: int, starts: int = 1) -> tuple[dict[str, float], list[str]]:
     problems = make_problems(dim, count, seed)
     check_gauges(problems, np.random.default_rng(seed + 1))
     # Warm-up (page faults, lazy imports, the first solver's scratch storage).
     run_rust(problems, "solver")
     run_python_loop(problems)
-    times: dict[str, list[float]] = {k: [] for k in ("solver", "python", "socp", "slsqp", "free")}
+    times: dict[str, list[float]] = {k: [] for k in ("solver", "python", "socp", "slsqp", "multistart", "free")}
     for _ in range(rounds):
         hs_x, hs_status, t = run_rust(problems, "solver")
         times["solver"].append(t)
@@ -308,9 +350,12 @@ def measure(dim: int, count: int, rounds: int, seed: int) -> tuple[dict[str, flo
         times["socp"].append(t)
         slsqp_x, slsqp_ok, t = run_slsqp(problems)
         times["slsqp"].append(t)
+        if starts > 1:
+            multistart_x, _, t = run_slsqp(problems, starts)
+            times["multistart"].append(t)
         _, _, t = run_rust(problems, "free")
         times["free"].append(t)
-    per_step = {k: statistics.median(v) / count for k, v in times.items()}
+    per_step = {k: statistics.median(v) / count for k, v in times.items() if v}
     failures: list[str] = []
     if not np.array_equal(hs_x, loop_x):
         failures.append("the Python loop's answers differ from the Rust-timed batch's")
@@ -322,14 +367,18 @@ def measure(dim: int, count: int, rounds: int, seed: int) -> tuple[dict[str, flo
         compare(problems, hs_x, hs_status, "clarabel", socp_x),
         compare(problems, hs_x, hs_status, "SLSQP", slsqp_x),
     ]
+    if starts > 1:
+        agreements.append(compare(problems, hs_x, hs_status, f"SLSQP x{starts}", multistart_x))
     base = per_step["solver"]
     rows = [
         ("hypersnake (Rust-timed)", "solver"),
         ("hypersnake (Python loop)", "python"),
         ("clarabel SOCP (Rust-timed)", "socp"),
         ("scipy SLSQP", "slsqp"),
+        (f"scipy SLSQP, {starts} starts", "multistart"),
         ("closed form, the floor (Rust-timed)", "free"),
     ]
+    rows = [(label, key) for label, key in rows if key in per_step]
     print(f"{dim}D: {count} blocked link steps, {rounds} rounds (median time per link step)")
     print(f"  hypersnake statuses: {statuses}")
     print(f"  {'method':38} {'per link step':>14} {'x hypersnake':>14}")
@@ -338,7 +387,7 @@ def measure(dim: int, count: int, rounds: int, seed: int) -> tuple[dict[str, flo
     print(f"  SLSQP reported success on {sum(slsqp_ok)} of {count}; clarabel solved {socp_status.count('solved')} of {count}")
     for agreement in agreements:
         print(
-            f"  {agreement.name:8}: infeasible {agreement.infeasible}, equal to hypersnake within "
+            f"  {agreement.name:10}: infeasible {agreement.infeasible}, equal to hypersnake within "
             f"{AGREEMENT:g} l {agreement.equal}, worse (local minimum or short stop) {agreement.worse}, "
             f"better {agreement.better}; largest shortfall {agreement.largest_shortfall:.3e} l, "
             f"largest excess of hypersnake {agreement.largest_excess:.3e} l"
@@ -349,6 +398,14 @@ def measure(dim: int, count: int, rounds: int, seed: int) -> tuple[dict[str, flo
         f"clarabel / hypersnake {per_step['socp'] / base:.4g} (target >= 20), "
         f"hypersnake / closed form {base / per_step['free']:.4g}"
     )
+    if starts > 1:
+        multistart = agreements[-1]
+        accuracy = (
+            "at equal accuracy (no start set worse or infeasible)"
+            if multistart.worse == multistart.infeasible == 0
+            else "not yet at equal accuracy"
+        )
+        print(f"  SLSQP with {starts} starts / hypersnake {per_step['multistart'] / base:.4g}, {accuracy}")
     return per_step, failures
 
 
@@ -367,11 +424,20 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seed", type=int, default=4, help="problem seed (default 4)")
     parser.add_argument("--dim", type=int, choices=[2, 3], action="append", help="dimension(s) (default 2 and 3)")
     parser.add_argument("--check-targets", action="store_true", help="also fail when a speed target is missed")
+    parser.add_argument(
+        "--slsqp-starts",
+        type=int,
+        default=1,
+        help="also time SLSQP from this many starts (the free solution and points spread over "
+        "the sphere of reach), keeping the best feasible answer: SLSQP at hypersnake's accuracy",
+    )
     args = parser.parse_args(argv)
+    if args.slsqp_starts < 1:
+        parser.error(f"--slsqp-starts must be at least 1, got {args.slsqp_starts}")
     failures: list[str] = []
     missed: list[str] = []
     for dim in args.dim or [2, 3]:
-        per_step, found = measure(dim, args.problems, args.rounds, args.seed + dim)
+        per_step, found = measure(dim, args.problems, args.rounds, args.seed + dim, args.slsqp_starts)
         failures.extend(found)
         if per_step["slsqp"] / per_step["solver"] < 1000:
             missed.append(f"{dim}D: SLSQP / hypersnake {per_step['slsqp'] / per_step['solver']:.4g} < 1000")
