@@ -50,6 +50,7 @@ __all__ = [
     "FixedBaseChain",
     "tractrix_end",
     "_restore_fixed_base",
+    "_restore_joint_angles_2d",
 ]
 
 _Follow = Literal["projection", "exact_tractrix"]
@@ -490,6 +491,8 @@ class FixedBaseChain:
     @property
     def max_passes(self) -> int: ...
     @property
+    def max_bend(self) -> List[float]: ...
+    @property
     def settings(self) -> LinkStepSettings: ...
     @property
     def steps_taken(self) -> int: ...
@@ -504,6 +507,9 @@ class FixedBaseChain:
     def __deepcopy__(self, memo: Optional[Any] = None) -> "FixedBaseChain": ...
     def __reduce__(self) -> Tuple[Any, ...]: ...
 
+def _restore_joint_angles_2d(
+    head: ArrayLike, lengths: ArrayLike, angles: ArrayLike, base: Tuple[float, float]
+) -> JointAngles: ...
 def _restore_fixed_base(
     points: ArrayLike,
     lengths: Sequence[float],
@@ -511,4 +517,5 @@ def _restore_fixed_base(
     tolerance: float,
     max_passes: int,
     steps_taken: int,
+    max_bend: Sequence[float] = ...,
 ) -> FixedBaseChain: ...

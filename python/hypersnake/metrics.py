@@ -141,7 +141,9 @@ def segment_clipping(scene: Scene, result: Trajectory, samples: int = 32) -> Tup
     True
     """
     positions = result.positions
-    if len(scene) == 0 or positions.shape[1] < 2:
+    # No obstacle, no segment, or no step taken (the partial trajectory of a run that failed
+    # at its first step): nothing to clip.
+    if len(scene) == 0 or positions.shape[1] < 2 or positions.shape[0] < 2:
         return 0, float("inf")
     fractions = (np.arange(samples) + 0.5) / samples
     starts = positions[1:, :-1, None, :]

@@ -186,3 +186,16 @@ def test_figures_of_merit(paper2d):
     assert merit.mean_displacement[-1] < merit.mean_displacement[1]
     text = str(merit)
     assert "link-length" in text and "time per link step" in text and "tail" in text
+
+
+def test_segment_clipping_of_a_run_that_failed_at_its_first_step(paper2d):
+    scene, chain, path = paper2d
+    inside = np.array([scene.obstacles[0].centre])
+    with pytest.raises(hs.HeadInsideObstacleError) as info:
+        hs.simulate(scene, chain, inside)
+    partial = info.value.partial
+    assert partial.steps == 0
+    # No step, no segment that moved: nothing clipped (this was a reshape error).
+    assert hs.segment_clipping(scene, partial) == (0, float("inf"))
+    steps, smallest = hs.segment_clipping(scene, hs.simulate(scene, chain, path[:200]))
+    assert steps > 0 and smallest < 0.0

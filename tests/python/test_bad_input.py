@@ -325,6 +325,29 @@ def test_rotations_reject_bad_matrices_and_quaternions():
     b = hs.Superellipsoid([0, 0, 0], [1, 2, 3], [1, 1], rotation=np.asfortranarray(turn.astype(float)))
     assert a == b
     assert np.allclose(a.rotation_matrix, turn)
+    # A joint-angle chain's base is named as such (not "rotation").
+    for base in (0.5, [0, 0, 0, 0], np.eye(2)):
+        raises_naming(lambda v: hs.JointAngles([0, 0, 0], [1.0], [[0.1, 0.2]], base=v), base, "base")
+
+
+def test_trajectories_from_arrays_keep_their_values_or_refuse_them():
+    good = dict(positions=np.zeros((2, 2, 2)), lengths=[1.0], links_in_contact=[0], min_clearance=[0.0],
+                iterations=[1], fallbacks=[0], link_contacts=[[0]])
+    assert hs.Trajectory(**good).steps == 1
+    assert hs.Trajectory(**{**good, "min_clearance": [np.inf]}).min_clearance[0] == np.inf
+    # Counts that the integer arrays cannot hold (were cast: -1 to 4294967295, 1.5 to 1), and
+    # positions, lengths or clearances that are not numbers.
+    for field, value in (("links_in_contact", [-1]), ("iterations", [1.5]), ("fallbacks", [2**40]),
+                         ("link_contacts", [[300]]), ("positions", np.full((2, 2, 2), np.nan)),
+                         ("lengths", [np.inf]), ("lengths", [-1.0]), ("lengths", [0.0]),
+                         ("min_clearance", [np.nan])):
+        with pytest.raises(hs.InvalidInputError, match=field):
+            hs.Trajectory(**{**good, field: value})
+    # Positions overwritten with NaN afterwards show in the link-length error, not vanish.
+    trajectory = hs.Trajectory(**{**good, "positions": np.array([[[0.0, 0], [1, 0]], [[0, 0], [0, 1]]])})
+    assert trajectory.max_link_length_error() == 0.0
+    trajectory.positions[1, 1, 0] = np.nan
+    assert np.isnan(trajectory.max_link_length_error())
 
 
 BATTERY = textwrap.dedent(

@@ -21,7 +21,9 @@ def test_every_bend_stays_within_its_limit(settings):
     scene = hs.Scene([hs.Superellipse([1.5, 0.8], [0.4, 0.3], 0.5, angle=0.3)])
     limits = [0.15 + 0.01 * j for j in range(19)]
     chain = hs.Chain.straight([0, 0], [-1, 0], 2.0, 20, settings=settings).with_max_bend(limits)
-    assert chain.max_bend == pytest.approx(limits, abs=1e-15)
+    # As given, to the bit (the arccosine of their cosines was up to ~1e-15 off).
+    assert chain.max_bend == limits
+    assert hs.Chain.straight([0, 0], [-1, 0], 2, 3).with_max_bend(0.1).max_bend == [0.1]
     s = 0.0125 * np.arange(1, 401)
     path = np.stack([s, 0.4 * np.sin(2 * s)], axis=1)
     result = hs.simulate(scene, chain, path)

@@ -54,6 +54,25 @@ def test_chains_pickle_exactly(paper2d, paper3d):
     assert again.lengths.tobytes() == bent.lengths.tobytes() and again.settings.max_iterations == 40
 
 
+def test_arms_and_joint_angles_pickle_exactly():
+    # An arm keeps its chain's joint limits through a pickle (and into to_chain).
+    arm = hs.FixedBaseChain(hs.Chain.straight([0, 4], [0, -1], 4.0, 8).with_max_bend(0.2))
+    again = round_trip(arm)
+    assert again.max_bend == arm.max_bend == [0.2] and again.to_chain().max_bend == [0.2]
+    free = hs.Scene([], dim=2)
+    a, b = arm.reach(free, [2, 2]), again.reach(free, [2, 2])
+    assert (a.status, a.passes) == (b.status, b.passes)
+    assert arm.positions.tobytes() == again.positions.tobytes()
+    # 2D joint angles: the base rotation itself, not its angle turned back into one.
+    rng = np.random.default_rng(1)
+    for _ in range(300):
+        points = np.cumsum(rng.normal(size=(6, 2)), axis=0)
+        angles = hs.JointAngles.from_positions(points, base=float(rng.uniform(-3, 3)))
+        copy = round_trip(angles)
+        assert copy.base == angles.base
+        assert copy.positions().tobytes() == angles.positions().tobytes()
+
+
 def test_stepped_chain_pickles_with_its_step_count(paper2d):
     scene, chain, path = paper2d
     stepper = chain.copy()
@@ -139,6 +158,15 @@ def test_gil_is_released_during_simulate_batch(paper3d):
     assert counts > 0.2 * _count_rate() * seconds
 
 
+def test_gil_is_released_during_long_point_queries():
+    scene = hs.Scene([hs.Superellipse([0, 0], [1, 1], 0.5), hs.Ball([3, 0], 1.0)])
+    points = np.random.default_rng(0).normal(size=(1_000_000, 2))
+    for query in (scene.clearance, scene.obstacles[0].gauge, scene.obstacles[0].support):
+        counts, seconds = count_while(lambda: query(points))
+        assert seconds > 0.02, "the query was too short to tell"
+        assert counts > 0.2 * _count_rate() * seconds, query
+
+
 def _count_rate() -> float:
     counter = 0
     start = time.perf_counter()
@@ -182,5 +210,18 @@ def test_simulate_batch_errors(paper2d):
     assert results[2].job == 2 and results[2].partial.steps == 0
     with pytest.raises(hs.InvalidInputError, match=r"jobs\[0\]"):
         hs.simulate_batch([(scene, chain)])
-    with pytest.raises(hs.InvalidInputError, match=r"jobs\[1\]\.path"):
+    with pytest.raises(hs.InvalidInputError, match=r"jobs\[1\]\.path") as info:
         hs.simulate_batch([(scene, chain, path), (scene, chain, np.zeros((3, 3)))])
+    assert info.value.job == 1
+    # Bad input fails its own job only: in its place with return_exceptions, the rest run.
+    mixed = hs.simulate_batch(
+        [(scene, chain, path[:5]), (scene, chain, np.zeros((3, 3))), (scene,), (scene, chain, path[:7])],
+        return_exceptions=True,
+    )
+    assert [type(r) for r in mixed] == [hs.Trajectory, hs.InvalidInputError, hs.InvalidInputError, hs.Trajectory]
+    assert (mixed[1].job, mixed[2].job) == (1, 2) and "jobs[2]" in str(mixed[2])
+    assert (mixed[0].steps, mixed[3].steps) == (5, 7)
+    # The first failure in input order is the one raised, a run's or an input's.
+    with pytest.raises(hs.HeadInsideObstacleError) as info:
+        hs.simulate_batch([(scene, chain, inside), (scene, chain, np.zeros((3, 3)))])
+    assert info.value.job == 0

@@ -126,6 +126,19 @@ def test_docstring_examples_run(in_root):
         for test in finder.find(module, name=module.__name__, extraglobs={"np": np}):
             if test.name == module.__name__:
                 runner.run(test)
+    # The finder skips the extension classes' methods, getters and static methods (their
+    # module is hypersnake._core, and a getter is no routine to it): their examples, parsed
+    # from each class's own attributes.
+    parser = doctest.DocTestParser()
+    for name, value in public_names():
+        if not inspect.isclass(value) or value.__module__ != "hypersnake._core":
+            continue
+        for attribute, member in vars(value).items():
+            doc = getattr(member, "__doc__", None)
+            if attribute.startswith("__") or not isinstance(doc, str) or ">>>" not in doc:
+                continue
+            test = parser.get_doctest(doc, {"np": np}, f"{name}.{attribute}", None, 0)
+            runner.run(test)
     result = runner.summarize(verbose=False)
-    assert result.attempted > 40
+    assert result.attempted > 250
     assert result.failed == 0

@@ -381,6 +381,27 @@ def test_l_shaped_polygon_is_a_solid_that_is_not_convex():
     np.testing.assert_allclose(polygon.bounds, [[0, 0], [2, 2]], atol=1e-12)
 
 
+def test_far_points_and_extreme_directions():
+    # Beyond ~1e154 parry's projection onto a polygon or mesh squared past the largest double
+    # and panicked; far out (1e20 from a unit cube) its facets tied in distance and a point
+    # could come out inside. Far points are outside, with gauge 1 + distance / inradius.
+    polygon = hs.Polygon(L_POLYGON)
+    vertices, triangles = voxel_mesh(L_VOXELS, size=0.5)
+    mesh = hs.TriangleMesh(vertices, triangles)
+    for shape, dim in ((polygon, 2), (mesh, 3)):
+        for far in (1e20, 1e100, 1e155, 1e300):
+            points = np.vstack([np.eye(dim) * far, -np.eye(dim) * far])
+            gauges = shape.gauge(points)
+            assert np.all(gauges > 1.0) and not any(shape.contains(p) for p in points), (shape.kind, far)
+            np.testing.assert_allclose(gauges, 1.0 + far / shape.inradius, rtol=1e-6)
+        assert hs.Scene([shape]).clearance(np.eye(dim) * 1e155)[0] > 1e150
+    # A ball's support function is |n| r: 0 at n = 0 (was NaN), huge (not 0) for huge n.
+    ball = hs.Ball([1.0, 2.0], 2.0)
+    support = ball.support([[0.0, 0.0], [1e150, 0.0], [3.0, 4.0], [1e308, 1e308]])
+    np.testing.assert_allclose(support[:3], [0.0, 1e150 * 3.0, 11.0 + 10.0], rtol=1e-12)
+    assert support[3] > 1e308
+
+
 # ---------------------------------------------------------------------------------------
 # Simulations around each shape, clearance checked here
 

@@ -52,8 +52,10 @@ pub struct Chain {
     // The shortest link, for the head-scale check of every step.
     shortest_length: Real,
     // Joint limits: cosines of the largest bend at each joint behind the first link (one value
-    // for all joints, or one per joint); empty when there are none.
+    // for all joints, or one per joint); empty when there are none. `max_bend` keeps the angles
+    // as given: the arccosine of a cosine need not give them back to the bit.
     bend_limits: Vec<Real>,
+    max_bend: Vec<Real>,
     // The chain as it was before the step being made, for a split step to start again from
     // and for a failed one to return to.
     step_start: Vec<Point>,
@@ -187,6 +189,7 @@ impl Chain {
             max_substeps: DEFAULT_MAX_SUBSTEPS,
             shortest_length,
             bend_limits: Vec::new(),
+            max_bend: Vec::new(),
             steps_taken: 0,
         })
     }
@@ -313,15 +316,13 @@ impl Chain {
             }
         }
         self.bend_limits = max_bend.iter().map(|angle| angle.cos()).collect();
+        self.max_bend = max_bend.to_vec();
         Ok(self)
     }
 
     /// The joint limits as given to [`Chain::with_max_bend`] (radians; empty: none).
-    pub fn max_bend(&self) -> Vec<Real> {
-        self.bend_limits
-            .iter()
-            .map(|cos| cos.clamp(-1.0, 1.0).acos())
-            .collect()
+    pub fn max_bend(&self) -> &[Real] {
+        &self.max_bend
     }
 
     /// The bound on sub-steps per step (see [`Chain::with_max_substeps`]).
@@ -553,7 +554,7 @@ impl Chain {
                         step,
                         joint: link,
                         link,
-                        max_bend: self.max_bend()[(link - 1).min(self.bend_limits.len() - 1)],
+                        max_bend: self.max_bend[(link - 1).min(self.max_bend.len() - 1)],
                     });
                 }
                 LinkStepStatus::Infeasible => {

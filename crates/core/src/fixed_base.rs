@@ -143,7 +143,7 @@ impl FixedBaseChain {
             lengths: chain.lengths().to_vec(),
             solver: LinkStepSolver::new(*chain.settings())?,
             settings: ReachSettings::default(),
-            max_bend: chain.max_bend(),
+            max_bend: chain.max_bend().to_vec(),
             steps_taken: 0,
         })
     }
@@ -190,10 +190,17 @@ impl FixedBaseChain {
         self.steps_taken
     }
 
-    /// The arm as a free chain, with the same joints, lengths and link-step settings.
+    /// The joint limits, as given to the chain it was made from ([`Chain::max_bend`]).
+    pub fn max_bend(&self) -> &[Real] {
+        &self.max_bend
+    }
+
+    /// The arm as a free chain, with the same joints, lengths, link-step settings and joint
+    /// limits.
     pub fn to_chain(&self) -> Result<Chain, Error> {
         Chain::from_points_and_lengths(self.positions.clone(), self.lengths.clone())?
-            .with_settings(*self.solver.settings())
+            .with_settings(*self.solver.settings())?
+            .with_max_bend(&self.max_bend)
     }
 
     fn check_target(&self, scene: &Scene, target: &Point, step: usize) -> Result<(), Error> {

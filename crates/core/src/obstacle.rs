@@ -670,6 +670,9 @@ impl Obstacle {
     pub(crate) fn local_support_value(&self, direction: &Vector) -> Real {
         match &self.shape {
             Shape::Superquadric(s) => s.local_support(direction).0,
+            // `|n| r`: parry's support point divides by `|n|`, NaN for n = 0, and 0 where `|n|`
+            // overflows.
+            Shape::Ball(_) => self.local_smooth_support(direction).0,
             _ => direction.dot(&self.local_support_point(direction).coords),
         }
     }
@@ -909,9 +912,15 @@ impl Obstacle {
     /// The polygon's stand-in gauge `1 + sd / s` (see [`Obstacle::distance_gauge`]).
     fn polygon_gauge(&self, polygon: &Polygon, point: &Point) -> (Real, Vector) {
         let local = Point::from(self.local_point(point));
-        let (projection, (segment, _)) = polygon
+        if let Some(far) = self.far_gauge(&local) {
+            return far;
+        }
+        let (mut projection, (segment, _)) = polygon
             .boundary
             .project_local_point_assuming_solid_interior_ccw(local);
+        // Far out, the boundary's features tie in distance to rounding and the side a tie's
+        // normal tells may be the far one: a point outside the bounding box is outside.
+        projection.is_inside &= polygon.boundary.local_aabb().contains_local_point(&local);
         self.distance_gauge(&local, &projection, || {
             polygon.boundary.segment(segment).normal()
         })
@@ -1092,9 +1101,16 @@ impl Obstacle {
     fn mesh_gauge(&self, mesh: &Mesh, point: &Point) -> (Real, Vector) {
         use crate::math::parry::query::PointQueryWithLocation;
         let local = Point::from(self.local_point(point));
-        let (projection, (triangle, _)) = mesh
+        if let Some(far) = self.far_gauge(&local) {
+            return far;
+        }
+        let (mut projection, (triangle, _)) = mesh
             .mesh
             .project_local_point_and_get_location(&local, false);
+        // Far out, the facets tie in distance to rounding and the pseudo-normal of the tie
+        // parry keeps may face away (a point 1e20 from a unit cube came out inside): a point
+        // outside the bounding box is outside.
+        projection.is_inside &= mesh.mesh.local_aabb().contains_local_point(&local);
         self.distance_gauge(&local, &projection, || {
             mesh.mesh.triangle(triangle).normal()
         })
@@ -1151,7 +1167,30 @@ fn half_thinnest_wall(
     }
 }
 
+/// Beyond this coordinate (in the obstacle's frame) a point's squared distance to a mesh or
+/// polygon overflows in parry's projection, which then panics: such points take
+/// [`Obstacle::far_gauge`].
+const FAR_COORDINATE: Real = 1e150;
+
 impl Obstacle {
+    /// The stand-in gauge `1 + sd / s` of a point so far out (a coordinate beyond
+    /// `FAR_COORDINATE`) that the obstacle is a point beside its distance: `sd = |local|`,
+    /// off by the obstacle's size, ~1e-140 relative at most for a sane obstacle. None nearer.
+    fn far_gauge(&self, local: &Point) -> Option<(Real, Vector)> {
+        let largest = local.coords.amax();
+        if largest <= FAR_COORDINATE || largest.is_nan() {
+            return None;
+        }
+        // The norm of the scaled vector: the plain norm squares past the largest double.
+        let unit = local.coords / largest;
+        let distance = largest * unit.norm();
+        let away = unit / unit.norm();
+        Some((
+            1.0 + distance / self.inradius,
+            self.rotation_matrix * away / self.inradius,
+        ))
+    }
+
     /// The stand-in gauge of a mesh or polygon, `1 + sd / s`, from the projection of a point
     /// (in the obstacle's frame) onto the boundary; its gradient is the unit vector from the
     /// nearest boundary point, outward (the facet's normal on the boundary itself), over `s`.
@@ -1319,6 +1358,72 @@ mod tests {
                 let euler = gradient.dot(&(point - obstacle.centre()));
                 assert!((euler - gauge).abs() <= 1e-9 * gauge.max(1.0));
             }
+        }
+    }
+
+    #[test]
+    fn far_points_and_extreme_directions_give_numbers_not_panics() {
+        #[cfg(feature = "dim2")]
+        let boundary = Obstacle::polygon(
+            [
+                (0.0, 0.0),
+                (2.0, 0.0),
+                (2.0, 1.0),
+                (1.0, 1.0),
+                (1.0, 2.0),
+                (0.0, 2.0),
+            ]
+            .iter()
+            .map(|&(x, y)| Point::new(x, y))
+            .collect(),
+        )
+        .unwrap();
+        #[cfg(feature = "dim3")]
+        let boundary = {
+            let (vertices, triangles) = cube_mesh(0.5);
+            Obstacle::triangle_mesh(vertices, triangles).unwrap()
+        };
+        for obstacle in shapes().into_iter().chain([boundary]) {
+            for scale in [1e20, 1e149, 1e151, 1e155, 1e200, 1e300, 1.7e308] {
+                for k in 0..DIM {
+                    let mut point = Point::origin();
+                    point[k] = if k % 2 == 0 { scale } else { -scale };
+                    let (gauge, gradient) = obstacle.gauge_and_gradient(&point);
+                    assert!(
+                        gauge > 1.0 && !gradient.iter().any(|g| g.is_nan()),
+                        "{:?} at {point}: {gauge}",
+                        obstacle.kind()
+                    );
+                    // A polygon's or mesh's stand-in gauge is `1 + distance / s`.
+                    if matches!(
+                        obstacle.kind(),
+                        ObstacleKind::Polygon | ObstacleKind::TriangleMesh
+                    ) {
+                        let expected = 1.0 + scale / obstacle.inradius();
+                        assert!(
+                            gauge == expected || (gauge - expected).abs() <= 1e-9 * expected,
+                            "{:?}: {gauge} vs {expected}",
+                            obstacle.kind()
+                        );
+                    }
+                }
+            }
+            // The support function at the zero direction is 0 (n . x for any x), at a huge
+            // direction the huge number it is (homogeneous), and never NaN.
+            assert_eq!(
+                obstacle.support_function(&Vector::zeros()),
+                0.0,
+                "{:?}",
+                obstacle.kind()
+            );
+            let value = obstacle.support_function(&Vector::repeat(1e150));
+            let reference = 1e150 * obstacle.support_function(&Vector::repeat(1.0));
+            assert!(
+                (value - reference).abs() <= 1e-9 * reference.abs(),
+                "{:?}: {value} vs {reference}",
+                obstacle.kind()
+            );
+            assert!(!obstacle.support_function(&Vector::repeat(1e308)).is_nan());
         }
     }
 

@@ -192,3 +192,19 @@ pub fn matrix(
     check_finite(py, name, &values, shape[1])?;
     Ok((values, shape[1]))
 }
+
+/// Runs `work` over `values` numbers, without the GIL when they are many: other Python threads
+/// run meanwhile. A handful (one point, a few) keeps it: releasing and taking it back costs
+/// about as much as the work.
+pub fn detached_if_long<T: Send>(
+    py: Python<'_>,
+    values: usize,
+    work: impl FnOnce() -> T + Send,
+) -> T {
+    const LONG: usize = 1024;
+    if values > LONG {
+        py.detach(work)
+    } else {
+        work()
+    }
+}

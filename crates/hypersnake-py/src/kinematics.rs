@@ -121,7 +121,7 @@ fn base_2d(base: Option<&Bound<'_, PyAny>>) -> PyResult<hypersnake2d::Rotation> 
 fn base_3d(base: Option<&Bound<'_, PyAny>>) -> PyResult<hypersnake3d::Rotation> {
     match base {
         None => Ok(hypersnake3d::Rotation::identity()),
-        Some(base) => rotation3(base),
+        Some(base) => rotation3(base, "base"),
     }
 }
 
@@ -345,6 +345,23 @@ impl JointAngles {
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
+        if let Dim::D2(a) = &self.inner {
+            // The base angle, turned back into a rotation, may be an ulp off the one stored:
+            // the rotation itself, for a copy bit for bit.
+            let restore = py
+                .import("hypersnake._core")?
+                .getattr("_restore_joint_angles_2d")?;
+            let base = a.base();
+            let args = (
+                self.head(py),
+                self.lengths(py),
+                self.angles(py),
+                (base.re, base.im),
+            )
+                .into_pyobject(py)?
+                .into_any();
+            return PyTuple::new(py, [restore, args]);
+        }
         let class = py.get_type::<JointAngles>().into_any();
         let args = (
             self.head(py),
@@ -623,6 +640,17 @@ impl FixedBaseChain {
         dim!(&self.inner, a => a.reach_settings().max_passes)
     }
 
+    /// The joint limits (radians) of the chain the arm was made from, as given to
+    /// :meth:`Chain.with_max_bend` (empty: none).
+    ///
+    /// >>> import hypersnake as hs
+    /// >>> hs.FixedBaseChain(hs.Chain.straight([0, 4], [0, -1], 4.0, 8).with_max_bend(0.2)).max_bend
+    /// [0.2]
+    #[getter]
+    fn max_bend(&self) -> Vec<f64> {
+        dim!(&self.inner, a => a.max_bend().to_vec())
+    }
+
     /// The link-step settings in force.
     #[getter]
     fn settings(&self) -> LinkStepSettings {
@@ -733,7 +761,7 @@ impl FixedBaseChain {
         Ok((array.into_pyarray(py), reports))
     }
 
-    /// The arm as a free :class:`Chain` (same joints, lengths and settings).
+    /// The arm as a free :class:`Chain` (same joints, lengths, settings and joint limits).
     fn to_chain(&self, py: Python<'_>) -> PyResult<Chain> {
         let inner = dim!(&self.inner, a => <ChainKind as FromCore<hs::Chain>>::from_core(
             a.to_chain().map_err(|e| core_err(py, &e))?,
@@ -770,6 +798,7 @@ impl FixedBaseChain {
             self.tolerance(),
             self.max_passes(),
             self.steps_taken(),
+            self.max_bend(),
         )
             .into_pyobject(py)?
             .into_any();
@@ -786,10 +815,11 @@ impl FixedBaseChain {
     }
 }
 
-/// Rebuilds an arm from its joints, lengths, settings, reach settings and step count (used by
-/// pickling).
+/// Rebuilds an arm from its joints, lengths, settings, reach settings, step count and joint
+/// limits (used by pickling).
 #[pyfunction]
-#[pyo3(name = "_restore_fixed_base")]
+#[pyo3(name = "_restore_fixed_base", signature = (points, lengths, settings, tolerance, max_passes, steps_taken, max_bend = Vec::new()))]
+#[allow(clippy::too_many_arguments)]
 fn restore_fixed_base(
     py: Python<'_>,
     points: &Bound<'_, PyAny>,
@@ -798,15 +828,49 @@ fn restore_fixed_base(
     tolerance: f64,
     max_passes: u32,
     steps_taken: usize,
+    max_bend: Vec<f64>,
 ) -> PyResult<FixedBaseChain> {
     let (values, dim) = input::matrix(points, "points", None, None)?;
     let s = *settings.get();
     let chain = dim!(Chain::rebuild(py, &values, dim, &lengths)?, c => ChainKind::from_core(
-        c.with_settings(core_settings!(s)).map_err(|e| core_err(py, &e))?,
+        c.with_settings(core_settings!(s))
+            .and_then(|c| c.with_max_bend(&max_bend))
+            .map_err(|e| core_err(py, &e))?,
     ));
     Ok(FixedBaseChain {
         inner: FixedBaseChain::make(py, &chain, tolerance, max_passes)?,
         offset: steps_taken,
+    })
+}
+
+/// Rebuilds 2D joint angles with the base rotation `(cos, sin)` as stored (used by pickling).
+#[pyfunction]
+#[pyo3(name = "_restore_joint_angles_2d")]
+fn restore_joint_angles_2d(
+    head: &Bound<'_, PyAny>,
+    lengths: &Bound<'_, PyAny>,
+    angles: &Bound<'_, PyAny>,
+    base: (f64, f64),
+) -> PyResult<JointAngles> {
+    use hypersnake2d as hs;
+    let py = head.py();
+    let (re, im) = base;
+    if (re * re + im * im - 1.0).abs() > 1e-12 || re.is_nan() || im.is_nan() {
+        return Err(invalid(
+            py,
+            format!("base: expected a unit complex number (cos, sin), got ({re}, {im})"),
+        ));
+    }
+    let head = input::vector(head, "head", 2)?;
+    let inner = hs::JointAngles::new(
+        hs::Point::from_slice(&head),
+        hs::Rotation::new_unchecked(nalgebra::Complex::new(re, im)),
+        array_1d(lengths, "lengths")?,
+        array_1d(angles, "angles")?,
+    )
+    .map_err(|e| core_err(py, &e))?;
+    Ok(JointAngles {
+        inner: AnglesKind::D2(inner),
     })
 }
 
@@ -816,5 +880,6 @@ pub fn register(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_class::<FixedBaseChain>()?;
     module.add_function(wrap_pyfunction!(tractrix_end, module)?)?;
     module.add_function(wrap_pyfunction!(restore_fixed_base, module)?)?;
+    module.add_function(wrap_pyfunction!(restore_joint_angles_2d, module)?)?;
     Ok(())
 }

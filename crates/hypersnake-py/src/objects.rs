@@ -254,16 +254,16 @@ impl Superellipse {
 }
 
 /// Reads a 3D rotation: a quaternion ``[w, x, y, z]`` (normalised) or a 3x3 rotation matrix.
-pub(crate) fn rotation3(value: &Bound<'_, PyAny>) -> PyResult<hypersnake3d::Rotation> {
+pub(crate) fn rotation3(value: &Bound<'_, PyAny>, name: &str) -> PyResult<hypersnake3d::Rotation> {
     let py = value.py();
     let expected = "a quaternion [w, x, y, z] (shape (4,)) or a rotation matrix (shape (3, 3))";
-    let array = input::float_array(value, "rotation", expected)?;
+    let array = input::float_array(value, name, expected)?;
     let shape = array.shape().to_vec();
     let values: Vec<f64> = array.readonly().as_array().iter().copied().collect();
     if values.iter().any(|v| !v.is_finite()) {
         return Err(invalid(
             py,
-            format!("rotation: expected {expected} of finite numbers"),
+            format!("{name}: expected {expected} of finite numbers"),
         ));
     }
     match shape.as_slice() {
@@ -273,9 +273,7 @@ pub(crate) fn rotation3(value: &Bound<'_, PyAny>) -> PyResult<hypersnake3d::Rota
             if norm.is_nan() || norm <= 1e-12 {
                 return Err(invalid(
                     py,
-                    format!(
-                        "rotation: expected a non-zero quaternion [w, x, y, z], got norm {norm}"
-                    ),
+                    format!("{name}: expected a non-zero quaternion [w, x, y, z], got norm {norm}"),
                 ));
             }
             // A quaternion that is already unit (to rounding) is kept bit for bit, so that a
@@ -295,7 +293,7 @@ pub(crate) fn rotation3(value: &Bound<'_, PyAny>) -> PyResult<hypersnake3d::Rota
                 return Err(invalid(
                     py,
                     format!(
-                        "rotation: expected a rotation matrix (orthonormal, determinant +1); |R^T R - I| = {orthogonality:.3e}, det = {:.6}",
+                        "{name}: expected a rotation matrix (orthonormal, determinant +1); |R^T R - I| = {orthogonality:.3e}, det = {:.6}",
                         m.determinant()
                     ),
                 ));
@@ -306,7 +304,7 @@ pub(crate) fn rotation3(value: &Bound<'_, PyAny>) -> PyResult<hypersnake3d::Rota
         }
         _ => Err(invalid(
             py,
-            format!("rotation: expected {expected}, got shape {shape:?}"),
+            format!("{name}: expected {expected}, got shape {shape:?}"),
         )),
     }
 }
@@ -341,7 +339,7 @@ impl Superellipsoid {
         let semi_axes = input::vector(semi_axes, "semi_axes", 3)?;
         let exponents = input::vector(exponents, "exponents", 2)?;
         let rotation = match rotation {
-            Some(value) if !value.is_none() => rotation3(value)?,
+            Some(value) if !value.is_none() => rotation3(value, "rotation")?,
             _ => hypersnake3d::Rotation::identity(),
         };
         let inner = hypersnake3d::Superquadric::superellipsoid(
@@ -824,10 +822,14 @@ impl Scene {
     fn clearance<'py>(&self, points: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let py = points.py();
         let (values, _) = input::matrix(points, "points", None, Some(self.inner.dim()))?;
-        let out: Vec<f64> = dim!(&*self.inner, s => values
-            .chunks_exact(hs::DIM)
-            .map(|p| s.clearance(&hs::Point::from_slice(p)))
-            .collect());
+        let scene = &*self.inner;
+        let work = || -> Vec<f64> {
+            dim!(scene, s => values
+                .chunks_exact(hs::DIM)
+                .map(|p| s.clearance(&hs::Point::from_slice(p)))
+                .collect())
+        };
+        let out = crate::input::detached_if_long(py, values.len(), work);
         Ok(out.into_pyarray(py))
     }
 
@@ -984,7 +986,6 @@ impl Chain {
     /// A straight chain of ``links`` equal links from ``head`` along ``direction`` (any
     /// non-zero length), ``length`` long in all. The dimension is that of ``head``.
     ///
-    /// >>> import hypersnake as hs
     /// ``follow`` is how each follower moves: ``"projection"`` (the paper's rule, to the clear
     /// point nearest its old position) or ``"exact_tractrix"`` (to the clear point nearest the
     /// end of the analytic tractrix of its anchor's straight motion over the step: exact in
@@ -1177,7 +1178,7 @@ impl Chain {
     /// []
     #[getter]
     fn max_bend(&self) -> Vec<f64> {
-        dim!(&self.inner, c => c.max_bend())
+        dim!(&self.inner, c => c.max_bend().to_vec())
     }
 
     /// The same chain with at most ``max_substeps`` sub-steps per step (at least 1; 1 turns

@@ -142,8 +142,21 @@ fn contiguous<'py>(
         ));
     }
     let array = np
-        .call_method1("ascontiguousarray", (raw, dtype))
+        .call_method1("ascontiguousarray", (&raw, dtype))
         .map_err(|e| invalid(py, format!("{name}: expected {expected} of {dtype} ({e})")))?;
+    // `ascontiguousarray` casts unsafely (-1 to 4294967295 in uint32, 1.5 to 1): counts must
+    // survive the cast. (Floats are checked for finiteness by the caller.)
+    let kept = dtype == "float64"
+        || np
+            .call_method1("array_equal", (&array, &raw))?
+            .extract::<bool>()
+            .unwrap_or(false);
+    if !kept {
+        return Err(invalid(
+            py,
+            format!("{name}: expected {expected} of {dtype}, got values that {dtype} cannot hold"),
+        ));
+    }
     let actual: Vec<usize> = array.getattr("shape")?.extract()?;
     let matches = actual.len() == shape.len()
         && actual
@@ -189,17 +202,49 @@ impl Trajectory {
                 format!("positions: expected shape (steps + 1, links + 1, 2 or 3) with links >= 1, got {shape:?}"),
             ));
         }
+        let finite =
+            |array: &Bound<'_, PyAny>, name: &str, infinity_allowed: bool| -> PyResult<()> {
+                let values: Vec<f64> = array.call_method0("ravel")?.extract()?;
+                match values
+                    .iter()
+                    .position(|v| !(v.is_finite() || (infinity_allowed && *v == f64::INFINITY)))
+                {
+                    Some(index) => Err(invalid(
+                        py,
+                        format!(
+                            "{name}: value {} at flat index {index} is not a finite number",
+                            values[index]
+                        ),
+                    )),
+                    None => Ok(()),
+                }
+            };
+        finite(positions.as_any(), "positions", false)?;
         let per_step = |value, name, dtype| contiguous(value, name, dtype, &[Some(steps)]);
+        let lengths = contiguous(lengths, "lengths", "float64", &[Some(links)])?;
+        finite(&lengths, "lengths", false)?;
+        let lengths = lengths.cast_into::<PyArray1<f64>>()?;
+        if let Some((index, value)) = lengths
+            .readonly()
+            .as_array()
+            .iter()
+            .enumerate()
+            .find(|(_, v)| **v <= 0.0)
+        {
+            return Err(invalid(
+                py,
+                format!("lengths: value {value} at index {index} is not positive"),
+            ));
+        }
+        // A step with nothing near has infinite clearance; NaN is no clearance.
+        let min_clearance = per_step(min_clearance, "min_clearance", "float64")?;
+        finite(&min_clearance, "min_clearance", true)?;
         Ok(Self {
-            lengths: contiguous(lengths, "lengths", "float64", &[Some(links)])?
-                .cast_into::<PyArray1<f64>>()?
-                .unbind(),
+            lengths: lengths.unbind(),
             links_in_contact: per_step(links_in_contact, "links_in_contact", "uint32")?
                 .cast_into::<PyArray1<u32>>()?
                 .unbind(),
-            min_clearance: per_step(min_clearance, "min_clearance", "float64")?
-                .cast_into::<PyArray1<f64>>()?
-                .unbind(),
+            min_clearance: min_clearance.cast_into::<PyArray1<f64>>()?.unbind(),
             iterations: per_step(iterations, "iterations", "uint32")?
                 .cast_into::<PyArray1<u32>>()?
                 .unbind(),
@@ -261,7 +306,14 @@ impl Trajectory {
                     .map(|(x, y)| (y - x) * (y - x))
                     .sum::<f64>()
                     .sqrt();
-                worst = worst.max((actual - length).abs() / length);
+                let error = (actual - length).abs() / length;
+                // NaN (positions written over after the fact) must show, not vanish in `max`.
+                if error.is_nan() || error > worst {
+                    worst = error;
+                }
+                if worst.is_nan() {
+                    return worst;
+                }
             }
         }
         worst
@@ -419,13 +471,53 @@ fn simulate(
     finish(py, result)
 }
 
+/// Job `k` of `simulate_batch`, checked: `(scene, chain, path[, settings])`.
+fn prepare_job(py: Python<'_>, k: usize, item: &Bound<'_, PyAny>) -> PyResult<Job> {
+    let shape_error = || {
+        invalid(
+            py,
+            format!("jobs[{k}]: expected a tuple (scene, chain, path) or (scene, chain, path, settings)"),
+        )
+    };
+    let sequence = item.cast::<PySequence>().map_err(|_| shape_error())?;
+    let len = sequence.len()?;
+    if !(len == 3 || len == 4) {
+        return Err(shape_error());
+    }
+    let scene = sequence.get_item(0)?;
+    let scene = scene
+        .cast::<Scene>()
+        .map_err(|_| invalid(py, format!("jobs[{k}][0]: expected a Scene")))?;
+    let chain = sequence.get_item(1)?;
+    let chain = chain
+        .cast::<Chain>()
+        .map_err(|_| invalid(py, format!("jobs[{k}][1]: expected a Chain")))?;
+    let path = sequence.get_item(2)?;
+    let settings = if len == 4 {
+        Some(sequence.get_item(3)?)
+    } else {
+        None
+    };
+    let settings = match settings.as_ref().filter(|s| !s.is_none()) {
+        Some(s) => Some(s.cast::<LinkStepSettings>().map_err(|_| {
+            invalid(
+                py,
+                format!("jobs[{k}][3]: expected a LinkStepSettings or None"),
+            )
+        })?),
+        None => None,
+    };
+    Job::new(py, scene, chain, &path, settings, &format!("jobs[{k}]."))
+}
+
 /// Runs many independent simulations in parallel (rayon, without the GIL) and returns their
 /// :class:`Trajectory` results in input order. Each job is a tuple ``(scene, chain, path)``
 /// or ``(scene, chain, path, settings)``, as for :func:`simulate`.
 ///
-/// If a job fails, the error of the first failing job (in input order) is raised, with its
-/// index in ``.job``; with ``return_exceptions=True`` the exception objects take the failed
-/// jobs' places in the returned list instead.
+/// If a job fails (its input is invalid, or its run fails), the error of the first failing job
+/// (in input order) is raised, with its index in ``.job``; with ``return_exceptions=True`` the
+/// exception objects take the failed jobs' places in the returned list instead, and every
+/// other job still runs.
 ///
 /// >>> import hypersnake as hs
 /// >>> scene, chain, path = hs.paper_experiment_2d()
@@ -439,63 +531,36 @@ fn simulate_batch(
     jobs: &Bound<'_, PyAny>,
     return_exceptions: bool,
 ) -> PyResult<Vec<Py<PyAny>>> {
-    let mut prepared = Vec::new();
     let items = jobs.try_iter().map_err(|_| {
         invalid(
             py,
             "jobs: expected a sequence of (scene, chain, path[, settings]) tuples",
         )
     })?;
-    for (k, item) in items.enumerate() {
-        let item = item?;
-        let shape_error = || {
-            invalid(
-                py,
-                format!("jobs[{k}]: expected a tuple (scene, chain, path) or (scene, chain, path, settings)"),
-            )
-        };
-        let sequence = item.cast::<PySequence>().map_err(|_| shape_error())?;
-        let len = sequence.len()?;
-        if !(len == 3 || len == 4) {
-            return Err(shape_error());
+    // Each job checked on its own: a job with bad input fails like one whose run fails (its
+    // index in `.job`, in its place with `return_exceptions`), and the others still run.
+    let checked: Vec<PyResult<Job>> = items
+        .enumerate()
+        .map(|(k, item)| item.and_then(|item| prepare_job(py, k, &item)))
+        .collect();
+    let (mut valid, mut places, mut finished) = (Vec::new(), Vec::new(), Vec::new());
+    for (k, job) in checked.into_iter().enumerate() {
+        match job {
+            Ok(job) => {
+                valid.push(job);
+                places.push(k);
+                finished.push(None);
+            }
+            Err(error) => finished.push(Some(Err(error))),
         }
-        let scene = sequence.get_item(0)?;
-        let scene = scene
-            .cast::<Scene>()
-            .map_err(|_| invalid(py, format!("jobs[{k}][0]: expected a Scene")))?;
-        let chain = sequence.get_item(1)?;
-        let chain = chain
-            .cast::<Chain>()
-            .map_err(|_| invalid(py, format!("jobs[{k}][1]: expected a Chain")))?;
-        let path = sequence.get_item(2)?;
-        let settings = if len == 4 {
-            Some(sequence.get_item(3)?)
-        } else {
-            None
-        };
-        let settings = match settings.as_ref().filter(|s| !s.is_none()) {
-            Some(s) => Some(s.cast::<LinkStepSettings>().map_err(|_| {
-                invalid(
-                    py,
-                    format!("jobs[{k}][3]: expected a LinkStepSettings or None"),
-                )
-            })?),
-            None => None,
-        };
-        prepared.push(Job::new(
-            py,
-            scene,
-            chain,
-            &path,
-            settings,
-            &format!("jobs[{k}]."),
-        )?);
     }
-    let results: Vec<JobResult> =
-        py.detach(move || prepared.into_par_iter().map(Job::run).collect());
-    let mut out = Vec::with_capacity(results.len());
-    for (k, result) in results.into_iter().enumerate() {
-        match finish(py, result) {
+    let results: Vec<JobResult> = py.detach(move || valid.into_par_iter().map(Job::run).collect());
+    for (k, result) in places.into_iter().zip(results) {
+        finished[k] = Some(finish(py, result));
+    }
+    let mut out = Vec::with_capacity(finished.len());
+    for (k, result) in finished.into_iter().enumerate() {
+        match result.expect("every job is checked or run") {
             Ok(trajectory) => out.push(Py::new(py, trajectory)?.into_any()),
             Err(error) => {
                 let value = error.value(py);

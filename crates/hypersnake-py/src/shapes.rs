@@ -227,10 +227,14 @@ pub struct Obstacle {
 impl Obstacle {
     fn gauges(&self, points: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
         let (values, _) = input::matrix(points, name, None, Some(self.core.dim()))?;
-        Ok(dim!(&*self.core, o => values
-            .chunks_exact(hs::DIM)
-            .map(|p| o.gauge(&hs::Point::from_slice(p)))
-            .collect()))
+        let core = &*self.core;
+        let work = || -> Vec<f64> {
+            dim!(core, o => values
+                .chunks_exact(hs::DIM)
+                .map(|p| o.gauge(&hs::Point::from_slice(p)))
+                .collect())
+        };
+        Ok(input::detached_if_long(points.py(), values.len(), work))
     }
 
     fn kind_name(&self) -> &'static str {
@@ -319,9 +323,10 @@ impl Obstacle {
     /// world coordinates). A capsule's or cylinder's axis is its frame's y axis.
     ///
     /// >>> import hypersnake as hs
-    /// >>> hs.Cuboid([0, 0], [1, 1], angle=0.0).rotation_matrix
-    /// array([[1., 0.],
-    ///        [0., 1.]])
+    /// >>> import numpy as np
+    /// >>> hs.Cuboid([0, 0], [1, 1], angle=np.pi / 2).rotation_matrix.round(12) + 0.0
+    /// array([[ 0., -1.],
+    ///        [ 1.,  0.]])
     #[getter]
     fn rotation_matrix<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         let (values, dim) = dim!(&*self.core, o => {
@@ -415,10 +420,14 @@ impl Obstacle {
     /// array([4.5, 1. ])
     fn support<'py>(&self, directions: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let (values, _) = input::matrix(directions, "directions", None, Some(self.core.dim()))?;
-        let out: Vec<f64> = dim!(&*self.core, o => values
-            .chunks_exact(hs::DIM)
-            .map(|d| o.support_function(&hs::Vector::from_column_slice(d)))
-            .collect());
+        let core = &*self.core;
+        let work = || -> Vec<f64> {
+            dim!(core, o => values
+                .chunks_exact(hs::DIM)
+                .map(|d| o.support_function(&hs::Vector::from_column_slice(d)))
+                .collect())
+        };
+        let out = input::detached_if_long(directions.py(), values.len(), work);
         Ok(out.into_pyarray(directions.py()))
     }
 
@@ -786,7 +795,7 @@ impl Cuboid {
                 ));
             }
             match rotation {
-                Some(value) => rotation3(value)?.raw(),
+                Some(value) => rotation3(value, "rotation")?.raw(),
                 None => hypersnake3d::Rotation::identity().raw(),
             }
         };
