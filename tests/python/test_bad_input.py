@@ -330,6 +330,26 @@ def test_rotations_reject_bad_matrices_and_quaternions():
         raises_naming(lambda v: hs.JointAngles([0, 0, 0], [1.0], [[0.1, 0.2]], base=v), base, "base")
 
 
+def test_integer_arguments_out_of_range_or_of_the_wrong_type_are_named():
+    # pyo3's own conversion raised OverflowError / TypeError without the argument's name.
+    chain = hs.Chain.straight([0, 0], [-1, 0], 2.0, 4)
+    calls = {
+        "max_iterations": lambda v: hs.LinkStepSettings(max_iterations=v),
+        "search_directions": lambda v: hs.LinkStepSettings(search_directions=v),
+        "steps": lambda v: hs.rounded_polyline([[0, 0], [1, 0]], 0.1, 0.1, steps=v),
+        "max_passes": lambda v: hs.FixedBaseChain(chain, max_passes=v),
+        "max_substeps": lambda v: chain.with_max_substeps(v),
+        "dim": lambda v: hs.Scene([], dim=v),
+    }
+    for name, call in calls.items():
+        for value in (-1, 2**70, "3", 2.0, True, None if name != "dim" else [2]):
+            raises_naming(call, value, name)
+    # numpy integers are integers.
+    assert hs.LinkStepSettings(max_iterations=np.int64(7)).max_iterations == 7
+    assert hs.Scene([], dim=np.uint8(3)).dim == 3
+    assert hs.Scene([hs.Ball([0, 0], 1.0)], dim=None).dim == 2
+
+
 def test_trajectories_from_arrays_keep_their_values_or_refuse_them():
     good = dict(positions=np.zeros((2, 2, 2)), lengths=[1.0], links_in_contact=[0], min_clearance=[0.0],
                 iterations=[1], fallbacks=[0], link_contacts=[[0]])

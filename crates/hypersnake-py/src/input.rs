@@ -208,3 +208,73 @@ pub fn detached_if_long<T: Send>(
         work()
     }
 }
+
+/// An integer argument in `[min, max]`, or an `InvalidInputError` naming it: pyo3's own
+/// extraction raises `OverflowError` (negative, or too large) and `TypeError` (not an integer)
+/// without the argument's name. Booleans are refused, though Python counts them as integers.
+pub fn integer(value: &Bound<'_, PyAny>, name: &str, min: i64, max: i64) -> PyResult<i64> {
+    let py = value.py();
+    let expected = format!("an integer in [{min}, {max}]");
+    if value.is_instance_of::<pyo3::types::PyBool>() || !value.is_instance_of::<PyInt>() {
+        // numpy integers are not `int`, but convert through `__index__`.
+        let index = value
+            .call_method0("__index__")
+            .ok()
+            .filter(|_| !value.is_instance_of::<pyo3::types::PyBool>());
+        let Some(index) = index else {
+            return Err(invalid(
+                py,
+                format!("{name}: expected {expected}, got {}", describe(value)),
+            ));
+        };
+        return integer(&index, name, min, max);
+    }
+    match value.extract::<i64>() {
+        Ok(number) if (min..=max).contains(&number) => Ok(number),
+        _ => Err(invalid(
+            py,
+            format!("{name}: expected {expected}, got {}", describe(value)),
+        )),
+    }
+}
+
+/// A short description of a Python value for an error message: its repr, cut short.
+fn describe(value: &Bound<'_, PyAny>) -> String {
+    let text = value
+        .repr()
+        .map(|r| r.to_string())
+        .unwrap_or_else(|_| String::from("<unprintable>"));
+    if text.chars().count() > 40 {
+        format!("{}...", text.chars().take(40).collect::<String>())
+    } else {
+        text
+    }
+}
+
+/// `from_py_with` extractors for the integer arguments of the bindings, each naming its
+/// argument (see [`integer`]) and taking what its type holds; what the value means (at least
+/// 1, ...) the core's validation says.
+macro_rules! integer_arguments {
+    ($($function:ident: $name:literal, $type:ty;)*) => {$(
+        pub fn $function(value: &Bound<'_, PyAny>) -> PyResult<$type> {
+            let max = (<$type>::MAX as u128).min(i64::MAX as u128) as i64;
+            integer(value, $name, 0, max).map(|v| v as $type)
+        }
+    )*};
+}
+
+integer_arguments! {
+    max_iterations: "max_iterations", u32;
+    search_directions: "search_directions", u32;
+    max_passes: "max_passes", u32;
+    max_substeps: "max_substeps", u32;
+    path_steps: "steps", usize;
+}
+
+/// A dimension argument that may be `None`.
+pub fn optional_dim(value: &Bound<'_, PyAny>) -> PyResult<Option<usize>> {
+    if value.is_none() {
+        return Ok(None);
+    }
+    integer(value, "dim", 0, i64::MAX).map(|v| Some(v as usize))
+}

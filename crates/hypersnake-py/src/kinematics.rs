@@ -579,7 +579,11 @@ impl From<hypersnake3d::FixedBaseChain> for ArmKind {
 impl FixedBaseChain {
     #[new]
     #[pyo3(signature = (chain, tolerance = 1e-9, max_passes = 1000))]
-    fn new(chain: &Bound<'_, Chain>, tolerance: f64, max_passes: u32) -> PyResult<Self> {
+    fn new(
+        chain: &Bound<'_, Chain>,
+        tolerance: f64,
+        #[pyo3(from_py_with = input::max_passes)] max_passes: u32,
+    ) -> PyResult<Self> {
         let py = chain.py();
         let chain = chain
             .try_borrow()

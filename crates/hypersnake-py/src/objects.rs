@@ -517,8 +517,8 @@ impl LinkStepSettings {
     fn new(
         py: Python<'_>,
         angle_tolerance: f64,
-        max_iterations: u32,
-        search_directions: u32,
+        #[pyo3(from_py_with = input::max_iterations)] max_iterations: u32,
+        #[pyo3(from_py_with = input::search_directions)] search_directions: u32,
         contact_tolerance: f64,
         fallback: bool,
         clearance: &str,
@@ -722,7 +722,7 @@ impl Scene {
     fn new(
         py: Python<'_>,
         obstacles: Option<&Bound<'_, PyAny>>,
-        dim: Option<usize>,
+        #[pyo3(from_py_with = input::optional_dim)] dim: Option<usize>,
     ) -> PyResult<Self> {
         let mut two = Vec::new();
         let mut three = Vec::new();
@@ -1194,13 +1194,11 @@ impl Chain {
     /// True
     /// >>> chain.with_max_substeps(1).max_substeps
     /// 1
-    fn with_max_substeps(&self, py: Python<'_>, max_substeps: i64) -> PyResult<Chain> {
-        let Ok(max_substeps) = u32::try_from(max_substeps) else {
-            return Err(invalid(
-                py,
-                format!("max_substeps: is {max_substeps}, expected an integer in [1, 2**32)"),
-            ));
-        };
+    fn with_max_substeps(
+        &self,
+        py: Python<'_>,
+        #[pyo3(from_py_with = input::max_substeps)] max_substeps: u32,
+    ) -> PyResult<Chain> {
         let inner = dim!(self.inner.clone(), c => c
             .with_max_substeps(max_substeps)
             .map(<ChainKind as FromCore<hs::Chain>>::from_core)

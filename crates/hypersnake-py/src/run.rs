@@ -732,7 +732,7 @@ fn rounded_polyline<'py>(
     corners: &Bound<'py, PyAny>,
     radius: f64,
     spacing: f64,
-    steps: usize,
+    #[pyo3(from_py_with = input::path_steps)] steps: usize,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let (values, dim) = input::matrix(corners, "corners", None, None)?;
     let steps = steps.min(polyline_sample_bound(&values, dim, spacing));
