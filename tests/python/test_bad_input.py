@@ -340,6 +340,7 @@ def test_integer_arguments_out_of_range_or_of_the_wrong_type_are_named():
         "max_passes": lambda v: hs.FixedBaseChain(chain, max_passes=v),
         "max_substeps": lambda v: chain.with_max_substeps(v),
         "dim": lambda v: hs.Scene([], dim=v),
+        "links": lambda v: hs.Chain.straight([0, 0], [-1, 0], 2.0, v),
     }
     for name, call in calls.items():
         for value in (-1, 2**70, "3", 2.0, True, None if name != "dim" else [2]):

@@ -1008,9 +1008,8 @@ impl Chain {
         let py = head.py();
         let head = input::any_point(head, "head")?;
         let direction = input::vector(direction, "direction", head.len())?;
-        let links: usize = links
-            .extract()
-            .map_err(|_| invalid(py, "links: expected a positive integer"))?;
+        // A bool is no link count (Python takes True for 1).
+        let links = input::integer(links, "links", 0, i64::MAX)? as usize;
         if links > MAX_LINKS {
             return Err(invalid(
                 py,
