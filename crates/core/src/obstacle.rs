@@ -1364,20 +1364,8 @@ mod tests {
     #[test]
     fn far_points_and_extreme_directions_give_numbers_not_panics() {
         #[cfg(feature = "dim2")]
-        let boundary = Obstacle::polygon(
-            [
-                (0.0, 0.0),
-                (2.0, 0.0),
-                (2.0, 1.0),
-                (1.0, 1.0),
-                (1.0, 2.0),
-                (0.0, 2.0),
-            ]
-            .iter()
-            .map(|&(x, y)| Point::new(x, y))
-            .collect(),
-        )
-        .unwrap();
+        let boundary =
+            Obstacle::polygon(L_OUTLINE.iter().map(|&(x, y)| Point::new(x, y)).collect()).unwrap();
         #[cfg(feature = "dim3")]
         let boundary = {
             let (vertices, triangles) = cube_mesh(0.5);
@@ -1495,18 +1483,21 @@ mod tests {
         assert_eq!(field(Obstacle::convex_hull(&flat[..2])), "points");
     }
 
+    /// An L: the union of the boxes [0, 2] x [0, 1] and [0, 1] x [0, 2], counter-clockwise.
+    #[cfg(feature = "dim2")]
+    const L_OUTLINE: [(Real, Real); 6] = [
+        (0.0, 0.0),
+        (2.0, 0.0),
+        (2.0, 1.0),
+        (1.0, 1.0),
+        (1.0, 2.0),
+        (0.0, 2.0),
+    ];
+
     #[cfg(feature = "dim2")]
     #[test]
     fn an_l_polygon_matches_its_two_boxes() {
-        let l = [
-            (0.0, 0.0),
-            (2.0, 0.0),
-            (2.0, 1.0),
-            (1.0, 1.0),
-            (1.0, 2.0),
-            (0.0, 2.0),
-        ];
-        let vertices: Vec<Point> = l
+        let vertices: Vec<Point> = L_OUTLINE
             .iter()
             .map(|&(x, y)| Point::new(x - 0.7, y - 0.4))
             .collect();
