@@ -23,7 +23,8 @@ interleaved so that drift of the machine's speed hits all alike. Methods:
   numpy, with analytic gradients for the objective and every constraint; ``ftol`` 1e-12),
   started from the free solution: what a Python user would write;
 - ``scipy SLSQP, K starts`` (with ``--slsqp-starts K``): the same from the free solution and
-  ``K - 1`` more points spread over the sphere of reach, the best feasible answer kept. One
+  ``K - 1`` more points spread over the sphere of reach (a Fibonacci lattice in 3D, even
+  spacing on the circle in 2D), the best feasible answer kept. One
   start is a local method and ends at a worse local minimum, or infeasible, on some problems;
   this is what SLSQP costs when asked for hypersnake's (global) answer;
 - ``closed form (Rust-timed)``: ``a + l (q - a)/|q - a|`` (``_time_link_steps(..., "free")``),

@@ -173,7 +173,7 @@ fn planar_3d_link_steps_match_their_section_and_the_brute_force() {
 /// section (the obstacle is convex and symmetric about the plane, so its point nearest a point
 /// of the plane lies in the plane), so the comparison with 2D holds for any body radius.
 #[test]
-fn planar_3d_whole_body_steps_are_never_worse_than_their_section() {
+fn planar_3d_whole_body_steps_match_their_section_in_nearly_every_case() {
     for (seed, radius) in [(32, 0.0), (33, 0.05)] {
         let tally = planar_against_section(
             seed,

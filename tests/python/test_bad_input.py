@@ -341,10 +341,15 @@ def test_integer_arguments_out_of_range_or_of_the_wrong_type_are_named():
         "max_substeps": lambda v: chain.with_max_substeps(v),
         "dim": lambda v: hs.Scene([], dim=v),
         "links": lambda v: hs.Chain.straight([0, 0], [-1, 0], 2.0, v),
+        "passes": lambda v: hs.ReachReport("reached", 0.0, v),
+        "iterations": lambda v: hs.StepReport(iterations=v),
+        "substeps": lambda v: hs.StepReport(substeps=v),
     }
     for name, call in calls.items():
-        for value in (-1, 2**70, "3", 2.0, True, None if name != "dim" else [2]):
+        for value in (-1, 2**70, "3", 2.0, True, np.bool_(True), None if name != "dim" else [2]):
             raises_naming(call, value, name)
+    # Large but valid: a path's step count is only an upper bound.
+    assert len(hs.rounded_polyline([[0, 0], [1, 0]], 0.1, 0.1, steps=2**64 - 1)) > 1
     # numpy integers are integers.
     assert hs.LinkStepSettings(max_iterations=np.int64(7)).max_iterations == 7
     assert hs.Scene([], dim=np.uint8(3)).dim == 3

@@ -221,6 +221,13 @@ def test_simulate_batch_errors(paper2d):
     assert [type(r) for r in mixed] == [hs.Trajectory, hs.InvalidInputError, hs.InvalidInputError, hs.Trajectory]
     assert (mixed[1].job, mixed[2].job) == (1, 2) and "jobs[2]" in str(mixed[2])
     assert (mixed[0].steps, mixed[3].steps) == (5, 7)
+    # The caller's own error (here from its generator) is no job's: it stops the batch.
+    def jobs():
+        yield (scene, chain, path[:5])
+        raise RuntimeError("the caller's generator failed")
+
+    with pytest.raises(RuntimeError, match="generator"):
+        hs.simulate_batch(jobs(), return_exceptions=True)
     # The first failure in input order is the one raised, a run's or an input's.
     with pytest.raises(hs.HeadInsideObstacleError) as info:
         hs.simulate_batch([(scene, chain, inside), (scene, chain, np.zeros((3, 3)))])

@@ -395,11 +395,12 @@ def test_far_points_and_extreme_directions():
             assert np.all(gauges > 1.0) and not any(shape.contains(p) for p in points), (shape.kind, far)
             np.testing.assert_allclose(gauges, 1.0 + far / shape.inradius, rtol=1e-6)
         assert hs.Scene([shape]).clearance(np.eye(dim) * 1e155)[0] > 1e150
-    # A ball's support function is |n| r: 0 at n = 0 (was NaN), huge (not 0) for huge n.
+    # A ball's support function is n . c + |n| r: 0 at n = 0 (was NaN), and |n| r (was 0)
+    # where |n| squared overflows.
     ball = hs.Ball([1.0, 2.0], 2.0)
-    support = ball.support([[0.0, 0.0], [1e150, 0.0], [3.0, 4.0], [1e308, 1e308]])
-    np.testing.assert_allclose(support[:3], [0.0, 1e150 * 3.0, 11.0 + 10.0], rtol=1e-12)
-    assert support[3] > 1e308
+    np.testing.assert_allclose(ball.support([[0.0, 0.0], [3.0, 4.0]]), [0.0, 11.0 + 10.0], rtol=1e-12)
+    at_origin = hs.Ball([0.0, 0.0], 2.0)
+    np.testing.assert_allclose(at_origin.support([[1e200, 1e200]]), [2.0 * 2**0.5 * 1e200], rtol=1e-12)
 
 
 # ---------------------------------------------------------------------------------------

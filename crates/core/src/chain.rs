@@ -321,8 +321,8 @@ impl Chain {
     }
 
     /// The joint limits as given to [`Chain::with_max_bend`] (radians; empty: none).
-    pub fn max_bend(&self) -> &[Real] {
-        &self.max_bend
+    pub fn max_bend(&self) -> Vec<Real> {
+        self.max_bend.clone()
     }
 
     /// The bound on sub-steps per step (see [`Chain::with_max_substeps`]).

@@ -143,7 +143,7 @@ impl FixedBaseChain {
             lengths: chain.lengths().to_vec(),
             solver: LinkStepSolver::new(*chain.settings())?,
             settings: ReachSettings::default(),
-            max_bend: chain.max_bend().to_vec(),
+            max_bend: chain.max_bend(),
             steps_taken: 0,
         })
     }

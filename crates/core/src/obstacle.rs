@@ -685,7 +685,14 @@ impl Obstacle {
         match &self.shape {
             Shape::Superquadric(s) => s.local_support(direction),
             Shape::Ball(ball) => {
-                let norm = direction.norm();
+                let mut norm = direction.norm();
+                if !(norm.is_finite() && norm > 0.0) {
+                    // Squared, the components over- or underflowed: scaled by the largest.
+                    let largest = direction.amax();
+                    if largest > 0.0 && largest.is_finite() {
+                        norm = largest * (direction / largest).norm();
+                    }
+                }
                 let point = if norm > 0.0 {
                     direction * (ball.radius / norm)
                 } else {
@@ -1167,9 +1174,9 @@ fn half_thinnest_wall(
     }
 }
 
-/// Beyond this coordinate (in the obstacle's frame) a point's squared distance to a mesh or
-/// polygon overflows in parry's projection, which then panics: such points take
-/// [`Obstacle::far_gauge`].
+/// Beyond ~1.3e154 (a coordinate in the obstacle's frame) a point's squared distance to a mesh
+/// or polygon overflows in parry's projection, which then panics: points beyond this, a
+/// margin below that, take [`Obstacle::far_gauge`].
 const FAR_COORDINATE: Real = 1e150;
 
 impl Obstacle {
@@ -1181,13 +1188,15 @@ impl Obstacle {
         if largest <= FAR_COORDINATE || largest.is_nan() {
             return None;
         }
+        if largest.is_infinite() {
+            return Some((Real::INFINITY, Vector::zeros()));
+        }
         // The norm of the scaled vector: the plain norm squares past the largest double.
-        let unit = local.coords / largest;
-        let distance = largest * unit.norm();
-        let away = unit / unit.norm();
+        let scaled = local.coords / largest;
+        let scaled_norm = scaled.norm();
         Some((
-            1.0 + distance / self.inradius,
-            self.rotation_matrix * away / self.inradius,
+            1.0 + largest * scaled_norm / self.inradius,
+            self.rotation_matrix * (scaled / scaled_norm) / self.inradius,
         ))
     }
 
@@ -1412,6 +1421,15 @@ mod tests {
                 obstacle.kind()
             );
             assert!(!obstacle.support_function(&Vector::repeat(1e308)).is_nan());
+            // A ball's support is `|n| r`, also where parry's normalisation of `n` overflows.
+            if obstacle.kind() == ObstacleKind::Ball {
+                let value = obstacle.local_support_value(&Vector::repeat(1e200));
+                let reference = 1e200 * obstacle.local_support_value(&Vector::repeat(1.0));
+                assert!(
+                    (value - reference).abs() <= 1e-12 * reference,
+                    "{value} vs {reference}"
+                );
+            }
         }
     }
 

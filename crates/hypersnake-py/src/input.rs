@@ -209,32 +209,40 @@ pub fn detached_if_long<T: Send>(
     }
 }
 
-/// An integer argument in `[min, max]`, or an `InvalidInputError` naming it: pyo3's own
+/// A whole-number argument in `[0, max]`, or an `InvalidInputError` naming it: pyo3's own
 /// extraction raises `OverflowError` (negative, or too large) and `TypeError` (not an integer)
-/// without the argument's name. Booleans are refused, though Python counts them as integers.
-pub fn integer(value: &Bound<'_, PyAny>, name: &str, min: i64, max: i64) -> PyResult<i64> {
+/// without the argument's name. Anything `operator.index` takes is an integer (numpy's
+/// integers too), except booleans, which Python counts as integers.
+pub fn count(value: &Bound<'_, PyAny>, name: &str, max: u64) -> PyResult<u64> {
     let py = value.py();
-    let expected = format!("an integer in [{min}, {max}]");
-    if value.is_instance_of::<pyo3::types::PyBool>() || !value.is_instance_of::<PyInt>() {
-        // numpy integers are not `int`, but convert through `__index__`.
-        let index = value
-            .call_method0("__index__")
-            .ok()
-            .filter(|_| !value.is_instance_of::<pyo3::types::PyBool>());
-        let Some(index) = index else {
-            return Err(invalid(
-                py,
-                format!("{name}: expected {expected}, got {}", describe(value)),
-            ));
-        };
-        return integer(&index, name, min, max);
-    }
-    match value.extract::<i64>() {
-        Ok(number) if (min..=max).contains(&number) => Ok(number),
-        _ => Err(invalid(
+    let refuse = || {
+        invalid(
             py,
-            format!("{name}: expected {expected}, got {}", describe(value)),
-        )),
+            format!(
+                "{name}: expected an integer in [0, {max}], got {}",
+                describe(value)
+            ),
+        )
+    };
+    let is_bool = value.is_instance_of::<pyo3::types::PyBool>()
+        || value
+            .get_type()
+            .name()
+            .is_ok_and(|n| n.to_string().starts_with("bool"));
+    if is_bool {
+        return Err(refuse());
+    }
+    // `operator.index` returns an `int` or raises: no loop on an odd `__index__`.
+    let index = match value.cast::<PyInt>() {
+        Ok(int) => int.clone().into_any(),
+        Err(_) => py
+            .import("operator")?
+            .call_method1("index", (value,))
+            .map_err(|_| refuse())?,
+    };
+    match index.extract::<u64>() {
+        Ok(number) if number <= max => Ok(number),
+        _ => Err(refuse()),
     }
 }
 
@@ -257,8 +265,8 @@ fn describe(value: &Bound<'_, PyAny>) -> String {
 macro_rules! integer_arguments {
     ($($function:ident: $name:literal, $type:ty;)*) => {$(
         pub fn $function(value: &Bound<'_, PyAny>) -> PyResult<$type> {
-            let max = (<$type>::MAX as u128).min(i64::MAX as u128) as i64;
-            integer(value, $name, 0, max).map(|v| v as $type)
+            let max = (<$type>::MAX as u128).min(u64::MAX as u128) as u64;
+            count(value, $name, max).map(|v| v as $type)
         }
     )*};
 }
@@ -269,6 +277,11 @@ integer_arguments! {
     max_passes: "max_passes", u32;
     max_substeps: "max_substeps", u32;
     path_steps: "steps", usize;
+    passes: "passes", u32;
+    iterations: "iterations", u32;
+    fallbacks: "fallbacks", u32;
+    links_in_contact: "links_in_contact", u32;
+    substeps: "substeps", u32;
 }
 
 /// A dimension argument that may be `None`.
@@ -276,5 +289,5 @@ pub fn optional_dim(value: &Bound<'_, PyAny>) -> PyResult<Option<usize>> {
     if value.is_none() {
         return Ok(None);
     }
-    integer(value, "dim", 0, i64::MAX).map(|v| Some(v as usize))
+    count(value, "dim", 3).map(|v| Some(v as usize))
 }

@@ -453,10 +453,10 @@ impl ReachReport {
         py: Python<'_>,
         status: &str,
         head_error: f64,
-        passes: u32,
+        #[pyo3(from_py_with = input::passes)] passes: u32,
         min_clearance: f64,
-        iterations: u32,
-        fallbacks: u32,
+        #[pyo3(from_py_with = input::iterations)] iterations: u32,
+        #[pyo3(from_py_with = input::fallbacks)] fallbacks: u32,
     ) -> PyResult<Self> {
         let Some(status) = STATUS_NAMES.iter().find(|name| **name == status) else {
             return Err(invalid(

@@ -625,11 +625,11 @@ impl StepReport {
     #[new]
     #[pyo3(signature = (links_in_contact = 0, min_clearance = f64::INFINITY, iterations = 0, fallbacks = 0, substeps = 1))]
     fn new(
-        links_in_contact: u32,
+        #[pyo3(from_py_with = input::links_in_contact)] links_in_contact: u32,
         min_clearance: f64,
-        iterations: u32,
-        fallbacks: u32,
-        substeps: u32,
+        #[pyo3(from_py_with = input::iterations)] iterations: u32,
+        #[pyo3(from_py_with = input::fallbacks)] fallbacks: u32,
+        #[pyo3(from_py_with = input::substeps)] substeps: u32,
     ) -> Self {
         Self {
             links_in_contact,
@@ -1009,13 +1009,7 @@ impl Chain {
         let head = input::any_point(head, "head")?;
         let direction = input::vector(direction, "direction", head.len())?;
         // A bool is no link count (Python takes True for 1).
-        let links = input::integer(links, "links", 0, i64::MAX)? as usize;
-        if links > MAX_LINKS {
-            return Err(invalid(
-                py,
-                format!("links: is {links}, expected at most {MAX_LINKS}"),
-            ));
-        }
+        let links = input::count(links, "links", MAX_LINKS as u64)? as usize;
         let chain: ChainKind = if head.len() == 2 {
             use hypersnake2d as hs;
             ChainKind::from_core(
@@ -1177,7 +1171,7 @@ impl Chain {
     /// []
     #[getter]
     fn max_bend(&self) -> Vec<f64> {
-        dim!(&self.inner, c => c.max_bend().to_vec())
+        dim!(&self.inner, c => c.max_bend())
     }
 
     /// The same chain with at most ``max_substeps`` sub-steps per step (at least 1; 1 turns

@@ -5,7 +5,9 @@ use std::sync::Arc;
 use std::time::Instant;
 
 use numpy::ndarray::{Array2, Array3};
-use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayMethods, PyUntypedArrayMethods};
+use numpy::{
+    IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayDyn, PyArrayMethods, PyUntypedArrayMethods,
+};
 use pyo3::prelude::*;
 use pyo3::types::{PySequence, PyTuple};
 use rayon::prelude::*;
@@ -149,8 +151,7 @@ fn contiguous<'py>(
     let kept = dtype == "float64"
         || np
             .call_method1("array_equal", (&array, &raw))?
-            .extract::<bool>()
-            .unwrap_or(false);
+            .extract::<bool>()?;
     if !kept {
         return Err(invalid(
             py,
@@ -204,7 +205,9 @@ impl Trajectory {
         }
         let finite =
             |array: &Bound<'_, PyAny>, name: &str, infinity_allowed: bool| -> PyResult<()> {
-                let values: Vec<f64> = array.call_method0("ravel")?.extract()?;
+                // Contiguous float64 already (`contiguous`): read in place.
+                let array = array.cast::<PyArrayDyn<f64>>()?.readonly();
+                let values = array.as_slice()?;
                 match values
                     .iter()
                     .position(|v| !(v.is_finite() || (infinity_allowed && *v == f64::INFINITY)))
@@ -471,6 +474,12 @@ fn simulate(
     finish(py, result)
 }
 
+/// Whether `error` is one of the package's exceptions (bad input of one job, not a failure of
+/// Python itself).
+fn is_package_error(py: Python<'_>, error: &PyErr) -> bool {
+    crate::errors::classes(py).is_ok_and(|classes| error.is_instance(py, classes.base.bind(py)))
+}
+
 /// Job `k` of `simulate_batch`, checked: `(scene, chain, path[, settings])`.
 fn prepare_job(py: Python<'_>, k: usize, item: &Bound<'_, PyAny>) -> PyResult<Job> {
     let shape_error = || {
@@ -537,21 +546,25 @@ fn simulate_batch(
             "jobs: expected a sequence of (scene, chain, path[, settings]) tuples",
         )
     })?;
-    // Each job checked on its own: a job with bad input fails like one whose run fails (its
-    // index in `.job`, in its place with `return_exceptions`), and the others still run.
-    let checked: Vec<PyResult<Job>> = items
-        .enumerate()
-        .map(|(k, item)| item.and_then(|item| prepare_job(py, k, &item)))
-        .collect();
+    // Each job checked on its own: a job with bad input (a `HypersnakeError`) fails like one
+    // whose run fails (its index in `.job`, in its place with `return_exceptions`). Anything
+    // else (the iterator's own error, an interrupt) stops the batch at once. Raising, only the
+    // jobs before the first bad one run: a later one could not be the first failure.
     let (mut valid, mut places, mut finished) = (Vec::new(), Vec::new(), Vec::new());
-    for (k, job) in checked.into_iter().enumerate() {
-        match job {
+    for (k, item) in items.enumerate() {
+        match prepare_job(py, k, &item?) {
             Ok(job) => {
                 valid.push(job);
                 places.push(k);
                 finished.push(None);
             }
-            Err(error) => finished.push(Some(Err(error))),
+            Err(error) if is_package_error(py, &error) => {
+                finished.push(Some(Err(error)));
+                if !return_exceptions {
+                    break;
+                }
+            }
+            Err(error) => return Err(error),
         }
     }
     let results: Vec<JobResult> = py.detach(move || valid.into_par_iter().map(Job::run).collect());
