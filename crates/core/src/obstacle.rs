@@ -918,19 +918,13 @@ impl Obstacle {
 
     /// The polygon's stand-in gauge `1 + sd / s` (see [`Obstacle::distance_gauge`]).
     fn polygon_gauge(&self, polygon: &Polygon, point: &Point) -> (Real, Vector) {
-        let local = Point::from(self.local_point(point));
-        if let Some(far) = self.far_gauge(&local) {
-            return far;
-        }
-        let (mut projection, (segment, _)) = polygon
-            .boundary
-            .project_local_point_assuming_solid_interior_ccw(local);
-        // Far out, the boundary's features tie in distance to rounding and the side a tie's
-        // normal tells may be the far one: a point outside the bounding box is outside.
-        projection.is_inside &= polygon.boundary.local_aabb().contains_local_point(&local);
-        self.distance_gauge(&local, &projection, || {
-            polygon.boundary.segment(segment).normal()
-        })
+        let boundary = &polygon.boundary;
+        self.distance_gauge(
+            point,
+            &boundary.local_aabb(),
+            |local| boundary.project_local_point_assuming_solid_interior_ccw(local),
+            |(segment, _)| boundary.segment(segment).normal(),
+        )
     }
 }
 
@@ -1107,20 +1101,13 @@ impl Obstacle {
     /// and outside told by parry's pseudo-normals.
     fn mesh_gauge(&self, mesh: &Mesh, point: &Point) -> (Real, Vector) {
         use crate::math::parry::query::PointQueryWithLocation;
-        let local = Point::from(self.local_point(point));
-        if let Some(far) = self.far_gauge(&local) {
-            return far;
-        }
-        let (mut projection, (triangle, _)) = mesh
-            .mesh
-            .project_local_point_and_get_location(&local, false);
-        // Far out, the facets tie in distance to rounding and the pseudo-normal of the tie
-        // parry keeps may face away (a point 1e20 from a unit cube came out inside): a point
-        // outside the bounding box is outside.
-        projection.is_inside &= mesh.mesh.local_aabb().contains_local_point(&local);
-        self.distance_gauge(&local, &projection, || {
-            mesh.mesh.triangle(triangle).normal()
-        })
+        let mesh = &mesh.mesh;
+        self.distance_gauge(
+            point,
+            &mesh.local_aabb(),
+            |local| mesh.project_local_point_and_get_location(&local, false),
+            |(triangle, _)| mesh.triangle(triangle).normal(),
+        )
     }
 }
 
@@ -1200,22 +1187,37 @@ impl Obstacle {
         ))
     }
 
-    /// The stand-in gauge of a mesh or polygon, `1 + sd / s`, from the projection of a point
-    /// (in the obstacle's frame) onto the boundary; its gradient is the unit vector from the
-    /// nearest boundary point, outward (the facet's normal on the boundary itself), over `s`.
-    fn distance_gauge(
+    /// The stand-in gauge of a mesh or polygon, `1 + sd / s`, from `project` (parry's
+    /// projection of a point in the obstacle's frame onto the boundary, with the feature it
+    /// lands on); its gradient is the unit vector from the nearest boundary point, outward
+    /// (`facet_normal` of that feature on the boundary itself), over `s`. `bounds` is the
+    /// boundary's box in the obstacle's frame.
+    ///
+    /// Far out, parry's answer needs two corrections: the features tie in distance to rounding
+    /// and the side the kept one's normal tells may be the far one (a point 1e20 from a unit
+    /// cube mesh came out inside), so a point outside the box is outside; and beyond
+    /// `FAR_COORDINATE` the projection squares past the largest double and panics, so
+    /// [`far_gauge`](Self::far_gauge) answers instead.
+    fn distance_gauge<Feature>(
         &self,
-        local: &Point,
-        projection: &crate::math::parry::query::PointProjection,
-        facet_normal: impl FnOnce() -> Option<nalgebra::Unit<Vector>>,
+        point: &Point,
+        bounds: &Aabb,
+        project: impl FnOnce(Point) -> (crate::math::parry::query::PointProjection, Feature),
+        facet_normal: impl FnOnce(Feature) -> Option<nalgebra::Unit<Vector>>,
     ) -> (Real, Vector) {
+        let local = Point::from(self.local_point(point));
+        if let Some(far) = self.far_gauge(&local) {
+            return far;
+        }
+        let (mut projection, feature) = project(local);
+        projection.is_inside &= bounds.contains_local_point(&local);
         let offset = local - projection.point;
         let distance = offset.norm();
         let sign = if projection.is_inside { -1.0 } else { 1.0 };
         let local_gradient = if distance > 1e-14 * self.inradius {
             offset * (sign / distance)
         } else {
-            facet_normal().map_or(Vector::zeros(), |n| n.into_inner())
+            facet_normal(feature).map_or(Vector::zeros(), |n| n.into_inner())
         };
         (
             1.0 + sign * distance / self.inradius,

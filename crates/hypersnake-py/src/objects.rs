@@ -829,7 +829,7 @@ impl Scene {
                 .map(|p| s.clearance(&hs::Point::from_slice(p)))
                 .collect())
         };
-        let out = crate::input::detached_if_long(py, values.len(), work);
+        let out = input::detached_if_long(py, values.len(), work);
         Ok(out.into_pyarray(py))
     }
 
