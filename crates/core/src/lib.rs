@@ -56,7 +56,6 @@ mod fixed_base;
 mod head_path;
 mod joint_angles;
 mod link_step;
-mod link_step_socp;
 pub mod math;
 mod obstacle;
 mod paper_scenes;
@@ -74,10 +73,10 @@ pub use error::{Error, SimulationError};
 pub use fixed_base::{FixedBaseChain, ReachReport, ReachSettings, ReachStatus};
 pub use head_path::rounded_polyline;
 pub use joint_angles::{JointAngles, ANGLES_PER_LINK};
+pub use link_step::socp::solve_link_step_socp;
 pub use link_step::{
     Clearance, Contacts, LinkStepOutcome, LinkStepSettings, LinkStepSolver, LinkStepStatus,
 };
-pub use link_step_socp::solve_link_step_socp;
 pub use math::{Aabb, Exponents, Isometry, Point, Real, Rotation, Vector, DIM};
 pub use obstacle::{Obstacle, ObstacleKind};
 pub use paper_scenes::{paper_experiment, Experiment};

@@ -1,0 +1,107 @@
+//! A joint limit on top of a clearance rule.
+
+use super::arc::{Arc, Exit};
+use super::model::ArcModel;
+use crate::math::{Point, Real, Vector};
+
+/// A joint limit on the link being solved: its direction `u` must stay within `max_bend` of
+/// `axis` (the direction of the link in front), `u . axis >= cos(max_bend)`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct BendLimit {
+    pub(crate) axis: Vector,
+    pub(crate) cos_max: Real,
+}
+
+impl BendLimit {
+    pub(super) fn allows(&self, direction: &Vector) -> bool {
+        direction.dot(&self.axis) >= self.cos_max
+    }
+}
+
+/// The exit "obstacle" index that stands for the joint limit.
+pub(super) const BEND_LIMIT: u32 = u32::MAX - 1;
+
+/// A model with a joint limit on top: the directions within the cone form one interval of any
+/// arc (the cone is convex), so the first clear direction of an arc is the inner model's first
+/// exit after the arc enters the cone, if it comes before the arc leaves it.
+pub(super) struct BendLimited<'a, M: ArcModel> {
+    pub(super) inner: &'a M,
+    pub(super) limit: BendLimit,
+    pub(super) free_direction: Vector,
+}
+
+impl<M: ArcModel> ArcModel for BendLimited<'_, M> {
+    fn first_exit(&self, arc: &Arc, t_max: Real, iterations: &mut u32) -> Exit {
+        use std::f64::consts::TAU;
+        // u(t) . axis = R cos(t - phi): inside the cone on |t - phi| <= delta. On the half
+        // circle [0, pi] that is one interval, or two when the cone is wider than a
+        // hemisphere (max_bend > pi/2, a cone that is not convex).
+        let along = arc.start.dot(&self.limit.axis);
+        let across = arc.turn.dot(&self.limit.axis);
+        let amplitude = along.hypot(across);
+        let mut intervals = [(0.0, Real::INFINITY); 2];
+        let count = if self.limit.cos_max <= -amplitude {
+            1
+        } else if self.limit.cos_max > amplitude {
+            0
+        } else {
+            let phi = across.atan2(along);
+            let delta = (self.limit.cos_max / amplitude).clamp(-1.0, 1.0).acos();
+            let mut count = 0;
+            for shift in [-TAU, 0.0, TAU] {
+                let (enter, leave) = (phi - delta + shift, phi + delta + shift);
+                if leave >= 0.0 && enter <= t_max && count < 2 {
+                    intervals[count] = (enter.max(0.0), leave);
+                    count += 1;
+                }
+            }
+            count
+        };
+        for &(enter, leave) in &intervals[..count] {
+            let shifted = Arc::new(
+                arc.anchor,
+                arc.length,
+                arc.direction(enter),
+                arc.velocity(enter) / arc.length,
+            );
+            let end = t_max.min(leave) - enter;
+            match self.inner.first_exit(&shifted, end, iterations) {
+                Exit::Clear { t, obstacle } if enter + t <= leave + 1e-12 => {
+                    return if t == 0.0 && enter > 0.0 {
+                        Exit::Clear {
+                            t: enter,
+                            obstacle: BEND_LIMIT,
+                        }
+                    } else {
+                        Exit::Clear {
+                            t: enter + t,
+                            obstacle,
+                        }
+                    };
+                }
+                Exit::Unconverged => return Exit::Unconverged,
+                _ => {}
+            }
+        }
+        Exit::Blocked
+    }
+
+    fn exit_gradient(&self, obstacle: u32, arc: &Arc, t: Real) -> Vector {
+        if obstacle == BEND_LIMIT {
+            self.limit.axis
+        } else {
+            self.inner.exit_gradient(obstacle, arc, t)
+        }
+    }
+
+    fn escape_gradient(&self, free_point: &Point) -> Option<Vector> {
+        if !self.limit.allows(&self.free_direction) {
+            return Some(self.limit.axis);
+        }
+        self.inner.escape_gradient(free_point)
+    }
+
+    fn refine_accuracy(&self) -> (Real, Real) {
+        self.inner.refine_accuracy()
+    }
+}

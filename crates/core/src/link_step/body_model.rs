@@ -1,0 +1,480 @@
+//! The whole-body rule as an [`ArcModel`]: the link's segment keeps a Euclidean distance of at
+//! least the body radius from every obstacle.
+
+use super::arc::{Arc, Exit, GAUGE_TOLERANCE, JOINT_REFINE_TOLERANCE};
+use super::bend_limit::BendLimit;
+use super::model::ArcModel;
+use super::outcome::{LinkStepOutcome, LinkStepStatus};
+use super::settings::LinkStepSettings;
+use super::{LinkStepSolver, Search};
+use crate::math::parry::bounding_volume::BoundingVolume;
+use crate::math::{Aabb, Point, Real, Vector};
+use crate::obstacle::Obstacle;
+use crate::scene::Scene;
+use crate::segment_distance::{
+    segment_distance, smallest_gauge_on_segment, warm_segment_distance, SegmentDistance,
+};
+use std::cell::Cell;
+
+/// How one obstacle stands to the link segment from the anchor to a trial end point, in
+/// whole-body mode: `gap` is the distance minus the body radius (negative: blocked).
+#[derive(Clone, Copy, Debug)]
+pub(super) enum BodyProbe {
+    /// Clear, with a certified gap `>= 0` and the gradient of the distance with respect to the
+    /// end point (the unit normal times the witness's place on the segment).
+    Clear { gap: Real, gradient: Vector },
+    /// Clear by more than was asked about (no gap computed).
+    Far,
+    /// Blocked: `gap < 0` bounds the true gap from above, so `-gap / l` radians of the arc are
+    /// certified blocked; the gradient is known where the segment is apart from the obstacle.
+    Blocked { gap: Real, gradient: Option<Vector> },
+}
+
+/// Whole-body rule: the segment from the anchor to the end point keeps a Euclidean distance
+/// `>= radius` from every obstacle.
+///
+/// For one convex obstacle `O` and an anchor outside `O + B(r)`, the blocked directions are
+/// those whose segment meets the convex set `O + B(r)`: the cone from the anchor over a convex
+/// set, so a geodesically convex set of directions. Along any arc from the free direction, an
+/// obstacle therefore blocks one interval: a point blocked by obstacle `j` and a later one
+/// clear of it bracket `j`'s only exit, and everything before a blocked point is blocked by it.
+/// The walk exits the obstacles one at a time (each at most once), each exit by a bracketed
+/// Newton iteration from the clear side.
+pub(super) struct BodyModel<'a> {
+    pub(super) obstacles: &'a [Obstacle],
+    pub(super) candidates: &'a [u32],
+    pub(super) anchor: Point,
+    pub(super) radius: Real,
+    pub(super) settings: &'a LinkStepSettings,
+    /// The normals of the last few distances found (obstacle, end point, normal), the oldest
+    /// replaced: a probe starts its warm distance iteration from the normal found for the
+    /// nearest end point on the same obstacle (a walk's last probe, or the arcs' common start).
+    pub(super) normals: Cell<[Option<(u32, Point, Vector)>; NORMALS_KEPT]>,
+}
+
+/// How many recent normals a whole-body step keeps to start its distances from.
+pub(super) const NORMALS_KEPT: usize = 4;
+
+/// GJK's relative accuracy (parry stops at about 5e-8): a gap this small, relative to the body
+/// radius, is as close to the surface as the distance can tell.
+pub(super) const BODY_GAP_NOISE: Real = 1e-7;
+
+/// Gaps below this, relative to the link length, count as touching: GJK's own accuracy near a
+/// touch.
+pub(super) const BODY_GAP_FLOOR: Real = 1e-9;
+
+/// The exit bracket's width (radians) accepted in whole-body mode: GJK's distances are
+/// accurate to about 5e-8 relative, so a tighter bracket buys nothing.
+pub(super) const BODY_ANGLE_TOLERANCE: Real = 1e-10;
+
+/// A clear end within GJK's noise of the surface is taken as the exit once the bracket is this
+/// narrow (radians); wider, the exit could lie well before it (a grazing arc), so bisect on.
+pub(super) const BODY_NOISY_WIDTH: Real = 1e-7;
+
+/// The first uncertified step (radians) when looking for the clear end of a blocked stretch.
+pub(super) const BODY_FIRST_STEP: Real = 0.02;
+
+impl BodyModel<'_> {
+    /// Obstacle `index` against the segment to `end`; distances beyond `radius + within` are
+    /// reported [`BodyProbe::Far`].
+    pub(super) fn probe(&self, index: u32, end: &Point, within: Real) -> BodyProbe {
+        let obstacle = &self.obstacles[index as usize];
+        let reach = self.radius + within;
+        let segment_box = Aabb::new(self.anchor.inf(end), self.anchor.sup(end));
+        if !segment_box
+            .loosened(reach.min(1e300))
+            .intersects(&obstacle.aabb())
+        {
+            return BodyProbe::Far;
+        }
+        // An end point inside is blocked, certified by its depth, without GJK (which would
+        // have to enclose the origin to say so, and then find the same depth).
+        let end_gauge = obstacle.gauge(end);
+        if end_gauge < 1.0 - GAUGE_TOLERANCE {
+            return BodyProbe::Blocked {
+                gap: -(self.radius + (1.0 - end_gauge) * obstacle.inradius()),
+                gradient: None,
+            };
+        }
+        let guess = self.normal_near(index, end);
+        // Iterated from a nearby segment's normal, most probes of a walk settle in a few
+        // support points; where not, a segment that enters the obstacle is told by its gauge
+        // at once, and GJK (polished by the same iteration) decides the rest. The warm
+        // iteration's upper bound certifies a blocked gap; a lower bound does so only to its
+        // accuracy.
+        let mut deepest = None;
+        let mut upper = None;
+        let found = match warm_segment_distance(obstacle, &self.anchor, end, reach, guess.as_ref())
+        {
+            Ok((found, bound, normal)) => {
+                upper = Some(bound);
+                self.keep_normal(index, end, normal);
+                found
+            }
+            Err(unsettled) => {
+                if unsettled.may_meet && obstacle.is_convex() {
+                    let (gauge, witness) = smallest_gauge_on_segment(obstacle, &self.anchor, end);
+                    if gauge < 1.0 {
+                        let depth = (1.0 - gauge) * obstacle.inradius();
+                        return BodyProbe::Blocked {
+                            gap: -(self.radius + depth).max(Real::MIN_POSITIVE),
+                            gradient: None,
+                        };
+                    }
+                    deepest = Some((gauge, witness));
+                }
+                segment_distance(obstacle, &self.anchor, end, reach)
+            }
+        };
+        match found {
+            SegmentDistance::Beyond => BodyProbe::Far,
+            SegmentDistance::Apart {
+                distance,
+                normal,
+                witness,
+            } => {
+                if upper.is_none() {
+                    self.keep_normal(index, end, normal);
+                }
+                let gap = distance - self.radius;
+                let gradient = normal * witness;
+                if gap >= 0.0 {
+                    BodyProbe::Clear { gap, gradient }
+                } else {
+                    let certain = upper.map(|bound| bound - self.radius).filter(|g| *g < 0.0);
+                    BodyProbe::Blocked {
+                        gap: certain.unwrap_or(gap),
+                        gradient: Some(gradient),
+                    }
+                }
+            }
+            SegmentDistance::Intersecting if !obstacle.is_convex() => {
+                // A mesh: the segment meets a facet or lies inside. Only its end points'
+                // depths are certified (the gauge along the segment is not convex).
+                let depth = [self.anchor, *end]
+                    .iter()
+                    .map(|point| (1.0 - obstacle.gauge(point)) * obstacle.inradius())
+                    .fold(0.0, Real::max);
+                BodyProbe::Blocked {
+                    gap: -(self.radius + depth).max(Real::MIN_POSITIVE),
+                    gradient: None,
+                }
+            }
+            SegmentDistance::Intersecting => {
+                // The deepest point of the segment bounds its penetration depth from below (a
+                // translation that frees the segment frees that point): a certified gap.
+                let (gauge, witness) = deepest
+                    .unwrap_or_else(|| smallest_gauge_on_segment(obstacle, &self.anchor, end));
+                if gauge < 1.0 {
+                    let depth = (1.0 - gauge) * obstacle.inradius();
+                    return BodyProbe::Blocked {
+                        gap: -(self.radius + depth).max(Real::MIN_POSITIVE),
+                        gradient: None,
+                    };
+                }
+                // Touching (GJK calls pairs a few 1e-8 apart intersecting): the distance grows
+                // along the surface normal at the touch.
+                let touch = self.anchor + (end - self.anchor) * witness;
+                let normal = obstacle.gauge_and_gradient(&touch).1;
+                let norm = normal.norm();
+                let gradient = if norm > 0.0 {
+                    normal * (witness / norm)
+                } else {
+                    Vector::zeros()
+                };
+                if self.radius == 0.0 {
+                    BodyProbe::Clear { gap: 0.0, gradient }
+                } else {
+                    BodyProbe::Blocked {
+                        gap: -self.radius,
+                        gradient: Some(gradient),
+                    }
+                }
+            }
+        }
+    }
+
+    /// The certified distance of obstacle `index` from the segment to `end` (zero where they
+    /// meet): from the normal the walk found nearest `end` when there is one, so that an
+    /// outcome reports the clearance its walk certified, else GJK's (polished).
+    pub(super) fn distance(&self, index: u32, end: &Point) -> Real {
+        let obstacle = &self.obstacles[index as usize];
+        let guess = self.normal_near(index, end);
+        match warm_segment_distance(obstacle, &self.anchor, end, Real::INFINITY, guess.as_ref()) {
+            Ok((found, _, _)) => found.distance(),
+            Err(_) => segment_distance(obstacle, &self.anchor, end, Real::INFINITY).distance(),
+        }
+    }
+
+    /// Keeps the normal found for obstacle `index` and the segment to `end`, replacing the
+    /// oldest.
+    pub(super) fn keep_normal(&self, index: u32, end: &Point, normal: Vector) {
+        let mut normals = self.normals.get();
+        normals.rotate_right(1);
+        normals[0] = Some((index, *end, normal));
+        self.normals.set(normals);
+    }
+
+    /// The normal kept for obstacle `index` whose segment's end lies nearest `end`.
+    pub(super) fn normal_near(&self, index: u32, end: &Point) -> Option<Vector> {
+        self.normals
+            .get()
+            .into_iter()
+            .flatten()
+            .filter(|(kept, _, _)| *kept == index)
+            .min_by(|a, b| {
+                (a.1 - end)
+                    .norm_squared()
+                    .total_cmp(&(b.1 - end).norm_squared())
+            })
+            .map(|(_, _, normal)| normal)
+    }
+
+    /// The candidate that blocks the segment to `end` furthest (most negative gap), if any.
+    pub(super) fn most_blocking(&self, end: &Point) -> Option<(u32, Real, Option<Vector>)> {
+        let mut worst: Option<(u32, Real, Option<Vector>)> = None;
+        for &index in self.candidates {
+            if let BodyProbe::Blocked { gap, gradient } = self.probe(index, end, 0.0) {
+                if worst.is_none_or(|w| gap < w.1) {
+                    worst = Some((index, gap, gradient));
+                }
+            }
+        }
+        worst
+    }
+
+    /// The exit of obstacle `index` along `arc` after `t`, where it blocks: a clear bracket end
+    /// found by certified and Newton steps, then closed in by Newton from the clear side
+    /// (safeguarded by bisection). `Ok(None)`: still blocked at `t_max`.
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn exit_of(
+        &self,
+        index: u32,
+        arc: &Arc,
+        t: Real,
+        gap: Real,
+        gradient: Option<Vector>,
+        t_max: Real,
+        budget: &mut u32,
+        iterations: &mut u32,
+    ) -> Result<Option<Real>, ()> {
+        let length = arc.length;
+        let tolerance = self.settings.angle_tolerance;
+        let t_end = t_max + tolerance;
+        let (mut low, mut low_gap, mut low_gradient) = (t, gap, gradient);
+        // 1. A point clear of the obstacle: every blocked probe moves the low end up. Where
+        //    neither the certified reach nor Newton says how far (a segment through the obstacle
+        //    with both ends outside), the steps grow geometrically.
+        let mut growing = BODY_FIRST_STEP;
+        let (mut high, mut high_gap, mut high_gradient) = loop {
+            if *budget == 0 {
+                return Err(());
+            }
+            *budget -= 1;
+            *iterations += 1;
+            let certified = -low_gap / length;
+            let newton = low_gradient
+                .map(|g| g.dot(&arc.velocity(low)))
+                .filter(|slope| *slope > 0.0)
+                .map_or(0.0, |slope| -low_gap / slope * 1.01 + tolerance);
+            let step = certified.max(newton).max(growing);
+            growing = 2.0 * step;
+            if low >= t_end {
+                return Ok(None);
+            }
+            let probe = (low + step).min(t_end);
+            match self.probe(index, &arc.point(probe), Real::INFINITY) {
+                BodyProbe::Blocked { gap, gradient } => {
+                    (low, low_gap, low_gradient) = (probe, gap, gradient);
+                    if probe >= t_end {
+                        return Ok(None);
+                    }
+                }
+                BodyProbe::Clear { gap, gradient } => break (probe, gap, gradient),
+                // Only a GJK that ran out of iterations reports an unlimited query far.
+                BodyProbe::Far => break (probe, Real::INFINITY, Vector::zeros()),
+            }
+        };
+        // 2. Close in on the exit from the clear side. GJK cannot tell a gap much below its
+        //    relative accuracy from a touch (it may call such a pair intersecting), so a clear
+        //    end that close to the surface is the exit.
+        let gap_noise = BODY_GAP_NOISE * self.radius + BODY_GAP_FLOOR * length;
+        let tolerance = tolerance.max(BODY_ANGLE_TOLERANCE);
+        // Newton from the clear side, shortened so that it lands clear: the distance's gradient
+        // comes from GJK's witness, a few per cent off, and a step past the exit only tells
+        // that the exit is nearer. Each overshoot halves the damping.
+        let mut damping = 0.95;
+        loop {
+            let width = high - low;
+            let slope = high_gradient.dot(&arc.velocity(high));
+            let newton = if slope > 0.0 {
+                high_gap / slope
+            } else {
+                Real::INFINITY
+            };
+            let noisy = high_gap <= gap_noise && width <= BODY_NOISY_WIDTH;
+            if width <= tolerance || newton <= tolerance || noisy {
+                return Ok(Some(high));
+            }
+            if *budget == 0 {
+                return Err(());
+            }
+            *budget -= 1;
+            *iterations += 1;
+            // Bisect when Newton leaves the bracket or has overshot again and again.
+            let newton_probe = damping > 0.1 && newton < width;
+            let probe = if newton_probe {
+                high - damping * newton
+            } else {
+                0.5 * (low + high)
+            };
+            match self.probe(index, &arc.point(probe), Real::INFINITY) {
+                BodyProbe::Blocked { .. } => {
+                    low = probe;
+                    if newton_probe {
+                        damping *= 0.5;
+                    } else {
+                        damping = 0.95;
+                    }
+                }
+                BodyProbe::Clear { gap, gradient } => {
+                    (high, high_gap, high_gradient) = (probe, gap, gradient);
+                    damping = (2.0 * damping).min(0.95);
+                }
+                BodyProbe::Far => {
+                    (high, high_gap, high_gradient) = (probe, Real::INFINITY, Vector::zeros());
+                }
+            }
+        }
+    }
+}
+
+impl ArcModel for BodyModel<'_> {
+    fn first_exit(&self, arc: &Arc, t_max: Real, iterations: &mut u32) -> Exit {
+        let mut budget = self.settings.max_iterations;
+        let mut t = 0.0;
+        let mut last = u32::MAX;
+        // Each obstacle is exited at most once; the bound only guards against rounding.
+        for _ in 0..2 * self.candidates.len() + 2 {
+            let Some((index, gap, gradient)) = self.most_blocking(&arc.point(t)) else {
+                return Exit::Clear { t, obstacle: last };
+            };
+            *iterations += 1;
+            last = index;
+            match self.exit_of(index, arc, t, gap, gradient, t_max, &mut budget, iterations) {
+                Err(()) => return Exit::Unconverged,
+                Ok(None) => return Exit::Blocked,
+                Ok(Some(exit)) => t = exit,
+            }
+        }
+        Exit::Unconverged
+    }
+
+    fn exit_gradient(&self, obstacle: u32, arc: &Arc, t: Real) -> Vector {
+        if obstacle as usize >= self.obstacles.len() {
+            return Vector::zeros();
+        }
+        match self.probe(obstacle, &arc.point(t), Real::INFINITY) {
+            BodyProbe::Clear { gradient, .. } => gradient,
+            BodyProbe::Blocked {
+                gradient: Some(gradient),
+                ..
+            } => gradient,
+            _ => Vector::zeros(),
+        }
+    }
+
+    fn refine_accuracy(&self) -> (Real, Real) {
+        // GJK's distances carry ~5e-8 relative noise: exit angles are no finer than ~1e-9.
+        (
+            (self.settings.angle_tolerance * 10.0).max(1e-9),
+            JOINT_REFINE_TOLERANCE.max(1e-8),
+        )
+    }
+
+    fn escape_gradient(&self, free_point: &Point) -> Option<Vector> {
+        let (index, _, gradient) = self.most_blocking(free_point)?;
+        Some(gradient.unwrap_or_else(|| {
+            self.obstacles[index as usize]
+                .gauge_and_gradient(free_point)
+                .1
+        }))
+    }
+}
+
+impl LinkStepSolver {
+    /// Whole-body mode: the segment from the anchor, not only its end point, keeps clear.
+    pub(super) fn solve_body(
+        &mut self,
+        scene: &Scene,
+        anchor: &Point,
+        length: Real,
+        start: &Vector,
+        limit: Option<BendLimit>,
+    ) -> LinkStepOutcome {
+        let radius = self.settings.body_radius;
+        let free_point = anchor + start * length;
+        // The candidates are those near the capsule (`length + radius`), found by the caller.
+        let model = BodyModel {
+            obstacles: scene.obstacles(),
+            candidates: &self.candidates,
+            anchor: *anchor,
+            radius,
+            settings: &self.settings,
+            normals: Cell::new([None; NORMALS_KEPT]),
+        };
+        let within_limit = limit.is_none_or(|l| l.allows(start));
+        if within_limit && model.most_blocking(&free_point).is_none() {
+            return self.body_outcome(&model, free_point, LinkStepStatus::Free, 0);
+        }
+        let mut iterations = 0;
+        let mut found = self.search_limited(&model, limit, anchor, length, start, &mut iterations);
+        if matches!(found, Search::Infeasible) && radius > 0.0 {
+            // An anchor at the radius to within GJK's noise (pressed against an obstacle by the
+            // link behind): the certified distance of a segment nearest at the anchor can dip
+            // below the radius for every direction, and nothing looks clear. Search again with
+            // the radius lowered by the noise; the outcome still reports the gap against the
+            // true radius (at worst about -noise).
+            let noise = BODY_GAP_NOISE * radius + BODY_GAP_FLOOR * length;
+            let anchor_gap = model
+                .candidates
+                .iter()
+                .map(|&index| {
+                    let obstacle = &model.obstacles[index as usize];
+                    segment_distance(obstacle, anchor, anchor, radius + noise).distance() - radius
+                })
+                .fold(Real::INFINITY, Real::min);
+            if anchor_gap.abs() <= noise {
+                let lowered = BodyModel {
+                    radius: (radius - 2.0 * noise).max(0.0),
+                    normals: Cell::new(model.normals.get()),
+                    ..model
+                };
+                found =
+                    self.search_limited(&lowered, limit, anchor, length, start, &mut iterations);
+            }
+        }
+        let (position, status) = match found {
+            Search::Found(direction) => (anchor + direction * length, LinkStepStatus::Contact),
+            Search::Infeasible => (free_point, LinkStepStatus::Infeasible),
+            Search::Unconverged(_) => (free_point, LinkStepStatus::Unconverged),
+        };
+        self.body_outcome(&model, position, status, iterations)
+    }
+
+    /// The outcome in whole-body mode: clearance is the smallest gap (distance minus radius)
+    /// of the segment to the obstacles near it.
+    pub(super) fn body_outcome(
+        &self,
+        model: &BodyModel<'_>,
+        position: Point,
+        status: LinkStepStatus,
+        iterations: u32,
+    ) -> LinkStepOutcome {
+        let gaps = model
+            .candidates
+            .iter()
+            .map(|&index| (index, model.distance(index, &position) - model.radius));
+        self.collect_outcome(position, status, iterations, gaps)
+    }
+}

@@ -1,0 +1,495 @@
+//! The 3D direction search: sampled arcs around the free direction, the lowest exits refined.
+
+use super::arc::{as_coarse, Arc, Exit, CORNER_STEPS, CORNER_TOLERANCE, SAMPLE_SLACK};
+use super::model::ArcModel;
+use super::{LinkStepSolver, Search};
+use crate::math::{Point, Real, Vector};
+
+impl LinkStepSolver {
+    /// 3D: sample arcs around `d`, keep the shortest exit, refine its direction.
+    pub(super) fn search(
+        &self,
+        model: &impl ArcModel,
+        anchor: &Point,
+        length: Real,
+        start: &Vector,
+        iterations: &mut u32,
+    ) -> Search {
+        use std::f64::consts::{PI, TAU};
+        const MAX_SAMPLES: usize = 256;
+        // An orthonormal basis (first, second) of the plane perpendicular to d.
+        let least = start.iamin();
+        let first = start.cross(&Vector::ith(least, 1.0)).normalize();
+        let second = start.cross(&first);
+        let turn_at = |psi: Real| {
+            let (sin, cos) = psi.sin_cos();
+            first * cos + second * sin
+        };
+        let arc_at = |psi: Real| Arc::new(*anchor, length, *start, turn_at(psi));
+        // Start the sampling at the steepest way out of the most violated obstacle.
+        let free_point = anchor + start * length;
+        let offset = match model.escape_gradient(&free_point) {
+            Some(gradient) => {
+                let tangential = gradient - start * start.dot(&gradient);
+                if tangential.norm() > 1e-12 * gradient.norm() {
+                    tangential.dot(&second).atan2(tangential.dot(&first))
+                } else {
+                    0.0
+                }
+            }
+            None => 0.0,
+        };
+        // 1. The steepest way out, walked: in a body's usual contact (a shallow penetration of
+        //    one obstacle) its exit is close to the answer, and it bounds how far the other
+        //    sampled arcs need walking.
+        let mut directions = (self.settings.search_directions as usize).min(MAX_SAMPLES / 8);
+        let mut spacing = TAU / directions as Real;
+        let mut unconverged = false;
+        let mut exits = [Real::INFINITY; MAX_SAMPLES];
+        let mut obstacles_at = [u32::MAX; MAX_SAMPLES];
+        // The samples' exits are coarse (COARSE_CERTIFICATE): certified blocked before these.
+        let mut blocked_before = [0.0; MAX_SAMPLES];
+        match model.first_exit_coarse(&arc_at(offset), PI, iterations) {
+            (Exit::Clear { t, obstacle }, before) => {
+                exits[0] = t;
+                obstacles_at[0] = obstacle;
+                blocked_before[0] = before;
+            }
+            (Exit::Blocked, _) => {}
+            (Exit::Unconverged, _) => unconverged = true,
+        }
+        // 2. Global: the other sampled arcs, each walked only as far as could matter (a
+        //    basin whose sample exits a little later than the best may still refine lower).
+        for attempt in 0..2 {
+            let cutoff = if exits[0].is_finite() {
+                (SAMPLE_SLACK * exits[0] + 1e-3).min(PI)
+            } else {
+                PI
+            };
+            // Looking harder (nothing clear at first) is done with certified walks, the steepest
+            // arc's again too: an infeasible step must not rest on a coarse certificate.
+            let first_sample = if attempt == 0 { 1 } else { 0 };
+            for k in first_sample..directions {
+                let psi = offset + spacing * k as Real;
+                let walked = if attempt == 0 {
+                    model.first_exit_coarse(&arc_at(psi), cutoff, iterations)
+                } else {
+                    as_coarse(model.first_exit(&arc_at(psi), cutoff, iterations))
+                };
+                match walked {
+                    (Exit::Clear { t, obstacle }, before) => {
+                        exits[k] = t;
+                        obstacles_at[k] = obstacle;
+                        blocked_before[k] = before;
+                    }
+                    (Exit::Blocked, _) => {}
+                    (Exit::Unconverged, _) => unconverged = true,
+                }
+            }
+            let found = exits[..directions].iter().any(|t| t.is_finite());
+            if found || unconverged || attempt == 1 {
+                break;
+            }
+            // Nothing clear: look harder before calling the step infeasible.
+            directions = (directions * 8).min(MAX_SAMPLES);
+            spacing = TAU / directions as Real;
+        }
+        // 3. Refine the three lowest sampled local minima, each from its sample with E''
+        //    estimated from its neighbours.
+        let mut seeds = [usize::MAX; 3];
+        for k in 0..directions {
+            let here = exits[k];
+            let before = exits[(k + directions - 1) % directions];
+            let after = exits[(k + 1) % directions];
+            if !(here.is_finite() && here <= before && here <= after) {
+                continue;
+            }
+            let mut slot = k;
+            for seed in seeds.iter_mut() {
+                if *seed == usize::MAX || exits[slot] < exits[*seed] {
+                    std::mem::swap(seed, &mut slot);
+                    if slot == usize::MAX {
+                        break;
+                    }
+                }
+            }
+        }
+        let mut best: Option<(Real, Real)> = None;
+        for &seed in seeds.iter().filter(|&&k| k != usize::MAX) {
+            let psi = offset + spacing * seed as Real;
+            // The refinement starts from a certified exit.
+            if blocked_before[seed] < exits[seed] {
+                let coarse = Exit::Clear {
+                    t: exits[seed],
+                    obstacle: obstacles_at[seed],
+                };
+                match model.sharpen_exit(&arc_at(psi), PI, coarse, blocked_before[seed], iterations)
+                {
+                    Exit::Clear { t, obstacle } => {
+                        exits[seed] = t;
+                        obstacles_at[seed] = obstacle;
+                    }
+                    Exit::Blocked => continue,
+                    Exit::Unconverged => {
+                        unconverged = true;
+                        continue;
+                    }
+                }
+            }
+            let (before, after) = (
+                (seed + directions - 1) % directions,
+                (seed + 1) % directions,
+            );
+            let curvature =
+                (exits[before] - 2.0 * exits[seed] + exits[after]) / (spacing * spacing);
+            let (t, psi) = self.refine_direction(
+                model,
+                &arc_at,
+                &second,
+                &first,
+                (exits[seed], psi, obstacles_at[seed]),
+                spacing,
+                if curvature.is_finite() {
+                    curvature
+                } else {
+                    0.0
+                },
+                // Seeds come lowest first: a later one is refined only if it may beat the best.
+                best.map_or(Real::INFINITY, |b| b.0),
+                iterations,
+            );
+            if best.is_none_or(|b| t < b.0) {
+                best = Some((t, psi));
+            }
+        }
+        let Some((best_t, best_psi)) = best else {
+            return if unconverged {
+                Search::Unconverged(None)
+            } else {
+                Search::Infeasible
+            };
+        };
+        let direction = arc_at(best_psi).direction(best_t);
+        if unconverged {
+            Search::Unconverged(Some(direction))
+        } else {
+            Search::Found(direction)
+        }
+    }
+
+    /// Minimises the exit angle `E(psi)` near a sampled arc: a bracketed secant (Illinois)
+    /// iteration on `E'(psi) = 0`, with `E'` from implicit differentiation at each exit,
+    /// `E'(psi) = -(grad g . dx/dpsi) / (grad g . dx/dt)`. The bracket is found by stepping
+    /// downhill with growing steps; where `E` has a kink (two obstacles exchanging the exit, a
+    /// wedge) the sign change of `E'` is still bracketed and the iteration closes on it.
+    ///
+    /// `beat` is the lowest exit found so far (infinite for the first seed): the basin is given
+    /// up once the tangent at the current point, at the start and on the way down, stays above
+    /// that over what is left of the basin (`E(psi) - |E'(psi)|` times the distance to the
+    /// neighbouring sample, which is higher). That is a bound where `E` is convex; it need not
+    /// be, but on 8,000 cases of the brute-force test the search misses the same 12 cases with
+    /// it as without. (The tangents at a bracket's two ends, where they meet, made that 20.)
+    #[allow(clippy::too_many_arguments)]
+    pub(super) fn refine_direction(
+        &self,
+        model: &impl ArcModel,
+        arc_at: &dyn Fn(Real) -> Arc,
+        second: &Vector,
+        first: &Vector,
+        start: (Real, Real, u32),
+        spacing: Real,
+        curvature: Real,
+        beat: Real,
+        iterations: &mut u32,
+    ) -> (Real, Real) {
+        use std::f64::consts::PI;
+        let slope_at = |t: Real, psi: Real, obstacle: u32| -> Real {
+            let arc = arc_at(psi);
+            let gradient = model.exit_gradient(obstacle, &arc, t);
+            let (sin_psi, cos_psi) = psi.sin_cos();
+            let sideways = (second * cos_psi - first * sin_psi) * (arc.length * t.sin());
+            let along = gradient.dot(&arc.velocity(t));
+            if along > 0.0 {
+                -gradient.dot(&sideways) / along
+            } else {
+                0.0
+            }
+        };
+        // (psi, exit angle, slope) of a probe, or None where the arc does not clear.
+        let (t0, psi0, obstacle0) = start;
+        // Probes whose exit lies far beyond the start's are of no use: stop walking them.
+        let cutoff = (1.5 * t0 + 0.01).min(PI);
+        // (psi, exit angle, slope, obstacle left last) of a probe.
+        let probe = |psi: Real,
+                     hint: Real,
+                     iterations: &mut u32|
+         -> Option<(Real, Real, Real, u32)> {
+            match model.first_exit_near(&arc_at(psi), cutoff, hint, iterations) {
+                Exit::Clear { t, obstacle } => Some((psi, t, slope_at(t, psi, obstacle), obstacle)),
+                _ => None,
+            }
+        };
+        let mut best = (psi0, t0);
+        let mut a = (psi0, t0, slope_at(t0, psi0, obstacle0), obstacle0);
+        // E(psi) - E* <= |E'| |psi - psi*|: stop once that bound is below the accuracy asked.
+        let (accuracy, refine_tolerance) = model.refine_accuracy();
+        if a.2.abs() * spacing < accuracy {
+            return (t0, psi0);
+        }
+        if t0 - a.2.abs() * spacing >= beat {
+            return (t0, psi0);
+        }
+        // Bracket a sign change of E' by stepping downhill, doubling the step until a probe
+        // fails (no exit within the cut-off, or no descent: E jumps there), then bisecting
+        // towards the failure, which is where the minimum sits when E is discontinuous.
+        let direction = -a.2.signum();
+        // With E'' estimated, the first step goes a little past the minimum of the parabola
+        // (so that the probe brackets it); without, small and doubling.
+        let mut step = if curvature > 0.0 {
+            (1.5 * a.2.abs() / curvature).clamp(spacing / 64.0, spacing)
+        } else {
+            spacing / 32.0
+        };
+        let mut failure: Option<Real> = None; // distance from a.0 to the nearest failed probe
+        let mut bracket = None;
+        for _ in 0..60 {
+            // As at the start: the tangent over what is left of the basin.
+            if beat.is_finite() && a.1 - a.2.abs() * (spacing - (a.0 - psi0).abs()) >= beat {
+                break;
+            }
+            if let Some(limit) = failure {
+                if limit < refine_tolerance || a.2.abs() * limit < accuracy {
+                    break;
+                }
+                step = 0.5 * limit;
+            }
+            let psi = a.0 + direction * step;
+            // Downhill the exit comes earlier: the current one is a guess just beyond it.
+            match probe(psi, a.1, iterations) {
+                Some(b) if b.2.signum() != a.2.signum() => {
+                    if b.1 < best.1 {
+                        best = (b.0, b.1);
+                    }
+                    bracket = Some((a, b));
+                    break;
+                }
+                Some(b) if b.1 < a.1 => {
+                    if b.1 < best.1 {
+                        best = (b.0, b.1);
+                    }
+                    // The secant of E' estimates E'': step a little past its zero when it is
+                    // convex there, else double the step.
+                    let curvature = (b.2 - a.2) / (b.0 - a.0);
+                    a = b;
+                    match failure.as_mut() {
+                        Some(limit) => *limit -= step,
+                        None if curvature > 0.0 => {
+                            step = (1.5 * a.2.abs() / curvature).clamp(0.5 * step, spacing);
+                        }
+                        None => step = (2.0 * step).min(spacing),
+                    }
+                }
+                _ => failure = Some(step),
+            }
+        }
+        let Some((low, high)) = bracket else {
+            return (best.1, best.0);
+        };
+        // Illinois iteration on E' within the bracket: (psi, weighted slope, true slope, exit
+        // angle, obstacle left last).
+        let mut low = (low.0, low.2, low.2, low.1, low.3);
+        let mut high = (high.0, high.2, high.2, high.1, high.3);
+        let mut side = 0i8;
+        let mut corner_tried = false;
+        for _ in 0..self.settings.max_iterations.min(60) {
+            let width = (high.0 - low.0).abs();
+            if width < refine_tolerance || low.2.abs().min(high.2.abs()) * width < accuracy {
+                break;
+            }
+            // A wedge: the ends leave different obstacles, so E has a kink in between, where
+            // the secant only creeps. Solve for the corner (both surfaces on the sphere) by
+            // Newton, and keep it where walks just either side of it bracket E' = 0.
+            if !corner_tried && low.4 != high.4 {
+                corner_tried = true;
+                let ends = ((low.0, low.3, low.4), (high.0, high.3, high.4));
+                if let Some(psi) = corner(model, arc_at, second, first, ends, iterations) {
+                    let toward_high = (high.0 - low.0).signum();
+                    let step = 0.25 * refine_tolerance * toward_high;
+                    let inside = |x: Real| {
+                        (x - low.0) * toward_high > 0.0 && (high.0 - x) * toward_high > 0.0
+                    };
+                    if inside(psi - step) && inside(psi + step) {
+                        let guess = low.3.max(high.3);
+                        let before = probe(psi - step, guess, iterations);
+                        let after = probe(psi + step, guess, iterations);
+                        for c in [before, after].into_iter().flatten() {
+                            if c.1 < best.1 {
+                                best = (c.0, c.1);
+                            }
+                        }
+                        // Walked probes bracket E' = 0 whether or not they confirm the
+                        // corner: keep the first sign change along low, before, after, high.
+                        let mut previous = low;
+                        for c in [before, after].into_iter().flatten() {
+                            let c = (c.0, c.2, c.2, c.1, c.3);
+                            if c.2.signum() == low.2.signum() {
+                                previous = c;
+                            } else {
+                                high = c;
+                                break;
+                            }
+                        }
+                        low = previous;
+                        // Both on one side: E jumps near the corner (the later obstacle covers
+                        // the earlier one's exit on one side), not at it. Search outwards from
+                        // the corner by growing steps, towards the end the probes are not on.
+                        let near_high = (high.0 - psi).abs() <= 2.0 * step.abs();
+                        let near_low = (low.0 - psi).abs() <= 2.0 * step.abs();
+                        if near_high != near_low {
+                            let away = if near_high { -toward_high } else { toward_high };
+                            let far = if near_high { low.0 } else { high.0 };
+                            let mut offset = 1e-8;
+                            while offset < (far - psi).abs() {
+                                let Some(c) = probe(psi + away * offset, guess, iterations) else {
+                                    break;
+                                };
+                                if c.1 < best.1 {
+                                    best = (c.0, c.1);
+                                }
+                                let c = (c.0, c.2, c.2, c.1, c.3);
+                                let on_high = c.2.signum() == high.2.signum();
+                                match (near_high, on_high) {
+                                    (true, true) => high = c,
+                                    (true, false) => {
+                                        low = c;
+                                        break;
+                                    }
+                                    (false, false) => low = c,
+                                    (false, true) => {
+                                        high = c;
+                                        break;
+                                    }
+                                }
+                                offset *= 10.0;
+                            }
+                        }
+                        side = 0;
+                        continue;
+                    }
+                }
+            }
+            // Once the corner has been tried, ends that leave different obstacles enclose a
+            // kink or a jump of E, where secants on E' creep: bisect.
+            let secant = if corner_tried && low.4 != high.4 {
+                Real::NAN
+            } else {
+                low.0 - low.1 * (high.0 - low.0) / (high.1 - low.1)
+            };
+            let (left, right) = (low.0.min(high.0), low.0.max(high.0));
+            let margin = 0.05 * width;
+            let psi = if !(secant.is_finite() && secant > left && secant < right) {
+                0.5 * (low.0 + high.0)
+            } else if secant < left + margin {
+                // The secant hugs an end: that end is nearly the zero. Twice as far from it
+                // brackets the zero tightly, where a midpoint would only halve the bracket.
+                left + 2.0 * (secant - left)
+            } else if secant > right - margin {
+                right - 2.0 * (right - secant)
+            } else {
+                secant
+            };
+            // Near a minimum E lies below its chord: the chord's value is a guess just beyond.
+            let guess = low.3 + (high.3 - low.3) * (psi - low.0) / (high.0 - low.0);
+            let Some(c) = probe(psi, guess, iterations) else {
+                break;
+            };
+            if c.1 < best.1 {
+                best = (c.0, c.1);
+            }
+            if c.2.signum() == low.2.signum() {
+                low = (c.0, c.2, c.2, c.1, c.3);
+                if side == -1 {
+                    high.1 *= 0.5;
+                }
+                side = -1;
+            } else {
+                high = (c.0, c.2, c.2, c.1, c.3);
+                if side == 1 {
+                    low.1 *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        (best.1, best.0)
+    }
+}
+
+/// 3D: the direction where two constraints are active at once on the sphere of reach (a
+/// wedge's corner), by Newton's method on `(psi, t)` from two exits `(psi, t, obstacle)` that
+/// leave different obstacles: `psi` of the corner, or None when the model has no constraint
+/// values or Newton does not settle.
+#[cfg(feature = "dim3")]
+pub(super) fn corner(
+    model: &impl ArcModel,
+    arc_at: &dyn Fn(Real) -> Arc,
+    second: &Vector,
+    first: &Vector,
+    ends: ((Real, Real, u32), (Real, Real, u32)),
+    iterations: &mut u32,
+) -> Option<Real> {
+    let ((psi_a, t_a, a), (psi_b, t_b, b)) = ends;
+    // Where E jumps (the later obstacle covers the earlier one's exit on one side), the
+    // corner lies on the lower branch: start from the lower end, then from the midpoint.
+    let lower = if t_a <= t_b {
+        (psi_a, t_a)
+    } else {
+        (psi_b, t_b)
+    };
+    let middle = (0.5 * (psi_a + psi_b), 0.5 * (t_a + t_b));
+    [lower, middle]
+        .into_iter()
+        .find_map(|start| corner_from(model, arc_at, second, first, (a, b), start, iterations))
+}
+
+/// [`corner`]'s Newton iteration on `(psi, t)` from `start`, for obstacles `a` and `b`.
+#[cfg(feature = "dim3")]
+pub(super) fn corner_from(
+    model: &impl ArcModel,
+    arc_at: &dyn Fn(Real) -> Arc,
+    second: &Vector,
+    first: &Vector,
+    (a, b): (u32, u32),
+    start: (Real, Real),
+    iterations: &mut u32,
+) -> Option<Real> {
+    let (mut psi, mut t) = start;
+    for _ in 0..CORNER_STEPS {
+        *iterations += 1;
+        let arc = arc_at(psi);
+        let (value_a, gradient_a) = model.constraint(a, &arc, t)?;
+        let (value_b, gradient_b) = model.constraint(b, &arc, t)?;
+        let along = arc.velocity(t);
+        let (sin_psi, cos_psi) = psi.sin_cos();
+        let sideways = (second * cos_psi - first * sin_psi) * (arc.length * t.sin());
+        let (j11, j12) = (gradient_a.dot(&sideways), gradient_a.dot(&along));
+        let (j21, j22) = (gradient_b.dot(&sideways), gradient_b.dot(&along));
+        let determinant = j11 * j22 - j12 * j21;
+        if determinant == 0.0 || determinant.is_nan() {
+            return None;
+        }
+        let d_psi = (-value_a * j22 + value_b * j12) / determinant;
+        let d_t = (-value_b * j11 + value_a * j21) / determinant;
+        if !(d_psi.is_finite() && d_t.is_finite()) {
+            return None;
+        }
+        psi += d_psi;
+        t += d_t;
+        if !(t > 0.0 && t < std::f64::consts::PI) {
+            return None;
+        }
+        if d_psi.abs() <= CORNER_TOLERANCE && d_t.abs() <= CORNER_TOLERANCE {
+            return Some(psi);
+        }
+    }
+    None
+}

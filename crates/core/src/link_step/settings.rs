@@ -1,0 +1,135 @@
+//! The link-step solver's settings and the clearance rule.
+
+use crate::error::Error;
+use crate::math::Real;
+
+/// Which part of the body must keep clear of the obstacles.
+///
+/// ```
+/// # use hypersnake2d::{Clearance, LinkStepSettings};
+/// assert_eq!(LinkStepSettings::default().clearance, Clearance::Body);
+/// assert_eq!(LinkStepSettings::paper().clearance, Clearance::Joints);
+/// ```
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Clearance {
+    /// Every link, as a capsule of radius `body_radius` about its segment, keeps out of every
+    /// obstacle: the Euclidean distance from each segment to each obstacle is at least the
+    /// radius (parry's GJK on the obstacle's support map). The default.
+    #[default]
+    Body,
+    /// Only the joints keep out (gauge `>= 1`); the segments between them may cut corners.
+    /// The paper's rule, kept to reproduce the paper.
+    Joints,
+}
+
+/// Settings of the link-step solver: one flat struct, checked by [`LinkStepSettings::validate`]
+/// when a solver is made from it.
+///
+/// ```
+/// # use hypersnake2d::{Clearance, LinkStepSettings};
+/// let settings = LinkStepSettings { body_radius: 0.05, ..LinkStepSettings::default() };
+/// assert!(settings.validate().is_ok());
+/// assert!(LinkStepSettings { angle_tolerance: 0.0, ..settings }.validate().is_err());
+/// // A radius means nothing when only the joints are checked.
+/// assert!(LinkStepSettings { clearance: Clearance::Joints, ..settings }.validate().is_err());
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LinkStepSettings {
+    /// Width (radians) below which an arc's exit bracket counts as converged. Default 1e-12.
+    pub angle_tolerance: Real,
+    /// Iterations allowed to one arc walk, and to the 3D direction refinement, before the
+    /// fallback solver takes over. Default 500.
+    pub max_iterations: u32,
+    /// 3D only: how many arc directions around `d` the global search samples (at least 4).
+    /// More directions make a far-side minimum less likely to be missed. Default 16.
+    pub search_directions: u32,
+    /// An obstacle whose clearance `g - 1` at the solution is below this counts as a contact.
+    /// Default 1e-9.
+    pub contact_tolerance: Real,
+    /// Whether a walk that does not converge is handed to the clarabel fallback (otherwise the
+    /// step reports [`LinkStepStatus::Unconverged`]). Default true. Joints mode only: the
+    /// fallback's cone program has no segment distance.
+    pub fallback: bool,
+    /// What must keep clear: every link ([`Clearance::Body`], the default) or only the joints
+    /// ([`Clearance::Joints`], the paper's rule).
+    pub clearance: Clearance,
+    /// The body's radius `r` (links are capsules): each segment keeps a distance `>= r` from
+    /// every obstacle. A finite number `>= 0`, and 0 in joints mode. Default 0.
+    pub body_radius: Real,
+}
+
+impl Default for LinkStepSettings {
+    fn default() -> Self {
+        Self {
+            angle_tolerance: 1e-12,
+            max_iterations: 500,
+            search_directions: 16,
+            contact_tolerance: 1e-9,
+            fallback: true,
+            clearance: Clearance::Body,
+            body_radius: 0.0,
+        }
+    }
+}
+
+impl LinkStepSettings {
+    /// The paper's rule: only the joints keep out of the obstacles (the defaults otherwise).
+    ///
+    /// ```
+    /// # use hypersnake2d::{Clearance, LinkStepSettings};
+    /// let paper = LinkStepSettings::paper();
+    /// assert_eq!((paper.clearance, paper.body_radius), (Clearance::Joints, 0.0));
+    /// ```
+    pub fn paper() -> Self {
+        Self {
+            clearance: Clearance::Joints,
+            ..Self::default()
+        }
+    }
+
+    /// Checks every field; the error names the first that is out of range.
+    pub fn validate(&self) -> Result<(), Error> {
+        let invalid = |field, value: Real, expected| {
+            Err(Error::InvalidSetting {
+                field,
+                value,
+                expected,
+            })
+        };
+        if !(self.angle_tolerance > 0.0 && self.angle_tolerance < 1e-3) {
+            return invalid(
+                "angle_tolerance",
+                self.angle_tolerance,
+                "a number in (0, 1e-3)",
+            );
+        }
+        if self.max_iterations < 1 {
+            return invalid("max_iterations", self.max_iterations as Real, "at least 1");
+        }
+        if self.search_directions < 4 {
+            return invalid(
+                "search_directions",
+                self.search_directions as Real,
+                "at least 4",
+            );
+        }
+        if !(self.contact_tolerance >= 0.0 && self.contact_tolerance.is_finite()) {
+            return invalid(
+                "contact_tolerance",
+                self.contact_tolerance,
+                "a finite number >= 0",
+            );
+        }
+        if !(self.body_radius >= 0.0 && self.body_radius.is_finite()) {
+            return invalid("body_radius", self.body_radius, "a finite number >= 0");
+        }
+        if self.clearance == Clearance::Joints && self.body_radius != 0.0 {
+            return invalid(
+                "body_radius",
+                self.body_radius,
+                "0 when clearance is Joints (only Body clearance has a radius)",
+            );
+        }
+        Ok(())
+    }
+}
