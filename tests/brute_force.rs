@@ -73,11 +73,11 @@ fn two_dimensional_link_steps_match_brute_force_in_every_case() {
 }
 
 #[test]
-fn three_dimensional_link_steps_match_brute_force_in_nearly_every_case() {
+fn three_dimensional_link_steps_match_brute_force_in_every_case() {
     let excesses = excess_over_brute_force!(hypersnake3d, dim3, 3);
     let misses = excesses.iter().filter(|&&e| e > 1e-6).count();
-    assert!(
-        misses as f64 <= 0.005 * CASES as f64,
-        "{misses} of {CASES} 3D cases miss the global minimum by more than 1e-6 l"
+    assert_eq!(
+        misses, 0,
+        "3D link steps worse than brute force by more than 1e-6 l"
     );
 }

@@ -97,6 +97,8 @@ pub mod dim2 {
     }
 }
 
+pub mod certified_reference;
+
 pub mod dim3 {
     use super::*;
     use hypersnake3d::{Point, Rotation, Superquadric, Vector};

@@ -58,17 +58,6 @@ impl Arc {
     }
 }
 
-/// A certified exit in the form of a coarse one ([`ArcModel::first_exit_coarse`]): certified
-/// blocked up to the exit itself.
-#[cfg_attr(feature = "dim2", allow(dead_code))]
-pub(super) fn as_coarse(exit: Exit) -> (Exit, Real) {
-    let t = match exit {
-        Exit::Clear { t, .. } => t,
-        _ => 0.0,
-    };
-    (exit, t)
-}
-
 /// Where an arc walk ended.
 #[derive(Clone, Copy, Debug)]
 // 2D needs only the angle; the 3D refinement differentiates the exit's obstacle.
@@ -94,23 +83,11 @@ pub(super) const GAUGE_TOLERANCE: Real = 1e-12;
 /// is never further than this from the true first exit.
 pub(super) const EXIT_CERTIFICATE: Real = 1e-8;
 
-/// 3D: the sampled arcs' exits are bracketed only this closely (radians). The samples choose
-/// the basins to refine and the refinement's first step, which need no more; a seed's exit is
-/// sharpened to `EXIT_CERTIFICATE` before it is refined. Saves the last certification steps
-/// and the Newton polish of every sampled walk. (On 8,000 cases of the brute-force test,
-/// 1e-3 and 1e-4 miss the same 12 as certified samples do; 1e-2 misses 14.)
-#[cfg(feature = "dim3")]
-pub(super) const COARSE_CERTIFICATE: Real = 1e-3;
-
 /// A clear end this close to the surface counts as converged for the grazing check.
 pub(super) const GRAZING_GAUGE: Real = 1e-9;
 
 /// The 3D direction refinement stops when its step in psi is below this (radians).
 pub(super) const JOINT_REFINE_TOLERANCE: Real = 1e-10;
-
-/// 3D: sampled arcs are walked up to this multiple of the steepest arc's exit.
-#[cfg(feature = "dim3")]
-pub(super) const SAMPLE_SLACK: Real = 1.6;
 
 /// 3D: Newton steps allowed to the wedge-corner solve, and the step (radians) at which it has
 /// converged.

@@ -1,6 +1,8 @@
 //! A joint limit on top of a clearance rule.
 
 use super::arc::{Arc, Exit};
+#[cfg(feature = "dim3")]
+use super::cap_certificate::{CapRule, OneCover, PatchShape, CLEAR_MARGIN};
 use super::model::ArcModel;
 use crate::math::{Point, Real, Vector};
 
@@ -103,5 +105,65 @@ impl<M: ArcModel> ArcModel for BendLimited<'_, M> {
 
     fn refine_accuracy(&self) -> (Real, Real) {
         self.inner.refine_accuracy()
+    }
+}
+
+/// 3D: the limit as the last constraint of the cap certificate, after the inner rule's: its
+/// value `u . axis - cos(max_bend)` is linear in the direction, so on a patch it exceeds the
+/// largest corner value by at most the bulge's length over `l`.
+#[cfg(feature = "dim3")]
+impl<M: ArcModel + CapRule> CapRule for BendLimited<'_, M> {
+    fn constraint_count(&self) -> usize {
+        self.inner.constraint_count() + 1
+    }
+
+    fn constraint_of(&self, obstacle: u32) -> u32 {
+        if obstacle == BEND_LIMIT {
+            self.inner.constraint_count() as u32
+        } else {
+            self.inner.constraint_of(obstacle)
+        }
+    }
+
+    fn may_block(&self, k: u32, point: &Point) -> bool {
+        (k as usize) == self.inner.constraint_count() || self.inner.may_block(k, point)
+    }
+
+    fn value(&self, k: u32, direction: &Vector, point: &Point) -> Real {
+        if (k as usize) == self.inner.constraint_count() {
+            direction.dot(&self.limit.axis) - self.limit.cos_max
+        } else {
+            self.inner.value(k, direction, point)
+        }
+    }
+
+    fn covers(&self, k: u32, shape: &PatchShape, worst: Real) -> Result<(), (Real, Real)> {
+        if (k as usize) == self.inner.constraint_count() {
+            let (radial, horizontal) =
+                (shape.radial / shape.length, shape.horizontal / shape.length);
+            if worst + radial + horizontal < -CLEAR_MARGIN {
+                Ok(())
+            } else {
+                Err((radial, horizontal))
+            }
+        } else {
+            self.inner.covers(k, shape, worst)
+        }
+    }
+
+    fn cap_tolerance(&self) -> Real {
+        self.inner.cap_tolerance()
+    }
+
+    fn one_cover(&self, k: u32) -> OneCover {
+        if (k as usize) == self.inner.constraint_count() {
+            OneCover::None
+        } else {
+            self.inner.one_cover(k)
+        }
+    }
+
+    fn hull_value(&self, k: u32, point: &Point) -> Real {
+        self.inner.hull_value(k, point)
     }
 }

@@ -3,10 +3,13 @@
 
 use super::arc::{Arc, Exit, GAUGE_TOLERANCE, JOINT_REFINE_TOLERANCE};
 use super::bend_limit::BendLimit;
+#[cfg(feature = "dim3")]
+use super::cap_certificate::{CapRule, OneCover, PatchShape, CLEAR_MARGIN};
+use super::joint_model::KnownGradient;
 use super::model::ArcModel;
 use super::outcome::{LinkStepOutcome, LinkStepStatus};
 use super::settings::LinkStepSettings;
-use super::{LinkStepSolver, Search};
+use super::{LinkStepSolver, Search, SearchScratch};
 use crate::math::parry::bounding_volume::BoundingVolume;
 use crate::math::{Aabb, Point, Real, Vector};
 use crate::obstacle::Obstacle;
@@ -44,13 +47,21 @@ pub(super) struct BodyModel<'a> {
     pub(super) obstacles: &'a [Obstacle],
     pub(super) candidates: &'a [u32],
     pub(super) anchor: Point,
+    #[cfg_attr(feature = "dim2", allow(dead_code))]
+    pub(super) length: Real,
     pub(super) radius: Real,
     pub(super) settings: &'a LinkStepSettings,
     /// The normals of the last few distances found (obstacle, end point, normal), the oldest
     /// replaced: a probe starts its warm distance iteration from the normal found for the
     /// nearest end point on the same obstacle (a walk's last probe, or the arcs' common start).
     pub(super) normals: Cell<[Option<(u32, Point, Vector)>; NORMALS_KEPT]>,
+    /// The last exit found and its obstacle's gradient there.
+    pub(super) last_exit: Cell<Option<KnownGradient>>,
 }
+
+/// 3D: probes a nearby exit may spend getting back to a blocked point.
+#[cfg(feature = "dim3")]
+const NEARBY_BODY_STEPS: usize = 12;
 
 /// How many recent normals a whole-body step keeps to start its distances from.
 pub(super) const NORMALS_KEPT: usize = 4;
@@ -75,6 +86,139 @@ pub(super) const BODY_NOISY_WIDTH: Real = 1e-7;
 pub(super) const BODY_FIRST_STEP: Real = 0.02;
 
 impl BodyModel<'_> {
+    /// Keeps the last exit found and its obstacle's gradient there: the direction search asks
+    /// for that gradient next, and a nearby exit starts from that obstacle.
+    fn remember(&self, arc: &Arc, t: Real, obstacle: u32, gradient: Vector) {
+        self.last_exit.set(Some(KnownGradient {
+            start: arc.start,
+            turn: arc.turn,
+            t,
+            obstacle,
+            gradient,
+        }));
+    }
+
+    /// 3D: an exit of `arc` near `hint` (the exit of a nearby arc): Newton's method on the gap
+    /// (distance less radius) of the obstacle left last at that exit, from the hint, taking
+    /// iterates on either side while the segment stays apart from the obstacle (the gap is then
+    /// a distance, smooth along the arc), until a clear iterate's step is below the tolerance;
+    /// kept when no other candidate blocks there. Not certified (the cap certificate answers
+    /// for the rest); None where it does not settle (the certified walk then answers).
+    #[cfg(feature = "dim3")]
+    fn nearby_exit(
+        &self,
+        arc: &Arc,
+        t_max: Real,
+        hint: Real,
+        iterations: &mut u32,
+    ) -> Option<Exit> {
+        let active = self.last_exit.get()?.obstacle;
+        if active as usize >= self.obstacles.len() {
+            return None;
+        }
+        let tolerance = self.settings.angle_tolerance.max(BODY_ANGLE_TOLERANCE);
+        let noise = self.gap_noise();
+        let mut t = hint.min(t_max);
+        let mut last_clear = None;
+        for _ in 0..NEARBY_BODY_STEPS {
+            *iterations += 1;
+            let (gap, gradient) = match self.probe(active, &arc.point(t), Real::INFINITY) {
+                BodyProbe::Clear { gap, gradient } => (gap, gradient),
+                BodyProbe::Blocked {
+                    gap,
+                    gradient: Some(gradient),
+                } => (gap, gradient),
+                BodyProbe::Blocked {
+                    gap,
+                    gradient: None,
+                } => {
+                    // The segment meets the obstacle: no smooth gap here. The exit lies after
+                    // this blocked point (before the last clear iterate, if there was one).
+                    let mut budget = self.settings.max_iterations;
+                    let (exit, gradient) = self
+                        .exit_of(
+                            active,
+                            arc,
+                            t,
+                            gap,
+                            None,
+                            t_max,
+                            &mut budget,
+                            iterations,
+                            last_clear,
+                        )
+                        .ok()??;
+                    if self.most_blocking_but(&arc.point(exit), active).is_some() {
+                        return None;
+                    }
+                    self.remember(arc, exit, active, gradient);
+                    return Some(Exit::Clear {
+                        t: exit,
+                        obstacle: active,
+                    });
+                }
+                BodyProbe::Far => return None,
+            };
+            let slope = gradient.dot(&arc.velocity(t));
+            if slope.is_nan() || slope <= 0.0 {
+                return None;
+            }
+            let step = -gap / slope;
+            // Settled: clear, with the end point out of the obstacle too (Newton from the
+            // blocked side can land within the gauge's tolerance of the surface, inside).
+            let settled = gap >= 0.0 && (step.abs() <= tolerance || gap <= noise);
+            if settled && !self.strictly_apart(active, &arc.point(t)) {
+                t += tolerance;
+                continue;
+            }
+            if settled {
+                if self.most_blocking_but(&arc.point(t), active).is_some() {
+                    return None;
+                }
+                self.remember(arc, t, active, gradient);
+                return Some(Exit::Clear {
+                    t,
+                    obstacle: active,
+                });
+            }
+            if gap >= 0.0 {
+                last_clear = Some((t, gap, gradient));
+            }
+            // From the blocked side, a little past Newton's landing point, to end clear.
+            t += if gap < 0.0 { step + tolerance } else { step };
+            if !(0.0..=t_max).contains(&t) {
+                return None;
+            }
+        }
+        None
+    }
+
+    /// Whether the segment to `end` keeps out of obstacle `index` by the letter of the rule
+    /// where GJK's distance cannot tell (a touch): with no radius, its gauge never below 1
+    /// along the segment (exact: the gauge is convex along it); with one, the end point out.
+    #[cfg(feature = "dim3")]
+    fn strictly_apart(&self, index: u32, end: &Point) -> bool {
+        let obstacle = &self.obstacles[index as usize];
+        if self.radius == 0.0 && obstacle.is_convex() {
+            smallest_gauge_on_segment(obstacle, &self.anchor, end).0 >= 1.0
+        } else {
+            obstacle.gauge(end) >= 1.0
+        }
+    }
+
+    /// GJK's noise in a gap (module constants): a gap within this of zero is not told apart
+    /// from a touch.
+    #[cfg(feature = "dim3")]
+    pub(super) fn gap_noise(&self) -> Real {
+        BODY_GAP_NOISE * self.radius + BODY_GAP_FLOOR * self.length()
+    }
+
+    /// The link length.
+    #[cfg(feature = "dim3")]
+    pub(super) fn length(&self) -> Real {
+        self.length
+    }
+
     /// Obstacle `index` against the segment to `end`; distances beyond `radius + within` are
     /// reported [`BodyProbe::Far`].
     pub(super) fn probe(&self, index: u32, end: &Point, within: Real) -> BodyProbe {
@@ -232,8 +376,21 @@ impl BodyModel<'_> {
 
     /// The candidate that blocks the segment to `end` furthest (most negative gap), if any.
     pub(super) fn most_blocking(&self, end: &Point) -> Option<(u32, Real, Option<Vector>)> {
+        self.most_blocking_but(end, u32::MAX)
+    }
+
+    /// [`most_blocking`](Self::most_blocking) with candidate `known_clear` taken as clear
+    /// without a probe.
+    pub(super) fn most_blocking_but(
+        &self,
+        end: &Point,
+        known_clear: u32,
+    ) -> Option<(u32, Real, Option<Vector>)> {
         let mut worst: Option<(u32, Real, Option<Vector>)> = None;
         for &index in self.candidates {
+            if index == known_clear {
+                continue;
+            }
             if let BodyProbe::Blocked { gap, gradient } = self.probe(index, end, 0.0) {
                 if worst.is_none_or(|w| gap < w.1) {
                     worst = Some((index, gap, gradient));
@@ -257,42 +414,48 @@ impl BodyModel<'_> {
         t_max: Real,
         budget: &mut u32,
         iterations: &mut u32,
-    ) -> Result<Option<Real>, ()> {
+        known_clear: Option<(Real, Real, Vector)>,
+    ) -> Result<Option<(Real, Vector)>, ()> {
         let length = arc.length;
         let tolerance = self.settings.angle_tolerance;
         let t_end = t_max + tolerance;
         let (mut low, mut low_gap, mut low_gradient) = (t, gap, gradient);
+        let known_clear = known_clear.filter(|&(clear, _, _)| clear > t && clear <= t_end);
         // 1. A point clear of the obstacle: every blocked probe moves the low end up. Where
         //    neither the certified reach nor Newton says how far (a segment through the obstacle
         //    with both ends outside), the steps grow geometrically.
         let mut growing = BODY_FIRST_STEP;
-        let (mut high, mut high_gap, mut high_gradient) = loop {
-            if *budget == 0 {
-                return Err(());
-            }
-            *budget -= 1;
-            *iterations += 1;
-            let certified = -low_gap / length;
-            let newton = low_gradient
-                .map(|g| g.dot(&arc.velocity(low)))
-                .filter(|slope| *slope > 0.0)
-                .map_or(0.0, |slope| -low_gap / slope * 1.01 + tolerance);
-            let step = certified.max(newton).max(growing);
-            growing = 2.0 * step;
-            if low >= t_end {
-                return Ok(None);
-            }
-            let probe = (low + step).min(t_end);
-            match self.probe(index, &arc.point(probe), Real::INFINITY) {
-                BodyProbe::Blocked { gap, gradient } => {
-                    (low, low_gap, low_gradient) = (probe, gap, gradient);
-                    if probe >= t_end {
-                        return Ok(None);
-                    }
+        let (mut high, mut high_gap, mut high_gradient) = if let Some(clear) = known_clear {
+            clear
+        } else {
+            loop {
+                if *budget == 0 {
+                    return Err(());
                 }
-                BodyProbe::Clear { gap, gradient } => break (probe, gap, gradient),
-                // Only a GJK that ran out of iterations reports an unlimited query far.
-                BodyProbe::Far => break (probe, Real::INFINITY, Vector::zeros()),
+                *budget -= 1;
+                *iterations += 1;
+                let certified = -low_gap / length;
+                let newton = low_gradient
+                    .map(|g| g.dot(&arc.velocity(low)))
+                    .filter(|slope| *slope > 0.0)
+                    .map_or(0.0, |slope| -low_gap / slope * 1.01 + tolerance);
+                let step = certified.max(newton).max(growing);
+                growing = 2.0 * step;
+                if low >= t_end {
+                    return Ok(None);
+                }
+                let probe = (low + step).min(t_end);
+                match self.probe(index, &arc.point(probe), Real::INFINITY) {
+                    BodyProbe::Blocked { gap, gradient } => {
+                        (low, low_gap, low_gradient) = (probe, gap, gradient);
+                        if probe >= t_end {
+                            return Ok(None);
+                        }
+                    }
+                    BodyProbe::Clear { gap, gradient } => break (probe, gap, gradient),
+                    // Only a GJK that ran out of iterations reports an unlimited query far.
+                    BodyProbe::Far => break (probe, Real::INFINITY, Vector::zeros()),
+                }
             }
         };
         // 2. Close in on the exit from the clear side. GJK cannot tell a gap much below its
@@ -314,7 +477,7 @@ impl BodyModel<'_> {
             };
             let noisy = high_gap <= gap_noise && width <= BODY_NOISY_WIDTH;
             if width <= tolerance || newton <= tolerance || noisy {
-                return Ok(Some(high));
+                return Ok(Some((high, high_gradient)));
             }
             if *budget == 0 {
                 return Err(());
@@ -361,18 +524,43 @@ impl ArcModel for BodyModel<'_> {
             };
             *iterations += 1;
             last = index;
-            match self.exit_of(index, arc, t, gap, gradient, t_max, &mut budget, iterations) {
+            match self.exit_of(
+                index,
+                arc,
+                t,
+                gap,
+                gradient,
+                t_max,
+                &mut budget,
+                iterations,
+                None,
+            ) {
                 Err(()) => return Exit::Unconverged,
                 Ok(None) => return Exit::Blocked,
-                Ok(Some(exit)) => t = exit,
+                Ok(Some((exit, gradient))) => {
+                    t = exit;
+                    self.remember(arc, exit, index, gradient);
+                }
             }
         }
         Exit::Unconverged
     }
 
+    #[cfg(feature = "dim3")]
+    fn first_exit_near(&self, arc: &Arc, t_max: Real, hint: Real, iterations: &mut u32) -> Exit {
+        self.nearby_exit(arc, t_max, hint, iterations)
+            .unwrap_or_else(|| self.first_exit(arc, t_max, iterations))
+    }
+
     fn exit_gradient(&self, obstacle: u32, arc: &Arc, t: Real) -> Vector {
         if obstacle as usize >= self.obstacles.len() {
             return Vector::zeros();
+        }
+        if let Some(known) = self.last_exit.get() {
+            let same_arc = known.start == arc.start && known.turn == arc.turn;
+            if same_arc && known.t == t && known.obstacle == obstacle {
+                return known.gradient;
+            }
         }
         match self.probe(obstacle, &arc.point(t), Real::INFINITY) {
             BodyProbe::Clear { gradient, .. } => gradient,
@@ -402,15 +590,91 @@ impl ArcModel for BodyModel<'_> {
     }
 }
 
+/// 3D: the whole-body rule for the cap certificate: constraint `k` is candidate `k`, its value
+/// the segment's certified gap plus GJK's noise, over the link length (below zero only where
+/// the segment certainly comes nearer than the radius). For a convex obstacle the blocked
+/// directions form a geodesically convex set (the type's docs), so a patch is blocked when
+/// its corners and the apex of its bulging edge are; a mesh's gap is 1-Lipschitz in the end
+/// point, so the nearest corner's gap bounds it.
+#[cfg(feature = "dim3")]
+impl CapRule for BodyModel<'_> {
+    fn constraint_count(&self) -> usize {
+        self.candidates.len()
+    }
+
+    fn constraint_of(&self, obstacle: u32) -> u32 {
+        self.candidates
+            .iter()
+            .position(|&index| index == obstacle)
+            .unwrap_or(0) as u32
+    }
+
+    fn may_block(&self, _k: u32, _point: &Point) -> bool {
+        // The probe's own box test is the cheap one.
+        true
+    }
+
+    fn value(&self, k: u32, _direction: &Vector, point: &Point) -> Real {
+        let noise = self.gap_noise();
+        match self.probe(self.candidates[k as usize], point, noise) {
+            BodyProbe::Blocked { gap, .. } | BodyProbe::Clear { gap, .. } => {
+                (gap + noise) / self.length()
+            }
+            BodyProbe::Far => Real::INFINITY,
+        }
+    }
+
+    fn covers(&self, k: u32, shape: &PatchShape, worst: Real) -> Result<(), (Real, Real)> {
+        let index = self.candidates[k as usize];
+        let split = (shape.radial, shape.horizontal);
+        if !self.obstacles[index as usize].is_convex() {
+            return if worst + shape.to_corner / shape.length < -CLEAR_MARGIN {
+                Ok(())
+            } else {
+                Err(split)
+            };
+        }
+        let Some(apex) = shape.apex() else {
+            return Ok(());
+        };
+        let point = self.anchor + apex * shape.length;
+        if self.value(k, &apex, &point) < -CLEAR_MARGIN {
+            Ok(())
+        } else {
+            Err(split)
+        }
+    }
+
+    fn one_cover(&self, k: u32) -> OneCover {
+        let index = self.candidates[k as usize];
+        if self.obstacles[index as usize].is_convex() {
+            OneCover::Cone
+        } else {
+            OneCover::None
+        }
+    }
+
+    fn hull_value(&self, _k: u32, _point: &Point) -> Real {
+        Real::INFINITY
+    }
+
+    fn cap_tolerance(&self) -> Real {
+        // The gap's slope in the direction is about the link length: an angle well above the
+        // noise over it.
+        16.0 * self.gap_noise() / self.length() + 1e-10
+    }
+}
+
 impl LinkStepSolver {
     /// Whole-body mode: the segment from the anchor, not only its end point, keeps clear.
     pub(super) fn solve_body(
-        &mut self,
+        &self,
         scene: &Scene,
         anchor: &Point,
         length: Real,
         start: &Vector,
         limit: Option<BendLimit>,
+        scratch: &mut SearchScratch,
     ) -> LinkStepOutcome {
         let radius = self.settings.body_radius;
         let free_point = anchor + start * length;
@@ -419,16 +683,26 @@ impl LinkStepSolver {
             obstacles: scene.obstacles(),
             candidates: &self.candidates,
             anchor: *anchor,
+            length,
             radius,
             settings: &self.settings,
             normals: Cell::new([None; NORMALS_KEPT]),
+            last_exit: Cell::new(None),
         };
         let within_limit = limit.is_none_or(|l| l.allows(start));
         if within_limit && model.most_blocking(&free_point).is_none() {
             return self.body_outcome(&model, free_point, LinkStepStatus::Free, 0);
         }
         let mut iterations = 0;
-        let mut found = self.search_limited(&model, limit, anchor, length, start, &mut iterations);
+        let mut found = self.search_limited(
+            &model,
+            limit,
+            anchor,
+            length,
+            start,
+            &mut iterations,
+            scratch,
+        );
         if matches!(found, Search::Infeasible) && radius > 0.0 {
             // An anchor at the radius to within GJK's noise (pressed against an obstacle by the
             // link behind): the certified distance of a segment nearest at the anchor can dip
@@ -448,10 +722,18 @@ impl LinkStepSolver {
                 let lowered = BodyModel {
                     radius: (radius - 2.0 * noise).max(0.0),
                     normals: Cell::new(model.normals.get()),
+                    last_exit: Cell::new(None),
                     ..model
                 };
-                found =
-                    self.search_limited(&lowered, limit, anchor, length, start, &mut iterations);
+                found = self.search_limited(
+                    &lowered,
+                    limit,
+                    anchor,
+                    length,
+                    start,
+                    &mut iterations,
+                    scratch,
+                );
             }
         }
         let (position, status) = match found {

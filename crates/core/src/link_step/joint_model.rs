@@ -2,8 +2,10 @@
 
 use super::arc::{Arc, Exit, JOINT_REFINE_TOLERANCE};
 #[cfg(feature = "dim3")]
-use super::arc::{COARSE_CERTIFICATE, EXIT_CERTIFICATE};
+use super::cap_certificate::{joint_cover, CapRule, OneCover, PatchShape};
 use super::model::ArcModel;
+#[cfg(feature = "dim3")]
+use super::walk::most_violated;
 use super::walk::Violation;
 use super::LinkStepSolver;
 use crate::math::{Point, Real, Vector};
@@ -34,6 +36,66 @@ pub(super) struct KnownGradient {
 }
 
 impl JointModel<'_> {
+    /// 3D: an exit of `arc` near `hint` (the exit of a nearby arc) by Newton's method on the
+    /// obstacle left last at that exit, then on any other candidate that blocks where it lands.
+    /// Not certified: it may pass over a clear gap (the cap certificate answers for that). None
+    /// where Newton does not settle on an exit (the certified walk then answers).
+    #[cfg(feature = "dim3")]
+    fn nearby_exit(
+        &self,
+        arc: &Arc,
+        t_max: Real,
+        hint: Real,
+        iterations: &mut u32,
+    ) -> Option<Exit> {
+        let mut active = self.last_exit.get()?.obstacle;
+        let candidates = &self.solver.candidates;
+        let mut t = hint;
+        let mut switches = 0;
+        for _ in 0..NEARBY_STEPS {
+            let obstacle = self.obstacles.get(active as usize)?;
+            *iterations += 1;
+            let (gauge, gradient) = obstacle.gauge_and_gradient(&arc.point(t));
+            let slope = gradient.dot(&arc.velocity(t));
+            // Leaving the obstacle forwards (an exit, not an entry), and a finite step.
+            if slope.is_nan() || slope <= 0.0 {
+                return None;
+            }
+            let step = (1.0 - gauge) / slope;
+            t += step;
+            if !(t >= 0.0 && t <= t_max + self.solver.settings.angle_tolerance) {
+                return None;
+            }
+            if step.abs() > NEARBY_TOLERANCE {
+                continue;
+            }
+            // Newton has settled on this obstacle's surface (the next step would be far below
+            // rounding): clear there, unless another candidate blocks.
+            let point = arc.point(t);
+            match most_violated(self.obstacles, candidates, &point, arc.length, u32::MAX) {
+                None => {
+                    self.last_exit.set(Some(KnownGradient {
+                        start: arc.start,
+                        turn: arc.turn,
+                        t,
+                        obstacle: active,
+                        gradient,
+                    }));
+                    return Some(Exit::Clear {
+                        t,
+                        obstacle: active,
+                    });
+                }
+                Some((other, ..)) if other != active && switches < candidates.len() => {
+                    active = other;
+                    switches += 1;
+                }
+                Some(_) => return None,
+            }
+        }
+        None
+    }
+
     pub(super) fn remember(&self, arc: &Arc, (exit, gradient): (Exit, Option<Vector>)) -> Exit {
         if let (Exit::Clear { t, obstacle }, Some(gradient)) = (exit, gradient) {
             self.last_exit.set(Some(KnownGradient {
@@ -57,6 +119,7 @@ impl ArcModel for JointModel<'_> {
         self.remember(arc, found)
     }
 
+    #[cfg(feature = "dim2")]
     fn first_exit_near(&self, arc: &Arc, t_max: Real, hint: Real, iterations: &mut u32) -> Exit {
         let start = (arc.start == self.start).then_some(self.at_start);
         let found =
@@ -66,67 +129,22 @@ impl ArcModel for JointModel<'_> {
     }
 
     #[cfg(feature = "dim3")]
-    fn first_exit_coarse(&self, arc: &Arc, t_max: Real, iterations: &mut u32) -> (Exit, Real) {
-        let start = (arc.start == self.start).then_some(self.at_start);
-        let (exit, gradient, blocked_before) = self.solver.walk(
-            self.obstacles,
-            arc,
-            t_max,
-            start,
-            None,
-            0.0,
-            COARSE_CERTIFICATE,
-            iterations,
-        );
-        (self.remember(arc, (exit, gradient)), blocked_before)
-    }
-
-    #[cfg(feature = "dim3")]
-    fn sharpen_exit(
-        &self,
-        arc: &Arc,
-        t_max: Real,
-        exit: Exit,
-        blocked_before: Real,
-        iterations: &mut u32,
-    ) -> Exit {
-        let Exit::Clear {
-            t,
-            obstacle: coarse_obstacle,
-        } = exit
-        else {
-            return exit;
-        };
-        if blocked_before >= t {
-            return exit;
+    fn first_exit_near(&self, arc: &Arc, t_max: Real, hint: Real, iterations: &mut u32) -> Exit {
+        match self.nearby_exit(arc, t_max, hint, iterations) {
+            Some(exit) => exit,
+            None => {
+                let start = (arc.start == self.start).then_some(self.at_start);
+                let found = self.solver.first_exit(
+                    self.obstacles,
+                    arc,
+                    t_max,
+                    start,
+                    Some(hint),
+                    iterations,
+                );
+                self.remember(arc, found)
+            }
         }
-        // The walk resumes where the certificate ends and jumps straight to the clear end: the
-        // stretch left in between is bracketed and refined as any exit is.
-        let start = (arc.start == self.start && blocked_before == 0.0).then_some(self.at_start);
-        let (exit, gradient, _) = self.solver.walk(
-            self.obstacles,
-            arc,
-            t_max,
-            start,
-            Some(t),
-            blocked_before,
-            EXIT_CERTIFICATE,
-            iterations,
-        );
-        // Clear already where the certificate ends: that is the exit. The obstacle left is
-        // taken to be the coarse walk's last (the one bracketed there, unless the walk passed
-        // an earlier bracket on; then only the refinement's first slope is off).
-        let exit = match exit {
-            Exit::Clear {
-                t,
-                obstacle: u32::MAX,
-            } => Exit::Clear {
-                t,
-                obstacle: coarse_obstacle,
-            },
-            other => other,
-        };
-        self.remember(arc, (exit, gradient))
     }
 
     fn exit_gradient(&self, obstacle: u32, arc: &Arc, t: Real) -> Vector {
@@ -160,5 +178,72 @@ impl ArcModel for JointModel<'_> {
             self.solver.settings.angle_tolerance * 10.0,
             JOINT_REFINE_TOLERANCE,
         )
+    }
+}
+
+/// 3D: Newton steps allowed to [`JointModel::nearby_exit`], and the step (radians) below which
+/// it has settled (the next would be below rounding: Newton converges quadratically there).
+#[cfg(feature = "dim3")]
+const NEARBY_STEPS: usize = 24;
+#[cfg(feature = "dim3")]
+const NEARBY_TOLERANCE: Real = 1e-11;
+
+/// 3D: no clear direction lies more than this (radians) nearer the free direction than the
+/// answer (the paper's rule). Well above the gauge's rounding, so that the rim of the cap
+/// certified is inside the active obstacle by more than `CLEAR_MARGIN`.
+#[cfg(feature = "dim3")]
+const JOINT_CAP_TOLERANCE: Real = 1e-9;
+
+/// 3D: the paper's rule for the cap certificate: constraint `k` is candidate `k`, its value
+/// `g - 1`.
+#[cfg(feature = "dim3")]
+impl CapRule for JointModel<'_> {
+    fn constraint_count(&self) -> usize {
+        self.solver.candidates.len()
+    }
+
+    fn constraint_of(&self, obstacle: u32) -> u32 {
+        self.solver
+            .candidates
+            .iter()
+            .position(|&index| index == obstacle)
+            .unwrap_or(0) as u32
+    }
+
+    #[inline]
+    fn may_block(&self, k: u32, point: &Point) -> bool {
+        let index = self.solver.candidates[k as usize];
+        self.obstacles[index as usize]
+            .aabb()
+            .contains_local_point(point)
+    }
+
+    #[inline]
+    fn value(&self, k: u32, _direction: &Vector, point: &Point) -> Real {
+        let index = self.solver.candidates[k as usize];
+        self.obstacles[index as usize].gauge(point) - 1.0
+    }
+
+    fn covers(&self, k: u32, shape: &PatchShape, worst: Real) -> Result<(), (Real, Real)> {
+        let index = self.solver.candidates[k as usize];
+        joint_cover(&self.obstacles[index as usize], shape, worst)
+    }
+
+    fn cap_tolerance(&self) -> Real {
+        JOINT_CAP_TOLERANCE
+    }
+
+    fn one_cover(&self, k: u32) -> OneCover {
+        let index = self.solver.candidates[k as usize];
+        if self.obstacles[index as usize].is_convex() {
+            OneCover::ConeAndHull
+        } else {
+            OneCover::None
+        }
+    }
+
+    fn hull_value(&self, k: u32, point: &Point) -> Real {
+        let index = self.solver.candidates[k as usize];
+        self.obstacles[index as usize].gauge(point) - 1.0
     }
 }

@@ -35,6 +35,8 @@
 mod arc;
 mod bend_limit;
 mod body_model;
+#[cfg(feature = "dim3")]
+mod cap_certificate;
 mod joint_model;
 mod model;
 mod outcome;
@@ -58,6 +60,8 @@ use crate::obstacle::Obstacle;
 use crate::scene::{NearCache, Scene};
 use arc::GAUGE_TOLERANCE;
 use bend_limit::BendLimited;
+#[cfg(feature = "dim3")]
+use cap_certificate::CapRule;
 use joint_model::JointModel;
 use model::ArcModel;
 use socp::solve_link_step_socp;
@@ -84,7 +88,30 @@ use walk::most_violated;
 pub struct LinkStepSolver {
     settings: LinkStepSettings,
     candidates: Vec<u32>,
+    scratch: SearchScratch,
 }
+
+/// The direction search's reusable storage: 3D keeps the cap certificate's tables.
+#[cfg(feature = "dim3")]
+type SearchScratch = cap_certificate::CapScratch;
+#[cfg(feature = "dim2")]
+type SearchScratch = NoScratch;
+
+/// 2D: the direction search keeps nothing between steps.
+#[cfg(feature = "dim2")]
+#[derive(Clone, Copy, Debug, Default)]
+struct NoScratch;
+
+/// What the direction search needs of a rule: its arcs' exits and, in 3D, the cap
+/// certificate's constraint values.
+#[cfg(feature = "dim2")]
+trait SearchModel: ArcModel {}
+#[cfg(feature = "dim2")]
+impl<T: ArcModel> SearchModel for T {}
+#[cfg(feature = "dim3")]
+trait SearchModel: ArcModel + CapRule {}
+#[cfg(feature = "dim3")]
+impl<T: ArcModel + CapRule> SearchModel for T {}
 
 /// The input checks of [`LinkStepSolver::solve`]: finite points, a positive finite length and a
 /// finite, non-zero fallback direction; the error names the argument.
@@ -150,6 +177,10 @@ impl LinkStepSolver {
         Ok(Self {
             settings,
             candidates: Vec::with_capacity(16),
+            #[cfg(feature = "dim3")]
+            scratch: SearchScratch::reserved(),
+            #[cfg(feature = "dim2")]
+            scratch: SearchScratch::default(),
         })
     }
 
@@ -398,12 +429,29 @@ impl LinkStepSolver {
         start: Vector,
         limit: Option<&BendLimit>,
     ) -> LinkStepOutcome {
-        if self.settings.clearance == Clearance::Body {
-            return self.solve_body(scene, anchor, length, &start, limit.copied());
-        }
+        // Taken out for the search (the rule's model borrows the solver), put back after.
+        let mut scratch = std::mem::take(&mut self.scratch);
+        let outcome = if self.settings.clearance == Clearance::Body {
+            self.solve_body(scene, anchor, length, &start, limit.copied(), &mut scratch)
+        } else {
+            self.solve_joints(scene, anchor, length, start, limit.copied(), &mut scratch)
+        };
+        self.scratch = scratch;
+        outcome
+    }
+
+    /// The paper's rule: only the end point keeps clear.
+    fn solve_joints(
+        &self,
+        scene: &Scene,
+        anchor: &Point,
+        length: Real,
+        start: Vector,
+        limit: Option<BendLimit>,
+        scratch: &mut SearchScratch,
+    ) -> LinkStepOutcome {
         let free_point = anchor + start * length;
         let obstacles = scene.obstacles();
-        let limit = limit.copied();
         let mut iterations = 0;
         let model = JointModel {
             solver: self,
@@ -412,7 +460,15 @@ impl LinkStepSolver {
             at_start: most_violated(obstacles, &self.candidates, &free_point, length, u32::MAX),
             last_exit: Cell::new(None),
         };
-        let found = self.search_limited(&model, limit, anchor, length, &start, &mut iterations);
+        let found = self.search_limited(
+            &model,
+            limit,
+            anchor,
+            length,
+            &start,
+            &mut iterations,
+            scratch,
+        );
         match found {
             Search::Found(direction) => {
                 let position = anchor + direction * length;
@@ -454,14 +510,16 @@ impl LinkStepSolver {
     }
 
     /// The direction search over `model`, with the joint limit on top when there is one.
+    #[allow(clippy::too_many_arguments)]
     fn search_limited(
         &self,
-        model: &impl ArcModel,
+        model: &impl SearchModel,
         limit: Option<BendLimit>,
         anchor: &Point,
         length: Real,
         start: &Vector,
         iterations: &mut u32,
+        scratch: &mut SearchScratch,
     ) -> Search {
         match limit {
             Some(limit) => {
@@ -470,9 +528,9 @@ impl LinkStepSolver {
                     limit,
                     free_direction: *start,
                 };
-                self.search(&limited, anchor, length, start, iterations)
+                self.search(&limited, anchor, length, start, iterations, scratch)
             }
-            None => self.search(model, anchor, length, start, iterations),
+            None => self.search(model, anchor, length, start, iterations, scratch),
         }
     }
 

@@ -1,6 +1,6 @@
 //! The interface between the direction search and a clearance rule.
 
-use super::arc::{as_coarse, Arc, Exit};
+use super::arc::{Arc, Exit};
 use crate::math::{Point, Real, Vector};
 
 /// What the direction search needs to know of the constraints: where an arc from the free
@@ -15,27 +15,6 @@ pub(super) trait ArcModel {
     #[cfg_attr(feature = "dim2", allow(dead_code))]
     fn first_exit_near(&self, arc: &Arc, t_max: Real, _hint: Real, iterations: &mut u32) -> Exit {
         self.first_exit(arc, t_max, iterations)
-    }
-    /// 3D: [`first_exit`](Self::first_exit) for a sampled arc, where a coarse exit will do:
-    /// the exit and the angle before which the arc is certified blocked; the first exit lies
-    /// between them. The default is the certified first exit itself (both angles equal).
-    #[cfg_attr(feature = "dim2", allow(dead_code))]
-    fn first_exit_coarse(&self, arc: &Arc, t_max: Real, iterations: &mut u32) -> (Exit, Real) {
-        as_coarse(self.first_exit(arc, t_max, iterations))
-    }
-    /// 3D: the certified first exit of `arc`, from a coarse one of
-    /// [`first_exit_coarse`](Self::first_exit_coarse) (`exit`, clear, and `blocked_before`),
-    /// for about the price of the certification left undone.
-    #[cfg_attr(feature = "dim2", allow(dead_code))]
-    fn sharpen_exit(
-        &self,
-        _arc: &Arc,
-        _t_max: Real,
-        exit: Exit,
-        _blocked_before: Real,
-        _iterations: &mut u32,
-    ) -> Exit {
-        exit
     }
     /// The gradient of obstacle `obstacle`'s constraint at angle `t` of `arc`, with respect to
     /// the end point (only its direction matters).

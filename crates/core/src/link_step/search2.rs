@@ -2,7 +2,7 @@
 
 use super::arc::{Arc, Exit};
 use super::model::ArcModel;
-use super::{LinkStepSolver, Search};
+use super::{LinkStepSolver, Search, SearchScratch};
 use crate::math::{Point, Real, Vector};
 
 impl LinkStepSolver {
@@ -14,6 +14,7 @@ impl LinkStepSolver {
         length: Real,
         start: &Vector,
         iterations: &mut u32,
+        _scratch: &mut SearchScratch,
     ) -> Search {
         let mut perpendicular = Vector::new(-start.y, start.x);
         // First the way out of the most violated obstacle (its gauge rising): that exit is

@@ -1,179 +1,218 @@
-//! The 3D direction search: sampled arcs around the free direction, the lowest exits refined.
+//! The 3D direction search: a local descent from the steepest way out, then the certificate
+//! that no clear direction lies nearer (or a nearer clear direction to descend from again).
+//!
+//! 1. The certified walk along the arc from `d` that leaves the most violated obstacle
+//!    steepest finds a first exit.
+//! 2. [`refine_direction`](LinkStepSolver::refine_direction) moves the arc's azimuth `psi` to a
+//!    local minimum of the exit angle `E(psi)` (a safeguarded secant on `E'(psi) = 0`, the
+//!    Lagrange condition; a wedge's corner by Newton on both constraints), each probe an exit
+//!    near the last one.
+//! 3. [`certify_cap`] proves every direction within the answer's angle (less
+//!    [`CapRule::cap_tolerance`]) blocked, or hands back a clear direction inside: the walk
+//!    along its arc from `d` exits no later, and the descent starts again from there. Each
+//!    round lowers the answer's angle by more than the tolerance, so the rounds end.
 
-use super::arc::{as_coarse, Arc, Exit, CORNER_STEPS, CORNER_TOLERANCE, SAMPLE_SLACK};
+use super::arc::{Arc, Exit, CORNER_STEPS, CORNER_TOLERANCE};
+use super::cap_certificate::{certify_by_one, certify_cap, CapVerdict, PolarFrame};
 use super::model::ArcModel;
-use super::{LinkStepSolver, Search};
+use super::{LinkStepSolver, Search, SearchModel, SearchScratch};
 use crate::math::{Point, Real, Vector};
 
+/// Patches one certificate may judge before the step gives up (reported unconverged).
+const CAP_BUDGET: usize = 50_000;
+
+/// Certificate rounds a step may take (each lowers the answer's angle, or halves the bracket
+/// about it).
+const MAX_ROUNDS: usize = 200;
+
+/// A descent that lowers the answer's angle by less than this many cap tolerances starts the
+/// bisection.
+const STALL: Real = 64.0;
+
+/// The azimuth step of the descent's first probes (the spacing of 16 sampled arcs).
+const DESCENT_SPACING: Real = std::f64::consts::TAU / 16.0;
+
+/// A local minimum of the exit angle: the arc's azimuth, the exit angle along it and the
+/// obstacle left last there.
+#[derive(Clone, Copy, Debug)]
+struct Candidate {
+    psi: Real,
+    t: Real,
+    obstacle: u32,
+}
+
 impl LinkStepSolver {
-    /// 3D: sample arcs around `d`, keep the shortest exit, refine its direction.
+    /// 3D: the nearest clear direction to `start` (module docs).
     pub(super) fn search(
         &self,
-        model: &impl ArcModel,
+        model: &impl SearchModel,
         anchor: &Point,
         length: Real,
         start: &Vector,
         iterations: &mut u32,
+        scratch: &mut SearchScratch,
     ) -> Search {
-        use std::f64::consts::{PI, TAU};
-        const MAX_SAMPLES: usize = 256;
-        // An orthonormal basis (first, second) of the plane perpendicular to d.
-        let least = start.iamin();
-        let first = start.cross(&Vector::ith(least, 1.0)).normalize();
-        let second = start.cross(&first);
-        let turn_at = |psi: Real| {
-            let (sin, cos) = psi.sin_cos();
-            first * cos + second * sin
-        };
-        let arc_at = |psi: Real| Arc::new(*anchor, length, *start, turn_at(psi));
-        // Start the sampling at the steepest way out of the most violated obstacle.
+        use std::f64::consts::PI;
+        let frame = PolarFrame::new(*anchor, length, *start);
+        let arc_at = |psi: Real| Arc::new(*anchor, length, *start, frame.horizontal(psi));
+        // The steepest way out of the most violated obstacle.
         let free_point = anchor + start * length;
-        let offset = match model.escape_gradient(&free_point) {
-            Some(gradient) => {
-                let tangential = gradient - start * start.dot(&gradient);
-                if tangential.norm() > 1e-12 * gradient.norm() {
-                    tangential.dot(&second).atan2(tangential.dot(&first))
-                } else {
-                    0.0
-                }
-            }
-            None => 0.0,
-        };
-        // 1. The steepest way out, walked: in a body's usual contact (a shallow penetration of
-        //    one obstacle) its exit is close to the answer, and it bounds how far the other
-        //    sampled arcs need walking.
-        let mut directions = (self.settings.search_directions as usize).min(MAX_SAMPLES / 8);
-        let mut spacing = TAU / directions as Real;
-        let mut unconverged = false;
-        let mut exits = [Real::INFINITY; MAX_SAMPLES];
-        let mut obstacles_at = [u32::MAX; MAX_SAMPLES];
-        // The samples' exits are coarse (COARSE_CERTIFICATE): certified blocked before these.
-        let mut blocked_before = [0.0; MAX_SAMPLES];
-        match model.first_exit_coarse(&arc_at(offset), PI, iterations) {
-            (Exit::Clear { t, obstacle }, before) => {
-                exits[0] = t;
-                obstacles_at[0] = obstacle;
-                blocked_before[0] = before;
-            }
-            (Exit::Blocked, _) => {}
-            (Exit::Unconverged, _) => unconverged = true,
-        }
-        // 2. Global: the other sampled arcs, each walked only as far as could matter (a
-        //    basin whose sample exits a little later than the best may still refine lower).
-        for attempt in 0..2 {
-            let cutoff = if exits[0].is_finite() {
-                (SAMPLE_SLACK * exits[0] + 1e-3).min(PI)
-            } else {
-                PI
-            };
-            // Looking harder (nothing clear at first) is done with certified walks, the steepest
-            // arc's again too: an infeasible step must not rest on a coarse certificate.
-            let first_sample = if attempt == 0 { 1 } else { 0 };
-            for k in first_sample..directions {
-                let psi = offset + spacing * k as Real;
-                let walked = if attempt == 0 {
-                    model.first_exit_coarse(&arc_at(psi), cutoff, iterations)
-                } else {
-                    as_coarse(model.first_exit(&arc_at(psi), cutoff, iterations))
-                };
-                match walked {
-                    (Exit::Clear { t, obstacle }, before) => {
-                        exits[k] = t;
-                        obstacles_at[k] = obstacle;
-                        blocked_before[k] = before;
+        let escape = model
+            .escape_gradient(&free_point)
+            .map(|gradient| gradient - start * start.dot(&gradient))
+            .filter(|tangential| tangential.norm() > 0.0)
+            .map_or(0.0, |tangential| frame.azimuth(&tangential));
+        // The descent from the certified first exit of the arc at `psi`, walked up to `t_max`.
+        let descend = |psi: Real, t_max: Real, beat: Real, iterations: &mut u32| match model
+            .first_exit(&arc_at(psi), t_max, iterations)
+        {
+            Exit::Clear { t, obstacle } => {
+                let (refined_t, refined_psi) = self.refine_direction(
+                    model,
+                    &arc_at,
+                    &frame.second,
+                    &frame.first,
+                    (t, psi, obstacle),
+                    DESCENT_SPACING,
+                    0.0,
+                    beat,
+                    iterations,
+                );
+                let refined = (refined_t < t).then(|| {
+                    // The obstacle left last at the refined exit, for the certificate's hint.
+                    let obstacle = match model.first_exit_near(
+                        &arc_at(refined_psi),
+                        (refined_t + 1e-9).min(PI),
+                        refined_t,
+                        iterations,
+                    ) {
+                        Exit::Clear { obstacle, .. } => obstacle,
+                        _ => obstacle,
+                    };
+                    Candidate {
+                        psi: refined_psi,
+                        t: refined_t,
+                        obstacle,
                     }
-                    (Exit::Blocked, _) => {}
-                    (Exit::Unconverged, _) => unconverged = true,
-                }
+                });
+                Ok(Some(refined.unwrap_or(Candidate { psi, t, obstacle })))
             }
-            let found = exits[..directions].iter().any(|t| t.is_finite());
-            if found || unconverged || attempt == 1 {
+            Exit::Blocked => Ok(None),
+            Exit::Unconverged => Err(()),
+        };
+        let mut best = match descend(escape, PI, Real::INFINITY, iterations) {
+            Ok(found) => found,
+            Err(()) => return Search::Unconverged(None),
+        };
+        // Every direction nearer than this is certified blocked.
+        let mut blocked_within: Real = 0.0;
+        let tolerance = model.cap_tolerance();
+        let mut bisecting = false;
+        let mut settled = false;
+        for _ in 0..MAX_ROUNDS {
+            let (target, psi, hint) = match best {
+                Some(b) if bisecting => (
+                    0.5 * (blocked_within + b.t),
+                    b.psi,
+                    model.constraint_of(b.obstacle),
+                ),
+                Some(b) => (b.t - tolerance, b.psi, model.constraint_of(b.obstacle)),
+                None => (PI, escape, 0),
+            };
+            if best.is_some_and(|b| b.t - blocked_within <= tolerance) {
+                settled = true;
                 break;
             }
-            // Nothing clear: look harder before calling the step infeasible.
-            directions = (directions * 8).min(MAX_SAMPLES);
-            spacing = TAU / directions as Real;
-        }
-        // 3. Refine the three lowest sampled local minima, each from its sample with E''
-        //    estimated from its neighbours.
-        let mut seeds = [usize::MAX; 3];
-        for k in 0..directions {
-            let here = exits[k];
-            let before = exits[(k + directions - 1) % directions];
-            let after = exits[(k + 1) % directions];
-            if !(here.is_finite() && here <= before && here <= after) {
-                continue;
-            }
-            let mut slot = k;
-            for seed in seeds.iter_mut() {
-                if *seed == usize::MAX || exits[slot] < exits[*seed] {
-                    std::mem::swap(seed, &mut slot);
-                    if slot == usize::MAX {
-                        break;
-                    }
-                }
-            }
-        }
-        let mut best: Option<(Real, Real)> = None;
-        for &seed in seeds.iter().filter(|&&k| k != usize::MAX) {
-            let psi = offset + spacing * seed as Real;
-            // The refinement starts from a certified exit.
-            if blocked_before[seed] < exits[seed] {
-                let coarse = Exit::Clear {
-                    t: exits[seed],
-                    obstacle: obstacles_at[seed],
-                };
-                match model.sharpen_exit(&arc_at(psi), PI, coarse, blocked_before[seed], iterations)
-                {
-                    Exit::Clear { t, obstacle } => {
-                        exits[seed] = t;
-                        obstacles_at[seed] = obstacle;
-                    }
-                    Exit::Blocked => continue,
-                    Exit::Unconverged => {
-                        unconverged = true;
+            // Where one obstacle alone holds the cap its certificate is cheap.
+            let by_one =
+                best.is_some() && certify_by_one(model, &frame, target, psi, hint, scratch);
+            *iterations += scratch.evaluations as u32;
+            let verdict = if by_one {
+                CapVerdict::Blocked
+            } else {
+                let verdict = certify_cap(model, &frame, target, psi, hint, CAP_BUDGET, scratch);
+                *iterations += scratch.patches as u32;
+                verdict
+            };
+            let clear = match verdict {
+                CapVerdict::Blocked => {
+                    blocked_within = target;
+                    if bisecting {
                         continue;
                     }
+                    settled = true;
+                    break;
                 }
-            }
-            let (before, after) = (
-                (seed + directions - 1) % directions,
-                (seed + 1) % directions,
-            );
-            let curvature =
-                (exits[before] - 2.0 * exits[seed] + exits[after]) / (spacing * spacing);
-            let (t, psi) = self.refine_direction(
-                model,
-                &arc_at,
-                &second,
-                &first,
-                (exits[seed], psi, obstacles_at[seed]),
-                spacing,
-                if curvature.is_finite() {
-                    curvature
-                } else {
-                    0.0
-                },
-                // Seeds come lowest first: a later one is refined only if it may beat the best.
-                best.map_or(Real::INFINITY, |b| b.0),
-                iterations,
-            );
-            if best.is_none_or(|b| t < b.0) {
-                best = Some((t, psi));
-            }
-        }
-        let Some((best_t, best_psi)) = best else {
-            return if unconverged {
-                Search::Unconverged(None)
-            } else {
-                Search::Infeasible
+                CapVerdict::ClearAt(direction) => direction,
+                CapVerdict::Exhausted => {
+                    let direction = best.map(|b| arc_at(b.psi).direction(b.t));
+                    return Search::Unconverged(direction);
+                }
             };
-        };
-        let direction = arc_at(best_psi).direction(best_t);
-        if unconverged {
-            Search::Unconverged(Some(direction))
-        } else {
-            Search::Found(direction)
+            // Clear within the cap: the arc through it exits no later than its angle.
+            let psi = frame.azimuth(&clear);
+            let theta = frame.polar_angle(&clear);
+            if bisecting {
+                // The bracket's clear end moves in to the exit of the arc through it.
+                let t_max = (theta + 1e-9).min(PI);
+                match model.first_exit(&arc_at(psi), t_max, iterations) {
+                    Exit::Clear { t, obstacle } if t < target => {
+                        best = Some(Candidate { psi, t, obstacle })
+                    }
+                    // Clear only to the rule's noise: the bracket is as narrow as it can be.
+                    Exit::Clear { t, obstacle } => {
+                        if best.is_none_or(|b| t < b.t) {
+                            best = Some(Candidate { psi, t, obstacle });
+                        }
+                        settled = true;
+                        break;
+                    }
+                    // Clear only to the rule's noise (whole body: GJK's), and blocked for the
+                    // walk: the answer stands.
+                    Exit::Blocked => {
+                        settled = true;
+                        break;
+                    }
+                    Exit::Unconverged => {
+                        let direction = best.map(|b| arc_at(b.psi).direction(b.t));
+                        return Search::Unconverged(direction);
+                    }
+                }
+                continue;
+            }
+            let beat = best.map_or(Real::INFINITY, |b| b.t);
+            let found = match descend(psi, (theta + 1e-9).min(PI), beat, iterations) {
+                Ok(Some(found)) => found,
+                // Clear only to the rule's noise (whole body: GJK's), and blocked for the walk:
+                // the answer found so far stands.
+                Ok(None) if best.is_some() => {
+                    settled = true;
+                    break;
+                }
+                Ok(None) => {
+                    return Search::Unconverged(None);
+                }
+                Err(()) => {
+                    let direction = best.map(|b| arc_at(b.psi).direction(b.t));
+                    return Search::Unconverged(direction);
+                }
+            };
+            if let Some(b) = best {
+                if found.t >= b.t {
+                    // Within the tolerance of the answer (a near tie): it stands.
+                    settled = true;
+                    break;
+                }
+                // A descent that barely improves (polar coordinates about `d` degenerate near
+                // its antipode, where every arc meets): bisect the angle from now on.
+                bisecting = b.t - found.t < STALL * tolerance;
+            }
+            best = Some(found);
+        }
+        match (settled, best) {
+            (false, best) => Search::Unconverged(best.map(|b| arc_at(b.psi).direction(b.t))),
+            (true, Some(b)) => Search::Found(arc_at(b.psi).direction(b.t)),
+            (true, None) => Search::Infeasible,
         }
     }
 

@@ -1,6 +1,5 @@
 use super::arc::{uncertified_before_exit, Arc, Exit, GAUGE_TOLERANCE};
-#[cfg(feature = "dim3")]
-use super::arc::{COARSE_CERTIFICATE, EXIT_CERTIFICATE};
+
 use super::*;
 use crate::math::Isometry;
 use crate::random_geometry::{random_rotation, random_unit};
@@ -132,82 +131,92 @@ fn the_first_exit_is_clear_and_no_clear_point_comes_before_it() {
     }
 }
 
-/// A walk with the samples' coarse certificate against the certified walk on the same arcs:
-/// the coarse exit is clear, the arc is blocked (densely sampled) before the angle it
-/// reports as certified, the certified exit lies between the two, and resuming from there
-/// with the coarse exit as the hint (what `sharpen_exit` does) gives the certified exit.
+/// 3D: the cap certificates against dense sampling: on random caps about random blocked free
+/// directions (one to four obstacles about the free point), whenever `certify_cap` or
+/// `certify_by_one` calls a cap blocked, no sampled direction of it is clear; and whenever
+/// `certify_cap` hands back a direction, it is clear and inside the cap. Both verdicts come
+/// up often enough for the test to mean something.
 #[cfg(feature = "dim3")]
 #[test]
-fn a_coarse_exit_brackets_the_certified_one_and_sharpens_to_it() {
-    let mut rng = ChaCha8Rng::seed_from_u64(14);
+fn a_certified_cap_holds_no_clear_direction() {
+    use super::cap_certificate::{certify_by_one, certify_cap, CapScratch, CapVerdict, PolarFrame};
+    let mut rng = ChaCha8Rng::seed_from_u64(15);
     let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
-    let (mut walks, mut coarse_gaps) = (0, 0);
-    while walks < 1_500 {
-        let Some((arc, obstacles)) = random_blocked_arc(&mut rng) else {
-            continue;
-        };
-        let blocked = |point: &Point| obstacles.iter().any(|o| o.gauge(point) < 1.0);
-        solver.candidates = (0..obstacles.len() as u32).collect();
-        let pi = std::f64::consts::PI;
-        let mut iterations = 0;
-        let walk = |from: Real, hint: Option<Real>, certificate: Real, iterations: &mut u32| {
-            solver.walk(
-                &obstacles,
-                &arc,
-                pi,
-                None,
-                hint,
-                from,
-                certificate,
-                iterations,
-            )
-        };
-        let (certified, _, _) = walk(0.0, None, EXIT_CERTIFICATE, &mut iterations);
-        let (coarse, _, blocked_before) = walk(0.0, None, COARSE_CERTIFICATE, &mut iterations);
-        let (Exit::Clear { t: exact, .. }, Exit::Clear { t: rough, .. }) = (certified, coarse)
-        else {
-            continue;
-        };
-        walks += 1;
-        if blocked_before < rough {
-            coarse_gaps += 1;
-        }
+    let mut scratch = CapScratch::default();
+    let (mut blocked, mut clear, mut by_one) = (0, 0, 0);
+    let mut tried = 0;
+    while blocked < 300 || clear < 300 {
+        tried += 1;
         assert!(
-            obstacles
-                .iter()
-                .all(|o| o.gauge(&arc.point(rough)) >= 1.0 - GAUGE_TOLERANCE),
-            "the coarse exit {rough} is blocked"
+            tried < 100_000,
+            "too few verdicts: {blocked} blocked, {clear} clear"
         );
-        for k in 0..2_000 {
-            let s = blocked_before * k as Real / 2_000.0;
+        let length = rng.random_range(0.2..3.0);
+        let free = random_unit(&mut rng);
+        let anchor = Point::origin();
+        let free_point = anchor + free * length;
+        let mut obstacles = vec![random_obstacle_about(&mut rng, &free_point)];
+        for _ in 0..rng.random_range(0..=3) {
+            obstacles.push(random_obstacle_about(&mut rng, &free_point));
+        }
+        let inside = |point: &Point| obstacles.iter().any(|o| o.gauge(point) < 1.0 - 1e-12);
+        if inside(&anchor) || !inside(&free_point) {
+            continue;
+        }
+        solver.candidates = (0..obstacles.len() as u32).collect();
+        let model = JointModel {
+            solver: &solver,
+            obstacles: &obstacles,
+            start: free,
+            at_start: None,
+            last_exit: std::cell::Cell::new(None),
+        };
+        let frame = PolarFrame::new(anchor, length, free);
+        let angle = rng.random_range(0.01..1.5);
+        let psi = rng.random_range(0.0..std::f64::consts::TAU);
+        let samples_blocked = || {
+            // A polar grid over the cap, denser near the rim.
+            (0..=60).all(|i| {
+                let theta = angle * (1.0 - (i as Real / 60.0).powi(2));
+                (0..240).all(|j| {
+                    let psi = std::f64::consts::TAU * j as Real / 240.0;
+                    let (sin, cos) = theta.sin_cos();
+                    let direction = free * cos + frame.horizontal(psi) * sin;
+                    inside(&(anchor + direction * length))
+                })
+            })
+        };
+        let hint = rng.random_range(0..obstacles.len() as u32);
+        if angle < 1.5 && certify_by_one(&model, &frame, angle, psi, hint, &mut scratch) {
+            by_one += 1;
             assert!(
-                blocked(&arc.point(s)),
-                "clear at {s}, before {blocked_before}"
+                samples_blocked(),
+                "certify_by_one: a clear direction within {angle}"
             );
         }
-        assert!(
-            blocked_before <= exact && exact <= rough + EXIT_CERTIFICATE,
-            "certified exit {exact} outside [{blocked_before}, {rough}]"
-        );
-        let (sharpened, _, _) = walk(
-            blocked_before,
-            Some(rough),
-            EXIT_CERTIFICATE,
-            &mut iterations,
-        );
-        let Exit::Clear { t: sharp, .. } = sharpened else {
-            panic!("sharpening [{blocked_before}, {rough}] gave {sharpened:?}");
-        };
-        assert!(
-            (sharp - exact).abs() <= 2.0 * EXIT_CERTIFICATE,
-            "sharpened {sharp}, certified {exact}"
-        );
+        match certify_cap(&model, &frame, angle, psi, hint, 50_000, &mut scratch) {
+            CapVerdict::Blocked => {
+                blocked += 1;
+                assert!(
+                    samples_blocked(),
+                    "certify_cap: a clear direction within {angle}"
+                );
+            }
+            CapVerdict::ClearAt(direction) => {
+                clear += 1;
+                assert!(
+                    !inside(&(anchor + direction * length)),
+                    "a blocked 'clear' direction"
+                );
+                assert!(
+                    frame.polar_angle(&direction) <= angle + 1e-12,
+                    "outside the cap"
+                );
+            }
+            CapVerdict::Exhausted => panic!("the budget ran out"),
+        }
     }
-    // Most coarse walks stop short of the certified exit: the test sees real brackets.
-    assert!(
-        coarse_gaps > walks / 2,
-        "{coarse_gaps} coarse brackets of {walks}"
-    );
+    assert!(by_one > 30, "certify_by_one certified only {by_one} caps");
 }
 
 /// `uncertified_before_exit` against dense sampling: every sampled point of the arc from the
