@@ -73,16 +73,209 @@ fn non_finite_input_names_the_argument_and_index() {
     let mut chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 2).unwrap();
     let path = [Point::new(0.1, 0.0), Point::new(f64::INFINITY, 0.0)];
     let failure = simulate(&Scene::default(), &mut chain, &path).unwrap_err();
+    // One numbering: the path point by its index (path[1]), the step from 1 (step 2).
     assert!(matches!(
         failure.error,
         Error::NonFinite {
             field: "head path",
-            index: 2,
+            index: 1,
             ..
         }
     ));
     assert_eq!(failure.completed.steps(), 1);
-    assert!(failure.to_string().contains("head path[2]"), "{failure}");
+    assert!(failure.to_string().contains("head path[1]"), "{failure}");
+}
+
+#[test]
+fn a_run_numbers_its_steps_from_its_first_head_position() {
+    // A chain that has stepped before: the run's errors still count from path[0] = step 1.
+    let scene = Scene::new(vec![disc(3.0, 0.0, 0.5)]);
+    let mut chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 4).unwrap();
+    chain.step(&scene, &Point::new(0.0, 0.0)).unwrap();
+    let path: Vec<Point> = (1..=100)
+        .map(|k| Point::new(0.05 * k as f64, 0.0))
+        .collect();
+    let failure = simulate(&scene, &mut chain, &path).unwrap_err();
+    let index = path
+        .iter()
+        .position(|p| scene.deepest_containing(p).is_some())
+        .unwrap();
+    assert_eq!(failure.error.step(), Some(index + 1));
+    assert_eq!(failure.completed.steps(), index);
+    let message = failure.to_string();
+    assert!(
+        message.contains(&format!("step {}", index + 1))
+            && message.contains(&format!("path[{index}]")),
+        "{message}"
+    );
+}
+
+#[test]
+fn a_trajectory_too_large_to_allocate_is_an_error_naming_its_size() {
+    // 10^7 links and 10,000 steps: 1.6e12 bytes of positions. Checked before allocating.
+    let mut chain = Chain::straight(Point::origin(), -Vector::x(), 1e5, 10_000_000).unwrap();
+    let path: Vec<Point> = (1..=10_000)
+        .map(|k| Point::new(0.1 * k as f64, 0.0))
+        .collect();
+    let failure = simulate(&Scene::default(), &mut chain, &path).unwrap_err();
+    match &failure.error {
+        Error::TooLarge { field, bytes, .. } => {
+            assert_eq!(*field, "head path");
+            // Positions (1.6e12 bytes) and the per-step reports and contact counts (1e11).
+            assert!(*bytes > 1.6e12 && *bytes < 1.8e12, "{bytes}");
+        }
+        other => panic!("expected TooLarge, got {other}"),
+    }
+    assert!(
+        failure.to_string().contains("e12 bytes"),
+        "{}",
+        failure.error
+    );
+    assert_eq!(failure.completed.steps(), 0);
+    assert_eq!(failure.completed.positions().len(), 2 * 10_000_001);
+    // Sizes whose product overflows are the same error.
+    let err = hypersnake2d::Trajectory::starting_from(&chain, usize::MAX - 1, "head path");
+    assert!(matches!(err, Err(Error::TooLarge { .. })));
+}
+
+#[test]
+fn a_head_jumping_across_a_thin_wall_is_named_with_its_step_and_jump() {
+    // Both head positions are clear; the straight move between them crosses the wall.
+    let wall = Superquadric::superellipse(Point::new(0.5, 0.0), 0.0, [0.02, 2.0], 0.2).unwrap();
+    let scene = Scene::new(vec![wall]);
+    for settings in [LinkStepSettings::default(), LinkStepSettings::paper()] {
+        let mut chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 10)
+            .unwrap()
+            .with_settings(settings)
+            .unwrap();
+        let path = [
+            Point::new(0.3, 0.0),
+            Point::new(0.7, 0.0),
+            Point::new(0.8, 0.0),
+        ];
+        let failure = simulate(&scene, &mut chain, &path).unwrap_err();
+        match failure.error {
+            Error::HeadMoveCrossesObstacle {
+                step,
+                obstacle,
+                jump,
+            } => {
+                assert_eq!((step, obstacle), (2, 0));
+                assert!((jump - 0.4).abs() < 1e-12, "{jump}");
+            }
+            ref other => panic!("expected HeadMoveCrossesObstacle, got {other}"),
+        }
+        assert_eq!(failure.completed.steps(), 1);
+        assert!(failure.to_string().contains("path[1]"), "{failure}");
+    }
+}
+
+#[test]
+fn an_interrupted_run_keeps_its_completed_steps_bit_for_bit() {
+    let scene = Scene::new(vec![disc(1.0, 0.9, 0.4)]);
+    let path: Vec<Point> = (1..=200)
+        .map(|k| Point::new(0.01 * k as f64, 0.002 * k as f64))
+        .collect();
+    let fresh = || Chain::straight(Point::origin(), -Vector::x(), 2.0, 100).unwrap();
+    let mut work = 0;
+    let mut chain = fresh();
+    let failure = hypersnake2d::simulate_interruptible(&scene, &mut chain, &path, &mut |done| {
+        work += done;
+        work > 5_000
+    })
+    .unwrap_err();
+    let steps = failure.completed.steps();
+    assert!(matches!(failure.error, Error::Interrupted { step } if step == steps + 1));
+    assert!(steps > 10 && steps < 100, "{steps}");
+    // The chain is left at the last completed step: it goes on exactly as an unbroken run.
+    let run = |chain: &mut Chain, path: &[Point]| match simulate(&scene, chain, path) {
+        Ok(trajectory) => trajectory,
+        Err(failure) => panic!("{}", failure.error),
+    };
+    let rest = run(&mut chain, &path[steps..]);
+    let whole = run(&mut fresh(), &path);
+    let row = 101 * 2;
+    assert_eq!(
+        failure.completed.positions(),
+        &whole.positions()[..(steps + 1) * row]
+    );
+    assert_eq!(rest.positions(), &whole.positions()[steps * row..]);
+}
+
+#[test]
+fn a_far_reach_target_is_named_as_the_target() {
+    let chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 4).unwrap();
+    let mut arm = hypersnake2d::FixedBaseChain::new(&chain).unwrap();
+    let err = arm
+        .reach(&Scene::default(), &Point::new(1e200, 0.0))
+        .unwrap_err();
+    assert!(
+        matches!(err, Error::TargetOutOfScale { step: 1, .. }),
+        "{err}"
+    );
+    assert!(err.to_string().contains("target"), "{err}");
+}
+
+#[test]
+fn straight_chains_far_from_the_origin_or_with_extreme_directions_are_valid() {
+    for (head, direction) in [
+        (Point::new(1e7, 1e7), -Vector::x()),
+        (Point::new(-3e9, 1e7), Vector::new(0.3, -1.0)),
+        (Point::origin(), Vector::new(1e-160, 0.0)),
+        (Point::origin(), Vector::new(5e-324, 0.0)),
+        (Point::origin(), Vector::new(1e200, -1e200)),
+    ] {
+        let chain = Chain::straight(head, direction, 0.15 * 4.0, 4).unwrap();
+        assert_eq!(chain.lengths(), &[0.15; 4]);
+    }
+    let err = Chain::straight(Point::origin(), Vector::zeros(), 1.0, 4).unwrap_err();
+    assert!(matches!(
+        err,
+        Error::InvalidSize {
+            field: "direction",
+            ..
+        }
+    ));
+}
+
+#[test]
+fn degenerate_convex_hulls_are_errors_naming_the_points() {
+    use hypersnake2d::Obstacle;
+    let far = 1e17;
+    for points in [
+        vec![Point::origin(); 3],
+        vec![
+            Point::origin(),
+            Point::new(1e-300, 0.0),
+            Point::new(0.0, 1e-300),
+        ],
+        vec![
+            Point::new(far, far),
+            Point::new(far + 1.0, far),
+            Point::new(far, far + 1.0),
+        ],
+        vec![Point::origin(), Point::new(1.0, 1.0), Point::new(2.0, 2.0)],
+    ] {
+        let err = Obstacle::convex_hull(&points).unwrap_err();
+        assert!(
+            matches!(
+                err,
+                Error::InvalidObstacle {
+                    field: "points",
+                    ..
+                }
+            ),
+            "{points:?}: {err}"
+        );
+    }
+    // Far from the origin but spread enough, it is a triangle.
+    let triangle = [
+        Point::new(1e7, 1e7),
+        Point::new(1e7 + 1.0, 1e7),
+        Point::new(1e7, 1e7 + 1.0),
+    ];
+    let hull = Obstacle::convex_hull(&triangle).unwrap();
+    assert!(hull.contains(&Point::new(1e7 + 0.25, 1e7 + 0.25)));
 }
 
 #[test]
@@ -274,4 +467,39 @@ fn a_bad_scene_file_names_the_field() {
         err.to_string().contains("exponents") && err.to_string().contains("1.7"),
         "{err}"
     );
+}
+
+#[test]
+fn scene_file_type_errors_name_the_field_path() {
+    let text = r#"{"dim": 2, "obstacles": [
+        {"shape": "ball", "centre": [5, 5], "radius": 1},
+        {"shape": "ball", "centre": [9, 9], "radius": 1},
+        {"centre": [0, 3], "semi_axes": "wide", "exponents": [1]}],
+        "chain": {"points": [[0, 0], [-1, 0]]}, "path": {"points": [[0.1, 0]]}}"#;
+    let message = hypersnake2d::parse_scene_file(text)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        message.contains("`obstacles[2].semi_axes`") && message.contains("line 4"),
+        "{message}"
+    );
+    let nested = format!("{}{}", "[".repeat(100_000), "]".repeat(100_000));
+    assert!(matches!(
+        hypersnake2d::parse_scene_file(&nested),
+        Err(Error::SceneFile(_))
+    ));
+}
+
+#[test]
+fn scene_files_are_read_once_and_capped() {
+    // /dev/zero never ends: the reader stops at the cap.
+    let err = hypersnake2d::read_scene_file("/dev/zero").unwrap_err();
+    assert!(err.to_string().contains("larger than"), "{err}");
+    let dir = std::env::temp_dir().join(format!("hypersnake-errors-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let binary = dir.join("binary.json");
+    std::fs::write(&binary, b"{\"dim\": 2, \xff}").unwrap();
+    let err = hypersnake2d::read_scene_file(&binary).unwrap_err();
+    assert!(err.to_string().contains("UTF-8"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
 }

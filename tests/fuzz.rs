@@ -472,6 +472,15 @@ macro_rules! fuzz_dimension {
                                         prop_assert!(*link < links && !near.is_empty());
                                     }
                                     Error::LinkStepUnconverged { step: s, .. } => prop_assert_eq!(*s, step),
+                                    Error::HeadMoveCrossesObstacle { step: s, obstacle, jump } => {
+                                        // The straight move from the old head to the new one
+                                        // enters the obstacle at one of the sub-step points.
+                                        prop_assert_eq!(*s, step);
+                                        let from = before[0];
+                                        prop_assert!((jump - (target - from).norm()).abs() <= 1e-12 * jump.max(1.0));
+                                        prop_assert!((1..1024).any(|k| obstacles[*obstacle]
+                                            .gauge(&(from + (target - from) * (k as f64 / 1024.0))) < 1.0));
+                                    }
                                     other => prop_assert!(false, "unexpected error {other}"),
                                 }
                                 if first_error.is_none() {

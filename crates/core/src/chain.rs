@@ -107,14 +107,16 @@ impl Chain {
                 value: total_length,
             });
         }
-        let norm = direction.norm();
-        if !(norm > 0.0 && norm.is_finite()) {
+        // Scaled by its largest component first: the norm of a tiny (1e-160) or huge (1e200)
+        // direction would underflow or overflow, though its direction is plain.
+        let largest = direction.amax();
+        if !(largest > 0.0 && largest.is_finite()) {
             return Err(Error::InvalidSize {
                 field: "direction",
-                reason: format!("must be finite and non-zero, got norm {norm}"),
+                reason: format!("must be finite and non-zero, got largest component {largest}"),
             });
         }
-        let unit = direction / norm;
+        let unit = (direction / largest).normalize();
         let length = total_length / links as Real;
         let points = (0..=links)
             .map(|k| head + unit * (length * k as Real))
@@ -147,7 +149,8 @@ impl Chain {
 
     /// A chain through these joints with these exact link lengths (for restoring a saved
     /// chain bit for bit: lengths recomputed from stepped joints differ in the last bits).
-    /// Each length must be positive and within 1e-9 (relative) of its joints' distance.
+    /// Each length must be positive and within 1e-9 (relative) of its joints' distance, or
+    /// within the rounding of their coordinates (a short link far from the origin).
     ///
     /// ```
     /// # use hypersnake2d::{Chain, Point};
@@ -170,8 +173,19 @@ impl Chain {
             });
         }
         for (link, &value) in lengths.iter().enumerate() {
-            let distance = (points[link + 1] - points[link]).norm();
-            if !(value > 0.0 && value.is_finite() && (distance - value).abs() <= 1e-9 * value) {
+            let (a, b) = (points[link], points[link + 1]);
+            let distance = (b - a).norm();
+            // Each coordinate is rounded to half an ulp of its magnitude: far from the origin
+            // that is more than 1e-9 of a short link (0.15 at 1e7: 1.9e-9 / 0.15).
+            // Beyond 1e12 lengths from the origin (as for a head, `HeadOutOfScale`) the
+            // rounding swamps the length: no such link can be kept.
+            let magnitude = a.coords.amax().max(b.coords.amax());
+            let rounding = 4.0 * Real::EPSILON * magnitude;
+            if !(value > 0.0
+                && value.is_finite()
+                && magnitude <= 1e12 * value
+                && (distance - value).abs() <= 1e-9 * value + rounding)
+            {
                 return Err(Error::InvalidLinkLength { link, value });
             }
         }
@@ -390,11 +404,25 @@ impl Chain {
     ///
     /// On error the chain is left as it was before the step.
     pub fn step(&mut self, scene: &Scene, head: &Point) -> Result<StepReport, Error> {
+        self.step_interruptible(scene, head, &mut |_| false)
+    }
+
+    /// [`step`](Self::step), asking `stop` at least every 64 link steps (and before each
+    /// sub-step) whether to stop, with the link steps done since it was last asked; when it
+    /// returns true the step is undone and fails with [`Error::Interrupted`]. See
+    /// [`simulate_interruptible`](crate::simulate_interruptible).
+    pub fn step_interruptible(
+        &mut self,
+        scene: &Scene,
+        head: &Point,
+        stop: &mut dyn FnMut(usize) -> bool,
+    ) -> Result<StepReport, Error> {
         let step = self.steps_taken + 1;
         check_point("head path", step, head)?;
-        // Beyond this, a + l u rounds l away: the chain would silently lose its link lengths.
+        // Beyond this, a + l u rounds l away: the chain would silently lose its link lengths;
+        // and a jump this long would overflow the distances of the link steps.
         let shortest = self.shortest_length;
-        let coordinate = head.coords.amax();
+        let coordinate = head.coords.amax().max((head - self.positions[0]).amax());
         if coordinate > 1e12 * shortest {
             return Err(Error::HeadOutOfScale {
                 step,
@@ -426,7 +454,7 @@ impl Chain {
             .copy_from_slice(&self.link_contacts);
         let start_head = self.positions[0];
         let mut pieces = 1u32;
-        let mut max_pieces = self.max_substeps;
+        let max_pieces = self.max_substeps;
         loop {
             let mut report = StepReport {
                 min_clearance: Real::INFINITY,
@@ -434,7 +462,6 @@ impl Chain {
                 ..StepReport::default()
             };
             let mut split = false;
-            let mut whole = false;
             for piece in 1..=pieces {
                 let fraction = piece as Real / pieces as Real;
                 let target = if piece == pieces {
@@ -442,13 +469,24 @@ impl Chain {
                 } else {
                     start_head + (head - start_head) * fraction
                 };
-                if piece < pieces && scene.deepest_containing(&target).is_some() {
-                    // The straight line between the two head positions enters an obstacle:
-                    // sub-steps cannot follow it, so the step is made whole.
-                    whole = true;
-                    break;
+                if piece < pieces {
+                    if let Some((obstacle, _)) = scene.deepest_containing(&target) {
+                        // The straight line between the two head positions enters an
+                        // obstacle: no sub-steps can follow it, and the whole step would
+                        // carry the body through it.
+                        self.restore_step_start();
+                        return Err(Error::HeadMoveCrossesObstacle {
+                            step,
+                            obstacle,
+                            jump: (head - start_head).norm(),
+                        });
+                    }
                 }
-                let advance = match self.advance(scene, &target, step) {
+                if stop(1 + self.lengths.len() % 64) {
+                    self.restore_step_start();
+                    return Err(Error::Interrupted { step });
+                }
+                let advance = match self.advance(scene, &target, step, stop) {
                     Ok(advance) => advance,
                     Err(error) => {
                         self.restore_step_start();
@@ -464,11 +502,6 @@ impl Chain {
                     split = true;
                     break;
                 }
-            }
-            if whole {
-                self.restore_step_start();
-                (pieces, max_pieces) = (1, 1);
-                continue;
             }
             if !split {
                 self.steps_taken = step;
@@ -501,7 +534,13 @@ impl Chain {
     /// One unsplit (sub-)step to `head`, committed on success; on error the chain is as it was.
     // The head was checked by `step` (a sub-step's head lies on the straight line between two
     // checked head positions, and is checked there).
-    fn advance(&mut self, scene: &Scene, head: &Point, step: usize) -> Result<Advance, Error> {
+    fn advance(
+        &mut self,
+        scene: &Scene,
+        head: &Point,
+        step: usize,
+        stop: &mut dyn FnMut(usize) -> bool,
+    ) -> Result<Advance, Error> {
         let mut report = StepReport {
             min_clearance: Real::INFINITY,
             substeps: 1,
@@ -519,6 +558,10 @@ impl Chain {
         // The anchor is the last link's answer: kept in registers rather than read back.
         let mut anchor = *head;
         for link in 0..self.lengths.len() {
+            // `step` undoes a failed advance, an interrupted one too.
+            if link % 64 == 63 && stop(64) {
+                return Err(Error::Interrupted { step });
+            }
             let length = self.lengths[link];
             let old_position = self.positions[link + 1];
             let previous_direction = (old_position - self.positions[link]) / length;

@@ -19,7 +19,7 @@ use crate::trajectory::Trajectory;
 pub enum Error {
     /// An obstacle parameter is out of range (semi-axes must be positive and finite, exponents
     /// in (0, 1], the pose finite).
-    #[error("{}field `{field}` is {value}, expected {expected}", obstacle_prefix(*.obstacle))]
+    #[error("{}field `{field}` is {value:?}, expected {expected}", obstacle_prefix(*.obstacle))]
     InvalidObstacle {
         /// Index of the obstacle in its scene, when it is known.
         obstacle: Option<usize>,
@@ -168,6 +168,100 @@ pub enum Error {
     /// A scene file could not be read.
     #[error("scene file: {0}")]
     SceneFile(String),
+    /// The head's straight move from one head position to the next passes through an
+    /// obstacle although both positions are clear (a head path sampled too coarsely past a
+    /// thin wall): no body can follow it without entering the obstacle. Found when the step is
+    /// split into sub-steps (see [`Chain::with_max_substeps`](crate::Chain::with_max_substeps)).
+    #[error("step {step}: the head's move of {jump:e} from its previous position passes through obstacle {obstacle}, although both ends are clear (sample the head path more finely)")]
+    HeadMoveCrossesObstacle {
+        /// The step, from 1 for the first head-path point.
+        step: usize,
+        /// The obstacle the move passes through.
+        obstacle: usize,
+        /// The length of the head's move.
+        jump: f64,
+    },
+    /// A reach target so far from the arm, for links this short, that double precision cannot
+    /// keep the link lengths (coordinates beyond 1e12 times the shortest link).
+    #[error("reach {step}: target coordinate {coordinate:e} is too large for links of length {length:e} (at most 1e12 times the shortest link)")]
+    TargetOutOfScale {
+        /// The reach, from 1 for the arm's first target.
+        step: usize,
+        /// The offending coordinate.
+        coordinate: f64,
+        /// The shortest link length.
+        length: f64,
+    },
+    /// A result too large to hold in memory: checked before anything is allocated, so that
+    /// the caller gets this error rather than an aborted process.
+    #[error(
+        "{field}: the result would take {bytes:.3e} bytes ({detail}), more than can be allocated"
+    )]
+    TooLarge {
+        /// The argument whose size asks for it.
+        field: &'static str,
+        /// The bytes it would take.
+        bytes: f64,
+        /// What would be allocated.
+        detail: String,
+    },
+    /// The caller's stop check asked a run to stop (in Python: Ctrl-C). A simulation hands
+    /// back the steps completed before it; a chain step or reach interrupted midway is undone.
+    #[error("step {step}: interrupted")]
+    Interrupted {
+        /// The step that was under way, from 1.
+        step: usize,
+    },
+}
+
+impl Error {
+    /// The step this error names, if it names one.
+    pub fn step(&self) -> Option<usize> {
+        match self {
+            Error::HeadInsideObstacle { step, .. }
+            | Error::InfeasibleLinkStep { step, .. }
+            | Error::LinkStepUnconverged { step, .. }
+            | Error::HeadTooClose { step, .. }
+            | Error::HeadOutOfScale { step, .. }
+            | Error::BendLimitInfeasible { step, .. }
+            | Error::HeadMoveCrossesObstacle { step, .. }
+            | Error::TargetOutOfScale { step, .. }
+            | Error::Interrupted { step } => Some(*step),
+            _ => None,
+        }
+    }
+
+    /// The same error with its step renumbered to `step` (a head-path point's index in the
+    /// path's own terms is one less: a run's errors count from its own first step).
+    pub(crate) fn at_step(mut self, new_step: usize) -> Self {
+        match &mut self {
+            Error::HeadInsideObstacle { step, .. }
+            | Error::InfeasibleLinkStep { step, .. }
+            | Error::LinkStepUnconverged { step, .. }
+            | Error::HeadTooClose { step, .. }
+            | Error::HeadOutOfScale { step, .. }
+            | Error::BendLimitInfeasible { step, .. }
+            | Error::HeadMoveCrossesObstacle { step, .. }
+            | Error::TargetOutOfScale { step, .. }
+            | Error::Interrupted { step } => *step = new_step,
+            Error::NonFinite {
+                field: "head path",
+                index,
+                ..
+            } => *index = new_step - 1,
+            _ => {}
+        }
+        self
+    }
+}
+
+/// ", at path[k]" for an error of step `k + 1` of a run (steps count from 1, a path's points
+/// from 0).
+fn path_point(error: &Error) -> String {
+    match error.step() {
+        Some(step) if step >= 1 => format!("; the head was going to path[{}]", step - 1),
+        _ => String::new(),
+    }
 }
 
 fn obstacle_prefix(obstacle: Option<usize>) -> String {
@@ -190,7 +284,7 @@ fn obstacle_prefix(obstacle: Option<usize>) -> String {
 /// assert_eq!(failure.completed.steps(), 15);
 /// ```
 #[derive(Debug, Clone, thiserror::Error)]
-#[error("{error} ({} steps completed)", completed.steps())]
+#[error("{error} ({} steps completed{})", completed.steps(), path_point(error))]
 pub struct SimulationError {
     /// What went wrong, and where.
     #[source]

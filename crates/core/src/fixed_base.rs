@@ -211,6 +211,17 @@ impl FixedBaseChain {
                 value: *value,
             });
         }
+        // Beyond this, a + l u rounds l away (the first link's anchor is the target), and
+        // distances from the target overflow: no pose can be computed.
+        let shortest = self.lengths.iter().copied().fold(Real::INFINITY, Real::min);
+        let coordinate = target.coords.amax();
+        if coordinate > 1e12 * shortest {
+            return Err(Error::TargetOutOfScale {
+                step,
+                coordinate,
+                length: shortest,
+            });
+        }
         if let Some((obstacle, gauge)) = scene.deepest_containing(target) {
             return Err(Error::HeadInsideObstacle {
                 step,
@@ -306,12 +317,24 @@ impl FixedBaseChain {
         Ok(outcome.position)
     }
 
-    fn sweeps(&mut self, scene: &Scene, target: &Point, step: usize) -> Result<Sweep, Error> {
+    fn sweeps(
+        &mut self,
+        scene: &Scene,
+        target: &Point,
+        step: usize,
+        stop: &mut dyn FnMut(usize) -> bool,
+    ) -> Result<Sweep, Error> {
         let n = self.lengths.len();
+        if stop(1 + n % 64) {
+            return Err(Error::Interrupted { step });
+        }
         let mut forward = Sweep::default();
         let mut before = self.positions[0];
         self.positions[0] = *target;
         for link in 0..n {
+            if link % 64 == 63 && stop(64) {
+                return Err(Error::Interrupted { step });
+            }
             let from = self.positions[link + 1];
             let moved = self.positions[link];
             let limit = match link {
@@ -336,6 +359,9 @@ impl FixedBaseChain {
         before = self.positions[n];
         self.positions[n] = self.base;
         for link in (0..n).rev() {
+            if link % 64 == 63 && stop(64) {
+                return Err(Error::Interrupted { step });
+            }
             let from = self.positions[link];
             let moved = self.positions[link + 1];
             // Seen from the tail, the link in front is link + 1 (none for the base's link);
@@ -374,10 +400,22 @@ impl FixedBaseChain {
     /// assert!(second < first);
     /// ```
     pub fn pass(&mut self, scene: &Scene, target: &Point) -> Result<Real, Error> {
+        self.pass_interruptible(scene, target, &mut |_| false)
+    }
+
+    /// [`pass`](Self::pass), asking `stop` at least every 64 link steps whether to stop (see
+    /// [`simulate_interruptible`](crate::simulate_interruptible)); an interrupted pass is undone
+    /// and fails with [`Error::Interrupted`].
+    pub fn pass_interruptible(
+        &mut self,
+        scene: &Scene,
+        target: &Point,
+        stop: &mut dyn FnMut(usize) -> bool,
+    ) -> Result<Real, Error> {
         let step = self.steps_taken + 1;
         self.check_target(scene, target, step)?;
         self.saved.clone_from(&self.positions);
-        match self.sweeps(scene, target, step) {
+        match self.sweeps(scene, target, step, stop) {
             Ok(_) => Ok((self.positions[0] - target).norm()),
             Err(error) => {
                 std::mem::swap(&mut self.positions, &mut self.saved);
@@ -395,6 +433,28 @@ impl FixedBaseChain {
     /// radius ([`Error::HeadTooClose`]), the base lies inside one
     /// ([`Error::JointInsideObstacle`]), or a link step is infeasible or unconverged.
     pub fn reach(&mut self, scene: &Scene, target: &Point) -> Result<ReachReport, Error> {
+        self.reach_interruptible(scene, target, &mut |_| false)
+    }
+
+    /// [`reach`](Self::reach), asking `stop` at least every 64 link steps whether to stop (see
+    /// [`simulate_interruptible`](crate::simulate_interruptible)); an interrupted reach leaves
+    /// the arm as it was before it and fails with [`Error::Interrupted`].
+    ///
+    /// ```
+    /// # use hypersnake2d::{Chain, Error, FixedBaseChain, Point, Scene, Vector};
+    /// let chain = Chain::straight(Point::new(3.0, 0.0), -Vector::x(), 3.0, 3).unwrap();
+    /// let mut arm = FixedBaseChain::new(&chain).unwrap();
+    /// let before = arm.positions().to_vec();
+    /// let err = arm.reach_interruptible(&Scene::default(), &Point::new(1.0, 2.0), &mut |_| true);
+    /// assert!(matches!(err, Err(Error::Interrupted { step: 1 })));
+    /// assert_eq!(arm.positions(), &before[..]);
+    /// ```
+    pub fn reach_interruptible(
+        &mut self,
+        scene: &Scene,
+        target: &Point,
+        stop: &mut dyn FnMut(usize) -> bool,
+    ) -> Result<ReachReport, Error> {
         let step = self.steps_taken + 1;
         self.check_target(scene, target, step)?;
         let start = self.positions.clone();
@@ -411,7 +471,7 @@ impl FixedBaseChain {
             && report.passes < self.settings.max_passes
         {
             self.saved.clone_from(&self.positions);
-            let sweep = match self.sweeps(scene, target, step) {
+            let sweep = match self.sweeps(scene, target, step, stop) {
                 Ok(sweep) => sweep,
                 Err(error) => {
                     self.positions = start;

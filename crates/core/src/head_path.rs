@@ -93,15 +93,30 @@ pub fn rounded_polyline(
         cursor = corners[k] + outgoing * tangent_length;
     }
     pieces.push(Piece::Line(cursor, corners[corners.len() - 1]));
-    // `steps` is a cap, not a promise: the curve may end first, so reserve no more than it can use.
+    let piece_length = |piece: &Piece| match piece {
+        Piece::Line(from, to) => (to - from).norm(),
+        Piece::Arc(_, offset, _, angle) => offset.norm() * angle,
+    };
+    // `steps` is a cap, not a promise: the curve may end first, so reserve no more than it can
+    // use, and reserve it fallibly, so that a curve too long to hold is an error, not an abort.
+    let total: Real = pieces.iter().map(piece_length).sum();
+    let samples = ((total / spacing).floor() + 2.0).min(steps as Real);
+    let samples = if samples.is_finite() {
+        samples as usize
+    } else {
+        steps
+    };
     let mut path = Vec::new();
+    path.try_reserve_exact(samples)
+        .map_err(|_| Error::TooLarge {
+            field: "steps",
+            bytes: samples as Real * std::mem::size_of::<Point>() as Real,
+            detail: format!("{samples} head positions"),
+        })?;
     let mut next = spacing; // arc length of the next sample
     let mut covered = 0.0; // arc length at the start of the piece
     for piece in &pieces {
-        let length = match piece {
-            Piece::Line(from, to) => (to - from).norm(),
-            Piece::Arc(_, offset, _, angle) => offset.norm() * angle,
-        };
+        let length = piece_length(piece);
         while next <= covered + length + 1e-12 && path.len() < steps {
             let s = (next - covered).clamp(0.0, length);
             path.push(match piece {

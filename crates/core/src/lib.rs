@@ -85,7 +85,7 @@ pub use scene::Scene;
 pub use segment_distance::{segment_distance, segment_meets, SegmentDistance};
 pub use superquadric::Superquadric;
 pub use tractrix::{tractrix_end, Follow};
-pub use trajectory::{simulate, Trajectory};
+pub use trajectory::{simulate, simulate_interruptible, Trajectory};
 
 /// The superquadric of this dimension under its usual name.
 #[cfg(feature = "dim2")]

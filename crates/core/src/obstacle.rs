@@ -358,9 +358,45 @@ impl Obstacle {
         for point in points {
             check_point(point, "points")?;
         }
-        let world_hull = ParryPolytope::from_convex_hull(points)
+        // parry's hull asserts (panics) on points that coincide after rounding (a triangle
+        // far from the origin) or whose squared distances underflow (a spread of 1e-300):
+        // such points span no solid at double precision, and are refused first. The hull is
+        // then taken of the points centred and scaled to a unit spread, where its tolerances
+        // are meaningful.
+        let lower = points.iter().fold(points[0], |m, p| m.inf(p));
+        let upper = points.iter().fold(points[0], |m, p| m.sup(p));
+        let spread = (upper - lower).max();
+        let magnitude = lower.coords.amax().max(upper.coords.amax());
+        if !(spread > 1e-150 && spread > 1e-10 * magnitude) {
+            return Err(invalid(
+                "points",
+                spread,
+                "points that span a solid in double precision: their spread (the value here) over 1e-150 and over 1e-10 of their coordinates",
+            ));
+        }
+        let middle = nalgebra::center(&lower, &upper);
+        let unit: Vec<Point> = points
+            .iter()
+            .map(|p| Point::from((p - middle) / spread))
+            .collect();
+        let unit_hull = ParryPolytope::from_convex_hull(&unit)
             .ok_or_else(|| invalid("points", points.len() as Real, "points spanning a solid"))?;
-        let vertices = world_hull.points();
+        // The hull's vertices are copies of scaled input points: take back the points given.
+        let bits = |p: &Point| -> [u64; DIM] { std::array::from_fn(|i| p[i].to_bits()) };
+        let given: std::collections::HashMap<[u64; DIM], usize> = unit
+            .iter()
+            .enumerate()
+            .map(|(index, p)| (bits(p), index))
+            .collect();
+        let vertices: Vec<Point> = unit_hull
+            .points()
+            .iter()
+            .map(|v| {
+                given
+                    .get(&bits(v))
+                    .map_or(middle + v.coords * spread, |&k| points[k])
+            })
+            .collect();
         let centre = Point::from(
             vertices
                 .iter()

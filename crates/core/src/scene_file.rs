@@ -39,8 +39,9 @@
 //! - `settings` (optional, every field optional): the fields of [`LinkStepSettings`].
 //!
 //! Unknown fields are rejected, so that a misspelt name does not pass silently. Every error
-//! is an [`Error::SceneFile`] naming the field and what was expected (with serde_json's line
-//! and column for syntax and type errors).
+//! is an [`Error::SceneFile`] naming the field (as a path: `obstacles[2].semi_axes`) and what
+//! was expected, with serde_json's line and column for syntax and type errors. A file larger
+//! than [`MAX_SCENE_FILE_BYTES`] is refused before it is read whole.
 //!
 //! ```
 //! # #[cfg(feature = "dim2")] {
@@ -239,6 +240,10 @@ pub struct LoadedScene {
     /// The link-step settings (defaults for fields the file leaves out).
     pub settings: LinkStepSettings,
 }
+
+/// The most bytes a scene file may hold (256 MiB): [`load_scene_file`] stops reading there, so
+/// that a huge file (or `/dev/zero`) is an error and not a process that runs out of memory.
+pub const MAX_SCENE_FILE_BYTES: usize = 256 << 20;
 
 /// The most links a scene file's straight chain may have.
 const MAX_LINKS: usize = 10_000_000;
@@ -500,9 +505,17 @@ impl SettingsSpec {
 }
 
 impl SceneFile {
-    /// Parses the JSON text (no checks beyond its structure).
+    /// Parses the JSON text (no checks beyond its structure); an error names the field's path.
+    ///
+    /// ```
+    /// # use hypersnake2d::SceneFile;
+    /// let text = r#"{"dim": 2, "obstacles": [{"centre": [0, 0], "semi_axes": "wide"}],
+    ///   "chain": {"points": [[0, 0], [1, 0]]}, "path": {"points": [[0, 1]]}}"#;
+    /// let err = SceneFile::from_json(text).unwrap_err().to_string();
+    /// assert!(err.contains("`obstacles[0].semi_axes`") && err.contains("line 1"), "{err}");
+    /// ```
     pub fn from_json(text: &str) -> Result<Self, Error> {
-        serde_json::from_str(text).map_err(|e| file_error(e.to_string()))
+        parse_json(text)
     }
 
     /// The JSON text of this file, pretty-printed.
@@ -597,12 +610,73 @@ pub fn scene_file_dim(text: &str) -> Result<usize, Error> {
     struct Dim {
         dim: usize,
     }
-    let Dim { dim } = serde_json::from_str(text).map_err(|e| file_error(e.to_string()))?;
+    let Dim { dim } = parse_json(text)?;
     if dim == 2 || dim == 3 {
         Ok(dim)
     } else {
         Err(file_error(format!("`dim`: expected 2 or 3, got {dim}")))
     }
+}
+
+/// Parses JSON text into `T`; an error names the path of the field where it arose (and
+/// serde_json's line and column).
+fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Error> {
+    let mut deserializer = serde_json::Deserializer::from_str(text);
+    let value = serde_path_to_error::deserialize(&mut deserializer).map_err(|error| {
+        let path = error.path().to_string();
+        let inner = error.into_inner();
+        if path == "." || inner.is_syntax() || inner.is_eof() {
+            file_error(inner.to_string())
+        } else {
+            file_error(format!("`{path}`: {inner}"))
+        }
+    })?;
+    deserializer
+        .end()
+        .map_err(|error| file_error(error.to_string()))?;
+    Ok(value)
+}
+
+/// The name a scene file gives (`None` if it gives none), read without checking the rest.
+///
+/// ```
+/// # use hypersnake2d::scene_file_name;
+/// assert_eq!(scene_file_name(r#"{"dim": 2, "name": "maze"}"#).unwrap().as_deref(), Some("maze"));
+/// assert_eq!(scene_file_name(r#"{"dim": 2}"#).unwrap(), None);
+/// ```
+pub fn scene_file_name(text: &str) -> Result<Option<String>, Error> {
+    #[derive(Deserialize)]
+    struct Name {
+        #[serde(default)]
+        name: Option<String>,
+    }
+    Ok(parse_json::<Name>(text)?.name)
+}
+
+/// Reads a scene file's text: at most [`MAX_SCENE_FILE_BYTES`] (a larger file is an error
+/// before it is read whole), read once (a pipe or `/dev/stdin` works), as UTF-8.
+pub fn read_scene_file(path: impl AsRef<Path>) -> Result<String, Error> {
+    use std::io::Read;
+    let path = path.as_ref();
+    let cannot = |e: std::io::Error| file_error(format!("cannot read {}: {e}", path.display()));
+    let file = std::fs::File::open(path).map_err(cannot)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_SCENE_FILE_BYTES as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    if bytes.len() > MAX_SCENE_FILE_BYTES {
+        return Err(file_error(format!(
+            "{} is larger than {MAX_SCENE_FILE_BYTES} bytes, the most a scene file may hold",
+            path.display()
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        file_error(format!(
+            "{} is not UTF-8 text (invalid byte at offset {})",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        ))
+    })
 }
 
 /// Parses and checks a scene file's JSON text.
@@ -612,10 +686,7 @@ pub fn parse_scene_file(text: &str) -> Result<LoadedScene, Error> {
 
 /// Reads, parses and checks a scene file.
 pub fn load_scene_file(path: impl AsRef<Path>) -> Result<LoadedScene, Error> {
-    let path = path.as_ref();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| file_error(format!("cannot read {}: {e}", path.display())))?;
-    parse_scene_file(&text)
+    parse_scene_file(&read_scene_file(path)?)
 }
 
 #[cfg(test)]

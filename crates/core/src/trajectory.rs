@@ -29,17 +29,71 @@ pub struct Trajectory {
 
 impl Trajectory {
     /// A trajectory holding only the chain's present configuration, with room for `steps`.
-    pub fn starting_from(chain: &Chain, steps: usize) -> Self {
+    ///
+    /// Fails with [`Error::TooLarge`] (naming `field`, the argument whose length asked for
+    /// it) when that room cannot be allocated: the sizes are checked, and the memory
+    /// reserved, before anything is stored, so that a path too long for the chain is an error
+    /// and not an aborted process.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Chain, Error, Point, Trajectory, Vector};
+    /// let chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 1000).unwrap();
+    /// let err = Trajectory::starting_from(&chain, usize::MAX / 4, "head path").unwrap_err();
+    /// assert!(matches!(err, Error::TooLarge { field: "head path", .. }));
+    /// assert_eq!(Trajectory::starting_from(&chain, 10, "head path").unwrap().steps(), 0);
+    /// ```
+    pub fn starting_from(chain: &Chain, steps: usize, field: &'static str) -> Result<Self, Error> {
         let joints = chain.links() + 1;
-        let mut positions = Vec::with_capacity((steps + 1) * joints * DIM);
+        let rows = steps.saturating_add(1);
+        let too_large = || {
+            let values = rows as f64 * joints as f64 * DIM as f64;
+            let bytes = values * std::mem::size_of::<Real>() as f64
+                + steps as f64 * (std::mem::size_of::<StepReport>() + chain.links()) as f64;
+            Error::TooLarge {
+                field,
+                bytes,
+                detail: format!(
+                    "{rows} x {joints} x {DIM} positions for {steps} steps of {} links",
+                    chain.links()
+                ),
+            }
+        };
+        let values = rows
+            .checked_mul(joints)
+            .and_then(|n| n.checked_mul(DIM))
+            .ok_or_else(too_large)?;
+        let contacts = steps.checked_mul(chain.links()).ok_or_else(too_large)?;
+        let mut positions = Vec::new();
+        let mut reports = Vec::new();
+        let mut link_contacts = Vec::new();
+        positions
+            .try_reserve_exact(values)
+            .and_then(|()| reports.try_reserve_exact(steps))
+            .and_then(|()| link_contacts.try_reserve_exact(contacts))
+            .map_err(|_| too_large())?;
         for point in chain.positions() {
             positions.extend_from_slice(point.coords.as_slice());
         }
-        Self {
+        Ok(Self {
             links: chain.links(),
             positions,
-            reports: Vec::with_capacity(steps),
-            link_contacts: Vec::with_capacity(steps * chain.links()),
+            reports,
+            link_contacts,
+        })
+    }
+
+    /// A trajectory holding only the chain's present configuration (the `completed` part of a
+    /// run that could not start).
+    fn start_only(chain: &Chain) -> Self {
+        Self {
+            links: chain.links(),
+            positions: chain
+                .positions()
+                .iter()
+                .flat_map(|point| point.coords.iter().copied())
+                .collect(),
+            reports: Vec::new(),
+            link_contacts: Vec::new(),
         }
     }
 
@@ -103,8 +157,11 @@ impl Trajectory {
 
 /// Runs a whole head path: `path[k]` is the head's position after step `k + 1`.
 ///
-/// Fails if the path is empty, if a joint of the initial chain is inside an obstacle, or at
-/// the first step that cannot be made; the error hands back every step completed before it.
+/// Fails if the path is empty, if a joint of the initial chain is inside an obstacle, if the
+/// trajectory is too large to allocate ([`Error::TooLarge`]), or at the first step that cannot
+/// be made; the error hands back every step completed before it. Its step counts from 1 for
+/// `path[0]` whatever steps the chain took before (a head-path point's index is its step minus
+/// one, and `completed.steps()` is the step minus one).
 // The error carries the completed trajectory on purpose: a failed run keeps its work.
 #[allow(clippy::result_large_err)]
 pub fn simulate(
@@ -112,7 +169,42 @@ pub fn simulate(
     chain: &mut Chain,
     path: &[Point],
 ) -> Result<Trajectory, SimulationError> {
-    let mut trajectory = Trajectory::starting_from(chain, path.len());
+    simulate_interruptible(scene, chain, path, &mut |_| false)
+}
+
+/// [`simulate`], asking `stop` between pieces of work whether to stop: it is called at least
+/// every 64 link steps with the link steps done since its last call (so that it can decide
+/// from the work done, or from a clock, how often to look further: a signal, a flag, a
+/// deadline). When it returns true the run ends with [`Error::Interrupted`] and the steps
+/// completed before the one under way, which is undone.
+///
+/// ```
+/// # use hypersnake2d::{simulate_interruptible, Chain, Error, Point, Scene, Vector};
+/// let mut chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 4).unwrap();
+/// let path: Vec<Point> = (1..=100).map(|k| Point::new(0.01 * k as f64, 0.0)).collect();
+/// let mut work = 0;
+/// let stop = &mut |done: usize| { work += done; work > 40 };
+/// let failure = simulate_interruptible(&Scene::default(), &mut chain, &path, stop).unwrap_err();
+/// assert!(matches!(failure.error, Error::Interrupted { .. }));
+/// assert_eq!(failure.error.step(), Some(failure.completed.steps() + 1));
+/// assert_eq!(chain.steps_taken(), failure.completed.steps());
+/// ```
+#[allow(clippy::result_large_err)]
+pub fn simulate_interruptible(
+    scene: &Scene,
+    chain: &mut Chain,
+    path: &[Point],
+    stop: &mut dyn FnMut(usize) -> bool,
+) -> Result<Trajectory, SimulationError> {
+    let mut trajectory = match Trajectory::starting_from(chain, path.len(), "head path") {
+        Ok(trajectory) => trajectory,
+        Err(error) => {
+            return Err(SimulationError {
+                error,
+                completed: Trajectory::start_only(chain),
+            })
+        }
+    };
     let fail = |error, trajectory| SimulationError {
         error,
         completed: trajectory,
@@ -127,10 +219,10 @@ pub fn simulate(
     if let Err(error) = chain.check_clear(scene) {
         return Err(fail(error, trajectory));
     }
-    for head in path {
-        match chain.step(scene, head) {
+    for (index, head) in path.iter().enumerate() {
+        match chain.step_interruptible(scene, head, stop) {
             Ok(report) => trajectory.record(chain, report),
-            Err(error) => return Err(fail(error, trajectory)),
+            Err(error) => return Err(fail(error.at_step(index + 1), trajectory)),
         }
     }
     Ok(trajectory)
