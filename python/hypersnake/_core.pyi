@@ -16,6 +16,9 @@ __all__ = [
     "HeadInsideObstacleError",
     "InfeasibleLinkStepError",
     "SolverError",
+    "TooLargeError",
+    "Interrupted",
+    "MAX_SCENE_FILE_BYTES",
     "Obstacle",
     "Ball",
     "Cuboid",
@@ -40,6 +43,7 @@ __all__ = [
     "paper_experiment_3d",
     "parse_scene_file",
     "load_scene_file",
+    "_scene_file_name",
     "rounded_polyline",
     "_rust_simulate_seconds",
     "_rust_paper_positions",
@@ -82,6 +86,18 @@ class InvalidInputError(HypersnakeError, ValueError): ...
 class HeadInsideObstacleError(HypersnakeError): ...
 class InfeasibleLinkStepError(HypersnakeError): ...
 class SolverError(HypersnakeError): ...
+class TooLargeError(HypersnakeError, MemoryError): ...
+
+class Interrupted(KeyboardInterrupt):
+    step: Optional[int]
+    link: Optional[int]
+    obstacle: Optional[int]
+    obstacles: Optional[Tuple[int, ...]]
+    joint: Optional[int]
+    partial: Any
+    job: Optional[int]
+
+MAX_SCENE_FILE_BYTES: int
 
 @disjoint_base
 class Obstacle:
@@ -363,6 +379,7 @@ def paper_experiment_2d() -> _Experiment: ...
 def paper_experiment_3d() -> _Experiment: ...
 def parse_scene_file(text: str) -> _Experiment: ...
 def load_scene_file(path: Union[str, "os.PathLike[str]"]) -> _Experiment: ...
+def _scene_file_name(text: str) -> Optional[str]: ...
 def rounded_polyline(
     corners: ArrayLike, radius: float, spacing: float, steps: int
 ) -> NDArray[np.float64]: ...
@@ -389,7 +406,7 @@ def _restore_chain(
     settings: LinkStepSettings,
     steps_taken: int,
     follow: _Follow = "projection",
-    max_bend: Sequence[float] = ...,
+    max_bend: Optional[Sequence[float]] = None,
     max_substeps: int = 1024,
 ) -> Chain: ...
 def _rust_simulate_seconds(dim: int, repeats: int) -> List[float]: ...
@@ -517,5 +534,5 @@ def _restore_fixed_base(
     tolerance: float,
     max_passes: int,
     steps_taken: int,
-    max_bend: Sequence[float] = ...,
+    max_bend: Optional[Sequence[float]] = None,
 ) -> FixedBaseChain: ...

@@ -2,7 +2,12 @@
 
 - ``hypersnake paper --out DIR``: runs the paper's 2D and 3D experiments, writes snapshot
   figures (PNG) and an animation (GIF) of each into DIR, and prints the figures of merit.
-- ``hypersnake run SCENE.json --out DIR``: the same for a scene file.
+- ``hypersnake run SCENE.json --out DIR``: the same for a scene file (``-`` reads it from
+  standard input).
+
+Expected failures (a bad scene file, an impossible motion, a directory that cannot be
+written, Ctrl-C) print one line, ``hypersnake: error: ...``, and exit non-zero (1; 2 for bad
+arguments; 130 for Ctrl-C).
 
 >>> import hypersnake.cli, tempfile, contextlib, io
 >>> with tempfile.TemporaryDirectory() as d, contextlib.redirect_stdout(io.StringIO()):
@@ -14,23 +19,27 @@
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import sys
 import time
-from typing import List, Optional, Sequence, Tuple
+from typing import TYPE_CHECKING, List, Optional, Sequence, Tuple
+
+if TYPE_CHECKING:
+    from typing import NoReturn
 
 import numpy as np
 
 from ._core import (
+    MAX_SCENE_FILE_BYTES,
     Chain,
     HypersnakeError,
     LinkStepSettings,
     Scene,
     Trajectory,
-    load_scene_file,
+    _scene_file_name,
     paper_experiment_2d,
     paper_experiment_3d,
+    parse_scene_file,
     simulate,
 )
 from .metrics import figures_of_merit, segment_clipping
@@ -163,31 +172,67 @@ def _plot_whole_body(scene: Scene, joints: Trajectory, body: Trajectory, radius:
     plt.close(figure)
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse, with a usage error on one line (``hypersnake: error: ...``), exit status 2."""
+
+    def error(self, message: str) -> "NoReturn":  # type: ignore[override]
+        self.exit(2, f"hypersnake: error: {message} (see hypersnake --help)\n")
+
+
+def _positive(text: str) -> int:
+    """An argument that is a whole number of at least 1."""
+    try:
+        value = int(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a whole number, got {text!r}") from None
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"expected at least 1, got {value}")
+    return value
+
+
+def _read_scene(name: str) -> str:
+    """The scene file's text, read once (``-``: standard input; a pipe or ``/dev/stdin`` works
+    too), at most ``MAX_SCENE_FILE_BYTES``."""
+    if name == "-":
+        data = sys.stdin.buffer.read(MAX_SCENE_FILE_BYTES + 1)
+        name = "standard input"
+    else:
+        with open(name, "rb") as handle:
+            data = handle.read(MAX_SCENE_FILE_BYTES + 1)
+    if len(data) > MAX_SCENE_FILE_BYTES:
+        raise ValueError(f"scene file: {name} is larger than {MAX_SCENE_FILE_BYTES} bytes, the most a scene file may hold")
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as error:
+        raise ValueError(f"scene file: {name} is not UTF-8 text (invalid byte at offset {error.start})") from None
+
+
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = _Parser(
         prog="hypersnake",
         description="Obstacle-avoiding follow-the-leader motion of snake robots and ropes.",
     )
-    sub = parser.add_subparsers(dest="command", required=True)
+    sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
 
     def common(p: argparse.ArgumentParser) -> None:
         p.add_argument("--out", default="out", help="directory for the figures (default: out)")
-        p.add_argument("--frames", type=int, default=60, help="frames of each GIF (default: 60)")
-        p.add_argument("--snapshots", type=int, default=8, help="snapshots per figure (default: 8)")
+        p.add_argument("--frames", type=_positive, default=60, help="frames of each GIF, at least 1 (default: 60)")
+        p.add_argument("--snapshots", type=_positive, default=8, help="snapshots per figure, at least 1 (default: 8)")
         p.add_argument("--no-gif", action="store_true", help="skip the animations")
 
     paper = sub.add_parser("paper", help="run both experiments of the paper (Fig. 3-6)")
     common(paper)
     paper.add_argument("--only", choices=["2d", "3d"], help="run only one of the two")
     run = sub.add_parser("run", help="run a scene file (JSON)")
-    run.add_argument("scene", help="the scene file")
+    run.add_argument("scene", help="the scene file (- for standard input)")
     common(run)
     return parser
 
 
 def main(argv: Optional[Sequence[str]] = None) -> int:
     """Entry point of the ``hypersnake`` command; returns the exit status (0 on success, 1
-    when the scene is invalid or the motion impossible, with the error on stderr).
+    when the scene is invalid or the motion impossible, 130 on Ctrl-C, with one line on
+    stderr).
 
     >>> import contextlib, io
     >>> with contextlib.redirect_stderr(io.StringIO()) as err:
@@ -208,10 +253,11 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
             if args.only in (None, "3d"):
                 experiments.append(("paper-3d", *paper_experiment_3d()))
         else:
-            scene, chain, path = load_scene_file(args.scene)
-            with open(args.scene, encoding="utf-8") as handle:
-                name = json.load(handle).get("name") or os.path.splitext(os.path.basename(args.scene))[0]
-            name = "".join(c if c.isalnum() or c in "-_" else "_" for c in str(name))
+            text = _read_scene(args.scene)
+            scene, chain, path = parse_scene_file(text)
+            stem = "scene" if args.scene == "-" else os.path.splitext(os.path.basename(args.scene))[0]
+            name = _scene_file_name(text) or stem
+            name = "".join(c if c.isalnum() or c in "-_" else "_" for c in str(name))[:100]
             experiments = [(name, scene, chain, path)]
         for name, scene, chain, path in experiments:
             run_experiment(
@@ -222,10 +268,17 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                 compare_whole_body(
                     name, scene, chain, path, PAPER_BODY_RADIUS[name], out=args.out
                 )
-    except HypersnakeError as error:
-        print(f"hypersnake: error: {error}", file=sys.stderr)
+    except KeyboardInterrupt as error:
+        partial = getattr(error, "partial", None)
+        done = f" at step {error.step} ({partial.steps} steps completed)" if isinstance(partial, Trajectory) else ""
+        print(f"hypersnake: interrupted{done}", file=sys.stderr)
+        return 130
+    except BrokenPipeError:
+        # The reader of our output went away (`hypersnake paper | head`): nothing to report.
+        sys.stderr.close()
         return 1
-    except OSError as error:
-        print(f"hypersnake: error: {error}", file=sys.stderr)
+    except (HypersnakeError, OSError, ValueError, MemoryError) as error:
+        message = " ".join(str(error).split()) or type(error).__name__
+        print(f"hypersnake: error: {message}", file=sys.stderr)
         return 1
     return 0

@@ -110,7 +110,8 @@ def snapshot_steps(steps: int, count: int = 8) -> NDArray[np.int64]:
     >>> snapshot_steps(540).tolist()
     [0, 77, 154, 231, 309, 386, 463, 540]
     """
-    return np.unique(np.linspace(0, steps, max(1, count)).round().astype(np.int64))
+    # No more samples than there are steps: a huge count must not allocate a huge array.
+    return np.unique(np.linspace(0, steps, min(max(1, count), steps + 1)).round().astype(np.int64))
 
 
 def _colours(count: int) -> list[Any]:
@@ -522,7 +523,8 @@ def animate(
 
     positions = result.positions
     dim = positions.shape[-1]
-    chosen = np.unique(np.linspace(0, result.steps, max(2, frames)).round().astype(np.int64))
+    # No more frames than there are steps (`frames=10**9` must not allocate gigabytes).
+    chosen = np.unique(np.linspace(0, result.steps, max(2, min(frames, result.steps + 1))).round().astype(np.int64))
     fig = Figure(figsize=(6.4, 4.8) if dim == 2 else (7.0, 7.0), dpi=dpi)
     canvas = FigureCanvasAgg(fig)
     head = positions[:, 0, :]

@@ -23,6 +23,10 @@ pub enum Kind {
     InfeasibleLinkStep,
     /// The link-step solver and its fallback did not converge.
     Solver,
+    /// A result too large to allocate.
+    TooLarge,
+    /// The caller's stop check (Ctrl-C) ended the run.
+    Interrupted,
 }
 
 /// A core error with the dimension taken out: what class, what message, where.
@@ -57,11 +61,26 @@ impl Failure {
         if offset > 0 {
             if let Some(step) = self.step.as_mut() {
                 let old = *step;
-                *step += offset;
+                *step = step.saturating_add(offset);
                 self.message =
                     self.message
                         .replacen(&format!("step {old}"), &format!("step {}", *step), 1);
             }
+        }
+        self
+    }
+}
+
+impl Failure {
+    /// The same failure of a run over a head path, its message naming the path point of its
+    /// step too ("step 5001 (path[5000])"): steps count from 1, a path's points from 0.
+    pub fn on_path(mut self) -> Self {
+        if let Some(step) = self.step.filter(|step| *step >= 1) {
+            self.message = self.message.replacen(
+                &format!("step {step}"),
+                &format!("step {step} (path[{}])", step - 1),
+                1,
+            );
         }
         self
     }
@@ -127,7 +146,19 @@ macro_rules! impl_from_core_error {
                         failure.step = Some(*step);
                         failure.obstacle = Some(*obstacle);
                     }
-                    E::HeadOutOfScale { step, .. } => failure.step = Some(*step),
+                    E::HeadOutOfScale { step, .. } | E::TargetOutOfScale { step, .. } => {
+                        failure.step = Some(*step)
+                    }
+                    E::HeadMoveCrossesObstacle { step, obstacle, .. } => {
+                        failure.kind = Kind::HeadInsideObstacle;
+                        failure.step = Some(*step);
+                        failure.obstacle = Some(*obstacle);
+                    }
+                    E::TooLarge { .. } => failure.kind = Kind::TooLarge,
+                    E::Interrupted { step } => {
+                        failure.kind = Kind::Interrupted;
+                        failure.step = Some(*step);
+                    }
                     E::BendLimitInfeasible {
                         step, joint, link, ..
                     } => {
@@ -155,6 +186,8 @@ pub struct Classes {
     pub head_inside: Py<PyType>,
     pub infeasible: Py<PyType>,
     pub solver: Py<PyType>,
+    pub too_large: Py<PyType>,
+    pub interrupted: Py<PyType>,
 }
 
 static CLASSES: PyOnceLock<Classes> = PyOnceLock::new();
@@ -226,6 +259,38 @@ the steps completed before it.
 True
 ";
 
+const TOO_LARGE_DOC: &str =
+    "A result too large to hold in memory (the trajectory of a long path for a long chain,
+say): checked before anything is allocated. Also a ``MemoryError``. The message names the
+argument and the bytes it would take.
+
+>>> import hypersnake as hs
+>>> chain = hs.Chain.straight([0, 0], [-1, 0], 1e5, 10_000_000)
+>>> try:
+...     hs.simulate(hs.Scene([], dim=2), chain, [[0.1 * k, 0.0] for k in range(1, 10_001)])
+... except hs.TooLargeError as error:
+...     print(isinstance(error, MemoryError), 'path' in str(error), error.partial.steps)
+True True 0
+";
+
+const INTERRUPTED_DOC: &str =
+    "Ctrl-C (a ``KeyboardInterrupt`` from the signal handler) stopped a simulation, a batch, a
+chain step or a reach while it ran without the GIL. Also a ``KeyboardInterrupt`` (and not an
+``Exception``, so that ``except Exception`` does not swallow it); the original interrupt is its
+``__cause__``.
+
+- ``partial``: for :func:`simulate`, the :class:`Trajectory` of the steps completed before the
+  interrupt (``step`` is the one under way, undone); for :func:`simulate_batch`, a list with,
+  for each job, its trajectory so far (complete for the jobs that had finished) or the
+  exception of a job that had failed; for :meth:`FixedBaseChain.reach_path`, the pair
+  ``(positions, reports)`` of the targets reached for before it;
+- a chain step or reach that is interrupted is undone (the object is left as it was).
+
+>>> import hypersnake as hs
+>>> issubclass(hs.Interrupted, KeyboardInterrupt), issubclass(hs.Interrupted, Exception)
+(True, False)
+";
+
 fn make_class<'py>(
     py: Python<'py>,
     name: &str,
@@ -272,7 +337,21 @@ pub fn classes(py: Python<'_>) -> PyResult<&'static Classes> {
             INVALID_DOC,
         )?;
         let single = |name, doc| make_class(py, name, PyTuple::new(py, [base_bound.clone()])?, doc);
+        let memory_error = py.get_type::<pyo3::exceptions::PyMemoryError>();
+        let keyboard = py.get_type::<pyo3::exceptions::PyKeyboardInterrupt>();
         Ok(Classes {
+            too_large: make_class(
+                py,
+                "TooLargeError",
+                PyTuple::new(py, [base_bound.clone(), memory_error])?,
+                TOO_LARGE_DOC,
+            )?,
+            interrupted: make_class(
+                py,
+                "Interrupted",
+                PyTuple::new(py, [keyboard])?,
+                INTERRUPTED_DOC,
+            )?,
             head_inside: single("HeadInsideObstacleError", HEAD_DOC)?,
             infeasible: single("InfeasibleLinkStepError", INFEASIBLE_DOC)?,
             solver: single("SolverError", SOLVER_DOC)?,
@@ -292,6 +371,8 @@ pub fn register(module: &Bound<'_, PyModule>) -> PyResult<()> {
         &classes.head_inside,
         &classes.infeasible,
         &classes.solver,
+        &classes.too_large,
+        &classes.interrupted,
     ] {
         let class = class.bind(py);
         module.add(class.name()?, class)?;
@@ -309,6 +390,8 @@ pub fn to_py_err(py: Python<'_>, failure: Failure, partial: Option<Py<PyAny>>) -
             Kind::HeadInsideObstacle => &classes.head_inside,
             Kind::InfeasibleLinkStep => &classes.infeasible,
             Kind::Solver => &classes.solver,
+            Kind::TooLarge => &classes.too_large,
+            Kind::Interrupted => &classes.interrupted,
         };
         let instance = class.bind(py).call1((failure.message.as_str(),))?;
         instance.setattr("step", failure.step)?;
@@ -324,6 +407,34 @@ pub fn to_py_err(py: Python<'_>, failure: Failure, partial: Option<Py<PyAny>>) -
         Ok(PyErr::from_value(instance))
     };
     build().unwrap_or_else(|error| error)
+}
+
+/// The Python exception for a failure of a run that the caller's stop check may have ended:
+/// when the failure is an interrupt, `raised` is what the signal handler raised (checked
+/// while the run went on), and the exception is an `Interrupted` carrying `partial` with that
+/// interrupt as its cause, or, if the handler raised something other than a
+/// `KeyboardInterrupt`, that very exception, with `partial` set on it where it takes
+/// attributes.
+pub fn run_err(
+    py: Python<'_>,
+    failure: Failure,
+    partial: Option<Py<PyAny>>,
+    raised: Option<PyErr>,
+) -> PyErr {
+    match (failure.kind, raised) {
+        (Kind::Interrupted, Some(raised))
+            if !raised.is_instance_of::<pyo3::exceptions::PyKeyboardInterrupt>(py) =>
+        {
+            let _ = raised.value(py).setattr("partial", partial);
+            raised
+        }
+        (Kind::Interrupted, raised) => {
+            let error = to_py_err(py, failure, partial);
+            error.set_cause(py, raised);
+            error
+        }
+        (_, _) => to_py_err(py, failure, partial),
+    }
 }
 
 /// Shorthand: an `InvalidInputError` with this message.

@@ -30,9 +30,16 @@ pub fn float_array<'py>(
     }
     let np = numpy(py)?;
     let describe = |detail: String| invalid(py, format!("{name}: expected {expected}, {detail}"));
-    let array = np
-        .call_method1("asarray", (value,))
-        .map_err(|error| describe(format!("could not read it as an array ({error})")))?;
+    let array =
+        np.call_method1("asarray", (value,))
+            .map_err(|error| match passed_through(py, error) {
+                Ok(error) => with_cause(
+                    py,
+                    describe(format!("could not read it as an array ({error})")),
+                    error,
+                ),
+                Err(interrupt) => interrupt,
+            })?;
     let kind: String = array.getattr("dtype")?.getattr("kind")?.extract()?;
     if !matches!(kind.as_str(), "i" | "u" | "f") {
         let dtype = array.getattr("dtype")?.str()?.to_string();
@@ -193,20 +200,217 @@ pub fn matrix(
     Ok((values, shape[1]))
 }
 
-/// Runs `work` over `values` numbers, without the GIL when they are many: other Python threads
-/// run meanwhile. A handful (one point, a few) keeps it: releasing and taking it back costs
-/// about as much as the work.
-pub fn detached_if_long<T: Send>(
+/// `f` of each row of `values` (`dim` numbers a row), without the GIL when they are many:
+/// other Python threads run meanwhile, and Ctrl-C stops it (the signal handlers run every few
+/// milliseconds; what they raise is returned). A handful of rows (one point, a few) keeps the
+/// GIL: releasing and taking it back costs about as much as the work.
+pub fn map_rows<T: Send>(
     py: Python<'_>,
-    values: usize,
-    work: impl FnOnce() -> T + Send,
-) -> T {
+    values: &[f64],
+    dim: usize,
+    f: impl Fn(&[f64]) -> T + Sync,
+) -> PyResult<Vec<T>> {
     const LONG: usize = 1024;
-    if values > LONG {
-        py.detach(work)
-    } else {
-        work()
+    const CHUNK: usize = 256;
+    if values.len() <= LONG {
+        return Ok(values.chunks_exact(dim).map(f).collect());
     }
+    let mut signals = crate::signals::Signals::new(py);
+    let out = py.detach(|| {
+        let mut out = Vec::with_capacity(values.len() / dim);
+        for chunk in values.chunks(dim * CHUNK) {
+            if signals.stop(CHUNK) {
+                return None;
+            }
+            out.extend(chunk.chunks_exact(dim).map(&f));
+        }
+        Some(out)
+    });
+    match (out, signals.raised) {
+        (Some(out), _) => Ok(out),
+        (None, Some(raised)) => Err(raised),
+        (None, None) => unreachable!("a stopped map has what stopped it"),
+    }
+}
+
+/// `Err(error)` for an error that a conversion must not turn into an `InvalidInputError`
+/// (an interrupt, `MemoryError`, `SystemExit`: anything that is no `Exception`, and running
+/// out of memory), handed back as it is; `Ok(error)` for the others, which mean the value
+/// could not be read.
+pub fn passed_through(py: Python<'_>, error: PyErr) -> Result<PyErr, PyErr> {
+    let ordinary = error.is_instance_of::<pyo3::exceptions::PyException>(py)
+        && !error.is_instance_of::<pyo3::exceptions::PyMemoryError>(py);
+    if ordinary {
+        Ok(error)
+    } else {
+        Err(error)
+    }
+}
+
+/// An `InvalidInputError` with this message, caused by `error`, unless `error` must pass
+/// through (see [`passed_through`]).
+pub fn refused(py: Python<'_>, error: PyErr, message: impl Into<String>) -> PyErr {
+    match passed_through(py, error) {
+        Ok(error) => with_cause(py, invalid(py, message), error),
+        Err(interrupt) => interrupt,
+    }
+}
+
+/// `error` with `cause` as its `__cause__` (what Python's `raise error from cause` does).
+pub fn with_cause(py: Python<'_>, error: PyErr, cause: PyErr) -> PyErr {
+    error.set_cause(py, Some(cause));
+    error
+}
+
+/// An error converting an argument: an `InvalidInputError` naming it (with the original error
+/// as its cause), unless the original must pass through (see [`passed_through`]).
+fn conversion_error(value: &Bound<'_, PyAny>, name: &str, expected: &str, error: PyErr) -> PyErr {
+    let py = value.py();
+    match passed_through(py, error) {
+        Err(error) => error,
+        Ok(error) => match describe(value) {
+            Ok(got) => with_cause(
+                py,
+                invalid(py, format!("{name}: expected {expected}, got {got}")),
+                error,
+            ),
+            Err(error) => error,
+        },
+    }
+}
+
+fn is_bool(value: &Bound<'_, PyAny>) -> bool {
+    value.is_instance_of::<pyo3::types::PyBool>()
+        || value
+            .get_type()
+            .name()
+            .is_ok_and(|n| n.to_string().starts_with("bool"))
+}
+
+/// A real-number argument: a float, an int or anything with `__float__` or `__index__`
+/// (numpy's scalars, 0-d arrays), but not a bool; any other value is an `InvalidInputError`
+/// naming the argument (pyo3's own extraction raises a `TypeError` that does not), and an
+/// interrupt raised by a hostile `__float__` passes through. Whether the number is in range
+/// (finite, positive) the core's validation says.
+pub fn real(value: &Bound<'_, PyAny>, name: &str) -> PyResult<f64> {
+    if let Ok(float) = value.cast::<PyFloat>() {
+        return Ok(float.value());
+    }
+    let expected = "a real number";
+    if is_bool(value) {
+        return Err(conversion_error(
+            value,
+            name,
+            expected,
+            pyo3::exceptions::PyTypeError::new_err("a bool is not a real number here"),
+        ));
+    }
+    value
+        .extract::<f64>()
+        .map_err(|error| conversion_error(value, name, expected, error))
+}
+
+/// A real-number argument that may be `None` (see [`real`]).
+pub fn optional_real(value: &Bound<'_, PyAny>, name: &str) -> PyResult<Option<f64>> {
+    if value.is_none() {
+        return Ok(None);
+    }
+    real(value, name).map(Some)
+}
+
+/// A `True`/`False` argument (numpy's bool too); anything else is an `InvalidInputError`
+/// naming it.
+pub fn boolean(value: &Bound<'_, PyAny>, name: &str) -> PyResult<bool> {
+    value
+        .extract::<bool>()
+        .map_err(|error| conversion_error(value, name, "True or False", error))
+}
+
+/// A string argument; anything else is an `InvalidInputError` naming it.
+pub fn text(value: &Bound<'_, PyAny>, name: &str) -> PyResult<String> {
+    value
+        .extract::<String>()
+        .map_err(|error| conversion_error(value, name, "a string", error))
+}
+
+/// A sequence of real numbers (see [`real`] for each).
+pub fn reals(value: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
+    let items = value
+        .try_iter()
+        .map_err(|error| conversion_error(value, name, "a sequence of real numbers", error))?;
+    let mut out = Vec::new();
+    for (index, item) in items.enumerate() {
+        let item = item
+            .map_err(|error| conversion_error(value, name, "a sequence of real numbers", error))?;
+        out.push(real(&item, &format!("{name}[{index}]"))?);
+    }
+    Ok(out)
+}
+
+/// An argument that must be an instance of the package's class `T`; anything else is an
+/// `InvalidInputError` naming it and the class.
+pub fn instance<'py, T: pyo3::PyTypeInfo>(
+    value: &Bound<'py, PyAny>,
+    name: &str,
+) -> PyResult<Bound<'py, T>> {
+    match value.cast::<T>() {
+        Ok(object) => Ok(object.clone()),
+        Err(_) => {
+            let class = T::type_object(value.py()).name()?.to_string();
+            Err(conversion_error(
+                value,
+                name,
+                &format!("a {class}"),
+                pyo3::exceptions::PyTypeError::new_err(format!("not a {class}")),
+            ))
+        }
+    }
+}
+
+/// An optional argument of the package's class `T` (`None`: not given), see [`instance`].
+pub fn optional_instance<'py, T: pyo3::PyTypeInfo>(
+    value: &Bound<'py, PyAny>,
+    name: &str,
+) -> PyResult<Option<Bound<'py, T>>> {
+    if value.is_none() {
+        return Ok(None);
+    }
+    instance(value, name).map(Some)
+}
+
+/// `from_py_with` extractors of the real, boolean, string and class arguments of the
+/// bindings, each naming its argument.
+macro_rules! named_arguments {
+    ($($function:ident: $name:literal => $reader:ident -> $type:ty;)*) => {$(
+        pub fn $function<'py>(value: &Bound<'py, PyAny>) -> PyResult<$type> {
+            $reader(value, $name)
+        }
+    )*};
+}
+
+named_arguments! {
+    length: "length" => real -> f64;
+    radius: "radius" => real -> f64;
+    spacing: "spacing" => real -> f64;
+    exponent: "exponent" => real -> f64;
+    angle: "angle" => real -> f64;
+    optional_angle: "angle" => optional_real -> Option<f64>;
+    angle_tolerance: "angle_tolerance" => real -> f64;
+    contact_tolerance: "contact_tolerance" => real -> f64;
+    body_radius: "body_radius" => real -> f64;
+    min_clearance: "min_clearance" => real -> f64;
+    head_error: "head_error" => real -> f64;
+    tolerance: "tolerance" => real -> f64;
+    fallback: "fallback" => boolean -> bool;
+    return_exceptions: "return_exceptions" => boolean -> bool;
+    follow: "follow" => text -> String;
+    clearance: "clearance" => text -> String;
+    status: "status" => text -> String;
+    scene_text: "text" => text -> String;
+    scene: "scene" => instance -> Bound<'py, crate::objects::Scene>;
+    chain: "chain" => instance -> Bound<'py, crate::objects::Chain>;
+    settings: "settings" => instance -> Bound<'py, crate::objects::LinkStepSettings>;
+    optional_settings: "settings" => optional_instance -> Option<Bound<'py, crate::objects::LinkStepSettings>>;
 }
 
 /// A whole-number argument in `[0, max]`, or an `InvalidInputError` naming it: pyo3's own
@@ -215,22 +419,11 @@ pub fn detached_if_long<T: Send>(
 /// integers too), except booleans, which Python counts as integers.
 pub fn count(value: &Bound<'_, PyAny>, name: &str, max: u64) -> PyResult<u64> {
     let py = value.py();
-    let refuse = || {
-        invalid(
-            py,
-            format!(
-                "{name}: expected an integer in [0, {max}], got {}",
-                describe(value)
-            ),
-        )
-    };
-    let is_bool = value.is_instance_of::<pyo3::types::PyBool>()
-        || value
-            .get_type()
-            .name()
-            .is_ok_and(|n| n.to_string().starts_with("bool"));
-    if is_bool {
-        return Err(refuse());
+    let expected = format!("an integer in [0, {max}]");
+    let refuse = |error: PyErr| conversion_error(value, name, &expected, error);
+    let not_integer = || pyo3::exceptions::PyTypeError::new_err("not an integer");
+    if is_bool(value) {
+        return Err(refuse(not_integer()));
     }
     // `operator.index` returns an `int` or raises: no loop on an odd `__index__`.
     let index = match value.cast::<PyInt>() {
@@ -238,25 +431,33 @@ pub fn count(value: &Bound<'_, PyAny>, name: &str, max: u64) -> PyResult<u64> {
         Err(_) => py
             .import("operator")?
             .call_method1("index", (value,))
-            .map_err(|_| refuse())?,
+            .map_err(refuse)?,
     };
     match index.extract::<u64>() {
         Ok(number) if number <= max => Ok(number),
-        _ => Err(refuse()),
+        Ok(_) => Err(refuse(pyo3::exceptions::PyOverflowError::new_err(
+            "out of range",
+        ))),
+        Err(error) => Err(refuse(error)),
     }
 }
 
-/// A short description of a Python value for an error message: its repr, cut short.
-fn describe(value: &Bound<'_, PyAny>) -> String {
-    let text = value
-        .repr()
-        .map(|r| r.to_string())
-        .unwrap_or_else(|_| String::from("<unprintable>"));
-    if text.chars().count() > 40 {
+/// A short description of a Python value for an error message: its repr, cut short. A repr
+/// that raises an interrupt passes it through; one that fails otherwise is described by its
+/// type.
+fn describe(value: &Bound<'_, PyAny>) -> PyResult<String> {
+    let text = match value.repr() {
+        Ok(repr) => repr.to_string(),
+        Err(error) => {
+            passed_through(value.py(), error)?;
+            format!("a {} (unprintable)", value.get_type().name()?)
+        }
+    };
+    Ok(if text.chars().count() > 40 {
         format!("{}...", text.chars().take(40).collect::<String>())
     } else {
         text
-    }
+    })
 }
 
 /// `from_py_with` extractors for the integer arguments of the bindings, each naming its

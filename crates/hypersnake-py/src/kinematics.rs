@@ -7,11 +7,13 @@ use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayMethods, PyUntyped
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::errors::{invalid, to_py_err, Failure};
+use crate::errors::{invalid, run_err, Failure};
 use crate::objects::{
     array2, core_err, core_settings, flat, py_settings, rotation3, Chain, ChainKind, FromCore,
     LinkStepSettings, Scene,
 };
+use crate::shared::Shared;
+use crate::signals::Signals;
 use crate::{dim, dims, input, Dim};
 
 fn points<P: AsRef<[f64]>>(points: impl Iterator<Item = P>) -> Vec<f64> {
@@ -102,12 +104,7 @@ fn base_2d(base: Option<&Bound<'_, PyAny>>) -> PyResult<hypersnake2d::Rotation> 
     let Some(base) = base else {
         return Ok(hypersnake2d::Rotation::identity());
     };
-    let angle: f64 = base.extract().map_err(|_| {
-        invalid(
-            base.py(),
-            "base: expected an angle in radians for a 2D chain",
-        )
-    })?;
+    let angle = input::real(base, "base")?;
     if !angle.is_finite() {
         return Err(invalid(
             base.py(),
@@ -229,9 +226,7 @@ impl JointAngles {
     #[pyo3(signature = (chain, base = None))]
     fn from_chain(chain: &Bound<'_, Chain>, base: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
         let py = chain.py();
-        let chain = chain
-            .try_borrow()
-            .map_err(|_| invalid(py, "chain: is being stepped by another thread"))?;
+        let chain = chain.get().snapshot(py)?;
         let inner = match &chain.inner {
             Dim::D2(c) => AnglesKind::D2(
                 hypersnake2d::JointAngles::from_chain(c, &base_2d(base)?)
@@ -341,7 +336,7 @@ impl JointAngles {
             }
             <ChainKind as FromCore<hs::Chain>>::from_core(chain)
         });
-        Ok(Chain { inner, offset: 0 })
+        Ok(Chain::new(inner, 0))
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
@@ -451,14 +446,14 @@ impl ReachReport {
     #[pyo3(signature = (status, head_error, passes, min_clearance = f64::INFINITY, iterations = 0, fallbacks = 0))]
     fn new(
         py: Python<'_>,
-        status: &str,
-        head_error: f64,
+        #[pyo3(from_py_with = input::status)] status: String,
+        #[pyo3(from_py_with = input::head_error)] head_error: f64,
         #[pyo3(from_py_with = input::passes)] passes: u32,
-        min_clearance: f64,
+        #[pyo3(from_py_with = input::min_clearance)] min_clearance: f64,
         #[pyo3(from_py_with = input::iterations)] iterations: u32,
         #[pyo3(from_py_with = input::fallbacks)] fallbacks: u32,
     ) -> PyResult<Self> {
-        let Some(status) = STATUS_NAMES.iter().find(|name| **name == status) else {
+        let Some(status) = STATUS_NAMES.iter().find(|name| **name == status.as_str()) else {
             return Err(invalid(
                 py,
                 format!("status: is {status:?}, expected one of {STATUS_NAMES:?}"),
@@ -521,14 +516,37 @@ impl ReachReport {
 /// ('reached', True, [0.0, 0.0])
 /// >>> arm.reach(hs.Scene([], dim=2), [5.0, 0.0]).status
 /// 'out_of_reach'
-#[pyclass(module = "hypersnake._core")]
+#[pyclass(frozen, module = "hypersnake._core")]
 pub struct FixedBaseChain {
+    /// Shared by the Python threads that use the arm (see `shared.rs`).
+    state: Shared<ArmState>,
+}
+
+#[derive(Clone)]
+struct ArmState {
     inner: ArmKind,
     /// Targets reached for before this object was restored from a pickle.
     offset: usize,
 }
 
+impl ArmState {
+    fn steps_total(&self) -> usize {
+        self.offset
+            .saturating_add(dim!(&self.inner, a => a.steps_taken()))
+    }
+}
+
 impl FixedBaseChain {
+    fn new_arm(inner: ArmKind, offset: usize) -> Self {
+        Self {
+            state: Shared::new(ArmState { inner, offset }),
+        }
+    }
+
+    fn read<R>(&self, py: Python<'_>, read: impl FnOnce(&ArmState) -> R) -> PyResult<R> {
+        self.state.read(py, "arm", read)
+    }
+
     fn make(
         py: Python<'_>,
         chain: &ChainKind,
@@ -552,7 +570,7 @@ impl FixedBaseChain {
         target: &Bound<'_, PyAny>,
     ) -> PyResult<(Arc<crate::objects::SceneKind>, Vec<f64>)> {
         let scene = Arc::clone(&scene.get().inner);
-        let dim = self.inner.dim();
+        let dim = self.dim(py)?;
         if scene.dim() != dim {
             return Err(invalid(
                 py,
@@ -580,68 +598,71 @@ impl FixedBaseChain {
     #[new]
     #[pyo3(signature = (chain, tolerance = 1e-9, max_passes = 1000))]
     fn new(
-        chain: &Bound<'_, Chain>,
-        tolerance: f64,
+        #[pyo3(from_py_with = input::chain)] chain: Bound<'_, Chain>,
+        #[pyo3(from_py_with = input::tolerance)] tolerance: f64,
         #[pyo3(from_py_with = input::max_passes)] max_passes: u32,
     ) -> PyResult<Self> {
         let py = chain.py();
-        let chain = chain
-            .try_borrow()
-            .map_err(|_| invalid(py, "chain: is being stepped by another thread"))?;
-        let inner = Self::make(py, &chain.inner, tolerance, max_passes)?;
-        Ok(Self { inner, offset: 0 })
+        let state = chain.get().snapshot(py)?;
+        let inner = Self::make(py, &state.inner, tolerance, max_passes)?;
+        Ok(Self::new_arm(inner, 0))
     }
 
     /// 2 or 3.
     #[getter]
-    fn dim(&self) -> usize {
-        self.inner.dim()
+    fn dim(&self, py: Python<'_>) -> PyResult<usize> {
+        self.read(py, |s| s.inner.dim())
     }
 
     /// The number of links.
     #[getter]
-    fn links(&self) -> usize {
-        dim!(&self.inner, a => a.lengths().len())
+    fn links(&self, py: Python<'_>) -> PyResult<usize> {
+        self.read(py, |s| dim!(&s.inner, a => a.lengths().len()))
     }
 
     /// The joints, head first (the last is the base): shape (links + 1, dim).
     #[getter]
-    fn positions<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let (values, dim) = dim!(&self.inner, a => (
-            points(a.positions().iter().map(|p| p.coords.as_slice().to_vec())),
-            hs::DIM,
-        ));
-        array2(py, values, dim)
+    fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (values, dim) = self.read(py, |s| {
+            dim!(&s.inner, a => (
+                points(a.positions().iter().map(|p| p.coords.as_slice().to_vec())),
+                hs::DIM,
+            ))
+        })?;
+        Ok(array2(py, values, dim))
     }
 
     /// The link lengths from the head, shape (links,).
     #[getter]
-    fn lengths<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        dim!(&self.inner, a => flat(py, a.lengths()))
+    fn lengths<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.read(py, |s| dim!(&s.inner, a => flat(py, a.lengths())))
     }
 
     /// Where the tail is anchored, shape (dim,).
     #[getter]
-    fn base<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        dim!(&self.inner, a => flat(py, a.base().coords.as_slice()))
+    fn base<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.read(
+            py,
+            |s| dim!(&s.inner, a => flat(py, a.base().coords.as_slice())),
+        )
     }
 
     /// The sum of the link lengths: the radius of the workspace.
     #[getter]
-    fn total_length(&self) -> f64 {
-        dim!(&self.inner, a => a.total_length())
+    fn total_length(&self, py: Python<'_>) -> PyResult<f64> {
+        self.read(py, |s| dim!(&s.inner, a => a.total_length()))
     }
 
     /// Distance from the target at which the head counts as there.
     #[getter]
-    fn tolerance(&self) -> f64 {
-        dim!(&self.inner, a => a.reach_settings().tolerance)
+    fn tolerance(&self, py: Python<'_>) -> PyResult<f64> {
+        self.read(py, |s| dim!(&s.inner, a => a.reach_settings().tolerance))
     }
 
     /// Passes allowed per target.
     #[getter]
-    fn max_passes(&self) -> u32 {
-        dim!(&self.inner, a => a.reach_settings().max_passes)
+    fn max_passes(&self, py: Python<'_>) -> PyResult<u32> {
+        self.read(py, |s| dim!(&s.inner, a => a.reach_settings().max_passes))
     }
 
     /// The joint limits (radians) of the chain the arm was made from, as given to
@@ -651,44 +672,49 @@ impl FixedBaseChain {
     /// >>> hs.FixedBaseChain(hs.Chain.straight([0, 4], [0, -1], 4.0, 8).with_max_bend(0.2)).max_bend
     /// [0.2]
     #[getter]
-    fn max_bend(&self) -> Vec<f64> {
-        dim!(&self.inner, a => a.max_bend().to_vec())
+    fn max_bend(&self, py: Python<'_>) -> PyResult<Vec<f64>> {
+        self.read(py, |s| dim!(&s.inner, a => a.max_bend().to_vec()))
     }
 
     /// The link-step settings in force.
     #[getter]
-    fn settings(&self) -> LinkStepSettings {
-        dim!(&self.inner, a => py_settings!(a.settings()))
+    fn settings(&self, py: Python<'_>) -> PyResult<LinkStepSettings> {
+        self.read(py, |s| dim!(&s.inner, a => py_settings!(a.settings())))
     }
 
     /// Targets reached for since the arm was made.
     #[getter]
-    fn steps_taken(&self) -> usize {
-        self.offset + dim!(&self.inner, a => a.steps_taken())
+    fn steps_taken(&self, py: Python<'_>) -> PyResult<usize> {
+        self.read(py, ArmState::steps_total)
     }
 
     /// Passes towards ``target`` (shape (dim,)) until the head is there, the passes stall or
     /// the budget runs out; returns the :class:`ReachReport`. Raises (leaving the arm as it
     /// was) :class:`HeadInsideObstacleError` for a target inside an obstacle,
     /// :class:`InvalidInputError` for a bad target or a base inside an obstacle, and the
-    /// link-step errors. The GIL is released meanwhile.
+    /// link-step errors. The GIL is released meanwhile (other threads using the arm wait), and
+    /// Ctrl-C stops it (:class:`Interrupted`, the arm left as it was).
     fn reach(
-        &mut self,
+        &self,
         py: Python<'_>,
-        scene: &Bound<'_, Scene>,
+        #[pyo3(from_py_with = input::scene)] scene: Bound<'_, Scene>,
         target: &Bound<'_, PyAny>,
     ) -> PyResult<ReachReport> {
-        let (scene, target) = self.scene_target(py, scene, target)?;
-        let offset = self.offset;
-        let arm = &mut self.inner;
+        let (scene, target) = self.scene_target(py, &scene, target)?;
+        let mut signals = Signals::new(py);
+        let mut taken = self.state.take(py, "arm")?;
+        let offset = taken.offset;
+        let arm = &mut taken.inner;
         let result: Result<ReachReport, Failure> = py.detach(|| {
+            let stop = &mut |done| signals.stop(done);
             dims!((arm, &*scene), (a, s) => a
-                .reach(s, &hs::Point::from_slice(&target))
+                .reach_interruptible(s, &hs::Point::from_slice(&target), stop)
                 .map(|r| py_reach_report!(r))
                 .map_err(|e| Failure::from(&e).shifted(offset)),
             _ => unreachable!("dimensions checked above"))
         });
-        result.map_err(|failure| to_py_err(py, failure, None))
+        drop(taken);
+        result.map_err(|failure| run_err(py, failure, None, signals.raised))
     }
 
     /// One pass (a forward and a backward sweep) towards ``target``; returns the head's
@@ -700,26 +726,31 @@ impl FixedBaseChain {
     /// >>> bool(arm.reach_pass(hs.Scene([], dim=2), [0.0, 1.5]) < first)
     /// True
     fn reach_pass(
-        &mut self,
+        &self,
         py: Python<'_>,
-        scene: &Bound<'_, Scene>,
+        #[pyo3(from_py_with = input::scene)] scene: Bound<'_, Scene>,
         target: &Bound<'_, PyAny>,
     ) -> PyResult<f64> {
-        let (scene, target) = self.scene_target(py, scene, target)?;
-        let offset = self.offset;
-        let arm = &mut self.inner;
+        let (scene, target) = self.scene_target(py, &scene, target)?;
+        let mut signals = Signals::new(py);
+        let mut taken = self.state.take(py, "arm")?;
+        let offset = taken.offset;
+        let arm = &mut taken.inner;
         let result: Result<f64, Failure> = py.detach(|| {
+            let stop = &mut |done| signals.stop(done);
             dims!((arm, &*scene), (a, s) => a
-                .pass(s, &hs::Point::from_slice(&target))
+                .pass_interruptible(s, &hs::Point::from_slice(&target), stop)
                 .map_err(|e| Failure::from(&e).shifted(offset)),
             _ => unreachable!("dimensions checked above"))
         });
-        result.map_err(|failure| to_py_err(py, failure, None))
+        drop(taken);
+        result.map_err(|failure| run_err(py, failure, None, signals.raised))
     }
 
     /// Reaches for each of ``targets`` (shape (k, dim)) in turn; returns the joints after each
     /// (shape (k, links + 1, dim)) and the reports. Stops at the first error (raised, the arm
-    /// left after the last target completed).
+    /// left after the last target completed; an :class:`Interrupted` carries the
+    /// ``(positions, reports)`` of the targets completed in ``partial``).
     ///
     /// >>> import hypersnake as hs
     /// >>> arm = hs.FixedBaseChain(hs.Chain.straight([0, 2], [0, -1], 2.0, 4))
@@ -727,12 +758,12 @@ impl FixedBaseChain {
     /// >>> positions.shape, [r.status for r in reports]
     /// ((2, 5, 2), ['reached', 'reached'])
     fn reach_path<'py>(
-        &mut self,
+        &self,
         py: Python<'py>,
-        scene: &Bound<'py, Scene>,
+        #[pyo3(from_py_with = input::scene)] scene: Bound<'py, Scene>,
         targets: &Bound<'py, PyAny>,
     ) -> PyResult<(Bound<'py, PyArray3<f64>>, Vec<ReachReport>)> {
-        let dim = self.inner.dim();
+        let dim = self.dim(py)?;
         let scene = Arc::clone(&scene.get().inner);
         if scene.dim() != dim {
             return Err(invalid(
@@ -741,54 +772,69 @@ impl FixedBaseChain {
             ));
         }
         let (targets, _) = input::matrix(targets, "targets", None, Some(dim))?;
-        let offset = self.offset;
-        let joints = self.links() + 1;
-        let arm = &mut self.inner;
-        let result: Result<(Vec<f64>, Vec<ReachReport>), Failure> = py.detach(|| {
+        let joints = self.links(py)? + 1;
+        let mut signals = Signals::new(py);
+        let mut taken = self.state.take(py, "arm")?;
+        let offset = taken.offset;
+        let arm = &mut taken.inner;
+        let (values, reports, failure) = py.detach(|| {
+            let stop = &mut |done| signals.stop(done);
             dims!((arm, &*scene), (a, s) => {
-                let mut values = Vec::with_capacity(targets.len() * joints);
-                let mut reports = Vec::with_capacity(targets.len() / hs::DIM);
+                let mut values = Vec::new();
+                let mut reports = Vec::new();
+                let mut failure = None;
                 for target in targets.chunks_exact(hs::DIM) {
-                    let report = a
-                        .reach(s, &hs::Point::from_slice(target))
-                        .map_err(|e| Failure::from(&e).shifted(offset))?;
-                    reports.push(py_reach_report!(report));
-                    values.extend(a.positions().iter().flat_map(|p| p.coords.iter().copied()));
+                    match a.reach_interruptible(s, &hs::Point::from_slice(target), stop) {
+                        Ok(report) => {
+                            reports.push(py_reach_report!(report));
+                            values.extend(a.positions().iter().flat_map(|p| p.coords.iter().copied()));
+                        }
+                        Err(e) => {
+                            failure = Some(Failure::from(&e).shifted(offset));
+                            break;
+                        }
+                    }
                 }
-                Ok((values, reports))
+                (values, reports, failure)
             },
             _ => unreachable!("dimensions checked above"))
         });
-        let (values, reports) = result.map_err(|failure| to_py_err(py, failure, None))?;
+        drop(taken);
         let array = Array3::from_shape_vec((reports.len(), joints, dim), values)
-            .map_err(|e| invalid(py, format!("positions: {e}")))?;
-        Ok((array.into_pyarray(py), reports))
+            .map_err(|e| invalid(py, format!("positions: {e}")))?
+            .into_pyarray(py);
+        match failure {
+            None => Ok((array, reports)),
+            Some(failure) => {
+                let partial = (array, reports).into_pyobject(py)?.into_any().unbind();
+                let partial = (failure.kind == crate::errors::Kind::Interrupted).then_some(partial);
+                Err(run_err(py, failure, partial, signals.raised))
+            }
+        }
     }
 
     /// The arm as a free :class:`Chain` (same joints, lengths, settings and joint limits).
     fn to_chain(&self, py: Python<'_>) -> PyResult<Chain> {
-        let inner = dim!(&self.inner, a => <ChainKind as FromCore<hs::Chain>>::from_core(
-            a.to_chain().map_err(|e| core_err(py, &e))?,
-        ));
-        Ok(Chain { inner, offset: 0 })
+        let inner = self.read(py, |s| {
+            dim!(&s.inner, a => a.to_chain().map(<ChainKind as FromCore<hs::Chain>>::from_core).map_err(|e| core_err(py, &e)))
+        })??;
+        Ok(Chain::new(inner, 0))
     }
 
     /// An independent copy.
-    fn copy(&self) -> Self {
-        Self {
-            inner: self.inner.clone(),
-            offset: self.offset,
-        }
+    fn copy(&self, py: Python<'_>) -> PyResult<Self> {
+        let state = self.read(py, ArmState::clone)?;
+        Ok(Self::new_arm(state.inner, state.offset))
     }
 
-    fn __copy__(&self) -> Self {
-        self.copy()
+    fn __copy__(&self, py: Python<'_>) -> PyResult<Self> {
+        self.copy(py)
     }
 
     #[pyo3(signature = (memo = None))]
-    fn __deepcopy__(&self, memo: Option<&Bound<'_, PyAny>>) -> Self {
+    fn __deepcopy__(&self, py: Python<'_>, memo: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
         let _ = memo;
-        self.copy()
+        self.copy(py)
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
@@ -796,55 +842,62 @@ impl FixedBaseChain {
             .import("hypersnake._core")?
             .getattr("_restore_fixed_base")?;
         let args = (
-            self.positions(py),
-            self.lengths(py),
-            self.settings(),
-            self.tolerance(),
-            self.max_passes(),
-            self.steps_taken(),
-            self.max_bend(),
+            self.positions(py)?,
+            self.lengths(py)?,
+            self.settings(py)?,
+            self.tolerance(py)?,
+            self.max_passes(py)?,
+            self.steps_taken(py)?,
+            self.max_bend(py)?,
         )
             .into_pyobject(py)?
             .into_any();
         PyTuple::new(py, [restore, args])
     }
 
-    fn __repr__(&self) -> String {
-        format!(
-            "<FixedBaseChain dim={} links={} steps_taken={}>",
-            self.inner.dim(),
-            self.links(),
-            self.steps_taken()
-        )
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        self.read(py, |s| {
+            format!(
+                "<FixedBaseChain dim={} links={} steps_taken={}>",
+                s.inner.dim(),
+                dim!(&s.inner, a => a.lengths().len()),
+                s.steps_total()
+            )
+        })
     }
 }
 
 /// Rebuilds an arm from its joints, lengths, settings, reach settings, step count and joint
 /// limits (used by pickling).
 #[pyfunction]
-#[pyo3(name = "_restore_fixed_base", signature = (points, lengths, settings, tolerance, max_passes, steps_taken, max_bend = Vec::new()))]
+#[pyo3(name = "_restore_fixed_base", signature = (points, lengths, settings, tolerance, max_passes, steps_taken, max_bend = None))]
 #[allow(clippy::too_many_arguments)]
 fn restore_fixed_base(
     py: Python<'_>,
     points: &Bound<'_, PyAny>,
-    lengths: Vec<f64>,
-    settings: &Bound<'_, LinkStepSettings>,
-    tolerance: f64,
-    max_passes: u32,
-    steps_taken: usize,
-    max_bend: Vec<f64>,
+    lengths: &Bound<'_, PyAny>,
+    #[pyo3(from_py_with = input::settings)] settings: Bound<'_, LinkStepSettings>,
+    #[pyo3(from_py_with = input::tolerance)] tolerance: f64,
+    #[pyo3(from_py_with = input::max_passes)] max_passes: u32,
+    #[pyo3(from_py_with = input::path_steps)] steps_taken: usize,
+    max_bend: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<FixedBaseChain> {
     let (values, dim) = input::matrix(points, "points", None, None)?;
+    let lengths = input::reals(lengths, "lengths")?;
+    let max_bend = match max_bend {
+        Some(value) if !value.is_none() => input::reals(value, "max_bend")?,
+        _ => Vec::new(),
+    };
     let s = *settings.get();
     let chain = dim!(Chain::rebuild(py, &values, dim, &lengths)?, c => ChainKind::from_core(
         c.with_settings(core_settings!(s))
             .and_then(|c| c.with_max_bend(&max_bend))
             .map_err(|e| core_err(py, &e))?,
     ));
-    Ok(FixedBaseChain {
-        inner: FixedBaseChain::make(py, &chain, tolerance, max_passes)?,
-        offset: steps_taken,
-    })
+    Ok(FixedBaseChain::new_arm(
+        FixedBaseChain::make(py, &chain, tolerance, max_passes)?,
+        steps_taken,
+    ))
 }
 
 /// Rebuilds 2D joint angles with the base rotation `(cos, sin)` as stored (used by pickling).

@@ -14,6 +14,8 @@ mod link_step;
 mod objects;
 mod run;
 mod shapes;
+mod shared;
+mod signals;
 
 /// A value of the 2D crate or of the 3D crate.
 #[derive(Clone, Debug)]

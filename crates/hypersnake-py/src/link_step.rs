@@ -57,11 +57,11 @@ fn settings_or_default(settings: Option<&Bound<'_, LinkStepSettings>>) -> LinkSt
 #[pyo3(signature = (scene, anchor, old_position, length, settings = None, previous_direction = None))]
 fn solve_link_step<'py>(
     py: Python<'py>,
-    scene: &Bound<'py, Scene>,
+    #[pyo3(from_py_with = input::scene)] scene: Bound<'py, Scene>,
     anchor: &Bound<'py, PyAny>,
     old_position: &Bound<'py, PyAny>,
-    length: f64,
-    settings: Option<&Bound<'py, LinkStepSettings>>,
+    #[pyo3(from_py_with = input::length)] length: f64,
+    #[pyo3(from_py_with = input::optional_settings)] settings: Option<Bound<'py, LinkStepSettings>>,
     previous_direction: Option<&Bound<'py, PyAny>>,
 ) -> PyResult<(Bound<'py, PyArray1<f64>>, &'static str)> {
     let scene = &*scene.get().inner;
@@ -76,7 +76,7 @@ fn solve_link_step<'py>(
             axis
         }
     };
-    let settings = settings_or_default(settings);
+    let settings = settings_or_default(settings.as_ref());
     macro_rules! solve {
         ($scene:expr) => {{
             let mut solver =

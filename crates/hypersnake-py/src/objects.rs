@@ -9,6 +9,8 @@ use pyo3::types::{PyList, PyTuple};
 
 use crate::errors::{invalid, to_py_err, Failure};
 use crate::shapes::{CoreObstacle, Obstacle, Spec};
+use crate::shared::Shared;
+use crate::signals::Signals;
 use crate::{dim, dims, input, Dim};
 
 /// The core superquadric of either dimension.
@@ -133,6 +135,17 @@ pub fn restore_obstacle(
     rotation: Vec<f64>,
 ) -> PyResult<Py<PyAny>> {
     let bad = || invalid(py, "_restore_obstacle: inconsistent obstacle state");
+    // The rotation is taken as it is (bit for bit), so it must be a unit one: a pickle made by
+    // hand with another would give a wrong gauge, not an error.
+    let norm = rotation.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if !((norm - 1.0).abs() <= 1e-12) {
+        return Err(invalid(
+            py,
+            format!(
+                "_restore_obstacle: rotation {rotation:?} is not a unit rotation (norm {norm})"
+            ),
+        ));
+    }
     match (
         centre.len(),
         semi_axes.len(),
@@ -194,8 +207,8 @@ impl Superellipse {
     fn new(
         centre: &Bound<'_, PyAny>,
         semi_axes: &Bound<'_, PyAny>,
-        exponent: f64,
-        angle: f64,
+        #[pyo3(from_py_with = input::exponent)] exponent: f64,
+        #[pyo3(from_py_with = input::angle)] angle: f64,
     ) -> PyResult<PyClassInitializer<Self>> {
         let py = centre.py();
         let centre = input::vector(centre, "centre", 2)?;
@@ -510,21 +523,24 @@ impl LinkStepSettings {
         search_directions = core_defaults().search_directions,
         contact_tolerance = core_defaults().contact_tolerance,
         fallback = core_defaults().fallback,
-        clearance = default_clearance(),
+        clearance = default_clearance().to_string(),
         body_radius = core_defaults().body_radius,
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
-        angle_tolerance: f64,
+        #[pyo3(from_py_with = input::angle_tolerance)] angle_tolerance: f64,
         #[pyo3(from_py_with = input::max_iterations)] max_iterations: u32,
         #[pyo3(from_py_with = input::search_directions)] search_directions: u32,
-        contact_tolerance: f64,
-        fallback: bool,
-        clearance: &str,
-        body_radius: f64,
+        #[pyo3(from_py_with = input::contact_tolerance)] contact_tolerance: f64,
+        #[pyo3(from_py_with = input::fallback)] fallback: bool,
+        #[pyo3(from_py_with = input::clearance)] clearance: String,
+        #[pyo3(from_py_with = input::body_radius)] body_radius: f64,
     ) -> PyResult<Self> {
-        let Some(clearance) = CLEARANCE_NAMES.iter().find(|name| **name == clearance) else {
+        let Some(clearance) = CLEARANCE_NAMES
+            .iter()
+            .find(|name| **name == clearance.as_str())
+        else {
             return Err(invalid(
                 py,
                 format!("clearance: is {clearance:?}, expected one of {CLEARANCE_NAMES:?}"),
@@ -626,7 +642,7 @@ impl StepReport {
     #[pyo3(signature = (links_in_contact = 0, min_clearance = f64::INFINITY, iterations = 0, fallbacks = 0, substeps = 1))]
     fn new(
         #[pyo3(from_py_with = input::links_in_contact)] links_in_contact: u32,
-        min_clearance: f64,
+        #[pyo3(from_py_with = input::min_clearance)] min_clearance: f64,
         #[pyo3(from_py_with = input::iterations)] iterations: u32,
         #[pyo3(from_py_with = input::fallbacks)] fallbacks: u32,
         #[pyo3(from_py_with = input::substeps)] substeps: u32,
@@ -728,9 +744,10 @@ impl Scene {
         let mut three = Vec::new();
         let mut specs = Vec::new();
         if let Some(obstacles) = obstacles.filter(|o| !o.is_none()) {
-            let items = obstacles.try_iter().map_err(|_| {
-                invalid(
+            let items = obstacles.try_iter().map_err(|error| {
+                input::refused(
                     py,
+                    error,
                     "obstacles: expected a sequence of obstacles (Superellipse, Ball, Cuboid, ...)",
                 )
             })?;
@@ -822,14 +839,8 @@ impl Scene {
     fn clearance<'py>(&self, points: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let py = points.py();
         let (values, _) = input::matrix(points, "points", None, Some(self.inner.dim()))?;
-        let scene = &*self.inner;
-        let work = || -> Vec<f64> {
-            dim!(scene, s => values
-                .chunks_exact(hs::DIM)
-                .map(|p| s.clearance(&hs::Point::from_slice(p)))
-                .collect())
-        };
-        let out = input::detached_if_long(py, values.len(), work);
+        let out = dim!(&*self.inner, s => input::map_rows(py, &values, hs::DIM,
+            |p| s.clearance(&hs::Point::from_slice(p))))?;
         Ok(out.into_pyarray(py))
     }
 
@@ -883,8 +894,16 @@ pub const MAX_LINKS: usize = 10_000_000;
 /// >>> chain = hs.Chain.straight(head=[0, 0], direction=[-1, 0], length=5.0, links=30)
 /// >>> chain.links, chain.dim, chain.positions.shape
 /// (30, 2, (31, 2))
-#[pyclass(module = "hypersnake._core")]
+#[pyclass(frozen, module = "hypersnake._core")]
 pub struct Chain {
+    /// Shared by the Python threads that use the chain: a step takes it out while it runs,
+    /// and everything else waits for it meanwhile (see `shared.rs`).
+    state: Shared<ChainState>,
+}
+
+/// What a Python chain holds.
+#[derive(Clone)]
+pub struct ChainState {
     pub inner: ChainKind,
     /// Steps taken before this object was restored from a pickle.
     pub offset: usize,
@@ -930,54 +949,56 @@ fn with_follow(py: Python<'_>, chain: ChainKind, follow: &str) -> PyResult<Chain
 }
 
 impl Chain {
-    /// A chain through these joints whose lengths are `lengths`: from the points when their
-    /// distances are those lengths bit for bit, else as a straight chain when it is one, else
-    /// from the points (lengths then equal to rounding).
+    pub fn new(inner: ChainKind, offset: usize) -> Self {
+        Self {
+            state: Shared::new(ChainState { inner, offset }),
+        }
+    }
+
+    /// Runs `read` on the chain's state, once no step of another thread has it.
+    pub fn read<R>(&self, py: Python<'_>, read: impl FnOnce(&ChainState) -> R) -> PyResult<R> {
+        self.state.read(py, "chain", read)
+    }
+
+    /// A copy of the chain's state, once no step of another thread has it.
+    pub fn snapshot(&self, py: Python<'_>) -> PyResult<ChainState> {
+        self.read(py, ChainState::clone)
+    }
+
+    /// A chain through these joints with exactly these lengths (as a pickle saved them: the
+    /// lengths of a stepped chain differ from its joints' distances in the last bits, and a
+    /// restored chain must go on as the original does).
     pub(crate) fn rebuild(
         py: Python<'_>,
         points: &[f64],
         dim: usize,
         lengths: &[f64],
     ) -> PyResult<ChainKind> {
-        macro_rules! attempt {
+        macro_rules! exact {
             () => {{
                 let joints: Vec<hs::Point> = points
                     .chunks_exact(hs::DIM)
                     .map(hs::Point::from_slice)
                     .collect();
-                let from_points =
-                    hs::Chain::from_points(joints.clone()).map_err(|e| core_err(py, &e))?;
-                if from_points.lengths() == lengths {
-                    return Ok(ChainKind::from_core(from_points));
-                }
-                let n = lengths.len();
-                if n >= 1 && lengths.iter().all(|l| *l == lengths[0]) {
-                    for total in [lengths[0] * n as f64, lengths.iter().sum::<f64>()] {
-                        if let Ok(straight) =
-                            hs::Chain::straight(joints[0], joints[1] - joints[0], total, n)
-                        {
-                            if straight.lengths() == lengths
-                                && straight.positions() == joints.as_slice()
-                            {
-                                return Ok(ChainKind::from_core(straight));
-                            }
-                        }
-                    }
-                }
-                Ok(ChainKind::from_core(from_points))
+                hs::Chain::from_points_and_lengths(joints, lengths.to_vec())
+                    .map(ChainKind::from_core)
+                    .map_err(|e| core_err(py, &e))
             }};
         }
         if dim == 2 {
             use hypersnake2d as hs;
-            attempt!()
+            exact!()
         } else {
             use hypersnake3d as hs;
-            attempt!()
+            exact!()
         }
     }
+}
 
+impl ChainState {
     pub fn steps_total(&self) -> usize {
-        self.offset + dim!(&self.inner, c => c.steps_taken())
+        self.offset
+            .saturating_add(dim!(&self.inner, c => c.steps_taken()))
     }
 }
 
@@ -996,14 +1017,16 @@ impl Chain {
     /// >>> hs.Chain.straight([0, 0, 0], [0, 0, -2], 3.0, 3).positions[-1]
     /// array([ 0.,  0., -3.])
     #[staticmethod]
-    #[pyo3(signature = (head, direction, length, links, settings = None, follow = "projection"))]
+    #[pyo3(signature = (head, direction, length, links, settings = None, follow = String::from("projection")))]
     fn straight(
         head: &Bound<'_, PyAny>,
         direction: &Bound<'_, PyAny>,
-        length: f64,
+        #[pyo3(from_py_with = input::length)] length: f64,
         links: &Bound<'_, PyAny>,
-        settings: Option<&Bound<'_, LinkStepSettings>>,
-        follow: &str,
+        #[pyo3(from_py_with = input::optional_settings)] settings: Option<
+            Bound<'_, LinkStepSettings>,
+        >,
+        #[pyo3(from_py_with = input::follow)] follow: String,
     ) -> PyResult<Self> {
         let py = head.py();
         let head = input::any_point(head, "head")?;
@@ -1033,11 +1056,8 @@ impl Chain {
                 .map_err(|e| core_err(py, &e))?,
             )
         };
-        let chain = with_follow(py, chain, follow)?;
-        Ok(Self {
-            inner: with_settings(py, chain, settings)?,
-            offset: 0,
-        })
+        let chain = with_follow(py, chain, &follow)?;
+        Ok(Self::new(with_settings(py, chain, settings.as_ref())?, 0))
     }
 
     /// A chain through ``points`` (shape (n + 1, 2) or (n + 1, 3)), head first; each link's
@@ -1048,11 +1068,13 @@ impl Chain {
     /// >>> hs.Chain.from_points([[0, 0], [-1, 0], [-1, -2]]).lengths
     /// array([1., 2.])
     #[staticmethod]
-    #[pyo3(signature = (points, settings = None, follow = "projection"))]
+    #[pyo3(signature = (points, settings = None, follow = String::from("projection")))]
     fn from_points(
         points: &Bound<'_, PyAny>,
-        settings: Option<&Bound<'_, LinkStepSettings>>,
-        follow: &str,
+        #[pyo3(from_py_with = input::optional_settings)] settings: Option<
+            Bound<'_, LinkStepSettings>,
+        >,
+        #[pyo3(from_py_with = input::follow)] follow: String,
     ) -> PyResult<Self> {
         let py = points.py();
         let (values, dim) = input::matrix(points, "points", None, None)?;
@@ -1071,51 +1093,50 @@ impl Chain {
                 .collect();
             ChainKind::from_core(hs::Chain::from_points(joints).map_err(|e| core_err(py, &e))?)
         };
-        let chain = with_follow(py, chain, follow)?;
-        Ok(Self {
-            inner: with_settings(py, chain, settings)?,
-            offset: 0,
-        })
+        let chain = with_follow(py, chain, &follow)?;
+        Ok(Self::new(with_settings(py, chain, settings.as_ref())?, 0))
     }
 
     /// 2 or 3.
     #[getter]
-    fn dim(&self) -> usize {
-        self.inner.dim()
+    fn dim(&self, py: Python<'_>) -> PyResult<usize> {
+        self.read(py, |s| s.inner.dim())
     }
 
     /// The number of links.
     #[getter]
-    fn links(&self) -> usize {
-        dim!(&self.inner, c => c.links())
+    fn links(&self, py: Python<'_>) -> PyResult<usize> {
+        self.read(py, |s| dim!(&s.inner, c => c.links()))
     }
 
     /// The joints, head first: a new float64 array of shape (links + 1, dim).
     #[getter]
-    fn positions<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let (values, dim) = dim!(&self.inner, c => (
-            c.positions().iter().flat_map(|p| p.coords.iter().copied()).collect::<Vec<f64>>(),
-            hs::DIM,
-        ));
-        array2(py, values, dim)
+    fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (values, dim) = self.read(py, |s| {
+            dim!(&s.inner, c => (
+                c.positions().iter().flat_map(|p| p.coords.iter().copied()).collect::<Vec<f64>>(),
+                hs::DIM,
+            ))
+        })?;
+        Ok(array2(py, values, dim))
     }
 
     /// The link lengths from the head, shape (links,).
     #[getter]
-    fn lengths<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        dim!(&self.inner, c => flat(py, c.lengths()))
+    fn lengths<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.read(py, |s| dim!(&s.inner, c => flat(py, c.lengths())))
     }
 
     /// Steps taken since the chain was made.
     #[getter]
-    fn steps_taken(&self) -> usize {
-        self.steps_total()
+    fn steps_taken(&self, py: Python<'_>) -> PyResult<usize> {
+        self.read(py, ChainState::steps_total)
     }
 
     /// The link-step settings in force.
     #[getter]
-    fn settings(&self) -> LinkStepSettings {
-        dim!(&self.inner, c => py_settings!(c.settings()))
+    fn settings(&self, py: Python<'_>) -> PyResult<LinkStepSettings> {
+        self.read(py, |s| dim!(&s.inner, c => py_settings!(c.settings())))
     }
 
     /// How the followers move: ``"projection"`` or ``"exact_tractrix"`` (see :meth:`straight`).
@@ -1124,9 +1145,8 @@ impl Chain {
     /// >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 2, follow="exact_tractrix").follow
     /// 'exact_tractrix'
     #[getter]
-    fn follow(&self) -> &'static str {
-        let exact = dim!(&self.inner, c => c.follow() == hs::Follow::ExactTractrix);
-        FOLLOW_NAMES[usize::from(exact)]
+    fn follow(&self, py: Python<'_>) -> PyResult<&'static str> {
+        self.read(py, |s| follow_name(&s.inner))
     }
 
     /// The same chain with joint limits: the largest bend (radians, in [0, pi]) between
@@ -1144,24 +1164,18 @@ impl Chain {
     /// >>> bool(bends.max() <= 0.2 + 1e-9), chain.max_bend
     /// (True, [0.2])
     fn with_max_bend(&self, py: Python<'_>, max_bend: &Bound<'_, PyAny>) -> PyResult<Chain> {
-        let angles: Vec<f64> = if let Ok(angle) = max_bend.extract::<f64>() {
-            vec![angle]
-        } else if let Ok(angles) = max_bend.extract::<Vec<f64>>() {
-            angles
-        } else {
-            return Err(invalid(
-                py,
-                "max_bend: expected a number or a sequence of numbers (radians)",
-            ));
-        };
-        let inner = dim!(self.inner.clone(), c => c
+        let angles: Vec<f64> =
+            if max_bend.cast::<pyo3::types::PyString>().is_err() && max_bend.try_iter().is_ok() {
+                input::reals(max_bend, "max_bend")?
+            } else {
+                vec![input::real(max_bend, "max_bend")?]
+            };
+        let state = self.snapshot(py)?;
+        let inner = dim!(state.inner, c => c
             .with_max_bend(&angles)
             .map(<ChainKind as FromCore<hs::Chain>>::from_core)
             .map_err(|e| core_err(py, &e)))?;
-        Ok(Chain {
-            inner,
-            offset: self.offset,
-        })
+        Ok(Chain::new(inner, state.offset))
     }
 
     /// The joint limits (radians; empty: none), see ``with_max_bend``.
@@ -1170,15 +1184,16 @@ impl Chain {
     /// >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 4).max_bend
     /// []
     #[getter]
-    fn max_bend(&self) -> Vec<f64> {
-        dim!(&self.inner, c => c.max_bend())
+    fn max_bend(&self, py: Python<'_>) -> PyResult<Vec<f64>> {
+        self.read(py, |s| dim!(&s.inner, c => c.max_bend()))
     }
 
     /// The same chain with at most ``max_substeps`` sub-steps per step (at least 1; 1 turns
     /// splitting off; default 1024). A step in which a joint would move further than the
     /// thinnest obstacle near the body is thick is made again as 2, 4, 8, ... sub-steps, so that
     /// no joint jumps and no link sweeps across a thin obstacle; ``StepReport.substeps`` says
-    /// how many were made.
+    /// how many were made. A head that jumps across an obstacle between two clear head
+    /// positions raises :class:`HeadInsideObstacleError` naming the step and the jump.
     ///
     /// >>> import hypersnake as hs
     /// >>> wall = hs.Superellipse([0.5, -0.5], [0.05, 1.0], 0.2)
@@ -1192,56 +1207,62 @@ impl Chain {
         py: Python<'_>,
         #[pyo3(from_py_with = input::max_substeps)] max_substeps: u32,
     ) -> PyResult<Chain> {
-        let inner = dim!(self.inner.clone(), c => c
+        let state = self.snapshot(py)?;
+        let inner = dim!(state.inner, c => c
             .with_max_substeps(max_substeps)
             .map(<ChainKind as FromCore<hs::Chain>>::from_core)
             .map_err(|e| core_err(py, &e)))?;
-        Ok(Chain {
-            inner,
-            offset: self.offset,
-        })
+        Ok(Chain::new(inner, state.offset))
     }
 
     /// The bound on sub-steps per step, see ``with_max_substeps``.
     #[getter]
-    fn max_substeps(&self) -> u32 {
-        dim!(&self.inner, c => c.max_substeps())
+    fn max_substeps(&self, py: Python<'_>) -> PyResult<u32> {
+        self.read(py, |s| dim!(&s.inner, c => c.max_substeps()))
     }
 
     /// For the last step, the number of obstacles touching each link's follower point,
     /// uint8 of shape (links,).
     #[getter]
-    fn link_contacts<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<u8>> {
-        dim!(&self.inner, c => PyArray1::from_slice(py, c.link_contacts()))
+    fn link_contacts<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<u8>>> {
+        self.read(
+            py,
+            |s| dim!(&s.inner, c => PyArray1::from_slice(py, c.link_contacts())),
+        )
     }
 
     /// Moves the head to ``head`` (shape (dim,)), then every link follows the one in front;
     /// returns the step's :class:`StepReport`. On error the chain is left as it was. The GIL is
-    /// released while the step is solved.
+    /// released while the step is solved (other threads using this chain wait for the step),
+    /// and Ctrl-C stops it (raising :class:`Interrupted`, the step undone).
     ///
     /// >>> import hypersnake as hs
     /// >>> chain = hs.Chain.straight([0, 0], [-1, 0], 5.0, 30)
     /// >>> chain.step(hs.Scene([], dim=2), [0.05, 0]).iterations
     /// 0
     fn step(
-        &mut self,
+        &self,
         py: Python<'_>,
-        scene: &Bound<'_, Scene>,
+        #[pyo3(from_py_with = input::scene)] scene: Bound<'_, Scene>,
         head: &Bound<'_, PyAny>,
     ) -> PyResult<StepReport> {
         let scene = Arc::clone(&scene.get().inner);
-        let dim = self.inner.dim();
+        let dim = self.dim(py)?;
         let head = input::vector(head, "head", dim)?;
-        let offset = self.offset;
-        let chain = &mut self.inner;
+        let mut signals = Signals::new(py);
+        let mut taken = self.state.take(py, "chain")?;
+        let offset = taken.offset;
+        let state = &mut *taken;
         let result: Result<StepReport, Failure> = py.detach(|| {
-            dims!((chain, &*scene), (c, s) => c
-                .step(s, &hs::Point::from_slice(&head))
+            let stop = &mut |done| signals.stop(done);
+            dims!((&mut state.inner, &*scene), (c, s) => c
+                .step_interruptible(s, &hs::Point::from_slice(&head), stop)
                 .map(|r| py_report!(r))
                 .map_err(|e| Failure::from(&e).shifted(offset)),
             _ => Err(Failure::invalid(format!("scene: is {}D, the chain is {dim}D", scene.dim()))))
         });
-        result.map_err(|failure| to_py_err(py, failure, None))
+        drop(taken);
+        result.map_err(|failure| crate::errors::run_err(py, failure, None, signals.raised))
     }
 
     /// Raises :class:`InvalidInputError` (with ``joint`` and ``obstacle``) if a joint lies
@@ -1249,9 +1270,16 @@ impl Chain {
     ///
     /// >>> import hypersnake as hs
     /// >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 2).check_clear(hs.Scene([], dim=2))
-    fn check_clear(&self, py: Python<'_>, scene: &Bound<'_, Scene>) -> PyResult<()> {
-        dims!((&self.inner, &*scene.get().inner), (c, s) => c.check_clear(s).map_err(|e| core_err(py, &e)),
-            _ => Err(invalid(py, format!("scene: is {}D, the chain is {}D", scene.get().inner.dim(), self.inner.dim()))))
+    fn check_clear(
+        &self,
+        py: Python<'_>,
+        #[pyo3(from_py_with = input::scene)] scene: Bound<'_, Scene>,
+    ) -> PyResult<()> {
+        let scene_inner = &*scene.get().inner;
+        self.read(py, |s| {
+            dims!((&s.inner, scene_inner), (c, sc) => c.check_clear(sc).map_err(|e| core_err(py, &e)),
+                _ => Err(invalid(py, format!("scene: is {}D, the chain is {}D", scene_inner.dim(), s.inner.dim()))))
+        })?
     }
 
     /// An independent copy.
@@ -1260,77 +1288,91 @@ impl Chain {
     /// >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 2)
     /// >>> chain.copy().positions.shape
     /// (3, 2)
-    fn copy(&self) -> Self {
-        Self {
-            inner: self.inner.clone(),
-            offset: self.offset,
-        }
+    fn copy(&self, py: Python<'_>) -> PyResult<Self> {
+        let state = self.snapshot(py)?;
+        Ok(Self::new(state.inner, state.offset))
     }
 
-    fn __copy__(&self) -> Self {
-        self.copy()
+    fn __copy__(&self, py: Python<'_>) -> PyResult<Self> {
+        self.copy(py)
     }
 
     #[pyo3(signature = (memo = None))]
-    fn __deepcopy__(&self, memo: Option<&Bound<'_, PyAny>>) -> Self {
+    fn __deepcopy__(&self, py: Python<'_>, memo: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
         let _ = memo;
-        self.copy()
+        self.copy(py)
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
         let restore = py.import("hypersnake._core")?.getattr("_restore_chain")?;
+        let state = self.snapshot(py)?;
+        let (points, lengths, dim) = dim!(&state.inner, c => (
+            c.positions().iter().flat_map(|p| p.coords.iter().copied()).collect::<Vec<f64>>(),
+            c.lengths().to_vec(),
+            hs::DIM,
+        ));
         let args = (
-            self.positions(py),
-            self.lengths(py),
-            self.settings(),
-            self.steps_total(),
-            self.follow(),
-            self.max_bend(),
-            self.max_substeps(),
+            array2(py, points, dim),
+            flat(py, &lengths),
+            dim!(&state.inner, c => py_settings!(c.settings())),
+            state.steps_total(),
+            follow_name(&state.inner),
+            dim!(&state.inner, c => c.max_bend()),
+            dim!(&state.inner, c => c.max_substeps()),
         )
             .into_pyobject(py)?
             .into_any();
         PyTuple::new(py, [restore, args])
     }
 
-    fn __repr__(&self) -> String {
-        format!(
-            "<Chain dim={} links={} steps_taken={} follow={}>",
-            self.inner.dim(),
-            self.links(),
-            self.steps_total(),
-            self.follow()
-        )
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        self.read(py, |s| {
+            format!(
+                "<Chain dim={} links={} steps_taken={} follow={}>",
+                s.inner.dim(),
+                dim!(&s.inner, c => c.links()),
+                s.steps_total(),
+                follow_name(&s.inner)
+            )
+        })
     }
 }
 
+/// The Python name of a chain's follow rule.
+fn follow_name(chain: &ChainKind) -> &'static str {
+    let exact = dim!(chain, c => c.follow() == hs::Follow::ExactTractrix);
+    FOLLOW_NAMES[usize::from(exact)]
+}
+
 /// Rebuilds a chain from its joints, lengths, settings, step count and follow rule (used by
-/// pickling).
+/// pickling): bit for bit, lengths as saved.
 #[pyfunction]
-#[pyo3(name = "_restore_chain", signature = (points, lengths, settings, steps_taken, follow = "projection", max_bend = Vec::new(), max_substeps = 1024))]
+#[pyo3(name = "_restore_chain", signature = (points, lengths, settings, steps_taken, follow = String::from("projection"), max_bend = None, max_substeps = 1024))]
 #[allow(clippy::too_many_arguments)]
 pub fn restore_chain(
     py: Python<'_>,
     points: &Bound<'_, PyAny>,
-    lengths: Vec<f64>,
-    settings: &Bound<'_, LinkStepSettings>,
-    steps_taken: usize,
-    follow: &str,
-    max_bend: Vec<f64>,
-    max_substeps: u32,
+    lengths: &Bound<'_, PyAny>,
+    #[pyo3(from_py_with = input::settings)] settings: Bound<'_, LinkStepSettings>,
+    #[pyo3(from_py_with = input::path_steps)] steps_taken: usize,
+    #[pyo3(from_py_with = input::follow)] follow: String,
+    max_bend: Option<&Bound<'_, PyAny>>,
+    #[pyo3(from_py_with = input::max_substeps)] max_substeps: u32,
 ) -> PyResult<Chain> {
     let (values, dim) = input::matrix(points, "points", None, None)?;
-    let inner = with_follow(py, Chain::rebuild(py, &values, dim, &lengths)?, follow)?;
-    let inner = with_settings(py, inner, Some(settings))?;
+    let lengths = input::reals(lengths, "lengths")?;
+    let max_bend = match max_bend {
+        Some(value) if !value.is_none() => input::reals(value, "max_bend")?,
+        _ => Vec::new(),
+    };
+    let inner = with_follow(py, Chain::rebuild(py, &values, dim, &lengths)?, &follow)?;
+    let inner = with_settings(py, inner, Some(&settings))?;
     let inner = dim!(inner, c => c
         .with_max_bend(&max_bend)
         .and_then(|c| c.with_max_substeps(max_substeps))
         .map(<ChainKind as FromCore<hs::Chain>>::from_core)
         .map_err(|e| core_err(py, &e)))?;
-    Ok(Chain {
-        inner,
-        offset: steps_taken,
-    })
+    Ok(Chain::new(inner, steps_taken))
 }
 
 pub fn register(module: &Bound<'_, PyModule>) -> PyResult<()> {

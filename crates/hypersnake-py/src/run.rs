@@ -12,10 +12,11 @@ use pyo3::prelude::*;
 use pyo3::types::{PySequence, PyTuple};
 use rayon::prelude::*;
 
-use crate::errors::{invalid, to_py_err, Failure};
+use crate::errors::{invalid, run_err, Failure, Kind};
 use crate::objects::{
     array2, core_err, core_settings, Chain, ChainKind, FromCore, LinkStepSettings, Scene, SceneKind,
 };
+use crate::signals::{flag_stop, Signals, SIGNAL_INTERVAL};
 use crate::{dim, dims, input};
 
 /// A trajectory of either dimension with the dimension taken out, ready for numpy.
@@ -92,8 +93,18 @@ pub struct Trajectory {
     dim: usize,
 }
 
+/// The array, made read-only: a result is not to be written over by accident (a caller who
+/// wants to change it copies it).
+fn read_only<'py, T>(array: Bound<'py, T>) -> PyResult<Bound<'py, T>>
+where
+    Bound<'py, T>: std::ops::Deref<Target = Bound<'py, PyAny>>,
+{
+    array.call_method1("setflags", (false,))?;
+    Ok(array)
+}
+
 impl Trajectory {
-    fn from_raw(py: Python<'_>, raw: RawTrajectory) -> Self {
+    fn from_raw(py: Python<'_>, raw: RawTrajectory) -> PyResult<Self> {
         let steps = raw.links_in_contact.len();
         let shape = (steps + 1, raw.links + 1, raw.dim);
         let positions = Array3::from_shape_vec(shape, raw.positions)
@@ -102,18 +113,18 @@ impl Trajectory {
         let link_contacts = Array2::from_shape_vec((steps, raw.links), raw.link_contacts)
             .expect("a trajectory holds steps x links contact counts")
             .into_pyarray(py);
-        Self {
-            positions: positions.unbind(),
-            lengths: raw.lengths.into_pyarray(py).unbind(),
-            links_in_contact: raw.links_in_contact.into_pyarray(py).unbind(),
-            min_clearance: raw.min_clearance.into_pyarray(py).unbind(),
-            iterations: raw.iterations.into_pyarray(py).unbind(),
-            fallbacks: raw.fallbacks.into_pyarray(py).unbind(),
-            link_contacts: link_contacts.unbind(),
+        Ok(Self {
+            positions: read_only(positions)?.unbind(),
+            lengths: read_only(raw.lengths.into_pyarray(py))?.unbind(),
+            links_in_contact: read_only(raw.links_in_contact.into_pyarray(py))?.unbind(),
+            min_clearance: read_only(raw.min_clearance.into_pyarray(py))?.unbind(),
+            iterations: read_only(raw.iterations.into_pyarray(py))?.unbind(),
+            fallbacks: read_only(raw.fallbacks.into_pyarray(py))?.unbind(),
+            link_contacts: read_only(link_contacts)?.unbind(),
             steps,
             links: raw.links,
             dim: raw.dim,
-        }
+        })
     }
 }
 
@@ -143,8 +154,14 @@ fn contiguous<'py>(
             ),
         ));
     }
+    // A copy, whatever was given: the trajectory owns its arrays (read-only), and a caller
+    // who goes on writing into the one they passed changes nothing in it.
+    let kwargs = pyo3::types::PyDict::new(py);
+    kwargs.set_item("dtype", dtype)?;
+    kwargs.set_item("order", "C")?;
+    kwargs.set_item("copy", true)?;
     let array = np
-        .call_method1("ascontiguousarray", (&raw, dtype))
+        .call_method("array", (&raw,), Some(&kwargs))
         .map_err(|e| invalid(py, format!("{name}: expected {expected} of {dtype} ({e})")))?;
     // `ascontiguousarray` casts unsafely (-1 to 4294967295 in uint32, 1.5 to 1): counts must
     // survive the cast. (Floats are checked for finiteness by the caller.)
@@ -243,26 +260,32 @@ impl Trajectory {
         let min_clearance = per_step(min_clearance, "min_clearance", "float64")?;
         finite(&min_clearance, "min_clearance", true)?;
         Ok(Self {
-            lengths: lengths.unbind(),
-            links_in_contact: per_step(links_in_contact, "links_in_contact", "uint32")?
-                .cast_into::<PyArray1<u32>>()?
-                .unbind(),
-            min_clearance: min_clearance.cast_into::<PyArray1<f64>>()?.unbind(),
-            iterations: per_step(iterations, "iterations", "uint32")?
-                .cast_into::<PyArray1<u32>>()?
-                .unbind(),
-            fallbacks: per_step(fallbacks, "fallbacks", "uint32")?
-                .cast_into::<PyArray1<u32>>()?
-                .unbind(),
-            link_contacts: contiguous(
-                link_contacts,
-                "link_contacts",
-                "uint8",
-                &[Some(steps), Some(links)],
+            lengths: read_only(lengths)?.unbind(),
+            links_in_contact: read_only(
+                per_step(links_in_contact, "links_in_contact", "uint32")?
+                    .cast_into::<PyArray1<u32>>()?,
             )?
-            .cast_into::<PyArray2<u8>>()?
             .unbind(),
-            positions: positions.unbind(),
+            min_clearance: read_only(min_clearance.cast_into::<PyArray1<f64>>()?)?.unbind(),
+            iterations: read_only(
+                per_step(iterations, "iterations", "uint32")?.cast_into::<PyArray1<u32>>()?,
+            )?
+            .unbind(),
+            fallbacks: read_only(
+                per_step(fallbacks, "fallbacks", "uint32")?.cast_into::<PyArray1<u32>>()?,
+            )?
+            .unbind(),
+            link_contacts: read_only(
+                contiguous(
+                    link_contacts,
+                    "link_contacts",
+                    "uint8",
+                    &[Some(steps), Some(links)],
+                )?
+                .cast_into::<PyArray2<u8>>()?,
+            )?
+            .unbind(),
+            positions: read_only(positions)?.unbind(),
             steps,
             links,
             dim,
@@ -355,7 +378,6 @@ struct Job {
     scene: Arc<SceneKind>,
     chain: ChainKind,
     path: Vec<f64>,
-    offset: usize,
 }
 
 /// A finished job: its trajectory, or the failure and the steps completed before it (boxed:
@@ -372,12 +394,7 @@ impl Job {
         prefix: &str,
     ) -> PyResult<Self> {
         let scene = Arc::clone(&scene.get().inner);
-        let chain = chain.try_borrow().map_err(|_| {
-            invalid(
-                py,
-                format!("{prefix}chain: is being stepped by another thread"),
-            )
-        })?;
+        let chain = chain.get().snapshot(py)?;
         if scene.dim() != chain.inner.dim() {
             return Err(invalid(
                 py,
@@ -394,7 +411,8 @@ impl Job {
             None,
             Some(chain.inner.dim()),
         )?;
-        let mut inner = chain.inner.clone();
+        // The snapshot is the job's own copy (one copy: a chain of 10^7 links is a gigabyte).
+        let mut inner = chain.inner;
         if let Some(settings) = settings {
             let s = *settings.get();
             inner = dim!(inner, c => c
@@ -406,24 +424,25 @@ impl Job {
             scene,
             chain: inner,
             path,
-            offset: chain.offset,
         })
     }
 
-    fn run(self) -> JobResult {
+    /// Runs the simulation, asking `stop` between pieces of work (see
+    /// `simulate_interruptible`). A failure's step counts from the run's first step
+    /// (`path[step - 1]`), as the core's `simulate` numbers it.
+    fn run(self, stop: &mut dyn FnMut(usize) -> bool) -> JobResult {
         let Job {
             scene,
             mut chain,
             path,
-            offset,
         } = self;
         dims!((&mut chain, &*scene), (c, s) => {
             let lengths = c.lengths().to_vec();
             let path: Vec<hs::Point> = path.chunks_exact(hs::DIM).map(hs::Point::from_slice).collect();
-            match hs::simulate(s, c, &path) {
+            match hs::simulate_interruptible(s, c, &path, stop) {
                 Ok(trajectory) => Ok(raw_trajectory!(trajectory, lengths)),
                 Err(failure) => Err(Box::new((
-                    Failure::from(&failure.error).shifted(offset),
+                    Failure::from(&failure.error).on_path(),
                     raw_trajectory!(failure.completed, lengths),
                 ))),
             }
@@ -431,16 +450,15 @@ impl Job {
     }
 }
 
-fn finish(py: Python<'_>, result: JobResult) -> Result<Trajectory, PyErr> {
+/// The Python result of a job: its trajectory, or its exception carrying the steps completed
+/// (`raised`: what the signal handlers raised, if the run was interrupted).
+fn finish(py: Python<'_>, result: JobResult, raised: Option<PyErr>) -> Result<Trajectory, PyErr> {
     match result {
-        Ok(raw) => Ok(Trajectory::from_raw(py, raw)),
+        Ok(raw) => Ok(Trajectory::from_raw(py, raw)?),
         Err(boxed) => {
             let (failure, raw) = *boxed;
-            let partial = match Py::new(py, Trajectory::from_raw(py, raw)) {
-                Ok(partial) => partial.into_any(),
-                Err(error) => return Err(error),
-            };
-            Err(to_py_err(py, failure, Some(partial)))
+            let partial = Py::new(py, Trajectory::from_raw(py, raw)?)?.into_any();
+            Err(run_err(py, failure, Some(partial), raised))
         }
     }
 }
@@ -464,14 +482,15 @@ fn finish(py: Python<'_>, result: JobResult) -> Result<Trajectory, PyErr> {
 #[pyo3(signature = (scene, chain, path, settings = None))]
 fn simulate(
     py: Python<'_>,
-    scene: &Bound<'_, Scene>,
-    chain: &Bound<'_, Chain>,
+    #[pyo3(from_py_with = input::scene)] scene: Bound<'_, Scene>,
+    #[pyo3(from_py_with = input::chain)] chain: Bound<'_, Chain>,
     path: &Bound<'_, PyAny>,
-    settings: Option<&Bound<'_, LinkStepSettings>>,
+    #[pyo3(from_py_with = input::optional_settings)] settings: Option<Bound<'_, LinkStepSettings>>,
 ) -> PyResult<Trajectory> {
-    let job = Job::new(py, scene, chain, path, settings, "")?;
-    let result = py.detach(move || job.run());
-    finish(py, result)
+    let job = Job::new(py, &scene, &chain, path, settings.as_ref(), "")?;
+    let mut signals = Signals::new(py);
+    let result = py.detach(|| job.run(&mut |done| signals.stop(done)));
+    finish(py, result, signals.raised)
 }
 
 /// Whether `error` is one of the package's exceptions (bad input of one job, not a failure of
@@ -538,11 +557,12 @@ fn prepare_job(py: Python<'_>, k: usize, item: &Bound<'_, PyAny>) -> PyResult<Jo
 fn simulate_batch(
     py: Python<'_>,
     jobs: &Bound<'_, PyAny>,
-    return_exceptions: bool,
+    #[pyo3(from_py_with = input::return_exceptions)] return_exceptions: bool,
 ) -> PyResult<Vec<Py<PyAny>>> {
-    let items = jobs.try_iter().map_err(|_| {
-        invalid(
+    let items = jobs.try_iter().map_err(|error| {
+        input::refused(
             py,
+            error,
             "jobs: expected a sequence of (scene, chain, path[, settings]) tuples",
         )
     })?;
@@ -567,26 +587,113 @@ fn simulate_batch(
             Err(error) => return Err(error),
         }
     }
-    let results: Vec<JobResult> = py.detach(move || valid.into_par_iter().map(Job::run).collect());
+    let (results, raised) = run_jobs(py, valid);
+    let interrupted = results
+        .iter()
+        .any(|result| matches!(result, Err(boxed) if boxed.0.kind == Kind::Interrupted));
     for (k, result) in places.into_iter().zip(results) {
-        finished[k] = Some(finish(py, result));
+        finished[k] = Some(finish(py, result, None));
     }
     let mut out = Vec::with_capacity(finished.len());
+    let mut first_error = None;
     for (k, result) in finished.into_iter().enumerate() {
         match result.expect("every job is checked or run") {
             Ok(trajectory) => out.push(Py::new(py, trajectory)?.into_any()),
             Err(error) => {
                 let value = error.value(py);
                 value.setattr("job", k)?;
-                if return_exceptions {
+                if interrupted
+                    && value
+                        .is_instance(&crate::errors::classes(py)?.interrupted.bind(py).clone())?
+                {
+                    // The job's steps so far, as every other job's result is.
+                    out.push(value.getattr("partial")?.unbind());
+                } else if return_exceptions || interrupted {
                     out.push(value.clone().unbind().into_any());
                 } else {
-                    return Err(error);
+                    first_error.get_or_insert(error);
+                    break;
                 }
             }
         }
     }
-    Ok(out)
+    if interrupted {
+        // Ctrl-C: every job's result so far (the finished ones whole) in `partial`.
+        let error = crate::errors::to_py_err(
+            py,
+            Failure {
+                kind: Kind::Interrupted,
+                ..Failure::invalid(
+                    "simulate_batch: interrupted; partial holds each job's steps so far",
+                )
+            },
+            Some(pyo3::types::PyList::new(py, out)?.into_any().unbind()),
+        );
+        return Err(match raised {
+            Some(raised) if !raised.is_instance_of::<pyo3::exceptions::PyKeyboardInterrupt>(py) => {
+                raised
+            }
+            raised => {
+                error.set_cause(py, raised);
+                error
+            }
+        });
+    }
+    match first_error {
+        Some(error) => Err(error),
+        None => Ok(out),
+    }
+}
+
+/// Runs the jobs in parallel (rayon, without the GIL). The calling thread, if it is the main
+/// one, meanwhile runs the signal handlers every few milliseconds; when one raises, every job
+/// stops at its next stop check and hands back its steps so far. Returns the results and
+/// what the handler raised.
+fn run_jobs(py: Python<'_>, jobs: Vec<Job>) -> (Vec<JobResult>, Option<PyErr>) {
+    let mut signals = Signals::new(py);
+    let cancel = std::sync::atomic::AtomicBool::new(false);
+    if !signals.watches() {
+        // No signals to watch from here: the main thread sees its own Ctrl-C.
+        let results = py.detach(|| {
+            jobs.into_par_iter()
+                .map(|job| job.run(&mut |_| false))
+                .collect()
+        });
+        return (results, None);
+    }
+    if jobs.len() == 1 {
+        let job = jobs.into_iter().next().expect("one job");
+        let result = py.detach(|| job.run(&mut |done| signals.stop(done)));
+        return (vec![result], signals.raised);
+    }
+    let results = py.detach(|| {
+        std::thread::scope(|scope| {
+            let (sender, receiver) = std::sync::mpsc::channel();
+            let cancel = &cancel;
+            scope.spawn(move || {
+                let results: Vec<JobResult> = jobs
+                    .into_par_iter()
+                    .map(|job| job.run(&mut flag_stop(cancel)))
+                    .collect();
+                let _ = sender.send(results);
+            });
+            loop {
+                match receiver.recv_timeout(SIGNAL_INTERVAL) {
+                    Ok(results) => break results,
+                    Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+                        if signals.poll() {
+                            cancel.store(true, std::sync::atomic::Ordering::Relaxed);
+                        }
+                    }
+                    Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                        // The worker panicked: the scope re-raises its panic.
+                        break Vec::new();
+                    }
+                }
+            }
+        })
+    });
+    (results, signals.raised)
 }
 
 type Experiment = (Scene, Chain, Py<PyArray2<f64>>);
@@ -598,14 +705,7 @@ fn experiment_objects(
     path: Vec<f64>,
     dim: usize,
 ) -> Experiment {
-    (
-        scene,
-        Chain {
-            inner: chain,
-            offset: 0,
-        },
-        array2(py, path, dim).unbind(),
-    )
+    (scene, Chain::new(chain, 0), array2(py, path, dim).unbind())
 }
 
 /// The Python scene of a core scene, its obstacles' parameters read by `specs` (given the
@@ -701,7 +801,11 @@ macro_rules! loaded {
 /// >>> scene.dim, chain.links, path.shape
 /// (2, 4, (2, 2))
 #[pyfunction]
-fn parse_scene_file(py: Python<'_>, text: &str) -> PyResult<Experiment> {
+fn parse_scene_file(
+    py: Python<'_>,
+    #[pyo3(from_py_with = input::scene_text)] text: String,
+) -> PyResult<Experiment> {
+    let text = text.as_str();
     let dim = hypersnake2d::scene_file_dim(text).map_err(|e| core_err(py, &e))?;
     Ok(if dim == 2 {
         use hypersnake2d as hs;
@@ -710,6 +814,16 @@ fn parse_scene_file(py: Python<'_>, text: &str) -> PyResult<Experiment> {
         use hypersnake3d as hs;
         loaded!(py, text)
     })
+}
+
+/// The ``name`` a scene file's JSON text gives (``None`` if none), for the command line.
+#[pyfunction]
+#[pyo3(name = "_scene_file_name")]
+fn scene_file_name(
+    py: Python<'_>,
+    #[pyo3(from_py_with = input::scene_text)] text: String,
+) -> PyResult<Option<String>> {
+    hypersnake2d::scene_file_name(&text).map_err(|e| core_err(py, &e))
 }
 
 /// Reads a scene file (JSON; the same file loads in Rust with
@@ -722,14 +836,15 @@ fn parse_scene_file(py: Python<'_>, text: &str) -> PyResult<Experiment> {
 /// >>> all(hs.load_scene_file(f)[0].dim in (2, 3) for f in files)
 /// True
 #[pyfunction]
-fn load_scene_file(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Experiment> {
-    let text = std::fs::read_to_string(&path).map_err(|e| {
-        invalid(
-            py,
-            format!("scene file: cannot read {}: {e}", path.display()),
-        )
-    })?;
-    parse_scene_file(py, &text)
+fn load_scene_file(py: Python<'_>, path: &Bound<'_, PyAny>) -> PyResult<Experiment> {
+    let path: std::path::PathBuf = path
+        .extract()
+        .map_err(|_| invalid(py, "path: expected a file name (str or os.PathLike)"))?;
+    // Read once (a pipe or /dev/stdin works), at most MAX_SCENE_FILE_BYTES, without the GIL.
+    let text = py
+        .detach(|| hypersnake2d::read_scene_file(&path))
+        .map_err(|e| core_err(py, &e))?;
+    parse_scene_file(py, text)
 }
 
 /// The polyline through ``corners`` (shape (k, dim)), each interior corner rounded by an arc
@@ -743,8 +858,8 @@ fn load_scene_file(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Experim
 fn rounded_polyline<'py>(
     py: Python<'py>,
     corners: &Bound<'py, PyAny>,
-    radius: f64,
-    spacing: f64,
+    #[pyo3(from_py_with = input::radius)] radius: f64,
+    #[pyo3(from_py_with = input::spacing)] spacing: f64,
     #[pyo3(from_py_with = input::path_steps)] steps: usize,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let (values, dim) = input::matrix(corners, "corners", None, None)?;
@@ -868,7 +983,7 @@ fn rust_paper_positions(py: Python<'_>, dim: usize) -> PyResult<Bound<'_, PyArra
         }
         _ => return Err(invalid(py, format!("dim: expected 2 or 3, got {dim}"))),
     };
-    let trajectory = Trajectory::from_raw(py, raw);
+    let trajectory = Trajectory::from_raw(py, raw)?;
     Ok(trajectory.positions.bind(py).clone())
 }
 
@@ -880,6 +995,8 @@ pub fn register(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(paper_experiment_3d, module)?)?;
     module.add_function(wrap_pyfunction!(parse_scene_file, module)?)?;
     module.add_function(wrap_pyfunction!(load_scene_file, module)?)?;
+    module.add_function(wrap_pyfunction!(scene_file_name, module)?)?;
+    module.add("MAX_SCENE_FILE_BYTES", hypersnake2d::MAX_SCENE_FILE_BYTES)?;
     module.add_function(wrap_pyfunction!(rounded_polyline, module)?)?;
     module.add_function(wrap_pyfunction!(rust_simulate_seconds, module)?)?;
     module.add_function(wrap_pyfunction!(rust_paper_positions, module)?)?;

@@ -184,10 +184,24 @@ fn list(values: &[f64]) -> String {
     format!("[{}]", parts.join(", "))
 }
 
-/// `[[1, 2], [3, 4]]` for row-major values with `cols` columns.
+/// `[[1, 2], [3, 4]]` for row-major values with `cols` columns; beyond `SHOWN_ROWS` rows the
+/// first and last three and the count, as numpy summarises a long array (a repr of a
+/// 100,000-vertex polygon stays a line).
 fn rows(values: &[f64], cols: usize) -> String {
-    let parts: Vec<String> = values.chunks_exact(cols).map(list).collect();
-    format!("[{}]", parts.join(", "))
+    const SHOWN_ROWS: usize = 8;
+    let all: Vec<&[f64]> = values.chunks_exact(cols).collect();
+    if all.len() <= SHOWN_ROWS {
+        let parts: Vec<String> = all.into_iter().map(list).collect();
+        return format!("[{}]", parts.join(", "));
+    }
+    let head: Vec<String> = all[..3].iter().map(|row| list(row)).collect();
+    let tail: Vec<String> = all[all.len() - 3..].iter().map(|row| list(row)).collect();
+    format!(
+        "[{}, ..., {}] ({} rows)",
+        head.join(", "),
+        tail.join(", "),
+        all.len()
+    )
 }
 
 // ---------------------------------------------------------------------------------------
@@ -227,14 +241,8 @@ pub struct Obstacle {
 impl Obstacle {
     fn gauges(&self, points: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
         let (values, _) = input::matrix(points, name, None, Some(self.core.dim()))?;
-        let core = &*self.core;
-        let work = || -> Vec<f64> {
-            dim!(core, o => values
-                .chunks_exact(hs::DIM)
-                .map(|p| o.gauge(&hs::Point::from_slice(p)))
-                .collect())
-        };
-        Ok(input::detached_if_long(points.py(), values.len(), work))
+        let py = points.py();
+        dim!(&*self.core, o => input::map_rows(py, &values, hs::DIM, |p| o.gauge(&hs::Point::from_slice(p))))
     }
 
     fn kind_name(&self) -> &'static str {
@@ -420,14 +428,9 @@ impl Obstacle {
     /// array([4.5, 1. ])
     fn support<'py>(&self, directions: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let (values, _) = input::matrix(directions, "directions", None, Some(self.core.dim()))?;
-        let core = &*self.core;
-        let work = || -> Vec<f64> {
-            dim!(core, o => values
-                .chunks_exact(hs::DIM)
-                .map(|d| o.support_function(&hs::Vector::from_column_slice(d)))
-                .collect())
-        };
-        let out = input::detached_if_long(directions.py(), values.len(), work);
+        let py = directions.py();
+        let out = dim!(&*self.core, o => input::map_rows(py, &values, hs::DIM,
+            |d| o.support_function(&hs::Vector::from_column_slice(d))))?;
         Ok(out.into_pyarray(directions.py()))
     }
 
@@ -679,7 +682,14 @@ fn triangle_indices(value: &Bound<'_, PyAny>) -> PyResult<Vec<u32>> {
     let array = py
         .import("numpy")?
         .call_method1("asarray", (value,))
-        .map_err(|error| describe(format!("could not read it as an array ({error})")))?;
+        .map_err(|error| match input::passed_through(py, error) {
+            Ok(error) => input::with_cause(
+                py,
+                describe(format!("could not read it as an array ({error})")),
+                error,
+            ),
+            Err(interrupt) => interrupt,
+        })?;
     let kind: String = array.getattr("dtype")?.getattr("kind")?.extract()?;
     if !matches!(kind.as_str(), "i" | "u") {
         let dtype = array.getattr("dtype")?.str()?.to_string();
@@ -732,7 +742,10 @@ pub struct Ball;
 #[pymethods]
 impl Ball {
     #[new]
-    fn new(centre: &Bound<'_, PyAny>, radius: f64) -> PyResult<PyClassInitializer<Self>> {
+    fn new(
+        centre: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = input::radius)] radius: f64,
+    ) -> PyResult<PyClassInitializer<Self>> {
         let py = centre.py();
         let centre = input::any_point(centre, "centre")?;
         let dim = centre.len();
@@ -771,7 +784,7 @@ impl Cuboid {
     fn new(
         centre: &Bound<'_, PyAny>,
         half_extents: &Bound<'_, PyAny>,
-        angle: Option<f64>,
+        #[pyo3(from_py_with = input::optional_angle)] angle: Option<f64>,
         rotation: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
         let py = centre.py();
@@ -882,7 +895,7 @@ impl Capsule {
     fn new(
         start: &Bound<'_, PyAny>,
         end: &Bound<'_, PyAny>,
-        radius: f64,
+        #[pyo3(from_py_with = input::radius)] radius: f64,
     ) -> PyResult<PyClassInitializer<Self>> {
         let py = start.py();
         let start = input::any_point(start, "start")?;
@@ -930,7 +943,7 @@ impl Cylinder {
     fn new(
         start: &Bound<'_, PyAny>,
         end: &Bound<'_, PyAny>,
-        radius: f64,
+        #[pyo3(from_py_with = input::radius)] radius: f64,
     ) -> PyResult<PyClassInitializer<Self>> {
         let py = start.py();
         let start = input::vector(start, "start", 3)
