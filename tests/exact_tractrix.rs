@@ -200,3 +200,26 @@ mod dim3 {
         }
     }
 }
+
+#[test]
+fn a_follower_behind_a_long_move_trails_it_without_nan() {
+    // The anchor moves 450 to 500,000 link lengths away from a follower beside it: the
+    // half-angle's cotangent passes 1e154 (its square once overflowed into NaN).
+    use hypersnake2d::{tractrix_end, Point};
+    for follower in [
+        Point::new(1.0, 0.0),
+        Point::new(1.0, 0.5),
+        Point::new(1e-3, 1.0 + 1e-9),
+    ] {
+        let (from, to) = (Point::new(0.0, 1.0), Point::new(0.0, -503.0));
+        let length = (follower - from).norm();
+        let end = tractrix_end(&from, &to, &follower).unwrap();
+        assert!(end.coords.iter().all(|v| v.is_finite()), "{end}");
+        assert!(((end - to).norm() - length).abs() < 1e-12 * (length + 503.0));
+        // Straight behind the anchor, along the motion, to rounding.
+        assert!(
+            (end - Point::new(0.0, -503.0 + length)).norm() < 1e-9,
+            "{end}"
+        );
+    }
+}

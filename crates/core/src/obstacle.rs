@@ -913,8 +913,30 @@ impl Obstacle {
         }
         let n = vertices.len();
         let edge = |i: usize| (vertices[i], vertices[(i + 1) % n]);
+        // Only edges whose boxes meet can meet (or share a vertex): a BVH over the edges finds
+        // those pairs, so that checking 100,000 vertices takes milliseconds, not a minute. The
+        // pairs are tested in the order of the plain double loop, so the first offending edge
+        // is the same.
+        let boxes: Vec<Aabb> = (0..n)
+            .map(|i| {
+                let (a, b) = edge(i);
+                Aabb::new(a.inf(&b), a.sup(&b))
+            })
+            .collect();
+        let bvh = crate::math::parry::partitioning::Bvh::from_leaves(
+            crate::math::parry::partitioning::BvhBuildStrategy::Binned,
+            &boxes,
+        );
+        let mut candidates = Vec::new();
         for i in 0..n {
-            for j in i + 1..n {
+            candidates.clear();
+            candidates.extend(
+                bvh.intersect_aabb(&boxes[i])
+                    .map(|j| j as usize)
+                    .filter(|&j| j > i),
+            );
+            candidates.sort_unstable();
+            for &j in &candidates {
                 if vertices[i] == vertices[j] {
                     return Err(invalid("vertices", j as Real, "distinct vertices"));
                 }

@@ -113,13 +113,17 @@ pub(crate) fn tractrix_end_unchecked(
         (1.0 - cos0) / sin0
     };
     let decay = (-s / length).exp();
-    let (cos1, sin1) = if half0 <= 1.0 {
-        let t = half0 * decay;
+    // t = tan(theta_1 / 2). Above 1 (near pi) the half-angle is written through its cotangent
+    // k = 1/t < 1, so that neither square overflows: a follower behind a long move (t tiny
+    // from a large tangent, k = 1/t beyond 1e154) once gave NaN. `inf * 0` (a follower a
+    // subnormal off the line of a move that decays completely) is the decay's: t = 0.
+    let t = half0 * decay;
+    let t = if t.is_nan() { 0.0 } else { t };
+    let (cos1, sin1) = if t <= 1.0 {
         let d = 1.0 + t * t;
         ((1.0 - t * t) / d, 2.0 * t / d)
     } else {
-        // Near pi, write the half-angle through its cotangent so that it does not overflow.
-        let k = 1.0 / (half0 * decay);
+        let k = 1.0 / t;
         let d = 1.0 + k * k;
         ((k * k - 1.0) / d, 2.0 * k / d)
     };
