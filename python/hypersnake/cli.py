@@ -270,7 +270,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
                 )
     except KeyboardInterrupt as error:
         partial = getattr(error, "partial", None)
-        done = f" at step {error.step} ({partial.steps} steps completed)" if isinstance(partial, Trajectory) else ""
+        step = getattr(error, "step", None)
+        done = f" at step {step} ({partial.steps} steps completed)" if isinstance(partial, Trajectory) else ""
         print(f"hypersnake: interrupted{done}", file=sys.stderr)
         return 130
     except BrokenPipeError:

@@ -369,11 +369,15 @@ def test_trajectories_from_arrays_keep_their_values_or_refuse_them():
                          ("min_clearance", [np.nan])):
         with pytest.raises(hs.InvalidInputError, match=field):
             hs.Trajectory(**{**good, field: value})
-    # Positions overwritten with NaN afterwards show in the link-length error, not vanish.
-    trajectory = hs.Trajectory(**{**good, "positions": np.array([[[0.0, 0], [1, 0]], [[0, 0], [0, 1]]])})
+    # A trajectory owns read-only copies of its arrays: neither writing into it nor into the
+    # array it was made from changes it.
+    positions = np.array([[[0.0, 0], [1, 0]], [[0, 0], [0, 1]]])
+    trajectory = hs.Trajectory(**{**good, "positions": positions})
     assert trajectory.max_link_length_error() == 0.0
-    trajectory.positions[1, 1, 0] = np.nan
-    assert np.isnan(trajectory.max_link_length_error())
+    with pytest.raises(ValueError, match="read-only"):
+        trajectory.positions[1, 1, 0] = np.nan
+    positions[1, 1, 0] = np.nan
+    assert trajectory.max_link_length_error() == 0.0
 
 
 BATTERY = textwrap.dedent(

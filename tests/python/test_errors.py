@@ -90,7 +90,8 @@ def test_simulate_input_errors(paper2d, paper3d):
         hs.simulate(scene3, chain3, bad)
     with pytest.raises(hs.InvalidInputError, match="head: expected shape"):
         chain2.copy().step(scene2, [1.0, 2.0, 3.0])
-    with pytest.raises(TypeError):
+    # A wrong type is named too (pyo3's own TypeError did not say which argument).
+    with pytest.raises(hs.InvalidInputError, match="chain: expected a Chain"):
         hs.simulate(scene2, "not a chain", path2)
 
 
@@ -165,7 +166,7 @@ def test_solver_error_when_fallback_is_off(paper3d):
         except hs.SolverError as error:
             assert error.step is not None and error.link is not None and error.obstacle is None
             assert error.partial.steps == error.step - 1
-            assert f"step {error.step}, link {error.link}" in str(error)
+            assert f"step {error.step} (path[{error.step - 1}]), link {error.link}" in str(error)
             break
     else:
         pytest.fail("the solver converged with every setting tried: SolverError not reached")

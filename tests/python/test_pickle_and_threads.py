@@ -54,6 +54,43 @@ def test_chains_pickle_exactly(paper2d, paper3d):
     assert again.lengths.tobytes() == bent.lengths.tobytes() and again.settings.max_iterations == 40
 
 
+def _steps(chain, scene, path):
+    """The chain's joints after each step along `path`, as bytes."""
+    out = []
+    for head in path:
+        chain.step(scene, head)
+        out.append(chain.positions.tobytes())
+    return out
+
+
+def _continue_after_pickle(payload):
+    """(A spawned worker.) Unpickles a chain and a scene and steps along the rest of the path."""
+    chain, scene, path = pickle.loads(payload)
+    return _steps(chain, scene, path)
+
+
+def test_a_stepped_chain_pickles_bit_for_bit_and_goes_on_as_the_original(paper2d, paper3d):
+    """A chain stepped along part of a path, pickled, goes on exactly as the original: its
+    lengths are kept as they were (not recomputed from joints that differ from them in the last
+    bits), in this process and in a spawned one (as Dask and multiprocessing ship objects)."""
+    payloads, expected = [], []
+    for scene, chain, path in (paper2d, paper3d):
+        stepper = chain.copy()
+        for head in path[:120]:
+            stepper.step(scene, head)
+        distances = np.linalg.norm(np.diff(stepper.positions, axis=0), axis=1)
+        assert (distances != stepper.lengths).any()   # a case the restore once got wrong
+        again = round_trip(stepper)
+        assert again.lengths.tobytes() == stepper.lengths.tobytes()
+        for head in path[120:140]:
+            a, b = stepper.step(scene, head), again.step(scene, head)
+            assert a == b and stepper.positions.tobytes() == again.positions.tobytes()
+        payloads.append(pickle.dumps((stepper, scene, path[140:200])))
+        expected.append(_steps(stepper.copy(), scene, path[140:200]))
+    with concurrent.futures.ProcessPoolExecutor(1, mp_context=multiprocessing.get_context("spawn")) as pool:
+        assert list(pool.map(_continue_after_pickle, payloads)) == expected
+
+
 def test_arms_and_joint_angles_pickle_exactly():
     # An arm keeps its chain's joint limits through a pickle (and into to_chain).
     arm = hs.FixedBaseChain(hs.Chain.straight([0, 4], [0, -1], 4.0, 8).with_max_bend(0.2))

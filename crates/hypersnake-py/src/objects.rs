@@ -1017,7 +1017,8 @@ impl Chain {
     /// >>> hs.Chain.straight([0, 0, 0], [0, 0, -2], 3.0, 3).positions[-1]
     /// array([ 0.,  0., -3.])
     #[staticmethod]
-    #[pyo3(signature = (head, direction, length, links, settings = None, follow = String::from("projection")))]
+    #[pyo3(signature = (head, direction, length, links, settings = None, follow = String::from("projection")),
+           text_signature = "(head, direction, length, links, settings=None, follow='projection')")]
     fn straight(
         head: &Bound<'_, PyAny>,
         direction: &Bound<'_, PyAny>,
@@ -1068,7 +1069,8 @@ impl Chain {
     /// >>> hs.Chain.from_points([[0, 0], [-1, 0], [-1, -2]]).lengths
     /// array([1., 2.])
     #[staticmethod]
-    #[pyo3(signature = (points, settings = None, follow = String::from("projection")))]
+    #[pyo3(signature = (points, settings = None, follow = String::from("projection")),
+           text_signature = "(points, settings=None, follow='projection')")]
     fn from_points(
         points: &Bound<'_, PyAny>,
         #[pyo3(from_py_with = input::optional_settings)] settings: Option<
@@ -1347,7 +1349,8 @@ fn follow_name(chain: &ChainKind) -> &'static str {
 /// Rebuilds a chain from its joints, lengths, settings, step count and follow rule (used by
 /// pickling): bit for bit, lengths as saved.
 #[pyfunction]
-#[pyo3(name = "_restore_chain", signature = (points, lengths, settings, steps_taken, follow = String::from("projection"), max_bend = None, max_substeps = 1024))]
+#[pyo3(name = "_restore_chain", signature = (points, lengths, settings, steps_taken, follow = String::from("projection"), max_bend = None, max_substeps = 1024),
+       text_signature = "(points, lengths, settings, steps_taken, follow='projection', max_bend=None, max_substeps=1024)")]
 #[allow(clippy::too_many_arguments)]
 pub fn restore_chain(
     py: Python<'_>,

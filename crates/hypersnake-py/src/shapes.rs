@@ -184,13 +184,14 @@ fn list(values: &[f64]) -> String {
     format!("[{}]", parts.join(", "))
 }
 
-/// `[[1, 2], [3, 4]]` for row-major values with `cols` columns; beyond `SHOWN_ROWS` rows the
-/// first and last three and the count, as numpy summarises a long array (a repr of a
+/// `[[1, 2], [3, 4]]` for row-major values with `cols` columns; beyond 1,000 numbers the first
+/// and last three rows and the count, as numpy summarises a long array (a repr of a
 /// 100,000-vertex polygon stays a line).
 fn rows(values: &[f64], cols: usize) -> String {
-    const SHOWN_ROWS: usize = 8;
+    // As numpy: whole up to 1,000 numbers (a repr that `eval` reads back), else summarised.
+    const SHOWN_NUMBERS: usize = 1000;
     let all: Vec<&[f64]> = values.chunks_exact(cols).collect();
-    if all.len() <= SHOWN_ROWS {
+    if values.len() <= SHOWN_NUMBERS {
         let parts: Vec<String> = all.into_iter().map(list).collect();
         return format!("[{}]", parts.join(", "));
     }
