@@ -138,7 +138,7 @@ pub fn restore_obstacle(
     // The rotation is taken as it is (bit for bit), so it must be a unit one: a pickle made by
     // hand with another would give a wrong gauge, not an error.
     let norm = rotation.iter().map(|v| v * v).sum::<f64>().sqrt();
-    if !((norm - 1.0).abs() <= 1e-12) {
+    if (norm - 1.0).abs() > 1e-12 || norm.is_nan() {
         return Err(invalid(
             py,
             format!(
