@@ -47,16 +47,22 @@ def cloud(dim: int):
         points = np.array(draw(st.lists(st.lists(parameter, min_size=dim, max_size=dim), min_size=n, max_size=n)),
                           dtype=float).reshape(n, dim)
         kind = draw(st.sampled_from(["as is", "repeat", "flat", "scale", "shift"]))
-        if n and kind == "repeat":
-            points[draw(st.integers(0, n - 1)):] = points[0]
-        elif n and kind == "flat":
-            points[:, -1] = points[:, 0] * draw(ordinary)
-        elif kind == "scale":
-            points = points * draw(st.sampled_from([1e-300, 1e-160, 1e-20, 1e20, 1e100]))
-        elif kind == "shift":
-            points = points + draw(st.sampled_from([1e7, 1e12, 1e17, 1e100]))
-        return points
+        with np.errstate(all="ignore"):   # inf * 0 is NaN here on purpose
+            return _shaped(draw, points, n, kind)
     return build()
+
+
+def _shaped(draw, points, n, kind):
+    """The cloud made degenerate in the way `kind` says."""
+    if n and kind == "repeat":
+        points[draw(st.integers(0, n - 1)):] = points[0]
+    elif n and kind == "flat":
+        points[:, -1] = points[:, 0] * draw(ordinary)
+    elif kind == "scale":
+        points = points * draw(st.sampled_from([1e-300, 1e-160, 1e-20, 1e20, 1e100]))
+    elif kind == "shift":
+        points = points + draw(st.sampled_from([1e7, 1e12, 1e17, 1e100]))
+    return points
 
 
 def is_panic(error: BaseException) -> bool:

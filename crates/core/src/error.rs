@@ -214,19 +214,27 @@ pub enum Error {
     },
 }
 
+/// The variants that name a step, as one pattern binding it (written once for `step` and
+/// `at_step`).
+macro_rules! with_step {
+    ($step:ident) => {
+        Error::HeadInsideObstacle { step: $step, .. }
+            | Error::InfeasibleLinkStep { step: $step, .. }
+            | Error::LinkStepUnconverged { step: $step, .. }
+            | Error::HeadTooClose { step: $step, .. }
+            | Error::HeadOutOfScale { step: $step, .. }
+            | Error::BendLimitInfeasible { step: $step, .. }
+            | Error::HeadMoveCrossesObstacle { step: $step, .. }
+            | Error::TargetOutOfScale { step: $step, .. }
+            | Error::Interrupted { step: $step }
+    };
+}
+
 impl Error {
     /// The step this error names, if it names one.
     pub fn step(&self) -> Option<usize> {
         match self {
-            Error::HeadInsideObstacle { step, .. }
-            | Error::InfeasibleLinkStep { step, .. }
-            | Error::LinkStepUnconverged { step, .. }
-            | Error::HeadTooClose { step, .. }
-            | Error::HeadOutOfScale { step, .. }
-            | Error::BendLimitInfeasible { step, .. }
-            | Error::HeadMoveCrossesObstacle { step, .. }
-            | Error::TargetOutOfScale { step, .. }
-            | Error::Interrupted { step } => Some(*step),
+            with_step!(step) => Some(*step),
             _ => None,
         }
     }
@@ -235,15 +243,7 @@ impl Error {
     /// path's own terms is one less: a run's errors count from its own first step).
     pub(crate) fn at_step(mut self, new_step: usize) -> Self {
         match &mut self {
-            Error::HeadInsideObstacle { step, .. }
-            | Error::InfeasibleLinkStep { step, .. }
-            | Error::LinkStepUnconverged { step, .. }
-            | Error::HeadTooClose { step, .. }
-            | Error::HeadOutOfScale { step, .. }
-            | Error::BendLimitInfeasible { step, .. }
-            | Error::HeadMoveCrossesObstacle { step, .. }
-            | Error::TargetOutOfScale { step, .. }
-            | Error::Interrupted { step } => *step = new_step,
+            with_step!(step) => *step = new_step,
             Error::NonFinite {
                 field: "head path",
                 index,
