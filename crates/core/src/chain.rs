@@ -575,6 +575,8 @@ impl Chain {
                 }
             };
             let limit = self.bend_limit(link);
+            // A clearance the step's smallest so far already undercuts need not be exact.
+            self.solver.set_clearance_cutoff(report.min_clearance);
             let outcome = self.solver.solve_limited(
                 scene,
                 &anchor,
@@ -631,6 +633,7 @@ impl Chain {
             report.min_clearance = report.min_clearance.min(outcome.clearance);
             report.iterations += outcome.iterations;
         }
+        self.solver.set_clearance_cutoff(Real::INFINITY);
         std::mem::swap(&mut self.positions, &mut self.next_positions);
         Ok(Advance {
             report,

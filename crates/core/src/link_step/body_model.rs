@@ -231,6 +231,9 @@ impl BodyModel<'_> {
         {
             return BodyProbe::Far;
         }
+        if self.gap_floor(index, end) > within {
+            return BodyProbe::Far;
+        }
         // An end point inside is blocked, certified by its depth, without GJK (which would
         // have to enclose the origin to say so, and then find the same depth).
         let end_gauge = obstacle.gauge(end);
@@ -336,6 +339,32 @@ impl BodyModel<'_> {
                 }
             }
         }
+    }
+
+    /// A floor of the gap (distance less radius) of obstacle `index` from the segment to `end`,
+    /// without a gauge: a convex obstacle lies within the ball about its centre through its
+    /// box's furthest corner, so the segment is at least its distance from the centre less
+    /// that radius away; `-inf` for a mesh.
+    #[inline]
+    pub(super) fn gap_floor(&self, index: u32, end: &Point) -> Real {
+        let obstacle = &self.obstacles[index as usize];
+        if !obstacle.is_convex() {
+            return Real::NEG_INFINITY;
+        }
+        let aabb = obstacle.aabb();
+        let centre = obstacle.centre();
+        let reach = (aabb.mins - centre)
+            .abs()
+            .sup(&(aabb.maxs - centre).abs())
+            .norm();
+        let span = end - self.anchor;
+        let along = span.norm_squared();
+        let t = if along > 0.0 {
+            ((centre - self.anchor).dot(&span) / along).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        (self.anchor + span * t - centre).norm() - reach - self.radius
     }
 
     /// The certified distance of obstacle `index` from the segment to `end` (zero where they
@@ -753,10 +782,16 @@ impl LinkStepSolver {
         status: LinkStepStatus,
         iterations: u32,
     ) -> LinkStepOutcome {
-        let gaps = model
-            .candidates
-            .iter()
-            .map(|&index| (index, model.distance(index, &position) - model.radius));
+        // A candidate whose gap floor is at or above the cutoff cannot lower the smallest
+        // clearance a chain keeps: its floor is reported, without a distance.
+        let gaps = model.candidates.iter().map(|&index| {
+            let floor = model.gap_floor(index, &position);
+            if floor >= self.clearance_cutoff {
+                (index, floor)
+            } else {
+                (index, model.distance(index, &position) - model.radius)
+            }
+        });
         self.collect_outcome(position, status, iterations, gaps)
     }
 }

@@ -89,6 +89,10 @@ pub struct LinkStepSolver {
     settings: LinkStepSettings,
     candidates: Vec<u32>,
     scratch: SearchScratch,
+    /// Clearances at or above this need not be exact: a bound at least as large is reported
+    /// instead (a chain sets the smallest clearance of its step so far, which such a link
+    /// cannot lower). Infinite (every clearance exact) unless set.
+    clearance_cutoff: Real,
 }
 
 /// The direction search's reusable storage: 3D keeps the cap certificate's tables.
@@ -177,6 +181,7 @@ impl LinkStepSolver {
         Ok(Self {
             settings,
             candidates: Vec::with_capacity(16),
+            clearance_cutoff: Real::INFINITY,
             #[cfg(feature = "dim3")]
             scratch: SearchScratch::reserved(),
             #[cfg(feature = "dim2")]
@@ -187,6 +192,26 @@ impl LinkStepSolver {
     /// The settings in force.
     pub fn settings(&self) -> &LinkStepSettings {
         &self.settings
+    }
+
+    /// Reports clearances at or above `cutoff` as bounds (at least as large) rather than
+    /// exactly, for the next steps: an obstacle near the link but certainly clear by more than
+    /// the cutoff then costs no gauge or distance. A chain passes the smallest clearance of its
+    /// step so far, which such an obstacle cannot lower, so its step's smallest clearance stays
+    /// exact. `Real::INFINITY` (the default) makes every clearance exact.
+    ///
+    /// ```
+    /// # use hypersnake2d::{LinkStepSettings, LinkStepSolver, Point, Scene, Superquadric, Vector};
+    /// let scene = Scene::new(vec![Superquadric::superellipse(Point::new(0.0, -1.6), 0.0, [0.5, 0.5], 1.0).unwrap()]);
+    /// let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
+    /// let (anchor, old) = (Point::origin(), Point::new(0.0, -1.2));
+    /// let exact = solver.solve(&scene, &anchor, &old, 1.0, &-Vector::y()).unwrap().clearance;
+    /// solver.set_clearance_cutoff(0.0);
+    /// let bound = solver.solve(&scene, &anchor, &old, 1.0, &-Vector::y()).unwrap().clearance;
+    /// assert!(bound >= 0.0 && bound <= exact);
+    /// ```
+    pub fn set_clearance_cutoff(&mut self, cutoff: Real) {
+        self.clearance_cutoff = cutoff;
     }
 
     /// The obstacles the last step looked at (those whose bounding box meets the link's ball
@@ -396,11 +421,21 @@ impl LinkStepSolver {
         }
         let obstacles = scene.obstacles();
         if within_limit {
-            // The free check and the free outcome's clearance from one gauge per candidate.
+            // The free check and the free outcome's clearance from one gauge per candidate,
+            // but none for a candidate whose box leaves the free point out (clear of it) while
+            // a cheap floor of its gauge there keeps its clearance above the cutoff.
             let mut clearance = Real::INFINITY;
             let mut clear = true;
             for &index in &self.candidates {
-                let gauge = obstacles[index as usize].gauge(&free_point);
+                let obstacle = &obstacles[index as usize];
+                if !obstacle.aabb().contains_local_point(&free_point) {
+                    let floor = gauge_floor(obstacle, &free_point) - 1.0;
+                    if floor >= self.clearance_cutoff {
+                        clearance = clearance.min(floor);
+                        continue;
+                    }
+                }
+                let gauge = obstacle.gauge(&free_point);
                 clear &= gauge >= 1.0 - GAUGE_TOLERANCE;
                 clearance = clearance.min(gauge - 1.0);
             }
@@ -572,6 +607,28 @@ impl LinkStepSolver {
             .iter()
             .map(|&index| (index, obstacles[index as usize].clearance(&position)));
         self.collect_outcome(position, status, iterations, clearances)
+    }
+}
+
+/// A floor of `obstacle`'s gauge at a point outside its bounding box, without its gauge: a
+/// convex shape lies within the ball about its centre through the box's furthest corner, so
+/// its gauge is at least the distance from the centre over that radius; a mesh's or
+/// polygon's stand-in gauge `1 + sd / s` is at least `1 + (distance to the box) / s`.
+#[inline]
+fn gauge_floor(obstacle: &Obstacle, point: &Point) -> Real {
+    let aabb = obstacle.aabb();
+    if obstacle.is_convex() {
+        let centre = obstacle.centre();
+        let reach = (aabb.mins - centre)
+            .abs()
+            .sup(&(aabb.maxs - centre).abs())
+            .norm();
+        (point - centre).norm() / reach
+    } else {
+        let outside = (aabb.mins - point)
+            .sup(&(point - aabb.maxs))
+            .sup(&Vector::zeros());
+        1.0 + outside.norm() / obstacle.inradius()
     }
 }
 
