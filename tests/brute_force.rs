@@ -81,3 +81,49 @@ fn three_dimensional_link_steps_match_brute_force_in_every_case() {
         "3D link steps worse than brute force by more than 1e-6 l"
     );
 }
+
+/// 3D answers touching one obstacle are Lagrange points: the free direction `d`, the link
+/// direction `u` and the obstacle's normal `n` there lie in one plane (`d . (u x n) / |u x n|`
+/// vanishes), to 1e-10, on the brute-force problems. Answers with a second obstacle's gauge
+/// within 1e-6 of 1 are aside: there the nearest direction is a wedge's corner, which the
+/// descent reaches to ~1e-8 in gauge, and a point that near a corner is not stationary for
+/// either obstacle alone (the brute-force tests above check those answers are nearest).
+#[test]
+fn three_dimensional_single_contacts_are_stationary() {
+    use hypersnake3d::{LinkStepSettings, LinkStepSolver, LinkStepStatus, Scene, Vector};
+    use hypersnake_tests::dim3::random_problem;
+    let mut rng = rng(3);
+    let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
+    let (mut worst, mut contacts) = (0.0_f64, 0);
+    for _ in 0..CASES {
+        let (obstacles, anchor, old, length) = random_problem(&mut rng);
+        let scene = Scene::new(obstacles.clone());
+        let outcome = solver
+            .solve(&scene, &anchor, &old, length, &Vector::x())
+            .unwrap();
+        if outcome.status != LinkStepStatus::Contact || outcome.contacts.len() != 1 {
+            continue;
+        }
+        // Another obstacle this near the answer makes it a wedge's corner, not a
+        // single-obstacle Lagrange point.
+        let corner = obstacles
+            .iter()
+            .filter(|o| o.gauge(&outcome.position) - 1.0 < 1e-6)
+            .count()
+            > 1;
+        if corner {
+            continue;
+        }
+        contacts += 1;
+        let touched = &obstacles[outcome.contacts.indices()[0] as usize];
+        let normal = touched.gauge_and_gradient(&outcome.position).1;
+        let link = (outcome.position - anchor) / length;
+        let free = (old - anchor).normalize();
+        let across = link.cross(&normal);
+        let residual = (free.dot(&across) / across.norm()).abs();
+        worst = worst.max(residual);
+    }
+    println!("{contacts} single contacts, worst coplanarity residual {worst:e}");
+    assert!(contacts > CASES / 2, "{contacts} single contacts");
+    assert!(worst <= 1e-10, "a contact {worst:e} off stationary");
+}

@@ -79,10 +79,6 @@ pub(super) const JUMP_TOLERANCE: Real = 1e-9;
 /// from inside would otherwise creep along it by vanishing certified steps.
 pub(super) const GAUGE_TOLERANCE: Real = 1e-12;
 
-/// The widest stretch (radians) next to an exit that may be left uncertified: the exit found
-/// is never further than this from the true first exit.
-pub(super) const EXIT_CERTIFICATE: Real = 1e-8;
-
 /// A clear end this close to the surface counts as converged for the grazing check.
 pub(super) const GRAZING_GAUGE: Real = 1e-9;
 

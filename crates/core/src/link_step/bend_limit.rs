@@ -125,6 +125,14 @@ impl<M: ArcModel + CapRule> CapRule for BendLimited<'_, M> {
         }
     }
 
+    fn obstacle_of(&self, k: u32) -> u32 {
+        if (k as usize) == self.inner.constraint_count() {
+            BEND_LIMIT
+        } else {
+            self.inner.obstacle_of(k)
+        }
+    }
+
     fn may_block(&self, k: u32, point: &Point) -> bool {
         (k as usize) == self.inner.constraint_count() || self.inner.may_block(k, point)
     }

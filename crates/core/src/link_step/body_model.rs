@@ -4,7 +4,7 @@
 use super::arc::{Arc, Exit, GAUGE_TOLERANCE, JOINT_REFINE_TOLERANCE};
 use super::bend_limit::BendLimit;
 #[cfg(feature = "dim3")]
-use super::cap_certificate::{CapRule, OneCover, PatchShape, CLEAR_MARGIN};
+use super::cap_certificate::{mesh_reaches_patch, CapRule, OneCover, PatchShape, CLEAR_MARGIN};
 use super::joint_model::KnownGradient;
 use super::model::ArcModel;
 use super::outcome::{LinkStepOutcome, LinkStepStatus};
@@ -638,6 +638,10 @@ impl CapRule for BodyModel<'_> {
             .unwrap_or(0) as u32
     }
 
+    fn obstacle_of(&self, k: u32) -> u32 {
+        self.candidates[k as usize]
+    }
+
     fn may_block(&self, _k: u32, _point: &Point) -> bool {
         // The probe's own box test is the cheap one.
         true
@@ -656,8 +660,13 @@ impl CapRule for BodyModel<'_> {
     fn covers(&self, k: u32, shape: &PatchShape, worst: Real) -> Result<(), (Real, Real)> {
         let index = self.candidates[k as usize];
         let split = (shape.radial, shape.horizontal);
-        if !self.obstacles[index as usize].is_convex() {
-            return if worst + shape.to_corner / shape.length < -CLEAR_MARGIN {
+        let obstacle = &self.obstacles[index as usize];
+        if !obstacle.is_convex() {
+            // The margin the corners' values keep: GJK's noise and the clear margin.
+            let reach = self.radius - self.gap_noise() - CLEAR_MARGIN * self.length();
+            return if worst + shape.to_corner / shape.length < -CLEAR_MARGIN
+                || mesh_reaches_patch(obstacle, &self.anchor, reach, shape)
+            {
                 Ok(())
             } else {
                 Err(split)
@@ -690,7 +699,7 @@ impl CapRule for BodyModel<'_> {
     fn cap_tolerance(&self) -> Real {
         // The gap's slope in the direction is about the link length: an angle well above the
         // noise over it.
-        16.0 * self.gap_noise() / self.length() + 1e-10
+        (16.0 * self.gap_noise() / self.length() + 1e-10).max(self.settings.angle_tolerance)
     }
 }
 

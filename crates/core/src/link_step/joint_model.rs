@@ -188,9 +188,10 @@ const NEARBY_STEPS: usize = 24;
 #[cfg(feature = "dim3")]
 const NEARBY_TOLERANCE: Real = 1e-11;
 
-/// 3D: no clear direction lies more than this (radians) nearer the free direction than the
-/// answer (the paper's rule). Well above the gauge's rounding, so that the rim of the cap
-/// certified is inside the active obstacle by more than `CLEAR_MARGIN`.
+/// 3D: the least tolerance of the cap certificate (radians; the angle tolerance if larger):
+/// no clear direction lies more than this nearer the free direction than the answer. Well
+/// above the gauge's rounding, so that the rim of the cap certified is inside the active
+/// obstacle by more than `CLEAR_MARGIN`.
 #[cfg(feature = "dim3")]
 const JOINT_CAP_TOLERANCE: Real = 1e-9;
 
@@ -208,6 +209,10 @@ impl CapRule for JointModel<'_> {
             .iter()
             .position(|&index| index == obstacle)
             .unwrap_or(0) as u32
+    }
+
+    fn obstacle_of(&self, k: u32) -> u32 {
+        self.solver.candidates[k as usize]
     }
 
     #[inline]
@@ -230,7 +235,10 @@ impl CapRule for JointModel<'_> {
     }
 
     fn cap_tolerance(&self) -> Real {
-        JOINT_CAP_TOLERANCE
+        self.solver
+            .settings
+            .angle_tolerance
+            .max(JOINT_CAP_TOLERANCE)
     }
 
     fn one_cover(&self, k: u32) -> OneCover {

@@ -13,7 +13,7 @@
 //!    round lowers the answer's angle by more than the tolerance, so the rounds end.
 
 use super::arc::{Arc, Exit, CORNER_STEPS, CORNER_TOLERANCE};
-use super::cap_certificate::{certify_by_one, certify_cap, CapVerdict, PolarFrame};
+use super::cap_certificate::{certify_by_one, certify_cap, CapVerdict, PolarFrame, CLEAR_MARGIN};
 use super::model::ArcModel;
 use super::{LinkStepSolver, Search, SearchModel, SearchScratch};
 use crate::math::{Point, Real, Vector};
@@ -28,6 +28,17 @@ const MAX_ROUNDS: usize = 200;
 /// A descent that lowers the answer's angle by less than this many cap tolerances starts the
 /// bisection.
 const STALL: Real = 64.0;
+
+/// The polish stops once `|E'(psi)|` is below this times `sin(t)` (about the distance of the
+/// free direction from the plane of the link and the normal).
+const POLISH_TOLERANCE: Real = 1e-14;
+
+/// A second constraint whose value at an answer is below this is near enough for the corner
+/// to be tried.
+const CORNER_NEAR: Real = 1e-6;
+
+/// Secant steps the polish may take.
+const POLISH_STEPS: usize = 12;
 
 /// The azimuth step of the descent's first probes (the spacing of 16 sampled arcs).
 const DESCENT_SPACING: Real = std::f64::consts::TAU / 16.0;
@@ -95,7 +106,8 @@ impl LinkStepSolver {
                         obstacle,
                     }
                 });
-                Ok(Some(refined.unwrap_or(Candidate { psi, t, obstacle })))
+                let found = refined.unwrap_or(Candidate { psi, t, obstacle });
+                Ok(Some(self.polish(model, &arc_at, &frame, found, iterations)))
             }
             Exit::Blocked => Ok(None),
             Exit::Unconverged => Err(()),
@@ -192,10 +204,13 @@ impl LinkStepSolver {
                 Ok(None) => {
                     return Search::Unconverged(None);
                 }
-                Err(()) => {
-                    let direction = best.map(|b| arc_at(b.psi).direction(b.t));
-                    return Search::Unconverged(direction);
-                }
+                // The walk ran out of iterations: the certificate's clear direction is itself
+                // nearer than the answer, and the next certificate starts from it.
+                Err(()) => Candidate {
+                    psi,
+                    t: theta,
+                    obstacle: best.map_or(0, |b| b.obstacle),
+                },
             };
             if let Some(b) = best {
                 if found.t >= b.t {
@@ -213,6 +228,130 @@ impl LinkStepSolver {
             (false, best) => Search::Unconverged(best.map(|b| arc_at(b.psi).direction(b.t))),
             (true, Some(b)) => Search::Found(arc_at(b.psi).direction(b.t)),
             (true, None) => Search::Infeasible,
+        }
+    }
+
+    /// Polishes a local minimum of the exit angle to stationarity (the Lagrange condition
+    /// `E'(psi) = 0`, which puts the free direction, the link and the obstacle's normal in one
+    /// plane): secant steps on `E'` from the candidate and a probe beside it, each probe an exit
+    /// near the last. Stops at a kink (the exit changes obstacle: a wedge's corner is left as
+    /// the refinement found it) and keeps the most stationary probe that is no later.
+    fn polish(
+        &self,
+        model: &impl SearchModel,
+        arc_at: &dyn Fn(Real) -> Arc,
+        frame: &PolarFrame,
+        candidate: Candidate,
+        iterations: &mut u32,
+    ) -> Candidate {
+        use std::f64::consts::PI;
+        let slope = |probe: &Candidate| {
+            let arc = arc_at(probe.psi);
+            let gradient = model.exit_gradient(probe.obstacle, &arc, probe.t);
+            let sideways = frame.horizontal(probe.psi + std::f64::consts::FRAC_PI_2)
+                * (arc.length * probe.t.sin());
+            let along = gradient.dot(&arc.velocity(probe.t));
+            if along > 0.0 {
+                -gradient.dot(&sideways) / along
+            } else {
+                Real::NAN
+            }
+        };
+        let exit = |psi: Real, hint: Real, iterations: &mut u32| match model.first_exit_near(
+            &arc_at(psi),
+            (1.5 * hint + 0.01).min(PI),
+            hint,
+            iterations,
+        ) {
+            Exit::Clear { t, obstacle } => Some(Candidate { psi, t, obstacle }),
+            _ => None,
+        };
+        // E'(psi) to this, relative to sin(t), leaves the plane by about 1e-12.
+        let tolerance = POLISH_TOLERANCE * candidate.t.sin().max(1e-3);
+        let mut best = (candidate, slope(&candidate));
+        if best.1.is_nan() || best.1.abs() <= tolerance {
+            return candidate;
+        }
+        let mut a = best;
+        let step = (1e-6 * best.1.signum()).clamp(-1e-6, 1e-6);
+        let Some(first) = exit(candidate.psi - step, candidate.t, iterations) else {
+            return candidate;
+        };
+        let mut b = (first, slope(&first));
+        for _ in 0..POLISH_STEPS {
+            let keep = b.0.t <= best.0.t + 1e-15 && b.1.abs() < best.1.abs();
+            if keep {
+                best = b;
+            }
+            if b.0.obstacle != a.0.obstacle || b.1.is_nan() || b.1.abs() <= tolerance {
+                break;
+            }
+            let secant = b.0.psi - b.1 * (b.0.psi - a.0.psi) / (b.1 - a.1);
+            if !secant.is_finite() || (secant - b.0.psi).abs() < 1e-15 {
+                break;
+            }
+            let Some(next) = exit(secant, b.0.t, iterations) else {
+                break;
+            };
+            a = b;
+            b = (next, slope(&next));
+        }
+        if b.0.t <= best.0.t + 1e-15 && b.1.abs() < best.1.abs() {
+            best = b;
+        }
+        self.onto_corner(model, arc_at, frame, best.0, iterations)
+    }
+
+    /// Where another constraint is nearly active at the answer (a wedge's corner the descent
+    /// came within a hair of), the corner itself by Newton's method on both constraints, taken
+    /// when it is clear and no later.
+    fn onto_corner(
+        &self,
+        model: &impl SearchModel,
+        arc_at: &dyn Fn(Real) -> Arc,
+        frame: &PolarFrame,
+        candidate: Candidate,
+        iterations: &mut u32,
+    ) -> Candidate {
+        let value_at = |k: u32, psi: Real, t: Real| {
+            let direction = arc_at(psi).direction(t);
+            model.value(k, &direction, &(frame.anchor + direction * frame.length))
+        };
+        let own = model.constraint_of(candidate.obstacle);
+        let near = (0..model.constraint_count() as u32)
+            .filter(|&k| k != own)
+            .map(|k| (k, value_at(k, candidate.psi, candidate.t)))
+            // One already touching (the corner reached, or a copy of the same obstacle) needs
+            // no Newton.
+            .filter(|&(_, value)| value > CLEAR_MARGIN && value < CORNER_NEAR)
+            .min_by(|a, b| a.1.total_cmp(&b.1));
+        let Some((other, _)) = near else {
+            return candidate;
+        };
+        let pair = (candidate.obstacle, model.obstacle_of(other));
+        let start = (candidate.psi, candidate.t);
+        let found = corner_from(
+            model,
+            arc_at,
+            &frame.second,
+            &frame.first,
+            pair,
+            start,
+            iterations,
+        );
+        let Some((psi, t)) = found else {
+            return candidate;
+        };
+        let clear =
+            (0..model.constraint_count() as u32).all(|k| value_at(k, psi, t) >= -CLEAR_MARGIN);
+        if clear && t <= candidate.t + 1e-15 {
+            Candidate {
+                psi,
+                t,
+                obstacle: candidate.obstacle,
+            }
+        } else {
+            candidate
         }
     }
 
@@ -488,6 +627,7 @@ pub(super) fn corner(
     [lower, middle]
         .into_iter()
         .find_map(|start| corner_from(model, arc_at, second, first, (a, b), start, iterations))
+        .map(|(psi, _)| psi)
 }
 
 /// [`corner`]'s Newton iteration on `(psi, t)` from `start`, for obstacles `a` and `b`.
@@ -500,7 +640,7 @@ pub(super) fn corner_from(
     (a, b): (u32, u32),
     start: (Real, Real),
     iterations: &mut u32,
-) -> Option<Real> {
+) -> Option<(Real, Real)> {
     let (mut psi, mut t) = start;
     for _ in 0..CORNER_STEPS {
         *iterations += 1;
@@ -527,7 +667,7 @@ pub(super) fn corner_from(
             return None;
         }
         if d_psi.abs() <= CORNER_TOLERANCE && d_t.abs() <= CORNER_TOLERANCE {
-            return Some(psi);
+            return Some((psi, t));
         }
     }
     None

@@ -35,7 +35,10 @@ pub enum Clearance {
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LinkStepSettings {
-    /// Width (radians) below which an arc's exit bracket counts as converged. Default 1e-12.
+    /// How near (radians) the answer's angle from the free direction comes to the least angle
+    /// of any clear direction. An arc's exit is certified to it (no clear stretch wider is left
+    /// unchecked before it), and in 3D the cap of directions within the answer's angle less
+    /// this (at least 1e-9) is certified blocked. Default 1e-10.
     pub angle_tolerance: Real,
     /// Iterations allowed to one arc walk, and to the 3D direction refinement, before the
     /// fallback solver takes over. Default 500.
@@ -61,7 +64,7 @@ pub struct LinkStepSettings {
 impl Default for LinkStepSettings {
     fn default() -> Self {
         Self {
-            angle_tolerance: 1e-12,
+            angle_tolerance: 1e-10,
             max_iterations: 500,
             search_directions: 16,
             contact_tolerance: 1e-9,

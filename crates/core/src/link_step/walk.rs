@@ -2,8 +2,8 @@
 //! first direction clear of every candidate.
 
 use super::arc::{
-    certified_reach, chord_certified, uncertified_before_exit, Arc, Exit, EXIT_CERTIFICATE,
-    GAUGE_TOLERANCE, GRAZING_GAUGE, GRAZING_SAMPLES, JUMP_TOLERANCE,
+    certified_reach, chord_certified, uncertified_before_exit, Arc, Exit, GAUGE_TOLERANCE,
+    GRAZING_GAUGE, GRAZING_SAMPLES, JUMP_TOLERANCE,
 };
 use super::LinkStepSolver;
 use crate::math::{Point, Real, Vector};
@@ -102,7 +102,9 @@ impl LinkStepSolver {
             at_start,
             hint,
             0.0,
-            EXIT_CERTIFICATE,
+            // Exits reach the accuracy asked: no clear stretch wider than the angle tolerance
+            // is left uncertified before one.
+            self.settings.angle_tolerance,
             iterations,
         );
         (exit, gradient)
@@ -110,10 +112,7 @@ impl LinkStepSolver {
 
     /// [`first_exit`](Self::first_exit) from angle `from` (the arc is certified blocked before
     /// it), with each obstacle's exit bracketed to `certificate` radians: also returns the
-    /// angle before which the arc is certified blocked, which is the exit itself when
-    /// `certificate` is `EXIT_CERTIFICATE` and otherwise may lie up to `certificate` before the
-    /// exit, or before an earlier obstacle's bracket that the walk passed on (a later obstacle
-    /// covering its clear end).
+    /// angle before which the arc is certified blocked (the exit itself).
     #[allow(clippy::too_many_arguments)]
     pub(super) fn walk(
         &self,
@@ -286,9 +285,8 @@ impl LinkStepSolver {
     /// in the bracket), converging fast from the outside; the blocked end moves out by certified
     /// reaches and certified Newton jumps. The exit is accepted once the stretch not yet
     /// certified is narrower than `certificate`: a clear gap could hide only there, so the
-    /// answer is never more than that angle from the true first exit. With `EXIT_CERTIFICATE`
-    /// the exit is then settled onto the surface and counts as certified (the angle returned is
-    /// the exit); with a coarser certificate it is returned as it stands, with the blocked end.
+    /// answer is never more than that angle from the true first exit. The exit is then settled
+    /// onto the surface and counts as certified (the angle returned is the exit).
     #[allow(clippy::too_many_arguments)]
     pub(super) fn refine_exit(
         &self,
@@ -337,10 +335,7 @@ impl LinkStepSolver {
             );
             let certified = (inside + reach).max(outside - uncertified).min(outside);
             if outside - certified <= certificate {
-                if certificate > EXIT_CERTIFICATE {
-                    return Some((outside, outside_gradient, certified));
-                }
-                // Certified, but the clear end may still sit up to EXIT_CERTIFICATE past the
+                // Certified, but the clear end may still sit up to `certificate` past the
                 // surface: settle it by Newton from it, then regula falsi once a probe lands
                 // blocked. Only clear points are ever taken, so the certificate still holds.
                 let mut blocked = (inside, gauge);
@@ -463,7 +458,7 @@ impl LinkStepSolver {
                         if trial_slope > 0.0 {
                             let beyond = newton
                                 + 2.0 * (1.0 - trial_gauge) / trial_slope
-                                + 0.25 * EXIT_CERTIFICATE;
+                                + 0.25 * certificate;
                             if beyond < outside {
                                 let (beyond_gauge, beyond_gradient) =
                                     obstacle.gauge_and_gradient(&arc.point(beyond));
