@@ -17,6 +17,9 @@ Rust (``hypersnake._core``); this package re-exports it and adds pictures and a 
 ((40, 21, 2), True)
 """
 
+import importlib
+from typing import TYPE_CHECKING, Any, List
+
 from ._core import (
     Ball,
     Capsule,
@@ -42,10 +45,8 @@ from ._core import (
     Trajectory,
     TriangleMesh,
     __version__,
-    load_scene_file,
     paper_experiment_2d,
     paper_experiment_3d,
-    parse_scene_file,
     rounded_polyline,
     simulate,
     simulate_batch,
@@ -53,7 +54,27 @@ from ._core import (
     tractrix_end,
 )
 from .metrics import FiguresOfMerit, figures_of_merit, segment_clipping
-from .plotting import animate, plot_reach, plot_snapshots
+from .scene_files import load_scene_file, parse_scene_file, save_scene_file
+
+if TYPE_CHECKING:
+    from .plotting import animate, plot_reach, plot_snapshots
+
+# The pictures need matplotlib, which takes longer to import than everything else together:
+# it is imported on first use of a plotting function, not with the package.
+_LAZY = {"animate": "plotting", "plot_reach": "plotting", "plot_snapshots": "plotting"}
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        module = importlib.import_module(f".{_LAZY[name]}", __name__)
+        value = getattr(module, name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> List[str]:
+    return sorted(set(globals()) | set(__all__))
 
 __all__ = [
     "Ball",
@@ -91,6 +112,7 @@ __all__ = [
     "plot_reach",
     "plot_snapshots",
     "rounded_polyline",
+    "save_scene_file",
     "simulate",
     "simulate_batch",
     "solve_link_step",

@@ -3,6 +3,9 @@
 - ``hypersnake paper --out DIR``: runs the paper's 2D and 3D experiments, writes snapshot
   figures (PNG) and an animation (GIF) of each into DIR, and prints the figures of merit.
 - ``hypersnake run SCENE.json --out DIR``: the same for a scene file.
+- ``--save`` also writes each run's trajectory to ``DIR/NAME.npz`` (:meth:`Trajectory.load`
+  reads it), the completed steps of a run that fails too; a run longer than a second shows a
+  progress bar on a terminal; ``hypersnake --version`` prints the version.
 
 >>> import hypersnake.cli, tempfile, contextlib, io
 >>> with tempfile.TemporaryDirectory() as d, contextlib.redirect_stdout(io.StringIO()):
@@ -28,12 +31,13 @@ from ._core import (
     LinkStepSettings,
     Scene,
     Trajectory,
-    load_scene_file,
+    __version__,
     paper_experiment_2d,
     paper_experiment_3d,
     simulate,
 )
 from .metrics import figures_of_merit, segment_clipping
+from .scene_files import load_scene_file
 
 __all__ = ["main", "run_experiment", "compare_whole_body"]
 
@@ -52,9 +56,11 @@ def run_experiment(
     frames: int = 60,
     snapshots: int = 8,
     gif: bool = True,
+    save: bool = False,
 ) -> List[str]:
-    """Simulates, writes ``NAME_snapshots.png`` and ``NAME.gif`` into ``out``, prints the
-    figures of merit and returns the paths written.
+    """Simulates, writes ``NAME_snapshots.png`` and ``NAME.gif`` into ``out`` (and with
+    ``save`` the trajectory, ``NAME.npz``, also of a run that fails: the steps it completed),
+    prints the figures of merit and returns the paths written.
 
     >>> import hypersnake as hs, tempfile, contextlib, io
     >>> scene, chain, path = hs.paper_experiment_2d()
@@ -68,20 +74,39 @@ def run_experiment(
     os.makedirs(out, exist_ok=True)
     simulate(scene, chain, path[: min(len(path), 5)])  # warm-up: first-call costs out of the timing
     start = time.perf_counter()
-    result = simulate(scene, chain, path)
+    # A bar only on a terminal and only for a run longer than a second.
+    progress = {"delay": 1.0, "disable": None, "desc": name, "leave": False}
+    saved = os.path.join(out, f"{name}.npz")
+    try:
+        result = simulate(scene, chain, path, progress=progress)
+    except HypersnakeError as error:
+        if save and error.partial is not None:
+            attrs = {"name": name, "complete": False, "error": str(error), "steps_requested": len(path)}
+            error.partial.save(saved, attrs=attrs)
+            print(f"   saved the {error.partial.steps} completed steps of {len(path)} to {saved}")
+        raise
     seconds = time.perf_counter() - start
     merit = figures_of_merit(scene, result, seconds)
     print(f"== {name}: {scene.dim}D, {len(scene)} obstacles, {chain.links} links, {result.steps} steps")
     for line in merit.lines():
         print("   " + line)
     written = []
+    if save:
+        result.save(saved, attrs={"name": name, "complete": True, "figures_of_merit": merit.to_dict()})
+        written.append(saved)
     png = os.path.join(out, f"{name}_snapshots.png")
     plot_snapshots(scene, result, snapshot_steps(result.steps, snapshots), path=path, out=png, title=f"{name}: snapshots")
     written.append(png)
     if gif:
+        from matplotlib import animation
+
         gif_path = os.path.join(out, f"{name}.gif")
-        animate(scene, result, gif_path, frames=frames, title=name)
+        motion = animate(scene, result, gif_path, frames=frames, title=name)
         written.append(gif_path)
+        if animation.writers.is_available("ffmpeg"):
+            mp4_path = os.path.join(out, f"{name}.mp4")
+            motion.save(mp4_path, writer=animation.FFMpegWriter(fps=15))
+            written.append(mp4_path)
     for path_written in written:
         print(f"   wrote {path_written}")
     return written
@@ -96,18 +121,19 @@ def compare_whole_body(
     out: Optional[str] = None,
 ) -> Tuple[int, float, float]:
     """Runs the experiment twice, with the paper's joints-only rule and in whole-body mode with
-    body radius ``radius``, prints how the segments stand to the obstacles in each and returns
-    (steps at which the joints-only body's segments cut into an obstacle, the smallest sampled
-    ``g - 1`` along its segments, the whole-body run's smallest segment clearance minus the
+    body radius ``radius``, prints how the segments stand to the obstacles in each (by the
+    exact segment distances, :func:`segment_clipping`) and returns (steps after which a
+    segment of the joints-only body meets an obstacle, the smallest segment-to-obstacle
+    distance of the joints-only run, the whole-body run's smallest segment distance minus the
     radius). In 2D with ``out`` given, also writes ``NAME_whole_body.png``: both bodies at the
-    step where the joints-only body cuts deepest into an obstacle.
+    step where the most segments of the joints-only body meet an obstacle.
 
     >>> import hypersnake as hs, contextlib, io
     >>> scene, chain, path = hs.paper_experiment_2d()
     >>> with contextlib.redirect_stdout(io.StringIO()):
     ...     clipping, deepest, gap = compare_whole_body("p", scene, chain, path[:200], 0.02)
-    >>> clipping > 0, gap >= -1e-9
-    (True, True)
+    >>> clipping > 0, deepest == 0.0, gap >= -1e-9
+    (True, True, True)
     """
     joints = simulate(scene, chain, path)
     clipping, deepest = segment_clipping(scene, joints)
@@ -115,52 +141,40 @@ def compare_whole_body(
     start = time.perf_counter()
     body = simulate(scene, body_chain, path)
     seconds = time.perf_counter() - start
-    gap = float(np.min(body.min_clearance)) if body.steps else float("inf")
-    body_clipping, _ = segment_clipping(scene, body)
+    body_clipping, body_distance = segment_clipping(scene, body)
+    gap = body_distance - radius
     per_link = seconds / max(1, body.steps * body.links)
     if out is not None and scene.dim == 2:
         picture = os.path.join(out, f"{name}_whole_body.png")
         _plot_whole_body(scene, joints, body, radius, picture)
         print(f"   wrote {picture}")
-    print(f"   joints only (the paper's rule): segments cut into obstacles at {clipping} of {joints.steps} steps (smallest g - 1 on a segment {deepest:.3e})")
+    print(f"   joints only (the paper's rule): segments cut into obstacles at {clipping} of {joints.steps} steps")
     print(f"   whole body, radius {radius}: min segment clearance - r = {gap:.3e}, segments inside at {body_clipping} steps, "
           f"links in contact at {int(np.count_nonzero(body.links_in_contact))} steps, {1e6 * per_link:.2f} us per link step")
     return clipping, deepest, gap
 
 
 def _plot_whole_body(scene: Scene, joints: Trajectory, body: Trajectory, radius: float, out: str) -> None:
-    """Both bodies at the step where the joints-only one cuts deepest into an obstacle, zoomed
-    there: the paper's rule (red, joints as dots) and the whole body (blue capsules of the
-    body radius, drawn to scale)."""
-    import matplotlib.pyplot as plt
-    from matplotlib.patches import Circle, Polygon
-
-    from .plotting import _draw_scene_2d
+    """Both bodies at the step where the most segments of the joints-only one meet an
+    obstacle, zoomed there: the paper's rule (red, joints as dots) and the whole body (its
+    capsules of the body radius, drawn to scale)."""
+    from .plotting import plot_snapshots
 
     positions = joints.positions
-    fractions = (np.arange(32) + 0.5) / 32
-    starts, ends = positions[1:, :-1, None, :], positions[1:, 1:, None, :]
-    points = starts + (ends - starts) * fractions[None, None, :, None]
-    clearance = scene.clearance(points.reshape(-1, 2)).reshape(positions.shape[0] - 1, -1)
-    step = int(np.argmin(clearance.min(axis=1))) + 1
-    deepest = points[step - 1].reshape(-1, 2)[int(np.argmin(clearance[step - 1]))]
-    figure, axes = plt.subplots(figsize=(6, 6), dpi=120)
-    _draw_scene_2d(axes, scene)
-    for a, b in zip(body.positions[step][:-1], body.positions[step][1:]):
-        normal = np.array([a[1] - b[1], b[0] - a[0]])
-        normal *= radius / max(float(np.linalg.norm(normal)), 1e-300)
-        axes.add_patch(Polygon([a + normal, b + normal, b - normal, a - normal], color="tab:blue", alpha=0.45, lw=0))
-        axes.add_patch(Circle(tuple(b), radius, color="tab:blue", alpha=0.45, lw=0))
-    axes.add_patch(Circle(tuple(body.positions[step][0]), radius, color="tab:blue", alpha=0.45, lw=0))
-    axes.plot(*positions[step].T, "-o", color="tab:red", ms=3, lw=1.2, label="joints only (the paper): segments cut in")
-    axes.plot([], [], color="tab:blue", lw=6, alpha=0.45, label=f"whole body, radius {radius}")
-    axes.set_xlim(deepest[0] - 1.0, deepest[0] + 1.0)
-    axes.set_ylim(deepest[1] - 1.0, deepest[1] + 1.0)
-    axes.set_aspect("equal")
+    starts, ends = positions[1:, :-1].reshape(-1, 2), positions[1:, 1:].reshape(-1, 2)
+    meets = scene.segment_meets(starts, ends).reshape(positions.shape[0] - 1, -1)
+    step = int(np.argmax(meets.sum(axis=1))) + 1
+    first = int(np.argmax(meets[step - 1]))
+    centre = 0.5 * (positions[step, first] + positions[step, first + 1])
+    figure = plot_snapshots(scene, body, [step], body_radius=radius, figsize=(6.0, 6.0),
+                            limits=[centre - 1.0, centre + 1.0], legend=False,
+                            title=f"step {step}: the same head path, two clearance rules")
+    axes = figure.axes[0]
+    axes.plot(*positions[step].T, "-o", color="tab:red", ms=3, lw=1.2, zorder=6,
+              label="joints only (the paper): segments cut in")
+    axes.plot([], [], color="tab:blue", lw=6, alpha=0.6, label=f"whole body, radius {radius}")
     axes.legend(loc="upper left", fontsize=8)
-    axes.set_title(f"step {step}: the same head path, two clearance rules")
     figure.savefig(out, bbox_inches="tight")
-    plt.close(figure)
 
 
 def _parser() -> argparse.ArgumentParser:
@@ -168,6 +182,7 @@ def _parser() -> argparse.ArgumentParser:
         prog="hypersnake",
         description="Obstacle-avoiding follow-the-leader motion of snake robots and ropes.",
     )
+    parser.add_argument("--version", action="version", version=f"%(prog)s {__version__}")
     sub = parser.add_subparsers(dest="command", required=True)
 
     def common(p: argparse.ArgumentParser) -> None:
@@ -175,6 +190,8 @@ def _parser() -> argparse.ArgumentParser:
         p.add_argument("--frames", type=int, default=60, help="frames of each GIF (default: 60)")
         p.add_argument("--snapshots", type=int, default=8, help="snapshots per figure (default: 8)")
         p.add_argument("--no-gif", action="store_true", help="skip the animations")
+        p.add_argument("--save", action="store_true",
+                       help="also write each trajectory to OUT/NAME.npz (the completed steps of a run that fails too)")
 
     paper = sub.add_parser("paper", help="run both experiments of the paper (Fig. 3-6)")
     common(paper)
@@ -217,6 +234,7 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
             run_experiment(
                 name, scene, chain, path, args.out,
                 frames=args.frames, snapshots=args.snapshots, gif=not args.no_gif,
+                save=args.save,
             )
             if name in PAPER_BODY_RADIUS:
                 compare_whole_body(

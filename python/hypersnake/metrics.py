@@ -9,8 +9,9 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from typing import List, Optional, Tuple
+import json
+from dataclasses import dataclass, field, fields
+from typing import Any, Dict, List, Mapping, Optional, Tuple
 
 import numpy as np
 from numpy.typing import NDArray
@@ -20,7 +21,7 @@ from ._core import Scene, Trajectory
 __all__ = ["FiguresOfMerit", "figures_of_merit", "segment_clipping"]
 
 
-@dataclass
+@dataclass(eq=False)
 class FiguresOfMerit:
     """What a simulation achieved, in the measures the paper claims.
 
@@ -96,6 +97,58 @@ class FiguresOfMerit:
     def __str__(self) -> str:
         return "\n".join(self.lines())
 
+    def to_dict(self) -> Dict[str, Any]:
+        """The figures as plain Python values (``mean_displacement`` a list), for JSON, a
+        table row or a results database; :meth:`from_dict` reads them back.
+
+        >>> import json
+        >>> merit = FiguresOfMerit(1, 2, 0.0, 0.5, 0, 0, np.array([1.0, 0.5, 0.25]), seconds=0.25)
+        >>> json.dumps(merit.to_dict())[:34]
+        '{"steps": 1, "links": 2, "max_link'
+        >>> FiguresOfMerit.from_dict(merit.to_dict()) == merit
+        True
+        """
+        out: Dict[str, Any] = {}
+        for item in fields(self):
+            value = getattr(self, item.name)
+            if isinstance(value, np.ndarray):
+                value = [float(v) for v in value]
+            elif isinstance(value, (np.integer, np.floating)):
+                value = value.item()
+            out[item.name] = value
+        out["seconds_per_link_step"] = self.seconds_per_link_step
+        return out
+
+    @classmethod
+    def from_dict(cls, values: Mapping[str, Any]) -> "FiguresOfMerit":
+        """The figures from :meth:`to_dict`'s output (derived entries are ignored)."""
+        names = {item.name for item in fields(cls)}
+        kept = {key: value for key, value in values.items() if key in names}
+        missing = sorted(names - set(kept) - {"seconds"})
+        if missing:
+            raise ValueError(f"FiguresOfMerit: missing {', '.join(missing)}")
+        kept["mean_displacement"] = np.asarray(kept["mean_displacement"], dtype=np.float64)
+        return cls(**kept)
+
+    def to_json(self, **options: Any) -> str:
+        """:meth:`to_dict` as JSON text (``options`` go to :func:`json.dumps`; infinities are
+        written as ``Infinity``, as Python's ``json`` reads them back).
+
+        >>> FiguresOfMerit.from_json(FiguresOfMerit(1, 2, 0.0, 0.5, 0, 0, np.zeros(3)).to_json()).links
+        2
+        """
+        return json.dumps(self.to_dict(), **options)
+
+    @classmethod
+    def from_json(cls, text: str) -> "FiguresOfMerit":
+        """The figures from :meth:`to_json`'s text."""
+        return cls.from_dict(json.loads(text))
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, FiguresOfMerit):
+            return NotImplemented
+        return self.to_dict() == other.to_dict()
+
 
 def figures_of_merit(
     scene: Scene, result: Trajectory, seconds: Optional[float] = None
@@ -128,16 +181,34 @@ def figures_of_merit(
     )
 
 
-def segment_clipping(scene: Scene, result: Trajectory, samples: int = 32) -> Tuple[int, float]:
-    """How the *segments* between the joints stand to the obstacles, by sampling each segment
-    at ``samples`` interior points: (the number of steps at which some segment passes inside an
-    obstacle, the smallest ``g - 1`` of any sampled point). Independent of the solver's own
-    distance computations; the paper's joints-only rule keeps only the joints clear.
+def segment_clipping(scene: Scene, result: Trajectory) -> Tuple[int, float]:
+    """How the *segments* between the joints stand to the obstacles, from the exact
+    segment-to-obstacle distances of the Rust core (:meth:`Scene.segment_meets`,
+    :meth:`Scene.segment_distance`): (the number of steps after which some segment touches or
+    enters an obstacle, the smallest distance from any segment to any obstacle over those
+    steps, 0 where one meets an obstacle). The paper's joints-only rule keeps only the joints
+    clear; in whole-body mode the smallest distance is at least the body radius.
+
+    Parameters
+    ----------
+    scene : Scene
+        The obstacles.
+    result : Trajectory
+        A simulation in that scene.
+
+    Returns
+    -------
+    steps : int
+        Steps (of ``result.steps``, the starting configuration not counted) after which a
+        segment meets an obstacle.
+    smallest : float
+        The smallest segment-to-obstacle distance over those steps (a certified lower bound;
+        inf with no obstacle or no step).
 
     >>> import hypersnake as hs
     >>> scene, chain, path = hs.paper_experiment_2d()
     >>> steps, smallest = hs.segment_clipping(scene, hs.simulate(scene, chain, path[:200]))
-    >>> steps > 0 and smallest < 0.0
+    >>> steps > 0 and smallest == 0.0
     True
     """
     positions = result.positions
@@ -145,10 +216,9 @@ def segment_clipping(scene: Scene, result: Trajectory, samples: int = 32) -> Tup
     # at its first step): nothing to clip.
     if len(scene) == 0 or positions.shape[1] < 2 or positions.shape[0] < 2:
         return 0, float("inf")
-    fractions = (np.arange(samples) + 0.5) / samples
-    starts = positions[1:, :-1, None, :]
-    ends = positions[1:, 1:, None, :]
-    points = starts + (ends - starts) * fractions[None, None, :, None]
-    clearance = scene.clearance(points.reshape(-1, positions.shape[-1]))
-    per_step = clearance.reshape(positions.shape[0] - 1, -1).min(axis=1)
-    return int(np.count_nonzero(per_step < 0.0)), float(per_step.min())
+    dim = positions.shape[-1]
+    starts = positions[1:, :-1].reshape(-1, dim)
+    ends = positions[1:, 1:].reshape(-1, dim)
+    meets = scene.segment_meets(starts, ends).reshape(positions.shape[0] - 1, -1)
+    distance = scene.segment_distance(starts, ends)
+    return int(np.count_nonzero(meets.any(axis=1))), float(distance.min())

@@ -1,16 +1,21 @@
-"""Pictures of a simulation, in the style of the paper's figures (matplotlib, Agg).
+"""Pictures of a simulation, in the style of the paper's figures (matplotlib).
 
-- :func:`plot_snapshots`: 2D (Fig. 3-4): the obstacles filled, the head path, and the body at
-  chosen steps in a colour sequence; 3D (Fig. 5-6): the obstacles' surfaces and the bodies.
-- :func:`obstacle_outline` (2D) and :func:`obstacle_surface` (3D): the points every obstacle
-  shape is drawn from (superquadrics parametric, balls, capsules and cylinders as surfaces of
-  revolution, boxes, polygons, convex polytopes and meshes as polygons / triangles).
-- :func:`animate`: the whole motion as a GIF (Pillow).
-- :func:`plot_reach`: a fixed-base arm (:class:`FixedBaseChain`) at its poses for a sequence
-  of targets, with the base and the targets marked.
+- :func:`plot_snapshots`: the body at chosen steps over the obstacles and the head path
+  (2D: the paper's Fig. 3-4; 3D: Fig. 5-6);
+- :func:`animate`: the whole motion as a :class:`matplotlib.animation.FuncAnimation`, with a
+  camera that follows the body; written as GIF (Pillow), MP4 (where ffmpeg is installed) or
+  HTML, or shown in a notebook with ``to_jshtml()``;
+- :func:`plot_reach`: a fixed-base arm (:class:`FixedBaseChain`) at its poses for a sequence of
+  targets;
+- :func:`obstacle_outline` (2D) and :func:`obstacle_surface` (3D): what every obstacle is drawn
+  from, :meth:`Obstacle.boundary` (parry's tessellations of its shapes, the paper's
+  parametric superquadrics).
 
-Figures are made with :class:`matplotlib.figure.Figure` and drawn on an Agg canvas, so no
-global backend is touched and no display is needed.
+Every function takes ``ax=`` to draw into an axes of your own figure (a 3D axes in 3D), and
+``body_radius=`` to draw each link as the capsule it is in whole-body mode. Axes are fitted to
+the body and what is near it, not to the whole scene. Figures made here use
+:class:`matplotlib.figure.Figure` on an Agg canvas, so no global backend is touched and no
+display is needed.
 
 >>> import hypersnake as hs
 >>> scene, chain, path = hs.paper_experiment_2d()
@@ -21,28 +26,19 @@ global backend is touched and no display is needed.
 
 from __future__ import annotations
 
+import inspect
 import os
-from typing import Any, Optional, Sequence, Union
+from typing import Any, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
+from matplotlib.animation import FuncAnimation
 from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.collections import PatchCollection
 from matplotlib.figure import Figure
+from matplotlib.patches import Polygon as PolygonPatch
 from numpy.typing import ArrayLike, NDArray
 
-from ._core import (
-    Ball,
-    Capsule,
-    ConvexPolytope,
-    Cuboid,
-    Cylinder,
-    Obstacle,
-    Polygon,
-    Scene,
-    Superellipse,
-    Superellipsoid,
-    Trajectory,
-    TriangleMesh,
-)
+from ._core import Capsule, Obstacle, Scene, Trajectory
 
 __all__ = [
     "animate",
@@ -51,57 +47,12 @@ __all__ = [
     "plot_reach",
     "plot_snapshots",
     "snapshot_steps",
-    "superellipse_boundary",
-    "superellipsoid_surface",
 ]
 
 PathLike = Union[str, "os.PathLike[str]"]
 
-
-def _signed_power(values: NDArray[np.float64], exponent: float) -> NDArray[np.float64]:
-    return np.sign(values) * np.abs(values) ** exponent
-
-
-def superellipse_boundary(obstacle: Superellipse, samples: int = 256) -> NDArray[np.float64]:
-    """Points on a superellipse's boundary, shape (samples, 2), from the parametric form
-    ``x = a1 sgn(cos t)|cos t|^eps``, ``y = a2 sgn(sin t)|sin t|^eps``, posed in the world.
-
-    >>> import hypersnake as hs
-    >>> points = superellipse_boundary(hs.Superellipse([1, 0], [2, 1], 0.5), 64)
-    >>> points.shape, bool(np.allclose(hs.Superellipse([1, 0], [2, 1], 0.5).gauge(points), 1))
-    ((64, 2), True)
-    """
-    t = np.linspace(0.0, 2.0 * np.pi, samples, endpoint=False)
-    a1, a2 = obstacle.semi_axes
-    eps = obstacle.exponent
-    local = np.stack([a1 * _signed_power(np.cos(t), eps), a2 * _signed_power(np.sin(t), eps)], axis=1)
-    return local @ obstacle.rotation_matrix.T + obstacle.centre
-
-
-def superellipsoid_surface(
-    obstacle: Superellipsoid, samples: int = 32
-) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """Grids ``(X, Y, Z)`` of shape (samples, 2 * samples) on a superellipsoid's surface,
-    from ``x = a1 c(eta)^eps2 c(w)^eps1``, ``y = a2 c(eta)^eps2 s(w)^eps1``,
-    ``z = a3 s(eta)^eps2`` (signed powers), posed in the world.
-
-    >>> import hypersnake as hs
-    >>> body = hs.Superellipsoid([0, 0, 1], [1, 2, 3], [0.5, 0.3])
-    >>> X, Y, Z = superellipsoid_surface(body, 16)
-    >>> bool(np.allclose(body.gauge(np.stack([X.ravel(), Y.ravel(), Z.ravel()], 1)), 1))
-    True
-    """
-    eta = np.linspace(-np.pi / 2, np.pi / 2, samples)[:, None]
-    omega = np.linspace(-np.pi, np.pi, 2 * samples)[None, :]
-    a1, a2, a3 = obstacle.semi_axes
-    eps1, eps2 = obstacle.exponents
-    ce = _signed_power(np.cos(eta), eps2)
-    x = a1 * ce * _signed_power(np.cos(omega), eps1)
-    y = a2 * ce * _signed_power(np.sin(omega), eps1)
-    z = np.broadcast_to(a3 * _signed_power(np.sin(eta), eps2), x.shape)
-    local = np.stack([x, y, z], axis=-1)
-    world = local @ obstacle.rotation_matrix.T + obstacle.centre
-    return world[..., 0], world[..., 1], world[..., 2]
+#: Obstacles: fill, edge and (3D) opacity.
+OBSTACLE_FACE, OBSTACLE_EDGE, OBSTACLE_ALPHA = "0.72", "0.35", 0.35
 
 
 def snapshot_steps(steps: int, count: int = 8) -> NDArray[np.int64]:
@@ -113,219 +64,167 @@ def snapshot_steps(steps: int, count: int = 8) -> NDArray[np.int64]:
     return np.unique(np.linspace(0, steps, max(1, count)).round().astype(np.int64))
 
 
-def _colours(count: int) -> list[Any]:
+def obstacle_outline(obstacle: Obstacle, samples: int = 256) -> NDArray[np.float64]:
+    """The boundary of a 2D obstacle as a closed polygon's vertices, shape (m, 2)
+    (:meth:`Obstacle.boundary`): a superellipse from its parametric form, a disc or a capsule
+    as parry tessellates it with ``samples`` points a turn, a rectangle's corners, a convex
+    polygon's hull, a simple polygon's vertices.
+
+    >>> import hypersnake as hs
+    >>> outline = obstacle_outline(hs.Capsule([0, 0], [2, 0], 0.5), 64)
+    >>> bool(np.allclose(hs.Capsule([0, 0], [2, 0], 0.5).gauge(outline), 1))
+    True
+    """
+    if obstacle.dim != 2:
+        raise ValueError(f"obstacle: expected a 2D obstacle, got a {obstacle.dim}D one")
+    outline: NDArray[np.float64] = obstacle.boundary(samples)
+    return outline
+
+
+def obstacle_surface(
+    obstacle: Obstacle, samples: int = 32
+) -> Tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """The surface of a 3D obstacle as ``(vertices (n, 3), triangles (m, 3))``, for
+    ``plot_trisurf`` (:meth:`Obstacle.boundary`): superellipsoids from their parametric form,
+    balls, capsules, cylinders and boxes as parry tessellates them (``samples`` points a turn),
+    a polytope's convex hull (parry's), a mesh's own triangles.
+
+    >>> import hypersnake as hs
+    >>> rod = hs.Cylinder([0, 0, 0], [0, 0, 2], 0.5)
+    >>> vertices, triangles = obstacle_surface(rod, 16)
+    >>> bool(np.allclose(rod.gauge(vertices), 1)), triangles.shape[1]
+    (True, 3)
+    """
+    if obstacle.dim != 3:
+        raise ValueError(f"obstacle: expected a 3D obstacle, got a {obstacle.dim}D one")
+    vertices, triangles = obstacle.boundary(samples)
+    return vertices, triangles
+
+
+def _colours(count: int) -> List[Any]:
     from matplotlib import colormaps
 
     cmap = colormaps["viridis"]
     return [cmap(x) for x in np.linspace(0.0, 0.9, max(count, 1))]
 
 
-def _hull_2d(points: NDArray[np.float64]) -> NDArray[np.float64]:
-    """The convex hull of 2D points, counter-clockwise (Andrew's monotone chain)."""
-    unique = np.unique(np.asarray(points, dtype=np.float64), axis=0)
-    if len(unique) < 3:
-        return unique
-
-    def half(ordered: NDArray[np.float64]) -> list[NDArray[np.float64]]:
-        chain: list[NDArray[np.float64]] = []
-        for p in ordered:
-            while len(chain) >= 2:
-                a, b = chain[-2], chain[-1]
-                if (b[0] - a[0]) * (p[1] - a[1]) - (b[1] - a[1]) * (p[0] - a[0]) > 0:
-                    break
-                chain.pop()
-            chain.append(p)
-        return chain
-
-    lower = half(unique)
-    upper = half(unique[::-1])
-    return np.array(lower[:-1] + upper[:-1])
+def _supports_clip(function: Any) -> bool:
+    """Whether a 3D plotting method takes ``axlim_clip`` (matplotlib 3.10 and later)."""
+    try:
+        return "axlim_clip" in inspect.signature(function).parameters
+    except (TypeError, ValueError):
+        return False
 
 
-def _hull_3d(points: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
-    """The convex hull of 3D points as (vertices, outward triangles): each plane through three
-    points with every point on one side is a facet, whose points are fanned in angular order.
-    Cubic in the number of points: for the few points of a drawn polytope."""
-    pts = np.unique(np.asarray(points, dtype=np.float64), axis=0)
-    n = len(pts)
-    centre = pts.mean(axis=0)
-    scale = float(np.max(np.abs(pts - centre))) or 1.0
-    tol = 1e-9 * scale
-    planes: list[tuple[NDArray[np.float64], float]] = []
-    triangles: list[list[int]] = []
-    for i in range(n):
-        for j in range(i + 1, n):
-            for k in range(j + 1, n):
-                normal = np.cross(pts[j] - pts[i], pts[k] - pts[i])
-                length = float(np.linalg.norm(normal))
-                if length <= 1e-12 * scale * scale:
-                    continue
-                normal = normal / length
-                offset = float(normal @ pts[i])
-                side = pts @ normal - offset
-                if np.all(side <= tol):
-                    pass
-                elif np.all(side >= -tol):
-                    normal, offset, side = -normal, -offset, -side
-                else:
-                    continue
-                if any(abs(offset - o) <= tol and float(normal @ m) > 1 - 1e-9 for m, o in planes):
-                    continue
-                planes.append((normal, offset))
-                on = np.flatnonzero(np.abs(side) <= tol)
-                face = pts[on]
-                middle = face.mean(axis=0)
-                u = face[0] - middle
-                u = u / np.linalg.norm(u)
-                v = np.cross(normal, u)
-                order = on[np.argsort(np.arctan2((face - middle) @ v, (face - middle) @ u))]
-                for a, b in zip(order[1:-1], order[2:]):
-                    triangles.append([int(order[0]), int(a), int(b)])
-    return pts, np.asarray(triangles, dtype=np.int64).reshape(-1, 3)
+def _clip(ax: Any, name: str) -> dict:
+    return {"axlim_clip": True} if _supports_clip(getattr(ax, name)) else {}
 
 
-def obstacle_outline(obstacle: Obstacle, samples: int = 256) -> NDArray[np.float64]:
-    """The boundary of a 2D obstacle as a closed polygon's vertices, shape (m, 2): a
-    superellipse from its parametric form, a disc or a capsule (stadium) sampled by angle, a
-    rectangle's corners, a convex polygon's hull, a simple polygon's vertices; any other convex shape from its surface points
-    over ``samples`` directions.
-
-    >>> import hypersnake as hs
-    >>> outline = obstacle_outline(hs.Capsule([0, 0], [2, 0], 0.5), 64)
-    >>> bool(np.allclose(hs.Capsule([0, 0], [2, 0], 0.5).gauge(outline), 1))
-    True
-    >>> obstacle_outline(hs.Cuboid([0, 0], [2.0, 1.0])).tolist()
-    [[-2.0, -1.0], [2.0, -1.0], [2.0, 1.0], [-2.0, 1.0]]
-    """
-    if obstacle.dim != 2:
-        raise ValueError(f"obstacle: expected a 2D obstacle, got a {obstacle.dim}D one")
-    if isinstance(obstacle, Superellipse):
-        return superellipse_boundary(obstacle, samples)
-    if isinstance(obstacle, Cuboid):
-        return obstacle.corners
-    if isinstance(obstacle, ConvexPolytope):
-        return _hull_2d(obstacle.points)
-    if isinstance(obstacle, Polygon):
-        return obstacle.vertices
-    if isinstance(obstacle, Capsule):
-        axis = obstacle.end - obstacle.start
-        angle = float(np.arctan2(axis[1], axis[0])) if np.any(axis) else 0.0
-        half = max(samples // 2, 4)
-        t = np.linspace(-np.pi / 2, np.pi / 2, half)
-        arc = np.stack([np.cos(t), np.sin(t)], axis=1) * obstacle.radius
-        turn = np.array([[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]])
-        return np.concatenate([obstacle.end + arc @ turn.T, obstacle.start - arc @ turn.T])
-    t = np.linspace(0.0, 2.0 * np.pi, samples, endpoint=False)
-    return obstacle.surface_points(np.stack([np.cos(t), np.sin(t)], axis=1))
-
-
-def _revolution(
-    start: NDArray[np.float64], end: NDArray[np.float64], profile: NDArray[np.float64], samples: int
-) -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]]:
-    """Grids of the surface swept by ``profile`` (rows ``(height along the axis, radius)``,
-    heights from ``start``) turned about the axis from ``start`` to ``end``."""
-    axis = end - start
-    length = float(np.linalg.norm(axis))
-    w = axis / length if length > 0 else np.array([0.0, 0.0, 1.0])
-    helper = np.array([1.0, 0.0, 0.0]) if abs(w[0]) < 0.9 else np.array([0.0, 1.0, 0.0])
-    u = np.cross(w, helper)
-    u /= np.linalg.norm(u)
-    v = np.cross(w, u)
-    phi = np.linspace(0.0, 2.0 * np.pi, 2 * samples)[None, :, None]
-    height = profile[:, 0][:, None, None]
-    radius = profile[:, 1][:, None, None]
-    world = start + height * w + radius * (np.cos(phi) * u + np.sin(phi) * v)
-    return world[..., 0], world[..., 1], world[..., 2]
-
-
-def obstacle_surface(
-    obstacle: Obstacle, samples: int = 32
-) -> Union[
-    tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64]],
-    tuple[NDArray[np.float64], NDArray[np.int64]],
-]:
-    """What a 3D obstacle is drawn from: grids ``(X, Y, Z)`` (for ``plot_surface``) of a
-    superellipsoid, ball, capsule or cylinder, or ``(vertices, triangles)`` (for
-    ``plot_trisurf`` / ``Poly3DCollection``) of a box, a convex polyhedron (its hull) or a
-    triangle mesh.
-
-    >>> import hypersnake as hs
-    >>> rod = hs.Cylinder([0, 0, 0], [0, 0, 2], 0.5)
-    >>> X, Y, Z = obstacle_surface(rod, 16)
-    >>> bool(np.allclose(rod.gauge(np.stack([X.ravel(), Y.ravel(), Z.ravel()], 1)), 1))
-    True
-    >>> vertices, triangles = obstacle_surface(hs.Cuboid([0, 0, 0], [1, 1, 1]))
-    >>> vertices.shape, triangles.shape
-    ((8, 3), (12, 3))
-    """
-    if obstacle.dim != 3:
-        raise ValueError(f"obstacle: expected a 3D obstacle, got a {obstacle.dim}D one")
-    if isinstance(obstacle, Superellipsoid):
-        return superellipsoid_surface(obstacle, samples)
-    if isinstance(obstacle, TriangleMesh):
-        return obstacle.vertices, obstacle.triangles
-    if isinstance(obstacle, Cuboid):
-        return _hull_3d(obstacle.corners)
-    if isinstance(obstacle, ConvexPolytope):
-        return _hull_3d(obstacle.points)
-    if isinstance(obstacle, (Capsule, Cylinder, Ball)):
-        if isinstance(obstacle, Ball):
-            start = end = obstacle.centre
-        else:
-            start, end = obstacle.start, obstacle.end
-        r = obstacle.radius
-        length = float(np.linalg.norm(end - start))
-        if isinstance(obstacle, Cylinder):
-            profile = np.array([[0.0, 0.0], [0.0, r], [length, r], [length, 0.0]])
-        else:
-            t = np.linspace(-np.pi / 2, 0.0, max(samples // 2, 3))
-            cap = np.stack([r * np.sin(t), r * np.cos(t)], axis=1)
-            profile = np.concatenate([cap, (cap * [-1.0, 1.0])[::-1] + [length, 0.0]])
-        return _revolution(start, end, profile, samples)
-    eta = np.linspace(-np.pi / 2, np.pi / 2, samples)[:, None]
-    omega = np.linspace(-np.pi, np.pi, 2 * samples)[None, :]
-    directions = np.stack(np.broadcast_arrays(np.cos(eta) * np.cos(omega), np.cos(eta) * np.sin(omega), np.sin(eta)), axis=-1)
-    world = obstacle.surface_points(directions.reshape(-1, 3)).reshape(directions.shape)
-    return world[..., 0], world[..., 1], world[..., 2]
-
-
-def _draw_scene_2d(ax: Any, scene: Scene) -> None:
+def _draw_scene(ax: Any, scene: Scene, samples: int) -> None:
     for obstacle in scene.obstacles:
-        boundary = obstacle_outline(obstacle)
-        ax.fill(boundary[:, 0], boundary[:, 1], facecolor="0.72", edgecolor="0.35", linewidth=1.0, zorder=1)
-
-
-def _draw_scene_3d(ax: Any, scene: Scene, samples: int = 24) -> None:
-    for obstacle in scene.obstacles:
-        surface = obstacle_surface(obstacle, samples)
-        if len(surface) == 3:
-            X, Y, Z = surface
-            ax.plot_surface(X, Y, Z, color="tab:gray", alpha=0.5, linewidth=0, antialiased=True, shade=True)
+        if scene.dim == 2:
+            outline = obstacle_outline(obstacle, samples)
+            ax.fill(outline[:, 0], outline[:, 1], facecolor=OBSTACLE_FACE, edgecolor=OBSTACLE_EDGE,
+                    linewidth=1.0, zorder=1)
         else:
-            vertices, triangles = surface
-            ax.plot_trisurf(
-                vertices[:, 0], vertices[:, 1], vertices[:, 2], triangles=triangles,
-                color="tab:gray", alpha=0.5, linewidth=0.2, edgecolor="0.4", antialiased=True, shade=True,
-            )
+            vertices, triangles = obstacle_surface(obstacle, samples)
+            ax.plot_trisurf(vertices[:, 0], vertices[:, 1], vertices[:, 2], triangles=triangles,
+                            color="tab:gray", alpha=OBSTACLE_ALPHA, linewidth=0, shade=True,
+                            **_clip(ax, "plot_trisurf"))
 
 
-def _limits(points: NDArray[np.float64], scene: Scene, margin: float = 0.05) -> NDArray[np.float64]:
-    corners = [points.reshape(-1, points.shape[-1])]
-    for obstacle in scene.obstacles:
-        corners.append(obstacle.bounds)
-    allpoints = np.concatenate(corners)
-    lo, hi = allpoints.min(axis=0), allpoints.max(axis=0)
-    pad = margin * float(np.max(hi - lo))
-    return np.stack([lo - pad, hi + pad])
+def _capsules(body: NDArray[np.float64], radius: float, samples: int) -> List[NDArray[np.float64]]:
+    """Each link of ``body`` as the capsule of ``radius`` round it: 2D outlines, or 3D
+    triangles (k, 3, 3) (parry's tessellation, :meth:`Obstacle.boundary`)."""
+    shapes = []
+    for a, b in zip(body[:-1], body[1:]):
+        boundary = Capsule(a, b, radius).boundary(samples)
+        if body.shape[1] == 2:
+            shapes.append(boundary)
+        else:
+            vertices, triangles = boundary
+            shapes.append(vertices[triangles])
+    return shapes
 
 
-def _equal_3d(ax: Any, limits: NDArray[np.float64]) -> None:
-    centre = limits.mean(axis=0)
-    half = float(np.max(limits[1] - limits[0])) / 2
-    ax.set_xlim(centre[0] - half, centre[0] + half)
-    ax.set_ylim(centre[1] - half, centre[1] + half)
-    ax.set_zlim(centre[2] - half, centre[2] + half)
-    ax.set_box_aspect((1, 1, 1))
+class _Body:
+    """The artists of one body (a polyline with its joints, and its capsules when the body
+    has a radius), redrawn in place for each frame of an animation."""
+
+    def __init__(self, ax: Any, dim: int, colour: Any, radius: float, label: Optional[str],
+                 markersize: float = 2.2, linewidth: float = 1.6, zorder: int = 3) -> None:
+        self.ax, self.dim, self.colour, self.radius = ax, dim, colour, radius
+        empty: List[List[float]] = [[] for _ in range(dim)]
+        (self.line,) = ax.plot(*empty, "-o", color=colour, markersize=markersize, linewidth=linewidth,
+                               label=label, zorder=zorder, **(_clip(ax, "plot") if dim == 3 else {}))
+        self.solid: Any = None
+        self.zorder = zorder
+
+    def show(self, body: NDArray[np.float64]) -> None:
+        if self.dim == 2:
+            self.line.set_data(body[:, 0], body[:, 1])
+        else:
+            self.line.set_data_3d(body[:, 0], body[:, 1], body[:, 2])
+        if self.radius <= 0:
+            return
+        if self.solid is not None:
+            self.solid.remove()
+        if self.dim == 2:
+            patches = [PolygonPatch(outline, closed=True) for outline in _capsules(body, self.radius, 24)]
+            self.solid = PatchCollection(patches, facecolor=self.colour, edgecolor="none", alpha=0.45,
+                                         zorder=self.zorder - 1)
+            self.ax.add_collection(self.solid)
+        else:
+            from mpl_toolkits.mplot3d.art3d import Poly3DCollection
+
+            faces = np.concatenate(_capsules(body, self.radius, 8))
+            self.solid = Poly3DCollection(faces, facecolor=self.colour, edgecolor="none", alpha=0.6,
+                                          **_clip(self.ax, "plot"))
+            self.ax.add_collection3d(self.solid)
+
+
+def _box(points: NDArray[np.float64], pad: float) -> NDArray[np.float64]:
+    """``[lower, upper]`` of ``points`` (any shape (..., dim)), widened by ``pad`` plus 5% of
+    the largest extent on every side."""
+    flat = points.reshape(-1, points.shape[-1])
+    lo, hi = flat.min(axis=0), flat.max(axis=0)
+    margin = pad + 0.05 * float(np.max(hi - lo))
+    return np.stack([lo - margin, hi + margin])
+
+
+def _apply_limits(ax: Any, limits: NDArray[np.float64]) -> None:
+    limits = np.asarray(limits, dtype=np.float64)
+    ax.set_xlim(limits[0, 0], limits[1, 0])
+    ax.set_ylim(limits[0, 1], limits[1, 1])
+    if limits.shape[1] == 3:
+        ax.set_zlim(limits[0, 2], limits[1, 2])
+    ax.set_aspect("equal")
+
+
+def _axes(ax: Any, dim: int, figsize: Tuple[float, float], dpi: int) -> Any:
+    """``ax``, checked for the dimension, or a new axes on a new Agg figure."""
+    if ax is not None:
+        is_3d = getattr(ax, "name", "") == "3d"
+        if is_3d != (dim == 3):
+            raise ValueError(f"ax: a {dim}D picture needs {'a 3D' if dim == 3 else 'a 2D'} axes")
+        return ax
+    fig = Figure(figsize=figsize, dpi=dpi)
+    FigureCanvasAgg(fig)
+    return fig.add_subplot(1, 1, 1, projection="3d" if dim == 3 else None)
+
+
+def _finish(ax: Any, dim: int, title: Optional[str], legend: bool) -> None:
+    ax.set_xlabel("x")
+    ax.set_ylabel("y")
+    if dim == 3:
+        ax.set_zlabel("z")
+        ax.view_init(elev=24, azim=-58)
+    else:
+        ax.grid(True, alpha=0.25)
+    if legend:
+        ax.legend(loc="best", fontsize=7, ncol=2)
+    if title:
+        ax.set_title(title)
 
 
 def plot_snapshots(
@@ -334,17 +233,46 @@ def plot_snapshots(
     steps: Optional[Union[Sequence[int], NDArray[np.integer[Any]]]] = None,
     *,
     path: Optional[ArrayLike] = None,
+    body_radius: float = 0.0,
+    ax: Any = None,
+    limits: Optional[ArrayLike] = None,
     out: Optional[PathLike] = None,
     title: Optional[str] = None,
-    figsize: Optional[tuple[float, float]] = None,
+    legend: bool = True,
+    figsize: Optional[Tuple[float, float]] = None,
     dpi: int = 120,
 ) -> Figure:
-    """The body at chosen steps (default: 8 spread evenly), the head path and the obstacles.
+    """The body at chosen steps, the head path and the obstacles (the paper's Fig. 3-6).
 
-    2D: obstacles filled grey, the head path dashed, each snapshot a polyline with its joints
-    marked, coloured in sequence (as the paper's Fig. 3-4). 3D: the obstacles' surfaces (of
-    every shape, see :func:`obstacle_surface`) and the bodies (Fig. 5-6). ``path`` defaults to the head's positions in ``result``.
-    Writes the figure to ``out`` (PNG, or any format matplotlib knows) when given; returns it.
+    Parameters
+    ----------
+    scene : Scene
+        The obstacles, drawn filled (2D) or as surfaces (3D).
+    result : Trajectory
+        The simulation.
+    steps : sequence of int, optional
+        The steps to show (0 is the start); default 8 spread evenly.
+    path : array_like, optional
+        The head path to draw dashed, shape (k, dim); default the head's positions.
+    body_radius : float
+        Draws each link as a capsule of this radius (whole-body mode); 0 draws lines.
+    ax : matplotlib axes, optional
+        Draws into this axes (a 3D axes for a 3D scene) instead of a new figure.
+    limits : array_like, optional
+        ``[lower, upper]`` corners of the view, shape (2, dim); default: fitted to the bodies
+        shown and the head path.
+    out : path-like, optional
+        Writes the figure there (PNG, or any format matplotlib knows).
+    title : str, optional
+    legend : bool
+        Whether to add a legend of the steps.
+    figsize : (float, float), optional
+    dpi : int
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        The figure drawn on.
 
     >>> import hypersnake as hs, tempfile, os
     >>> scene, chain, path = hs.paper_experiment_3d()
@@ -355,68 +283,30 @@ def plot_snapshots(
     True
     """
     positions = result.positions
+    dim = positions.shape[-1]
     chosen = snapshot_steps(result.steps) if steps is None else np.asarray(list(steps), dtype=np.int64)
-    if np.any(chosen < 0) or np.any(chosen > result.steps):
+    if chosen.size == 0 or np.any(chosen < 0) or np.any(chosen > result.steps):
         raise ValueError(f"steps: expected step numbers in [0, {result.steps}], got {chosen.tolist()}")
     head_path = positions[:, 0, :] if path is None else np.asarray(path, dtype=np.float64)
-    colours = _colours(len(chosen))
-    dim = positions.shape[-1]
-    if dim == 2:
-        limits = _limits(np.concatenate([positions[chosen].reshape(-1, 2), head_path]), scene)
-        width, height = limits[1] - limits[0]
-        aspect = float(np.clip(height / max(width, 1e-12), 0.3, 1.5))
-        fig = Figure(figsize=figsize or (10.0, 10.0 * aspect + 1.0), dpi=dpi)
-        FigureCanvasAgg(fig)
-        ax = fig.add_subplot(1, 1, 1)
-        _draw_scene_2d(ax, scene)
-        ax.plot(head_path[:, 0], head_path[:, 1], "--", color="0.25", linewidth=1.0, label="head path", zorder=2)
-        for colour, k in zip(colours, chosen):
-            body = positions[k]
-            ax.plot(body[:, 0], body[:, 1], "-o", color=colour, markersize=2.2, linewidth=1.6, label=f"step {k}", zorder=3)
-            ax.plot(body[0, 0], body[0, 1], "o", color=colour, markersize=5, zorder=4)
-        ax.set_xlim(limits[0, 0], limits[1, 0])
-        ax.set_ylim(limits[0, 1], limits[1, 1])
-        ax.set_aspect("equal")
-        ax.set_xlabel("x")
-        ax.set_ylabel("y")
-        ax.grid(True, alpha=0.25)
-        ax.legend(loc="best", fontsize=7, ncol=2)
-        axes = [ax]
+    if limits is None:
+        view = _box(np.concatenate([positions[chosen].reshape(-1, dim), head_path]), body_radius)
     else:
-        # Left: everything; right: a closer look at the obstacles and the head path, where the
-        # body bends round them.
-        fig = Figure(figsize=figsize or (15.0, 7.5), dpi=dpi)
-        FigureCanvasAgg(fig)
-        overview = _limits(np.concatenate([positions[chosen].reshape(-1, 3), head_path]), scene)
-        close = _limits(head_path, scene) if len(scene) else overview
-        axes = []
-        for panel, limits in enumerate((overview, close)):
-            ax = fig.add_subplot(1, 2, panel + 1, projection="3d")
-            _draw_scene_3d(ax, scene)
-            ax.plot(head_path[:, 0], head_path[:, 1], head_path[:, 2], "--", color="0.25", linewidth=0.8, label="head path")
-            for colour, k in zip(colours, chosen):
-                body = positions[k]
-                inside = np.all((body >= limits[0]) & (body <= limits[1]), axis=1)
-                shown = body if panel == 0 else np.where(inside[:, None], body, np.nan)
-                ax.plot(shown[:, 0], shown[:, 1], shown[:, 2], "-o", color=colour, markersize=1.8, linewidth=1.6, label=f"step {k}")
-                ax.scatter([body[0, 0]], [body[0, 1]], [body[0, 2]], color=[colour], s=14)
-            _equal_3d(ax, limits)
-            ax.set_xlabel("x")
-            ax.set_ylabel("y")
-            ax.set_zlabel("z")
-            ax.view_init(elev=24, azim=-58)
-            axes.append(ax)
-        axes[0].legend(loc="upper left", fontsize=7, ncol=2)
-        axes[1].set_title("around the obstacles", fontsize=9)
-        ax = axes[0]
-    if title:
-        if dim == 2:
-            ax.set_title(title)
-        else:
-            fig.suptitle(title)
-    fig.tight_layout()
+        view = np.asarray(limits, dtype=np.float64)
+    if figsize is None:
+        width, height = (view[1] - view[0])[:2]
+        aspect = float(np.clip(height / max(width, 1e-12), 0.3, 1.5)) if dim == 2 else 0.85
+        figsize = (10.0, 10.0 * aspect + 1.0) if dim == 2 else (9.0, 8.0)
+    ax = _axes(ax, dim, figsize, dpi)
+    _draw_scene(ax, scene, 128 if dim == 2 else 40)
+    ax.plot(*[head_path[:, i] for i in range(dim)], "--", color="0.25", linewidth=1.0, label="head path",
+            zorder=2, **(_clip(ax, "plot") if dim == 3 else {}))
+    for colour, k in zip(_colours(len(chosen)), chosen):
+        _Body(ax, dim, colour, body_radius, f"step {k}").show(positions[k])
+    _apply_limits(ax, view)
+    _finish(ax, dim, title, legend)
+    fig = ax.figure
     if out is not None:
-        fig.savefig(os.fspath(out))
+        fig.savefig(os.fspath(out), bbox_inches="tight")
     return fig
 
 
@@ -426,17 +316,43 @@ def plot_reach(
     targets: ArrayLike,
     *,
     reached: Optional[Sequence[bool]] = None,
+    body_radius: float = 0.0,
+    ax: Any = None,
+    limits: Optional[ArrayLike] = None,
     out: Optional[PathLike] = None,
     title: Optional[str] = None,
-    figsize: Optional[tuple[float, float]] = None,
+    figsize: Optional[Tuple[float, float]] = None,
     dpi: int = 120,
 ) -> Figure:
-    """A fixed-base arm at its poses (shape (k, links + 1, dim), head first, as returned by
-    :meth:`FixedBaseChain.reach_path`) for ``targets`` (shape (k, dim)), over the obstacles.
+    """A fixed-base arm at its poses for a sequence of targets, over the obstacles.
 
-    Each pose is a polyline coloured in sequence, its target a cross of the same colour (an
-    open circle when ``reached`` says it was missed); the base (the poses' last joint) is a
-    black square. Writes the figure to ``out`` when given; returns it.
+    Each pose is coloured in sequence, its target a cross of the same colour (an open circle
+    where ``reached`` says it was missed); the base (the poses' last joint) is a black square.
+
+    Parameters
+    ----------
+    scene : Scene
+    poses : array_like
+        Shape (k, links + 1, dim), head first, as :meth:`FixedBaseChain.reach_path` returns.
+    targets : array_like
+        Shape (k, dim).
+    reached : sequence of bool, optional
+        Which targets were reached (default: all).
+    body_radius : float
+        Draws each link as a capsule of this radius; 0 draws lines.
+    ax : matplotlib axes, optional
+        Draws into this axes instead of a new figure.
+    limits : array_like, optional
+        ``[lower, upper]`` of the view, shape (2, dim); default fitted to the poses and targets.
+    out : path-like, optional
+        Writes the figure there.
+    title : str, optional
+    figsize : (float, float), optional
+    dpi : int
+
+    Returns
+    -------
+    matplotlib.figure.Figure
 
     >>> import hypersnake as hs
     >>> arm = hs.FixedBaseChain(hs.Chain.straight([0, 2], [0, -1], 2.0, 4))
@@ -454,115 +370,165 @@ def plot_reach(
     if len(hits) != len(poses):
         raise ValueError(f"reached: expected {len(poses)} flags, got {len(hits)}")
     dim = poses.shape[2]
-    colours = _colours(len(poses))
-    limits = _limits(np.concatenate([poses.reshape(-1, dim), targets]), scene)
-    width, height = (limits[1] - limits[0])[:2]
-    aspect = float(np.clip(height / max(width, 1e-12), 0.3, 1.5)) if dim == 2 else 0.9
-    fig = Figure(figsize=figsize or (8.0, 8.0 * aspect + 0.6), dpi=dpi)
-    FigureCanvasAgg(fig)
-    ax: Any
-    if dim == 2:
-        ax = fig.add_subplot(1, 1, 1)
-        _draw_scene_2d(ax, scene)
+    if limits is None:
+        view = _box(np.concatenate([poses.reshape(-1, dim), targets]), body_radius)
     else:
-        ax = fig.add_subplot(1, 1, 1, projection="3d")
-        _draw_scene_3d(ax, scene)
-    for k, (colour, pose, target, hit) in enumerate(zip(colours, poses, targets, hits)):
-        coords = [pose[:, i] for i in range(dim)]
-        ax.plot(*coords, "-o", color=colour, markersize=2.5, linewidth=1.8, label=f"target {k + 1}", zorder=3)
+        view = np.asarray(limits, dtype=np.float64)
+    width, height = (view[1] - view[0])[:2]
+    aspect = float(np.clip(height / max(width, 1e-12), 0.3, 1.5)) if dim == 2 else 0.9
+    ax = _axes(ax, dim, figsize or (8.0, 8.0 * aspect + 0.6), dpi)
+    _draw_scene(ax, scene, 128 if dim == 2 else 40)
+    for k, (colour, pose, target, hit) in enumerate(zip(_colours(len(poses)), poses, targets, hits)):
+        _Body(ax, dim, colour, body_radius, f"target {k + 1}", markersize=2.5, linewidth=1.8).show(pose)
         point = [[t] for t in target]
         if hit:
             ax.scatter(*point, color=colour, marker="x", s=60, linewidths=2, zorder=5)
         else:
             ax.scatter(*point, edgecolors=[colour], facecolors="none", marker="o", s=60, linewidths=2, zorder=5)
-    base = poses[-1, -1]
-    ax.scatter(*[[b] for b in base], color="black", marker="s", s=50, zorder=6, label="base")
-    if dim == 2:
-        ax.set_xlim(limits[0, 0], limits[1, 0])
-        ax.set_ylim(limits[0, 1], limits[1, 1])
-        ax.set_aspect("equal")
-        ax.grid(True, alpha=0.25)
-    else:
-        _equal_3d(ax, limits)
-        ax.set_zlabel("z")
-    ax.set_xlabel("x")
-    ax.set_ylabel("y")
-    ax.legend(loc="best", fontsize=7)
-    if title:
-        ax.set_title(title)
-    fig.tight_layout()
+    ax.scatter(*[[b] for b in poses[-1, -1]], color="black", marker="s", s=50, zorder=6, label="base")
+    _apply_limits(ax, view)
+    _finish(ax, dim, title, legend=True)
+    fig = ax.figure
     if out is not None:
-        fig.savefig(os.fspath(out))
+        fig.savefig(os.fspath(out), bbox_inches="tight")
     return fig
+
+
+def _smooth(values: NDArray[np.float64], window: int) -> NDArray[np.float64]:
+    """A moving average of ``values`` (frames, ...) over ``window`` frames, ends held."""
+    kernel = np.ones(window) / window
+    padded = np.pad(values, [(window // 2, window // 2)] + [(0, 0)] * (values.ndim - 1), mode="edge")
+    flat = padded.reshape(len(padded), -1)
+    smooth = np.stack([np.convolve(flat[:, i], kernel, mode="valid") for i in range(flat.shape[1])], axis=1)
+    return smooth.reshape(values.shape)
+
+
+def _camera(positions: NDArray[np.float64], chosen: NDArray[np.int64], pad: float) -> NDArray[np.float64]:
+    """The view of each frame, shape (frames, 2, dim): a cube centred on the body, as wide as
+    the body's largest extent over the neighbouring frames (so that the body stays inside),
+    centre and width smoothed over those frames so that the camera glides."""
+    bodies = positions[chosen]
+    lo, hi = bodies.min(axis=1), bodies.max(axis=1)
+    window = max(1, len(chosen) // 10) | 1
+    extent = np.max(hi - lo, axis=1)
+    padded = np.pad(extent, window // 2, mode="edge")
+    widest = np.array([padded[k : k + window].max() for k in range(len(extent))])
+    half = 0.5 * 1.15 * _smooth(widest, window) + pad
+    centres = _smooth(0.5 * (lo + hi), window)
+    return np.stack([centres - half[:, None], centres + half[:, None]], axis=1)
 
 
 def animate(
     scene: Scene,
     result: Trajectory,
-    out: PathLike,
+    out: Optional[PathLike] = None,
     *,
     frames: int = 60,
     fps: int = 15,
-    title: Optional[str] = None,
-    dpi: int = 72,
+    body_radius: float = 0.0,
+    follow: bool = True,
     trail: bool = True,
-) -> str:
-    """Writes the motion as an animated GIF (Pillow) of ``frames`` frames spread over the
-    steps; the obstacles are drawn once and the body redrawn per frame. Returns the path.
+    ax: Any = None,
+    title: Optional[str] = None,
+    dpi: int = 90,
+) -> FuncAnimation:
+    """The motion as a :class:`~matplotlib.animation.FuncAnimation` of ``frames`` frames
+    spread over the steps, written to ``out`` when given.
+
+    The obstacles are drawn once and the body (and the trail of its tail) redrawn per frame;
+    with ``follow`` the camera follows the body (a box of the body's largest extent, centred on
+    it), else the view holds the whole motion. In a notebook, show it with
+    ``IPython.display.HTML(animation.to_jshtml())``.
+
+    Parameters
+    ----------
+    scene : Scene
+    result : Trajectory
+    out : path-like, optional
+        ``.gif`` (Pillow), ``.mp4`` (needs ffmpeg on the PATH) or ``.html`` (a standalone page
+        with the frames and player controls).
+    frames : int
+        Frames, spread evenly from step 0 to the last (at least 2).
+    fps : int
+        Frames per second.
+    body_radius : float
+        Draws each link as a capsule of this radius; 0 draws lines.
+    follow : bool
+        Whether the camera follows the body.
+    trail : bool
+        Whether to draw the path the tail has taken so far.
+    ax : matplotlib axes, optional
+        Draws into this axes (its figure is animated) instead of a new figure.
+    title : str, optional
+        Shown with the step number of each frame.
+    dpi : int
+
+    Returns
+    -------
+    matplotlib.animation.FuncAnimation
+
+    Raises
+    ------
+    ValueError
+        For an ``out`` of another kind.
+    RuntimeError
+        For ``.mp4`` without ffmpeg.
 
     >>> import hypersnake as hs, tempfile, os
     >>> scene, chain, path = hs.paper_experiment_2d()
     >>> result = hs.simulate(scene, chain, path[:60])
     >>> with tempfile.TemporaryDirectory() as d:
-    ...     gif = hs.animate(scene, result, os.path.join(d, "a.gif"), frames=5)
-    ...     open(gif, "rb").read(6)
+    ...     _ = hs.animate(scene, result, os.path.join(d, "a.gif"), frames=5)
+    ...     open(os.path.join(d, "a.gif"), "rb").read(6)
     b'GIF89a'
     """
-    from PIL import Image
+    from matplotlib import animation
 
     positions = result.positions
     dim = positions.shape[-1]
+    kind = os.path.splitext(os.fspath(out))[1].lower() if out is not None else None
+    if kind not in (None, ".gif", ".mp4", ".html"):
+        raise ValueError(f"out: expected a .gif, .mp4 or .html file, got {os.fspath(out)!r}")  # type: ignore[arg-type]
+    if kind == ".mp4" and not animation.writers.is_available("ffmpeg"):
+        raise RuntimeError("out: an .mp4 needs ffmpeg on the PATH (or write a .gif)")
     chosen = np.unique(np.linspace(0, result.steps, max(2, frames)).round().astype(np.int64))
-    fig = Figure(figsize=(6.4, 4.8) if dim == 2 else (7.0, 7.0), dpi=dpi)
-    canvas = FigureCanvasAgg(fig)
-    head = positions[:, 0, :]
-    if dim == 2:
-        ax = fig.add_subplot(1, 1, 1)
-        _draw_scene_2d(ax, scene)
-        ax.plot(head[:, 0], head[:, 1], "--", color="0.6", linewidth=0.8)
-        limits = _limits(positions, scene)
-        ax.set_xlim(limits[0, 0], limits[1, 0])
-        ax.set_ylim(limits[0, 1], limits[1, 1])
-        ax.set_aspect("equal")
-        (trace,) = ax.plot([], [], "-", color="tab:orange", linewidth=0.8, alpha=0.7)
-        (body,) = ax.plot([], [], "-o", color="tab:blue", markersize=2.5, linewidth=1.8)
+    if follow:
+        views = _camera(positions, chosen, body_radius)
     else:
-        ax = fig.add_subplot(1, 1, 1, projection="3d")
-        _draw_scene_3d(ax, scene, samples=16)
-        ax.plot(head[:, 0], head[:, 1], head[:, 2], "--", color="0.6", linewidth=0.6)
-        _equal_3d(ax, _limits(positions, scene))
-        ax.view_init(elev=24, azim=-58)
-        (trace,) = ax.plot([], [], [], "-", color="tab:orange", linewidth=0.8, alpha=0.7)
-        (body,) = ax.plot([], [], [], "-o", color="tab:blue", markersize=2.0, linewidth=1.8)
+        views = np.repeat(_box(positions, body_radius)[None], len(chosen), axis=0)
+    ax = _axes(ax, dim, (6.0, 5.6) if dim == 2 else (7.0, 7.0), dpi)
+    fig = ax.figure
+    _draw_scene(ax, scene, 96 if dim == 2 else 20)
+    head = positions[:, 0, :]
+    ax.plot(*[head[:, i] for i in range(dim)], "--", color="0.6", linewidth=0.8,
+            **(_clip(ax, "plot") if dim == 3 else {}))
+    empty: List[List[float]] = [[] for _ in range(dim)]
+    (trace,) = ax.plot(*empty, "-", color="tab:orange", linewidth=0.8, alpha=0.7,
+                       **(_clip(ax, "plot") if dim == 3 else {}))
+    body = _Body(ax, dim, "tab:blue", body_radius, None, markersize=2.5 if dim == 2 else 3.0,
+                 linewidth=1.8 if dim == 2 else 2.6, zorder=4)
+    _finish(ax, dim, None, legend=False)
     label = ax.set_title(title or "")
-    images = []
-    body_any: Any = body
-    trace_any: Any = trace
-    for k in chosen:
-        points = positions[k]
-        tail = positions[: k + 1, -1, :]
-        if dim == 2:
-            body.set_data(points[:, 0], points[:, 1])
-            if trail:
+
+    def draw(frame: int) -> List[Any]:
+        k = int(chosen[frame])
+        body.show(positions[k])
+        if trail:
+            tail = positions[: k + 1, -1, :]
+            if dim == 2:
                 trace.set_data(tail[:, 0], tail[:, 1])
-        else:
-            body_any.set_data_3d(points[:, 0], points[:, 1], points[:, 2])
-            if trail:
-                trace_any.set_data_3d(tail[:, 0], tail[:, 1], tail[:, 2])
+            else:
+                trace.set_data_3d(tail[:, 0], tail[:, 1], tail[:, 2])
+        _apply_limits(ax, views[frame])
         label.set_text(f"{title + ': ' if title else ''}step {k} of {result.steps}")
-        canvas.draw()
-        rgba = np.asarray(canvas.buffer_rgba())
-        images.append(Image.fromarray(rgba[..., :3].copy()).convert("P", palette=Image.Palette.ADAPTIVE, colors=128))
-    path = os.fspath(out)
-    images[0].save(path, save_all=True, append_images=images[1:], duration=int(1000 / max(fps, 1)), loop=0, optimize=False)
-    return path
+        return [body.line, trace, label]
+
+    motion = FuncAnimation(fig, draw, frames=len(chosen), interval=1000 / max(fps, 1), blit=False)
+    if kind == ".gif":
+        motion.save(os.fspath(out), writer=animation.PillowWriter(fps=fps), dpi=dpi)  # type: ignore[arg-type]
+    elif kind == ".mp4":
+        motion.save(os.fspath(out), writer=animation.FFMpegWriter(fps=fps), dpi=dpi)  # type: ignore[arg-type]
+    elif kind == ".html":
+        with open(os.fspath(out), "w", encoding="utf-8") as handle:  # type: ignore[arg-type]
+            handle.write(motion.to_jshtml(fps=fps))
+    return motion

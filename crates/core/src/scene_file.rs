@@ -36,7 +36,9 @@
 //!   ..]}` (head first).
 //! - `path`: `{"points": [[..], ..]}` (one head position per step) or `{"rounded_polyline":
 //!   {"corners", "radius", "spacing", "steps"}}` (see [`rounded_polyline`]).
-//! - `settings` (optional, every field optional): the fields of [`LinkStepSettings`].
+//! - `settings` (optional, every field optional): the fields of [`LinkStepSettings`], and the
+//!   chain's `follow` rule (`"projection"` or `"exact_tractrix"`), joint limits `max_bend`
+//!   (radians: one for every joint, or one per joint) and `max_substeps`.
 //!
 //! Unknown fields are rejected, so that a misspelt name does not pass silently. Every error
 //! is an [`Error::SceneFile`] naming the field and what was expected (with serde_json's line
@@ -67,6 +69,7 @@ use crate::math::{Exponents, Isometry, Point, Real, DIM};
 use crate::obstacle::Obstacle;
 use crate::scene::Scene;
 use crate::superquadric::Superquadric;
+use crate::tractrix::Follow;
 
 /// One obstacle of a scene file: its `shape` (a superquadric when absent) and the fields of
 /// that shape; a field that the shape does not take is an error.
@@ -192,6 +195,27 @@ pub struct SettingsSpec {
     /// See [`LinkStepSettings::body_radius`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub body_radius: Option<Real>,
+    /// How the followers move ([`Chain::with_follow`]): `"projection"` (the default) or
+    /// `"exact_tractrix"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub follow: Option<FollowSpec>,
+    /// Joint limits ([`Chain::with_max_bend`]): one angle in radians for every joint, or one
+    /// per joint between two links; none by default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_bend: Option<Vec<Real>>,
+    /// The bound on sub-steps per step ([`Chain::with_max_substeps`]; default 1024).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_substeps: Option<u32>,
+}
+
+/// The follow rule of a scene file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FollowSpec {
+    /// [`Follow::Projection`].
+    Projection,
+    /// [`Follow::ExactTractrix`].
+    ExactTractrix,
 }
 
 /// The clearance rule of a scene file.
@@ -497,6 +521,29 @@ impl SettingsSpec {
         settings.validate().map_err(|e| in_field("settings", e))?;
         Ok(settings)
     }
+
+    /// The chain with these settings and the chain-level ones (follow rule, joint limits,
+    /// sub-step bound) applied.
+    fn apply(&self, chain: Chain) -> Result<Chain, Error> {
+        let mut chain = chain
+            .with_settings(self.to_settings()?)
+            .map_err(|e| in_field("settings", e))?
+            .with_follow(match self.follow {
+                Some(FollowSpec::ExactTractrix) => Follow::ExactTractrix,
+                Some(FollowSpec::Projection) | None => Follow::Projection,
+            });
+        if let Some(max_bend) = &self.max_bend {
+            chain = chain
+                .with_max_bend(max_bend)
+                .map_err(|e| in_field("settings.max_bend", e))?;
+        }
+        if let Some(max_substeps) = self.max_substeps {
+            chain = chain
+                .with_max_substeps(max_substeps)
+                .map_err(|e| in_field("settings.max_substeps", e))?;
+        }
+        Ok(chain)
+    }
 }
 
 impl SceneFile {
@@ -524,7 +571,8 @@ impl SceneFile {
             .enumerate()
             .map(|(k, spec)| spec.to_obstacle(k))
             .collect::<Result<Vec<_>, _>>()?;
-        let settings = self.settings.clone().unwrap_or_default().to_settings()?;
+        let settings_spec = self.settings.clone().unwrap_or_default();
+        let settings = settings_spec.to_settings()?;
         let chain = match &self.chain {
             ChainSpec::Straight(spec) if spec.links > MAX_LINKS => {
                 return Err(file_error(format!(
@@ -542,9 +590,7 @@ impl SceneFile {
             ChainSpec::Points(rows) => Chain::from_points(points("chain.points", rows)?)
                 .map_err(|e| in_field("chain.points", e))?,
         };
-        let chain = chain
-            .with_settings(settings)
-            .map_err(|e| in_field("settings", e))?;
+        let chain = settings_spec.apply(chain)?;
         let path = match &self.path {
             PathSpec::Points(rows) => points("path.points", rows)?,
             PathSpec::RoundedPolyline(spec) => {
@@ -627,7 +673,7 @@ mod tests {
       "obstacles": [{"centre": [1.5, 1.0], "semi_axes": [0.6, 0.6], "exponents": [0.3], "angle": 0.5}],
       "chain": {"straight": {"head": [0, 0], "direction": [-1, 0], "length": 3.0, "links": 20}},
       "path": {"rounded_polyline": {"corners": [[0, 0], [2.1, 0], [2.1, 2]], "radius": 0.3, "spacing": 0.1, "steps": 40}},
-      "settings": {"max_iterations": 50}}"#;
+      "settings": {"max_iterations": 50, "follow": "exact_tractrix", "max_bend": [0.5], "max_substeps": 16}}"#;
     #[cfg(feature = "dim3")]
     const GOOD: &str = r#"{"dim": 3, "name": "t",
       "obstacles": [{"centre": [1.5, 1.0, 0], "semi_axes": [0.6, 0.6, 0.6], "exponents": [0.3, 1], "euler": [0.1, 0.2, 0.3]},
@@ -643,6 +689,17 @@ mod tests {
         assert_eq!(loaded.name, "t");
         assert_eq!(loaded.settings.max_iterations, 50);
         assert_eq!(loaded.chain.settings().max_iterations, 50);
+        #[cfg(feature = "dim2")]
+        {
+            assert_eq!(loaded.chain.follow(), Follow::ExactTractrix);
+            assert_eq!(loaded.chain.max_bend(), vec![0.5]);
+            assert_eq!(loaded.chain.max_substeps(), 16);
+        }
+        #[cfg(feature = "dim3")]
+        assert_eq!(
+            (loaded.chain.follow(), loaded.chain.max_substeps()),
+            (Follow::Projection, 1024)
+        );
         assert!(!loaded.path.is_empty());
         let again = SceneFile::from_json(&file.to_json()).unwrap();
         assert_eq!(again, file);
@@ -756,6 +813,18 @@ mod tests {
                 "max_iterations",
             ),
             (GOOD.replace("\"dim\": ", "\"dim\": 1"), "dim"),
+            (
+                GOOD.replace("\"max_iterations\": 50", "\"max_bend\": [4.0]"),
+                "max_bend",
+            ),
+            (
+                GOOD.replace("\"max_iterations\": 50", "\"max_substeps\": 0"),
+                "max_substeps",
+            ),
+            (
+                GOOD.replace("\"max_iterations\": 50", "\"follow\": \"exact\""),
+                "exact",
+            ),
             (
                 GOOD.replace("\"centre\": [1.5, 1.0", "\"centre\": [1.5"),
                 "centre",

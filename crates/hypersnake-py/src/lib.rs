@@ -7,13 +7,16 @@
 
 use pyo3::prelude::*;
 
+mod boundary;
 mod errors;
 mod input;
 mod kinematics;
 mod link_step;
 mod objects;
 mod run;
+mod scene_json;
 mod shapes;
+mod watch;
 
 /// A value of the 2D crate or of the 3D crate.
 #[derive(Clone, Debug)]

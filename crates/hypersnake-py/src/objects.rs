@@ -843,6 +843,80 @@ impl Scene {
         Ok(dim!(&*self.inner, s => s.deepest_containing(&hs::Point::from_slice(&values))))
     }
 
+    /// The smallest distance from each segment to the scene's obstacles.
+    fn segment_distance<'py>(
+        &self,
+        starts: &Bound<'py, PyAny>,
+        ends: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let py = starts.py();
+        let (a, b) = segments(&self.inner, starts, ends)?;
+        let scene = &*self.inner;
+        let work = || -> Vec<f64> {
+            dim!(scene, s => a
+                .chunks_exact(hs::DIM)
+                .zip(b.chunks_exact(hs::DIM))
+                .map(|(a, b)| {
+                    let (a, b) = (hs::Point::from_slice(a), hs::Point::from_slice(b));
+                    s.obstacles()
+                        .iter()
+                        .map(|o| hs::segment_distance(o, &a, &b, f64::INFINITY).distance())
+                        .fold(f64::INFINITY, f64::min)
+                })
+                .collect())
+        };
+        Ok(input::detached_if_long(py, 64 * a.len(), work).into_pyarray(py))
+    }
+
+    /// Whether each segment touches or enters an obstacle of the scene.
+    fn segment_meets<'py>(
+        &self,
+        starts: &Bound<'py, PyAny>,
+        ends: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<bool>>> {
+        let py = starts.py();
+        let (a, b) = segments(&self.inner, starts, ends)?;
+        let scene = &*self.inner;
+        let work = || -> Vec<bool> {
+            dim!(scene, s => a
+                .chunks_exact(hs::DIM)
+                .zip(b.chunks_exact(hs::DIM))
+                .map(|(a, b)| {
+                    let (a, b) = (hs::Point::from_slice(a), hs::Point::from_slice(b));
+                    let (low, high) = (a.inf(&b), a.sup(&b));
+                    s.obstacles().iter().any(|o| {
+                        let aabb = o.aabb();
+                        (0..hs::DIM).all(|i| aabb.mins[i] <= high[i] && low[i] <= aabb.maxs[i])
+                            && hs::segment_meets(o, &a, &b)
+                    })
+                })
+                .collect())
+        };
+        Ok(input::detached_if_long(py, 64 * a.len(), work).into_pyarray(py))
+    }
+
+    /// The scene file of this scene with ``chain`` and ``path``.
+    #[pyo3(signature = (chain, path, *, name = None))]
+    fn to_json(
+        &self,
+        py: Python<'_>,
+        chain: &Bound<'_, Chain>,
+        path: &Bound<'_, PyAny>,
+        name: Option<String>,
+    ) -> PyResult<String> {
+        let chain = chain
+            .try_borrow()
+            .map_err(|_| invalid(py, "chain: is being stepped by another thread"))?;
+        let (path, _) = input::matrix(path, "path", None, Some(self.inner.dim()))?;
+        crate::scene_json::scene_file_json(py, self, &chain, path, name)
+    }
+
+    fn _repr_html_(slf: &Bound<'_, Self>) -> PyResult<String> {
+        crate::run::results(slf.py())?
+            .call_method1("scene_html", (slf,))?
+            .extract()
+    }
+
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
         let class = py.get_type::<Scene>().into_any();
         let args = (self.obstacles(py)?, self.inner.dim())
@@ -865,6 +939,18 @@ impl Scene {
             self.__len__()
         )
     }
+}
+
+/// The segments `starts[k]`-`ends[k]` (shapes (n, dim)) as flat arrays, checked.
+fn segments(
+    scene: &SceneKind,
+    starts: &Bound<'_, PyAny>,
+    ends: &Bound<'_, PyAny>,
+) -> PyResult<(Vec<f64>, Vec<f64>)> {
+    let (a, _) = input::matrix(starts, "starts", None, Some(scene.dim()))?;
+    let rows = a.len() / scene.dim();
+    let (b, _) = input::matrix(ends, "ends", Some(rows), Some(scene.dim()))?;
+    Ok((a, b))
 }
 
 // ---------------------------------------------------------------------------------------

@@ -19,16 +19,46 @@ use crate::objects::{
 use crate::{dim, dims, input};
 
 /// A trajectory of either dimension with the dimension taken out, ready for numpy.
+#[derive(Clone)]
 pub struct RawTrajectory {
-    dim: usize,
-    links: usize,
-    positions: Vec<f64>,
-    lengths: Vec<f64>,
-    links_in_contact: Vec<u32>,
-    min_clearance: Vec<f64>,
-    iterations: Vec<u32>,
-    fallbacks: Vec<u32>,
-    link_contacts: Vec<u8>,
+    pub(crate) dim: usize,
+    pub(crate) links: usize,
+    pub(crate) positions: Vec<f64>,
+    pub(crate) lengths: Vec<f64>,
+    pub(crate) links_in_contact: Vec<u32>,
+    pub(crate) min_clearance: Vec<f64>,
+    pub(crate) iterations: Vec<u32>,
+    pub(crate) fallbacks: Vec<u32>,
+    pub(crate) link_contacts: Vec<u8>,
+}
+
+impl RawTrajectory {
+    /// Steps recorded.
+    pub(crate) fn steps(&self) -> usize {
+        self.links_in_contact.len()
+    }
+
+    /// Appends the steps of `next`, which starts where this one ends (its row 0 is this one's
+    /// last row, and is dropped).
+    pub(crate) fn extend(&mut self, next: RawTrajectory) {
+        let row = (self.links + 1) * self.dim;
+        self.positions.extend_from_slice(&next.positions[row..]);
+        self.links_in_contact.extend(next.links_in_contact);
+        self.min_clearance.extend(next.min_clearance);
+        self.iterations.extend(next.iterations);
+        self.fallbacks.extend(next.fallbacks);
+        self.link_contacts.extend(next.link_contacts);
+    }
+
+    /// Keeps the first `steps` steps.
+    pub(crate) fn truncate(&mut self, steps: usize) {
+        self.positions.truncate((steps + 1) * (self.links + 1) * self.dim);
+        self.links_in_contact.truncate(steps);
+        self.min_clearance.truncate(steps);
+        self.iterations.truncate(steps);
+        self.fallbacks.truncate(steps);
+        self.link_contacts.truncate(steps * self.links);
+    }
 }
 
 macro_rules! raw_trajectory {
@@ -49,6 +79,7 @@ macro_rules! raw_trajectory {
         }
     }};
 }
+pub(crate) use raw_trajectory as raw_trajectory_of;
 
 /// The result of :func:`simulate`: every joint at every step and what each step did.
 ///
@@ -93,7 +124,7 @@ pub struct Trajectory {
 }
 
 impl Trajectory {
-    fn from_raw(py: Python<'_>, raw: RawTrajectory) -> Self {
+    pub(crate) fn from_raw(py: Python<'_>, raw: RawTrajectory) -> Self {
         let steps = raw.links_in_contact.len();
         let shape = (steps + 1, raw.links + 1, raw.dim);
         let positions = Array3::from_shape_vec(shape, raw.positions)
@@ -322,6 +353,39 @@ impl Trajectory {
         worst
     }
 
+    /// Writes the trajectory to a NumPy ``.npz`` file (see :meth:`load`).
+    #[pyo3(signature = (file, *, attrs = None))]
+    fn save(
+        slf: &Bound<'_, Self>,
+        file: &Bound<'_, PyAny>,
+        attrs: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        results(slf.py())?.call_method1("save_trajectory", (slf, file, attrs))?;
+        Ok(())
+    }
+
+    /// Reads a trajectory written by :meth:`save`.
+    #[staticmethod]
+    #[pyo3(signature = (file, *, attrs = false))]
+    fn load<'py>(file: &Bound<'py, PyAny>, attrs: bool) -> PyResult<Bound<'py, PyAny>> {
+        results(file.py())?.call_method1("load_trajectory", (file, attrs))
+    }
+
+    /// The trajectory as an :class:`xarray.Dataset` (needs the optional ``xarray``).
+    #[pyo3(signature = (*, attrs = None))]
+    fn to_xarray<'py>(
+        slf: &Bound<'py, Self>,
+        attrs: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        results(slf.py())?.call_method1("trajectory_to_xarray", (slf, attrs))
+    }
+
+    fn _repr_html_(slf: &Bound<'_, Self>) -> PyResult<String> {
+        results(slf.py())?
+            .call_method1("trajectory_html", (slf,))?
+            .extract()
+    }
+
     fn __len__(&self) -> usize {
         self.steps
     }
@@ -350,12 +414,17 @@ impl Trajectory {
     }
 }
 
+/// The package's pure-Python module of results (files, xarray, HTML summaries).
+pub(crate) fn results(py: Python<'_>) -> PyResult<Bound<'_, PyModule>> {
+    py.import("hypersnake._results")
+}
+
 /// One simulation, extracted from Python and ready to run without the GIL.
-struct Job {
-    scene: Arc<SceneKind>,
-    chain: ChainKind,
-    path: Vec<f64>,
-    offset: usize,
+pub(crate) struct Job {
+    pub(crate) scene: Arc<SceneKind>,
+    pub(crate) chain: ChainKind,
+    pub(crate) path: Vec<f64>,
+    pub(crate) offset: usize,
 }
 
 /// A finished job: its trajectory, or the failure and the steps completed before it (boxed:
@@ -461,15 +530,31 @@ fn finish(py: Python<'_>, result: JobResult) -> Result<Trajectory, PyErr> {
 /// >>> result.positions.shape, int(result.links_in_contact.max()) > 0
 /// ((541, 31, 2), True)
 #[pyfunction]
-#[pyo3(signature = (scene, chain, path, settings = None))]
+#[pyo3(signature = (scene, chain, path, settings = None, *, progress = None, callback = None))]
 fn simulate(
     py: Python<'_>,
     scene: &Bound<'_, Scene>,
     chain: &Bound<'_, Chain>,
     path: &Bound<'_, PyAny>,
     settings: Option<&Bound<'_, LinkStepSettings>>,
+    progress: Option<&Bound<'_, PyAny>>,
+    callback: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Trajectory> {
     let job = Job::new(py, scene, chain, path, settings, "")?;
+    let callback = callback.filter(|c| !c.is_none()).cloned();
+    let bar = match progress {
+        Some(progress) if !progress.is_none() => {
+            let steps = job.path.len() / job.scene.dim();
+            let bar = py
+                .import("hypersnake._progress")?
+                .call_method1("progress_bar", (progress, steps))?;
+            (!bar.is_none()).then_some(bar)
+        }
+        _ => None,
+    };
+    if bar.is_some() || callback.is_some() {
+        return crate::watch::simulate_watched(py, job, bar, callback);
+    }
     let result = py.detach(move || job.run());
     finish(py, result)
 }

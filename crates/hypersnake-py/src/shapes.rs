@@ -471,6 +471,12 @@ impl Obstacle {
         Ok(array2(py, out, dim))
     }
 
+    /// The boundary, for drawing.
+    #[pyo3(signature = (resolution = 64))]
+    fn boundary<'py>(&self, py: Python<'py>, resolution: u32) -> PyResult<Bound<'py, PyAny>> {
+        crate::boundary::boundary(py, &self.core, &self.spec, resolution)
+    }
+
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {
         let Ok(other) = other.cast::<Obstacle>() else {
             return false;
@@ -1024,6 +1030,14 @@ impl TriangleMesh {
             triangles,
         };
         Ok(Obstacle::init(py, 3, spec)?.add_subclass(TriangleMesh))
+    }
+
+    /// Reads a closed mesh from a file (STL, OBJ, PLY, ...) with trimesh.
+    #[staticmethod]
+    fn from_file<'py>(path: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
+        path.py()
+            .import("hypersnake._meshes")?
+            .call_method1("read_mesh", (path,))
     }
 
     /// The vertices as given, shape (n, 3).
