@@ -85,6 +85,25 @@ _ObstacleKind = Literal[
 _Experiment = Tuple["Scene", "Chain", NDArray[np.float64]]
 
 class HypersnakeError(Exception):
+    """Base class of every error the package raises.
+
+    Attributes (``None`` where they do not apply):
+
+    - ``step``: the step (1 for the first head-path point) at which the simulation stopped;
+    - ``link``: the link (0 at the head);
+    - ``obstacle``: the obstacle involved (the first of ``obstacles`` for an infeasible step);
+    - ``obstacles``: all the obstacles involved, for an infeasible link step;
+    - ``joint``: the joint (0 at the head) of an initial chain that lies inside an obstacle;
+    - ``partial``: the :class:`Trajectory` of the steps completed before the error;
+    - ``job``: the index of the failed job, for :func:`simulate_batch`.
+
+    >>> import hypersnake as hs
+    >>> try:
+    ...     hs.Superellipse([0, 0], [1, 1], exponent=2.0)
+    ... except hs.HypersnakeError as error:
+    ...     print(type(error).__name__, isinstance(error, ValueError))
+    InvalidInputError True
+    """
     step: Optional[int]
     link: Optional[int]
     obstacle: Optional[int]
@@ -93,51 +112,224 @@ class HypersnakeError(Exception):
     partial: Optional["Trajectory"]
     job: Optional[int]
 
-class InvalidInputError(HypersnakeError, ValueError): ...
-class HeadInsideObstacleError(HypersnakeError): ...
-class InfeasibleLinkStepError(HypersnakeError): ...
-class SolverError(HypersnakeError): ...
+class InvalidInputError(HypersnakeError, ValueError):
+    """Invalid input: a parameter out of range, an array of the wrong shape, dtype or
+    with non-finite values, an initial chain inside an obstacle, a bad scene file.
+    Also a ``ValueError``. The message names the argument and what was expected.
+
+    >>> import hypersnake as hs
+    >>> try:
+    ...     hs.Chain.from_points([[0.0, 0.0, 0.0, 0.0]])
+    ... except hs.InvalidInputError as error:
+    ...     print('points' in str(error))
+    True
+    """
+class HeadInsideObstacleError(HypersnakeError):
+    """The prescribed head position of step ``step`` lies inside obstacle ``obstacle``:
+    the motion is impossible. ``partial`` holds the steps completed before it.
+
+    >>> import hypersnake as hs
+    >>> scene = hs.Scene([hs.Superellipse([2, 0], [0.5, 0.5], 1.0)])
+    >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 4)
+    >>> try:
+    ...     hs.simulate(scene, chain, [[0.1 * k, 0] for k in range(1, 31)])
+    ... except hs.HeadInsideObstacleError as error:
+    ...     print(error.step, error.obstacle, error.partial.steps)
+    16 0 15
+    """
+class InfeasibleLinkStepError(HypersnakeError):
+    """Every direction of link ``link`` is blocked at step ``step``: the joint in front
+    sits in a pocket smaller than the link. ``obstacles`` lists the obstacles near the
+    link (``obstacle`` is the first); ``partial`` holds the steps completed before it.
+
+    >>> import hypersnake as hs
+    >>> issubclass(hs.InfeasibleLinkStepError, hs.HypersnakeError)
+    True
+    """
+class SolverError(HypersnakeError):
+    """The link-step solver and its fallback both ran out of iterations at step ``step``,
+    link ``link`` (a bug or a pathological scene: please report it). ``partial`` holds
+    the steps completed before it.
+
+    >>> import hypersnake as hs
+    >>> issubclass(hs.SolverError, hs.HypersnakeError)
+    True
+    """
 
 @disjoint_base
 class Obstacle:
-    """The base class of every obstacle shape (not made directly)."""
+    """An obstacle of any shape, in 2D or 3D: the base class of :class:`Superellipse`,
+    :class:`Superellipsoid`, :class:`Ball`, :class:`Cuboid`, :class:`Capsule`,
+    :class:`Cylinder`, :class:`ConvexPolytope`, :class:`TriangleMesh` and :class:`Polygon`. Not
+    made directly;
+    every obstacle is immutable, picklable (bit for bit), compared by value with ``==``, and
+    any mix of them of one dimension makes a :class:`Scene`.
+
+    Every obstacle answers the questions the link step asks (the same clearance constraint
+    for every shape):
+
+    - :meth:`gauge`: ``g`` < 1 inside, 1 on the surface, > 1 outside. For a convex shape about
+      its ``centre`` this is the Minkowski gauge (``g(c + t (x - c)) = t g(x)``, in closed form
+      per shape); a triangle mesh or a polygon, not convex, has ``g = 1 + sd / inradius``
+      instead, with ``sd`` the signed distance to its surface (negative inside);
+    - :attr:`inradius`: ``1 / inradius`` bounds the gauge's gradient;
+    - :meth:`support`: the support function ``h(n) = max n . x`` over the obstacle (what GJK
+      measures the whole-body clearance with);
+    - :attr:`bounds`: an axis-aligned box holding it.
+
+    >>> import hypersnake as hs
+    >>> shapes = [hs.Ball([0, 0], 1.0), hs.Cuboid([3, 0], [0.5, 1.0]), hs.Superellipse([6, 0], [1, 1], 0.5)]
+    >>> all(isinstance(s, hs.Obstacle) for s in shapes), [s.kind for s in shapes]
+    (True, ['ball', 'cuboid', 'superquadric'])
+    >>> len(hs.Scene(shapes))
+    3
+    """
     @property
-    def dim(self) -> int: ...
+    def dim(self) -> int:
+        """2 or 3."""
     @property
-    def kind(self) -> _ObstacleKind: ...
+    def kind(self) -> _ObstacleKind:
+        """The shape's name: ``"superquadric"``, ``"ball"``, ``"cuboid"``, ``"capsule"``,
+        ``"cylinder"``, ``"convex_polytope"``, ``"triangle_mesh"`` or ``"polygon"`` (as scene
+        files spell it,
+        but for ``"convex_hull"``, the file's name of the constructor).
+
+        >>> import hypersnake as hs
+        >>> hs.Capsule([0, 0], [1, 0], 0.2).kind
+        'capsule'
+        """
     @property
-    def centre(self) -> NDArray[np.float64]: ...
+    def centre(self) -> NDArray[np.float64]:
+        """The centre (the origin of the obstacle's frame, which the gauge scales about), shape
+        (dim,): a ball's or box's centre, the midpoint of a capsule's or cylinder's axis, the
+        mean of a polytope's vertices, the centre of a mesh's bounding box.
+
+        >>> import hypersnake as hs
+        >>> hs.Capsule([0, 0], [2, 0], 0.5).centre
+        array([1., 0.])
+        """
     @property
-    def rotation_matrix(self) -> NDArray[np.float64]: ...
+    def rotation_matrix(self) -> NDArray[np.float64]:
+        """The rotation of the obstacle's frame as a (dim, dim) matrix (columns: its axes in
+        world coordinates). A capsule's or cylinder's axis is its frame's y axis.
+
+        >>> import hypersnake as hs
+        >>> import numpy as np
+        >>> hs.Cuboid([0, 0], [1, 1], angle=np.pi / 2).rotation_matrix.round(12) + 0.0
+        array([[ 0., -1.],
+               [ 1.,  0.]])
+        """
     @property
-    def inradius(self) -> float: ...
+    def inradius(self) -> float:
+        """A length ``r`` with ``|grad g| <= 1 / r``: for a convex shape the radius of a ball
+        about the centre that lies inside it; for a mesh the half-thickness of its thinnest
+        wall.
+
+        >>> import hypersnake as hs
+        >>> hs.Cuboid([0, 0, 0], [1.0, 0.25, 2.0]).inradius
+        0.25
+        """
     @property
-    def is_convex(self) -> bool: ...
+    def is_convex(self) -> bool:
+        """Whether the shape is convex (every shape but :class:`TriangleMesh`).
+
+        >>> import hypersnake as hs
+        >>> hs.Ball([0, 0, 0], 1.0).is_convex
+        True
+        """
     @property
-    def bounds(self) -> NDArray[np.float64]: ...
-    def gauge(self, points: ArrayLike) -> NDArray[np.float64]: ...
-    def clearance(self, points: ArrayLike) -> NDArray[np.float64]: ...
-    def contains(self, point: ArrayLike) -> bool: ...
-    def support(self, directions: ArrayLike) -> NDArray[np.float64]: ...
-    def surface_points(self, directions: ArrayLike) -> NDArray[np.float64]: ...
-    def boundary(self, resolution: int = 64) -> Any: ...
+    def bounds(self) -> NDArray[np.float64]:
+        """An axis-aligned box holding the obstacle: ``[lower, upper]``, shape (2, dim).
+
+        >>> import hypersnake as hs
+        >>> hs.Ball([1, 0], 0.5).bounds
+        array([[ 0.5, -0.5],
+               [ 1.5,  0.5]])
+        """
+    def gauge(self, points: ArrayLike) -> NDArray[np.float64]:
+        """The gauge at each of ``points`` (shape (n, dim)): < 1 inside, 1 on the surface, > 1
+        outside (see the class docs).
+
+        >>> import hypersnake as hs
+        >>> hs.Ball([0, 0], 2.0).gauge([[3.0, 4.0], [1.0, 0.0]])
+        array([2.5, 0.5])
+        """
+    def clearance(self, points: ArrayLike) -> NDArray[np.float64]:
+        """The clearance ``g - 1`` at each of ``points`` (shape (n, dim)): negative inside, 0 on
+        the surface.
+
+        >>> import hypersnake as hs
+        >>> hs.Ball([0, 0], 2.0).clearance([[3.0, 4.0]])
+        array([1.5])
+        """
+    def contains(self, point: ArrayLike) -> bool:
+        """Whether ``point`` (shape (dim,)) lies strictly inside (``g < 1``).
+
+        >>> import hypersnake as hs
+        >>> hs.Cuboid([0, 0], [1.0, 0.5]).contains([0.9, 0.4])
+        True
+        """
+    def support(self, directions: ArrayLike) -> NDArray[np.float64]:
+        """The support function ``h(n) = max { n . x : x in the obstacle }`` for each of
+        ``directions`` (shape (n, dim); any lengths). For a mesh, that of its convex hull.
+
+        >>> import hypersnake as hs
+        >>> hs.Capsule([0, 0], [4, 0], 0.5).support([[1.0, 0.0], [0.0, 2.0]])
+        array([4.5, 1. ])
+        """
+    def surface_points(self, directions: ArrayLike) -> NDArray[np.float64]:
+        """Where the ray from :attr:`centre` along each of ``directions`` (shape (n, dim),
+        non-zero) leaves the obstacle: points of gauge 1, shape (n, dim), what the pictures
+        draw outlines from. Convex shapes only (a mesh raises :class:`InvalidInputError`: draw
+        its triangles).
+
+        >>> import hypersnake as hs
+        >>> hs.Cuboid([0, 0], [2.0, 1.0]).surface_points([[1.0, 1.0], [0.0, -3.0]])
+        array([[ 1.,  1.],
+               [ 0., -1.]])
+        """
+    def boundary(self, resolution: int = 64) -> Any:
+        """The boundary, for drawing."""
     def __reduce__(self) -> Tuple[Any, ...]: ...
     def __eq__(self, value: object, /) -> bool: ...
 
 @final
 class Superellipse(Obstacle):
+    """A superellipse obstacle (2D), the paper's eq. (8):
+    ``|x'/a1|^(2/eps) + |y'/a2|^(2/eps) <= 1`` in its own frame, turned by ``angle`` (radians)
+    about ``centre``. ``exponent`` (eps) is in (0, 1]: 1 is an ellipse, small values give a
+    rounded rectangle.
+
+    >>> import hypersnake as hs
+    >>> block = hs.Superellipse(centre=[3.0, 0.0], semi_axes=[1.0, 0.5], exponent=0.2, angle=0.3)
+    >>> block.contains([3.0, 0.1]), round(float(block.gauge([[5.0, 0.0]])[0]), 3) > 1
+    (True, True)
+    """
     def __new__(
         cls, centre: ArrayLike, semi_axes: ArrayLike, exponent: float, angle: float = 0.0
     ) -> "Superellipse": ...
     @property
-    def semi_axes(self) -> NDArray[np.float64]: ...
+    def semi_axes(self) -> NDArray[np.float64]:
+        """The semi-axes ``[a1, a2]``, shape (2,)."""
     @property
-    def exponent(self) -> float: ...
+    def exponent(self) -> float:
+        """The exponent eps in (0, 1]."""
     @property
-    def angle(self) -> float: ...
+    def angle(self) -> float:
+        """The rotation angle in radians."""
 
 @final
 class Superellipsoid(Obstacle):
+    """A superellipsoid obstacle (3D), the paper's eq. (8):
+    ``(|x'/a1|^(2/eps1) + |y'/a2|^(2/eps1))^(eps1/eps2) + |z'/a3|^(2/eps2) <= 1`` in its own
+    frame. ``rotation`` is a quaternion ``[w, x, y, z]`` or a 3x3 rotation matrix (``None``: no
+    rotation); exponents ``[eps1, eps2]`` are each in (0, 1].
+
+    >>> import hypersnake as hs
+    >>> cylinder = hs.Superellipsoid([0, 0, 5], [1, 1, 3], [1.0, 0.1])
+    >>> cylinder.contains([0.0, 0.9, 7.5])
+    True
+    """
     def __new__(
         cls,
         centre: ArrayLike,
@@ -146,20 +338,48 @@ class Superellipsoid(Obstacle):
         rotation: Optional[ArrayLike] = None,
     ) -> "Superellipsoid": ...
     @property
-    def semi_axes(self) -> NDArray[np.float64]: ...
+    def semi_axes(self) -> NDArray[np.float64]:
+        """The semi-axes ``[a1, a2, a3]``, shape (3,)."""
     @property
-    def exponents(self) -> NDArray[np.float64]: ...
+    def exponents(self) -> NDArray[np.float64]:
+        """The exponents ``[eps1, eps2]``, shape (2,)."""
     @property
-    def quaternion(self) -> NDArray[np.float64]: ...
+    def quaternion(self) -> NDArray[np.float64]:
+        """The rotation as a unit quaternion ``[w, x, y, z]``, shape (4,)."""
 
 @final
 class Ball(Obstacle):
+    """A disc (2D) or ball (3D) of ``radius`` about ``centre``. Its gauge is ``|x - c| / r``.
+
+    >>> import hypersnake as hs
+    >>> post = hs.Ball(centre=[2.0, 0.0], radius=0.5)
+    >>> post.contains([2.2, 0.0]), post.gauge([[3.0, 0.0]])
+    (True, array([2.]))
+    """
     def __new__(cls, centre: ArrayLike, radius: float) -> "Ball": ...
     @property
-    def radius(self) -> float: ...
+    def radius(self) -> float:
+        """The radius.
+
+        >>> import hypersnake as hs
+        >>> hs.Ball([0, 0, 0], 1.5).radius
+        1.5
+        """
 
 @final
 class Cuboid(Obstacle):
+    """A rectangle (2D) or box (3D) about ``centre`` with ``half_extents`` along its own axes.
+    In 2D it is turned by ``angle`` (radians); in 3D by ``rotation``, a quaternion
+    ``[w, x, y, z]`` or a 3x3 rotation matrix, as for :class:`Superellipsoid` (``None``: no
+    rotation). Its gauge is ``max_i |(R^T (x - c))_i| / h_i``.
+
+    >>> import hypersnake as hs
+    >>> wall = hs.Cuboid(centre=[0.0, 2.0], half_extents=[3.0, 0.1], angle=0.0)
+    >>> wall.contains([2.9, 2.05]), wall.contains([0.0, 2.2])
+    (True, False)
+    >>> hs.Cuboid([0, 0, 0], [1, 2, 3], rotation=[1, 0, 0, 0]).half_extents
+    array([1., 2., 3.])
+    """
     def __new__(
         cls,
         centre: ArrayLike,
@@ -168,60 +388,190 @@ class Cuboid(Obstacle):
         rotation: Optional[ArrayLike] = None,
     ) -> "Cuboid": ...
     @property
-    def half_extents(self) -> NDArray[np.float64]: ...
+    def half_extents(self) -> NDArray[np.float64]:
+        """The half-extents along the cuboid's own axes, shape (dim,)."""
     @property
-    def angle(self) -> Optional[float]: ...
+    def angle(self) -> Optional[float]:
+        """2D: the rotation angle in radians (``None`` in 3D).
+
+        >>> import hypersnake as hs
+        >>> round(hs.Cuboid([0, 0], [1, 1], angle=0.5).angle, 12)
+        0.5
+        """
     @property
-    def quaternion(self) -> Optional[NDArray[np.float64]]: ...
+    def quaternion(self) -> Optional[NDArray[np.float64]]:
+        """3D: the rotation as a unit quaternion ``[w, x, y, z]``, shape (4,) (``None`` in 2D).
+
+        >>> import hypersnake as hs
+        >>> hs.Cuboid([0, 0, 0], [1, 1, 1]).quaternion
+        array([1., 0., 0., 0.])
+        """
     @property
-    def corners(self) -> NDArray[np.float64]: ...
+    def corners(self) -> NDArray[np.float64]:
+        """The corners, shape (4, 2) counter-clockwise in 2D or (8, 3) in 3D (corner ``k`` has
+        sign ``+`` on axis ``i`` where bit ``i`` of ``k`` is set).
+
+        >>> import hypersnake as hs
+        >>> hs.Cuboid([0, 0], [2.0, 1.0]).corners
+        array([[-2., -1.],
+               [ 2., -1.],
+               [ 2.,  1.],
+               [-2.,  1.]])
+        """
 
 @final
 class Capsule(Obstacle):
+    """The points within ``radius`` of the segment from ``start`` to ``end``: a stadium in 2D, a
+    capsule in 3D (``start == end`` gives a ball). The obstacle of choice for a rod, a pipe or
+    another body of the same kind.
+
+    >>> import hypersnake as hs
+    >>> rod = hs.Capsule(start=[0.0, 0.0], end=[4.0, 0.0], radius=0.5)
+    >>> rod.contains([4.4, 0.0]), float(rod.gauge([[2.0, 1.0]])[0])
+    (True, 2.0)
+    """
     def __new__(cls, start: ArrayLike, end: ArrayLike, radius: float) -> "Capsule": ...
     @property
-    def start(self) -> NDArray[np.float64]: ...
+    def start(self) -> NDArray[np.float64]:
+        """One end of the axis, shape (dim,)."""
     @property
-    def end(self) -> NDArray[np.float64]: ...
+    def end(self) -> NDArray[np.float64]:
+        """The other end of the axis, shape (dim,)."""
     @property
-    def radius(self) -> float: ...
+    def radius(self) -> float:
+        """The radius about the axis.
+
+        >>> import hypersnake as hs
+        >>> hs.Capsule([0, 0, 0], [0, 0, 1], 0.25).radius
+        0.25
+        """
 
 @final
 class Cylinder(Obstacle):
+    """A solid circular cylinder (3D only) of ``radius`` whose axis runs from ``start`` to
+    ``end``, the centres of its flat ends.
+
+    >>> import hypersnake as hs
+    >>> pillar = hs.Cylinder(start=[0, 0, 0], end=[0, 0, 3], radius=0.5)
+    >>> pillar.contains([0.4, 0.0, 2.9]), pillar.contains([0.4, 0.0, 3.1])
+    (True, False)
+    """
     def __new__(cls, start: ArrayLike, end: ArrayLike, radius: float) -> "Cylinder": ...
     @property
-    def start(self) -> NDArray[np.float64]: ...
+    def start(self) -> NDArray[np.float64]:
+        """The centre of one flat end, shape (3,)."""
     @property
-    def end(self) -> NDArray[np.float64]: ...
+    def end(self) -> NDArray[np.float64]:
+        """The centre of the other flat end, shape (3,)."""
     @property
-    def radius(self) -> float: ...
+    def radius(self) -> float:
+        """The radius.
+
+        >>> import hypersnake as hs
+        >>> hs.Cylinder([0, 0, 0], [0, 0, 1], 0.25).radius
+        0.25
+        """
 
 @final
 class ConvexPolytope(Obstacle):
+    """The convex hull of ``points`` (shape (n, 2): a convex polygon; (n, 3): a convex
+    polyhedron); at least dim + 1 points not all on one line (2D) or plane (3D). Points inside
+    the hull are allowed and ignored. Its centre is the mean of the hull's vertices.
+
+    >>> import hypersnake as hs
+    >>> triangle = hs.ConvexPolytope([[0, 0], [3, 0], [0, 3], [0.5, 0.5]])
+    >>> triangle.contains([1.0, 1.0]), triangle.contains([2.0, 2.0]), triangle.dim
+    (True, False, 2)
+    """
     def __new__(cls, points: ArrayLike) -> "ConvexPolytope": ...
     @property
-    def points(self) -> NDArray[np.float64]: ...
+    def points(self) -> NDArray[np.float64]:
+        """The points as given, shape (n, dim).
+
+        >>> import hypersnake as hs
+        >>> hs.ConvexPolytope([[0, 0], [1, 0], [0, 1]]).points.shape
+        (3, 2)
+        """
 
 @final
 class TriangleMesh(Obstacle):
+    """The solid bounded by a closed triangle mesh (3D only): ``vertices`` (shape (n, 3)) and
+    ``triangles`` (integers, shape (m, 3), indices into ``vertices``). Every edge must be
+    shared by exactly two triangles running it in opposite directions (a closed, consistently
+    wound surface); a mesh wound inward is turned outward. It need not be convex: its gauge is
+    ``1 + sd / inradius`` with ``sd`` the signed distance to the surface (negative inside), and
+    the link step's direction is then clear but not always the nearest clear one.
+
+    >>> import hypersnake as hs
+    >>> tetrahedron = hs.TriangleMesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]],
+    ...                               [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    >>> tetrahedron.contains([0.1, 0.1, 0.1]), tetrahedron.contains([0.5, 0.5, 0.5])
+    (True, False)
+    """
     def __new__(cls, vertices: ArrayLike, triangles: ArrayLike) -> "TriangleMesh": ...
     @staticmethod
-    def from_file(path: Union[str, "os.PathLike[str]"]) -> "TriangleMesh": ...
+    def from_file(path: Union[str, "os.PathLike[str]"]) -> "TriangleMesh":
+        """Reads a closed mesh from a file (STL, OBJ, PLY, ...) with trimesh."""
     @property
-    def vertices(self) -> NDArray[np.float64]: ...
+    def vertices(self) -> NDArray[np.float64]:
+        """The vertices as given, shape (n, 3)."""
     @property
-    def triangles(self) -> NDArray[np.int64]: ...
+    def triangles(self) -> NDArray[np.int64]:
+        """The triangles as given (before any turning outward), int64 of shape (m, 3).
+
+        >>> import hypersnake as hs
+        >>> hs.TriangleMesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]],
+        ...                 [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]).triangles.shape
+        (4, 3)
+        """
 
 @final
 class Polygon(Obstacle):
+    """The area bounded by a simple polygon (2D only): its ``vertices`` (shape (n, 2), n >= 3)
+    in order, either way round, the closing edge implied; no two edges may cross or touch but
+    neighbours at their shared vertex. It need not be convex (the 2D counterpart of
+    :class:`TriangleMesh`): its gauge is ``1 + sd / inradius`` with ``sd`` the signed distance
+    to the boundary (negative inside).
+
+    >>> import hypersnake as hs
+    >>> l = hs.Polygon([[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2]])
+    >>> l.contains([0.5, 1.5]), l.contains([1.5, 0.5]), l.contains([1.5, 1.5]), l.is_convex
+    (True, True, False, False)
+    """
     def __new__(cls, vertices: ArrayLike) -> "Polygon": ...
     @property
-    def vertices(self) -> NDArray[np.float64]: ...
+    def vertices(self) -> NDArray[np.float64]:
+        """The vertices as given, shape (n, 2).
+
+        >>> import hypersnake as hs
+        >>> hs.Polygon([[0, 0], [1, 0], [0, 1]]).vertices.shape
+        (3, 2)
+        """
 
 _Obstacle = Obstacle
 
 @final
 class LinkStepSettings:
+    """Settings of the link-step solver (the same fields, and defaults, as Rust's
+    ``LinkStepSettings``).
+
+    - ``angle_tolerance``: width (radians) below which an arc's exit bracket is converged;
+    - ``max_iterations``: iterations of one arc walk before the fallback takes over;
+    - ``search_directions``: 3D only, arcs sampled around the free direction (at least 4);
+    - ``contact_tolerance``: clearance below which an obstacle counts as a contact;
+    - ``fallback``: whether an unconverged walk is handed to the clarabel SOCP fallback
+      (joints mode only);
+    - ``clearance``: what keeps clear of the obstacles: ``"body"`` (every link, as a capsule of
+      radius ``body_radius`` about its segment; the default) or ``"joints"`` (only the joints,
+      the paper's rule: segments may cut corners);
+    - ``body_radius``: the capsules' radius, a finite number >= 0 (and 0 in joints mode).
+
+    >>> import hypersnake as hs
+    >>> hs.LinkStepSettings(search_directions=16).search_directions
+    16
+    >>> hs.LinkStepSettings(body_radius=0.05).clearance, hs.LinkStepSettings.paper().clearance
+    ('body', 'joints')
+    """
     def __new__(
         cls,
         angle_tolerance: float = ...,
@@ -233,26 +583,47 @@ class LinkStepSettings:
         body_radius: float = ...,
     ) -> "LinkStepSettings": ...
     @staticmethod
-    def paper() -> "LinkStepSettings": ...
+    def paper() -> "LinkStepSettings":
+        """The paper's rule: only the joints keep clear (the other fields at their defaults).
+
+        >>> import hypersnake as hs
+        >>> hs.LinkStepSettings.paper().body_radius
+        0.0
+        """
     @property
-    def angle_tolerance(self) -> float: ...
+    def angle_tolerance(self) -> float:
+        """Width (radians) below which an arc's exit bracket counts as converged."""
     @property
-    def max_iterations(self) -> int: ...
+    def max_iterations(self) -> int:
+        """Iterations allowed to one arc walk before the fallback takes over."""
     @property
-    def search_directions(self) -> int: ...
+    def search_directions(self) -> int:
+        """3D only: how many arc directions around the free direction are sampled."""
     @property
-    def contact_tolerance(self) -> float: ...
+    def contact_tolerance(self) -> float:
+        """An obstacle whose clearance at the solution is below this counts as a contact."""
     @property
-    def fallback(self) -> bool: ...
+    def fallback(self) -> bool:
+        """Whether an unconverged walk is handed to the clarabel fallback."""
     @property
-    def clearance(self) -> _Clearance: ...
+    def clearance(self) -> _Clearance:
+        """``"body"`` (every link keeps clear) or ``"joints"`` (only the joints: the paper's rule)."""
     @property
-    def body_radius(self) -> float: ...
+    def body_radius(self) -> float:
+        """The body's radius: each link keeps this distance from every obstacle (body mode)."""
     def __reduce__(self) -> Tuple[Any, ...]: ...
     def __eq__(self, value: object, /) -> bool: ...
 
 @final
 class StepReport:
+    """What one chain step did.
+
+    >>> import hypersnake as hs
+    >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 4)
+    >>> report = chain.step(hs.Scene([], dim=2), [0.1, 0.0])
+    >>> report.links_in_contact, report.min_clearance, report.substeps
+    (0, inf, 1)
+    """
     def __new__(
         cls,
         links_in_contact: int = 0,
@@ -262,39 +633,89 @@ class StepReport:
         substeps: int = 1,
     ) -> "StepReport": ...
     @property
-    def links_in_contact(self) -> int: ...
+    def links_in_contact(self) -> int:
+        """Links whose follower point touches an obstacle after the step."""
     @property
-    def min_clearance(self) -> float: ...
+    def min_clearance(self) -> float:
+        """The smallest clearance ``g - 1`` of any follower joint near an obstacle (inf if none)."""
     @property
-    def iterations(self) -> int: ...
+    def iterations(self) -> int:
+        """Solver iterations over all links."""
     @property
-    def fallbacks(self) -> int: ...
+    def fallbacks(self) -> int:
+        """Links solved by the clarabel fallback."""
     @property
-    def substeps(self) -> int: ...
+    def substeps(self) -> int:
+        """How many sub-steps the step was split into against tunnelling (1: not split)."""
     def __reduce__(self) -> Tuple[Any, ...]: ...
     def __eq__(self, value: object, /) -> bool: ...
 
 @final
 class Scene:
+    """The obstacles of a simulation: any mix of :class:`Obstacle` shapes of one dimension
+    (:class:`Superellipse`, :class:`Ball`, :class:`Cuboid`, :class:`Capsule`,
+    :class:`ConvexPolytope`, :class:`Polygon` in 2D; :class:`Superellipsoid`, :class:`Ball`, :class:`Cuboid`,
+    :class:`Capsule`, :class:`Cylinder`, :class:`ConvexPolytope`, :class:`TriangleMesh` in 3D).
+    An empty scene needs ``dim=2`` or ``dim=3``. Immutable; picklable; shared without a copy by
+    every simulation that uses it.
+
+    >>> import hypersnake as hs
+    >>> scene = hs.Scene([hs.Superellipse([2, 0], [0.5, 0.5], 1.0), hs.Ball([0, 3], 0.5)])
+    >>> scene.dim, len(scene), len(hs.Scene([], dim=3))
+    (2, 2, 0)
+    >>> [type(o).__name__ for o in scene.obstacles]
+    ['Superellipse', 'Ball']
+    """
     def __new__(
         cls, obstacles: Optional[Iterable[_Obstacle]] = None, dim: Optional[int] = None
     ) -> "Scene": ...
     @property
-    def dim(self) -> int: ...
+    def dim(self) -> int:
+        """2 or 3."""
     @property
-    def obstacles(self) -> List[Obstacle]: ...
+    def obstacles(self) -> List[Obstacle]:
+        """The obstacles, in the order given (new Python objects of their own classes, equal to
+        the originals).
+        """
     def __len__(self) -> int: ...
-    def clearance(self, points: ArrayLike) -> NDArray[np.float64]: ...
-    def deepest_containing(self, point: ArrayLike) -> Optional[Tuple[int, float]]: ...
-    def segment_distance(self, starts: ArrayLike, ends: ArrayLike) -> NDArray[np.float64]: ...
-    def segment_meets(self, starts: ArrayLike, ends: ArrayLike) -> NDArray[np.bool_]: ...
-    def to_json(self, chain: "Chain", path: ArrayLike, *, name: Optional[str] = None) -> str: ...
+    def clearance(self, points: ArrayLike) -> NDArray[np.float64]:
+        """The smallest clearance ``g - 1`` over all obstacles at each of ``points`` (shape
+        (n, dim)); inf for an empty scene.
+
+        >>> import hypersnake as hs
+        >>> hs.Scene([hs.Superellipse([0, 0], [1, 1], 1.0)]).clearance([[2.0, 0.0]])
+        array([1.])
+        """
+    def deepest_containing(self, point: ArrayLike) -> Optional[Tuple[int, float]]:
+        """``(index, gauge)`` of the obstacle that contains ``point`` most deeply, or ``None``.
+
+        >>> import hypersnake as hs
+        >>> hs.Scene([hs.Superellipse([0, 0], [1, 1], 1.0)]).deepest_containing([0.5, 0])
+        (0, 0.5)
+        """
+    def segment_distance(self, starts: ArrayLike, ends: ArrayLike) -> NDArray[np.float64]:
+        """The smallest distance from each segment to the scene's obstacles."""
+    def segment_meets(self, starts: ArrayLike, ends: ArrayLike) -> NDArray[np.bool_]:
+        """Whether each segment touches or enters an obstacle of the scene."""
+    def to_json(self, chain: "Chain", path: ArrayLike, *, name: Optional[str] = None) -> str:
+        """The scene file of this scene with ``chain`` and ``path``."""
     def _repr_html_(self) -> str: ...
     def __reduce__(self) -> Tuple[Any, ...]: ...
     def __eq__(self, value: object, /) -> bool: ...
 
 @final
 class Chain:
+    """A body of ``links`` rigid links joining ``links + 1`` joints, head (joint 0) first.
+
+    Make one with :meth:`Chain.straight` or :meth:`Chain.from_points`; move it one step with
+    :meth:`step`, or a whole head path with :func:`simulate` (which leaves the chain as it
+    was). Picklable and copyable.
+
+    >>> import hypersnake as hs
+    >>> chain = hs.Chain.straight(head=[0, 0], direction=[-1, 0], length=5.0, links=30)
+    >>> chain.links, chain.dim, chain.positions.shape
+    (30, 2, (31, 2))
+    """
     @staticmethod
     def straight(
         head: ArrayLike,
@@ -303,44 +724,153 @@ class Chain:
         links: int,
         settings: Optional[LinkStepSettings] = None,
         follow: _Follow = "projection",
-    ) -> "Chain": ...
+    ) -> "Chain":
+        """A straight chain of ``links`` equal links from ``head`` along ``direction`` (any
+        non-zero length), ``length`` long in all. The dimension is that of ``head``.
+
+        ``follow`` is how each follower moves: ``"projection"`` (the paper's rule, to the clear
+        point nearest its old position) or ``"exact_tractrix"`` (to the clear point nearest the
+        end of the analytic tractrix of its anchor's straight motion over the step: exact in
+        free space for the first link at any step size; for the others it takes each anchor's
+        motion over a step as straight).
+
+        >>> import hypersnake as hs
+        >>> hs.Chain.straight([0, 0, 0], [0, 0, -2], 3.0, 3).positions[-1]
+        array([ 0.,  0., -3.])
+        """
     @staticmethod
     def from_points(
         points: ArrayLike,
         settings: Optional[LinkStepSettings] = None,
         follow: _Follow = "projection",
-    ) -> "Chain": ...
+    ) -> "Chain":
+        """A chain through ``points`` (shape (n + 1, 2) or (n + 1, 3)), head first; each link's
+        length is the distance between its joints, which must be positive. ``follow`` as for
+        :meth:`straight`.
+
+        >>> import hypersnake as hs
+        >>> hs.Chain.from_points([[0, 0], [-1, 0], [-1, -2]]).lengths
+        array([1., 2.])
+        """
     @property
-    def dim(self) -> int: ...
+    def dim(self) -> int:
+        """2 or 3."""
     @property
-    def links(self) -> int: ...
+    def links(self) -> int:
+        """The number of links."""
     @property
-    def positions(self) -> NDArray[np.float64]: ...
+    def positions(self) -> NDArray[np.float64]:
+        """The joints, head first: a new float64 array of shape (links + 1, dim)."""
     @property
-    def lengths(self) -> NDArray[np.float64]: ...
+    def lengths(self) -> NDArray[np.float64]:
+        """The link lengths from the head, shape (links,)."""
     @property
-    def steps_taken(self) -> int: ...
+    def steps_taken(self) -> int:
+        """Steps taken since the chain was made."""
     @property
-    def settings(self) -> LinkStepSettings: ...
+    def settings(self) -> LinkStepSettings:
+        """The link-step settings in force."""
     @property
-    def follow(self) -> _Follow: ...
-    def with_max_bend(self, max_bend: Union[float, Sequence[float]]) -> "Chain": ...
+    def follow(self) -> _Follow:
+        """How the followers move: ``"projection"`` or ``"exact_tractrix"`` (see :meth:`straight`).
+
+        >>> import hypersnake as hs
+        >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 2, follow="exact_tractrix").follow
+        'exact_tractrix'
+        """
+    def with_max_bend(self, max_bend: Union[float, Sequence[float]]) -> "Chain":
+        """The same chain with joint limits: the largest bend (radians, in [0, pi]) between
+        consecutive links, one number for every joint or one per joint between two links
+        (``links - 1`` values); an empty list removes them. Each link step then keeps the
+        obstacles and the limit together; where clear directions exist but none within the
+        limit, the step raises ``InfeasibleLinkStepError`` with ``.step`` and ``.joint``.
+
+        >>> import hypersnake as hs, numpy as np
+        >>> chain = hs.Chain.straight([0, 0], [-1, 0], 2.0, 10).with_max_bend(0.2)
+        >>> path = [[0.0, 0.05 * k] for k in range(1, 21)]        # a sharp turn
+        >>> p = hs.simulate(hs.Scene([], dim=2), chain, path).positions[-1]
+        >>> links = np.diff(p, axis=0)
+        >>> bends = np.arccos(np.clip(np.sum(links[1:] * links[:-1], axis=1) / 0.04, -1, 1))
+        >>> bool(bends.max() <= 0.2 + 1e-9), chain.max_bend
+        (True, [0.2])
+        """
     @property
-    def max_bend(self) -> List[float]: ...
-    def with_max_substeps(self, max_substeps: int) -> "Chain": ...
+    def max_bend(self) -> List[float]:
+        """The joint limits (radians; empty: none), see ``with_max_bend``.
+
+        >>> import hypersnake as hs
+        >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 4).max_bend
+        []
+        """
+    def with_max_substeps(self, max_substeps: int) -> "Chain":
+        """The same chain with at most ``max_substeps`` sub-steps per step (at least 1; 1 turns
+        splitting off; default 1024). A step in which a joint would move further than the
+        thinnest obstacle near the body is thick is made again as 2, 4, 8, ... sub-steps, so that
+        no joint jumps and no link sweeps across a thin obstacle; ``StepReport.substeps`` says
+        how many were made.
+
+        >>> import hypersnake as hs
+        >>> wall = hs.Superellipse([0.5, -0.5], [0.05, 1.0], 0.2)
+        >>> chain = hs.Chain.from_points([[0, 0], [1, 0]], settings=hs.LinkStepSettings.paper())
+        >>> chain.step(hs.Scene([wall]), [0.0, -2.2]).substeps > 1
+        True
+        >>> chain.with_max_substeps(1).max_substeps
+        1
+        """
     @property
-    def max_substeps(self) -> int: ...
+    def max_substeps(self) -> int:
+        """The bound on sub-steps per step, see ``with_max_substeps``."""
     @property
-    def link_contacts(self) -> NDArray[np.uint8]: ...
-    def step(self, scene: Scene, head: ArrayLike) -> StepReport: ...
-    def check_clear(self, scene: Scene) -> None: ...
-    def copy(self) -> "Chain": ...
+    def link_contacts(self) -> NDArray[np.uint8]:
+        """For the last step, the number of obstacles touching each link's follower point,
+        uint8 of shape (links,).
+        """
+    def step(self, scene: Scene, head: ArrayLike) -> StepReport:
+        """Moves the head to ``head`` (shape (dim,)), then every link follows the one in front;
+        returns the step's :class:`StepReport`. On error the chain is left as it was. The GIL is
+        released while the step is solved.
+
+        >>> import hypersnake as hs
+        >>> chain = hs.Chain.straight([0, 0], [-1, 0], 5.0, 30)
+        >>> chain.step(hs.Scene([], dim=2), [0.05, 0]).iterations
+        0
+        """
+    def check_clear(self, scene: Scene) -> None:
+        """Raises :class:`InvalidInputError` (with ``joint`` and ``obstacle``) if a joint lies
+        inside an obstacle of ``scene``.
+
+        >>> import hypersnake as hs
+        >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 2).check_clear(hs.Scene([], dim=2))
+        """
+    def copy(self) -> "Chain":
+        """An independent copy.
+
+        >>> import hypersnake as hs
+        >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 2)
+        >>> chain.copy().positions.shape
+        (3, 2)
+        """
     def __copy__(self) -> "Chain": ...
     def __deepcopy__(self, memo: Optional[Any] = None) -> "Chain": ...
     def __reduce__(self) -> Tuple[Any, ...]: ...
 
 @final
 class Trajectory:
+    """The result of :func:`simulate`: every joint at every step and what each step did.
+
+    - ``positions``: float64, shape (steps + 1, links + 1, dim); row 0 is the chain before the
+      first head move (handed over from Rust without a copy);
+    - ``links_in_contact``, ``iterations``, ``fallbacks``: uint32, shape (steps,);
+      ``min_clearance``: float64, shape (steps,) (inf where no obstacle is near the body);
+    - ``link_contacts``: uint8, shape (steps, links): obstacles touching each link's follower;
+    - ``lengths``: float64, shape (links,): the chain's link lengths.
+
+    >>> import hypersnake as hs
+    >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 2)
+    >>> result = hs.simulate(hs.Scene([], dim=2), chain, [[0.1, 0], [0.2, 0]])
+    >>> result.positions.shape, result.steps, result.min_clearance.dtype
+    ((3, 3, 2), 2, dtype('float64'))
+    """
     def __new__(
         cls,
         positions: ArrayLike,
@@ -352,43 +882,63 @@ class Trajectory:
         link_contacts: ArrayLike,
     ) -> "Trajectory": ...
     @property
-    def positions(self) -> NDArray[np.float64]: ...
+    def positions(self) -> NDArray[np.float64]:
+        """float64 (steps + 1, links + 1, dim): every joint at every step."""
     @property
-    def lengths(self) -> NDArray[np.float64]: ...
+    def lengths(self) -> NDArray[np.float64]:
+        """float64 (links,): the link lengths."""
     @property
-    def links_in_contact(self) -> NDArray[np.uint32]: ...
+    def links_in_contact(self) -> NDArray[np.uint32]:
+        """uint32 (steps,): links touching an obstacle after each step."""
     @property
-    def min_clearance(self) -> NDArray[np.float64]: ...
+    def min_clearance(self) -> NDArray[np.float64]:
+        """float64 (steps,): the smallest clearance ``g - 1`` of any joint after each step."""
     @property
-    def iterations(self) -> NDArray[np.uint32]: ...
+    def iterations(self) -> NDArray[np.uint32]:
+        """uint32 (steps,): solver iterations of each step."""
     @property
-    def fallbacks(self) -> NDArray[np.uint32]: ...
+    def fallbacks(self) -> NDArray[np.uint32]:
+        """uint32 (steps,): links solved by the fallback in each step."""
     @property
-    def link_contacts(self) -> NDArray[np.uint8]: ...
+    def link_contacts(self) -> NDArray[np.uint8]:
+        """uint8 (steps, links): obstacles touching each link's follower after each step."""
     @property
-    def steps(self) -> int: ...
+    def steps(self) -> int:
+        """Steps recorded (``positions.shape[0] - 1``)."""
     @property
-    def links(self) -> int: ...
+    def links(self) -> int:
+        """Links of the chain."""
     @property
-    def dim(self) -> int: ...
-    def max_link_length_error(self) -> float: ...
+    def dim(self) -> int:
+        """2 or 3."""
+    def max_link_length_error(self) -> float:
+        """The largest relative link-length error ``|len - l| / l`` over every link and step.
+
+        >>> import hypersnake as hs
+        >>> scene, chain, path = hs.paper_experiment_2d()
+        >>> hs.simulate(scene, chain, path[:50]).max_link_length_error() < 1e-12
+        True
+        """
     def save(
         self,
         file: Union[str, "os.PathLike[str]", IO[bytes]],
         *,
         attrs: Optional[Mapping[str, Any]] = None,
-    ) -> None: ...
+    ) -> None:
+        """Writes the trajectory to a NumPy ``.npz`` file (see :meth:`load`)."""
     @overload
     @staticmethod
     def load(
         file: Union[str, "os.PathLike[str]", IO[bytes]], *, attrs: Literal[False] = False
-    ) -> "Trajectory": ...
+    ) -> "Trajectory":
+        """Reads a trajectory written by :meth:`save`."""
     @overload
     @staticmethod
     def load(
         file: Union[str, "os.PathLike[str]", IO[bytes]], *, attrs: Literal[True]
     ) -> Tuple["Trajectory", Dict[str, Any]]: ...
-    def to_xarray(self, *, attrs: Optional[Mapping[str, Any]] = None) -> Any: ...
+    def to_xarray(self, *, attrs: Optional[Mapping[str, Any]] = None) -> Any:
+        """The trajectory as an :class:`xarray.Dataset` (needs the optional ``xarray``)."""
     def _repr_html_(self) -> str: ...
     def __len__(self) -> int: ...
     def __reduce__(self) -> Tuple[Any, ...]: ...
@@ -401,17 +951,95 @@ def simulate(
     *,
     progress: Union[bool, Mapping[str, Any], None] = None,
     callback: Optional[Callable[[int, NDArray[np.float64]], Optional[bool]]] = None,
-) -> Trajectory: ...
+) -> Trajectory:
+    """Runs a whole head path: ``path[k]`` (shape (steps, dim)) is the head's position after
+    step ``k + 1``. Returns a :class:`Trajectory`. The chain itself is not moved (the
+    simulation runs on a copy; its final configuration is ``result.positions[-1]``).
+    ``settings`` (a :class:`LinkStepSettings`) overrides the chain's for this run. The GIL is
+    released while the simulation runs.
+
+    On failure the error (:class:`HeadInsideObstacleError`, :class:`InfeasibleLinkStepError`,
+    :class:`SolverError`, :class:`InvalidInputError`) carries ``.partial``, the trajectory of
+    the steps completed before it.
+
+    >>> import hypersnake as hs
+    >>> scene, chain, path = hs.paper_experiment_2d()
+    >>> result = hs.simulate(scene, chain, path)
+    >>> result.positions.shape, int(result.links_in_contact.max()) > 0
+    ((541, 31, 2), True)
+    """
 def simulate_batch(
     jobs: Iterable[Sequence[Any]], return_exceptions: bool = False
-) -> List[Any]: ...
-def paper_experiment_2d() -> _Experiment: ...
-def paper_experiment_3d() -> _Experiment: ...
-def parse_scene_file(text: str) -> _Experiment: ...
-def load_scene_file(path: Union[str, "os.PathLike[str]"]) -> _Experiment: ...
+) -> List[Any]:
+    """Runs many independent simulations in parallel (rayon, without the GIL) and returns their
+    :class:`Trajectory` results in input order. Each job is a tuple ``(scene, chain, path)``
+    or ``(scene, chain, path, settings)``, as for :func:`simulate`.
+
+    If a job fails (its input is invalid, or its run fails), the error of the first failing job
+    (in input order) is raised, with its index in ``.job``; with ``return_exceptions=True`` the
+    exception objects take the failed jobs' places in the returned list instead, and every
+    other job still runs.
+
+    >>> import hypersnake as hs
+    >>> scene, chain, path = hs.paper_experiment_2d()
+    >>> results = hs.simulate_batch([(scene, chain, path[:100]), (scene, chain, path[:200])])
+    >>> [r.steps for r in results]
+    [100, 200]
+    """
+def paper_experiment_2d() -> _Experiment:
+    """The paper's 2D experiment (Menon & Ghosal, Fig. 3-4) as ``(scene, chain, path)``: a body of
+    length 5 with 30 links, 540 head steps of 0.05 through superellipses (the Rust
+    ``hypersnake2d::paper_experiment()``).
+
+    >>> import hypersnake as hs
+    >>> scene, chain, path = hs.paper_experiment_2d()
+    >>> scene.dim, chain.links, path.shape
+    (2, 30, (540, 2))
+    """
+def paper_experiment_3d() -> _Experiment:
+    """The paper's 3D experiment (Fig. 5-6) as ``(scene, chain, path)``: a body of length 30 with
+    40 links, 400 head steps of 0.2 through superellipsoids of mixed shapes (the Rust
+    ``hypersnake3d::paper_experiment()``).
+
+    >>> import hypersnake as hs
+    >>> scene, chain, path = hs.paper_experiment_3d()
+    >>> scene.dim, chain.links, path.shape
+    (3, 40, (400, 3))
+    """
+def parse_scene_file(text: str) -> _Experiment:
+    """Parses a scene file's JSON text (the format of :func:`load_scene_file`) into
+    ``(scene, chain, path)``; the chain carries the file's settings.
+
+    >>> import hypersnake as hs
+    >>> text = '''{"dim": 2, "obstacles": [],
+    ...   "chain": {"straight": {"head": [0, 0], "direction": [-1, 0], "length": 1, "links": 4}},
+    ...   "path": {"points": [[0.1, 0], [0.2, 0]]}}'''
+    >>> scene, chain, path = hs.parse_scene_file(text)
+    >>> scene.dim, chain.links, path.shape
+    (2, 4, (2, 2))
+    """
+def load_scene_file(path: Union[str, "os.PathLike[str]"]) -> _Experiment:
+    """Reads a scene file (JSON; the same file loads in Rust with
+    ``hypersnake2d::load_scene_file`` / ``hypersnake3d::load_scene_file``) into
+    ``(scene, chain, path)``. A bad file raises :class:`InvalidInputError` naming the field
+    and what was expected.
+
+    >>> import hypersnake as hs, pathlib
+    >>> files = sorted(pathlib.Path('examples/scenes').glob('*.json'))
+    >>> all(hs.load_scene_file(f)[0].dim in (2, 3) for f in files)
+    True
+    """
 def rounded_polyline(
     corners: ArrayLike, radius: float, spacing: float, steps: int
-) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """The polyline through ``corners`` (shape (k, dim)), each interior corner rounded by an arc
+    of ``radius``, sampled every ``spacing`` of arc length: a head path of at most ``steps``
+    points starting one spacing from ``corners[0]``.
+
+    >>> import hypersnake as hs
+    >>> hs.rounded_polyline([[0, 0], [2, 0], [2, 2]], 0.5, 0.1, 10)[-1]
+    array([1., 0.])
+    """
 def solve_link_step(
     scene: Scene,
     anchor: ArrayLike,
@@ -419,7 +1047,24 @@ def solve_link_step(
     length: float,
     settings: Optional[LinkStepSettings] = None,
     previous_direction: Optional[ArrayLike] = None,
-) -> Tuple[NDArray[np.float64], str]: ...
+) -> Tuple[NDArray[np.float64], str]:
+    """Solves one link step: the point ``x`` with ``|x - anchor| = length`` nearest
+    ``old_position`` that is clear of every obstacle of ``scene`` (the paper's eq. 6), as one
+    link of a :class:`Chain` step does. Returns ``(position, status)``: ``position`` float64 of
+    shape (dim,), ``status`` one of ``"free"`` (the closed-form tractrix point is clear),
+    ``"contact"`` (the solution touches an obstacle), ``"fallback"`` (solved by the clarabel
+    fallback), ``"infeasible"`` (no clear point at that distance; ``position`` is the free
+    point) or ``"unconverged"`` (likewise).
+
+    ``previous_direction`` (shape (dim,), default the +x axis) is the direction the link takes
+    when ``old_position == anchor``.
+
+    >>> import hypersnake as hs
+    >>> disc = hs.Scene([hs.Superellipse([0, -1], [0.5, 0.5], 1.0)])
+    >>> x, status = hs.solve_link_step(disc, [0, 0], [0, -1.2], 1.0)
+    >>> status, round(float((x ** 2).sum()), 12)
+    ('contact', 1.0)
+    """
 
 # Private helpers (pickling, benchmark, tests).
 def _restore_obstacle(
@@ -427,8 +1072,10 @@ def _restore_obstacle(
     semi_axes: Sequence[float],
     exponents: Sequence[float],
     rotation: Sequence[float],
-) -> Union[Superellipse, Superellipsoid]: ...
-def _restore_shape(class_name: str, dim: int, state: Dict[str, Any]) -> Obstacle: ...
+) -> Union[Superellipse, Superellipsoid]:
+    """Rebuilds an obstacle from [`obstacle_state`] (used by pickling)."""
+def _restore_shape(class_name: str, dim: int, state: Dict[str, Any]) -> Obstacle:
+    """Rebuilds a shape from its class name, dimension and parameters (used by pickling)."""
 def _restore_chain(
     points: ArrayLike,
     lengths: Sequence[float],
@@ -437,9 +1084,19 @@ def _restore_chain(
     follow: _Follow = "projection",
     max_bend: Sequence[float] = ...,
     max_substeps: int = 1024,
-) -> Chain: ...
-def _rust_simulate_seconds(dim: int, repeats: int) -> List[float]: ...
-def _rust_paper_positions(dim: int) -> NDArray[np.float64]: ...
+) -> Chain:
+    """Rebuilds a chain from its joints, lengths, settings, step count and follow rule (used by
+    pickling).
+    """
+def _rust_simulate_seconds(dim: int, repeats: int) -> List[float]:
+    """Benchmark helper: seconds taken by ``repeats`` runs of the Rust ``simulate`` on the paper
+    experiment of dimension ``dim``, timed in Rust around the call alone (a fresh copy of the
+    chain each run, made outside the timed region).
+    """
+def _rust_paper_positions(dim: int) -> NDArray[np.float64]:
+    """Test helper: the positions of the paper experiment of dimension ``dim`` computed entirely
+    in Rust (``paper_experiment()`` then ``simulate``), as a float64 array.
+    """
 def _time_link_steps(
     scenes: Sequence[Scene],
     anchors: ArrayLike,
@@ -448,13 +1105,61 @@ def _time_link_steps(
     method: str = "solver",
     repeats: int = 1,
     settings: Optional[LinkStepSettings] = None,
-) -> Tuple[NDArray[np.float64], List[str], List[float]]: ...
+) -> Tuple[NDArray[np.float64], List[str], List[float]]:
+    """Benchmark helper: solves the link steps ``k = 0 .. n - 1`` (``scenes[k]``, ``anchors[k]``,
+    ``old_positions[k]``, ``lengths[k]``; arrays of shape (n, dim), (n, dim), (n,)) ``repeats``
+    times by ``method``, timing each whole pass in Rust with ``std::time::Instant`` (inputs
+    converted before, results converted after; the GIL is released). Methods:
+
+    - ``"solver"``: ``LinkStepSolver::solve`` (one solver for the whole batch, as in a chain);
+    - ``"socp"``: the clarabel sequential SOCP ``solve_link_step_socp`` (the solver's fallback
+      and cross-check) on the obstacles the broad phase finds, started from the free direction;
+      statuses ``"solved"`` or ``"failed"`` (position NaN);
+    - ``"free"``: the bare closed form ``a + l (q - a)/|q - a|``.
+
+    Returns ``(positions, statuses, seconds)``: the positions of the last pass (float64,
+    shape (n, dim)), their statuses, and the seconds of each pass.
+    """
 
 def tractrix_end(
     anchor_from: ArrayLike, anchor_to: ArrayLike, follower: ArrayLike
-) -> NDArray[np.float64]: ...
+) -> NDArray[np.float64]:
+    """Where a follower ends when its anchor moves in a straight line from ``anchor_from`` to
+    ``anchor_to`` and it started at ``follower`` (link length ``|follower - anchor_from|``):
+    the end point of the analytic tractrix, ``tan(theta_1/2) = tan(theta_0/2) exp(-s/l)`` with
+    ``theta`` the angle between the motion and the link. All three of shape (2,) or (3,).
+
+    >>> import hypersnake as hs, numpy as np
+    >>> end = hs.tractrix_end([0, 0], [2, 0], [0, 1])
+    >>> bool(np.allclose(end, [2 - np.tanh(2), 1 / np.cosh(2)], atol=1e-12))
+    True
+    """
 @final
 class JointAngles:
+    """A chain as joint angles: the head position, a base frame, the link lengths and the angles
+    of each link relative to the frame in front of it.
+
+    Link ``i`` points from joint ``i - 1`` to joint ``i``; its frame has that direction as first
+    axis, and the base frame stands in front of link 1.
+
+    - 2D: one angle per link, in (-pi, pi]: ``angles[0]`` is link 1's heading relative to the
+      base angle (with ``base=None``, its absolute heading), ``angles[i]`` the angle of link
+      ``i + 1`` relative to link ``i``, counter-clockwise positive. ``base`` is an angle.
+    - 3D: two angles per link, ``angles[i] = [bend, plane]``: in the frame in front, the link
+      direction is ``(cos bend, sin bend cos plane, sin bend sin plane)``, bend in [0, pi],
+      plane in (-pi, pi]; frames are carried by the minimal rotation between consecutive links
+      (parallel transport, no twist). ``base`` is a quaternion ``[w, x, y, z]`` or a rotation
+      matrix.
+
+    :meth:`positions` is the forward kinematics; the round trip holds to rounding (1e-12).
+
+    >>> import hypersnake as hs, numpy as np
+    >>> ja = hs.JointAngles.from_positions([[0, 0], [1, 0], [1, 1]])
+    >>> np.round(ja.angles, 12).tolist()
+    [0.0, 1.570796326795]
+    >>> bool(np.allclose(ja.positions(), [[0, 0], [1, 0], [1, 1]], atol=1e-15))
+    True
+    """
     def __new__(
         cls,
         head: ArrayLike,
@@ -465,30 +1170,75 @@ class JointAngles:
     @staticmethod
     def from_positions(
         points: ArrayLike, base: Optional[Union[float, ArrayLike]] = None
-    ) -> "JointAngles": ...
+    ) -> "JointAngles":
+        """The joint angles of joints ``points`` (shape (n + 1, 2) or (n + 1, 3), head first);
+        the lengths are the joints' distances, which must be positive.
+        """
     @staticmethod
     def from_chain(
         chain: Chain, base: Optional[Union[float, ArrayLike]] = None
-    ) -> "JointAngles": ...
+    ) -> "JointAngles":
+        """The joint angles of ``chain``, keeping its exact link lengths.
+
+        >>> import hypersnake as hs
+        >>> hs.JointAngles.from_chain(hs.Chain.straight([0, 0, 0], [0, 0, -1], 2.0, 2)).angles.shape
+        (2, 2)
+        """
     @property
-    def dim(self) -> int: ...
+    def dim(self) -> int:
+        """2 or 3."""
     @property
-    def links(self) -> int: ...
+    def links(self) -> int:
+        """The number of links."""
     @property
-    def head(self) -> NDArray[np.float64]: ...
+    def head(self) -> NDArray[np.float64]:
+        """The head position, shape (dim,)."""
     @property
-    def base(self) -> Union[float, NDArray[np.float64]]: ...
+    def base(self) -> Union[float, NDArray[np.float64]]:
+        """The base frame: an angle (2D) or a quaternion ``[w, x, y, z]`` (3D)."""
     @property
-    def lengths(self) -> NDArray[np.float64]: ...
+    def lengths(self) -> NDArray[np.float64]:
+        """The link lengths from the head, shape (n,)."""
     @property
-    def angles(self) -> NDArray[np.float64]: ...
-    def positions(self) -> NDArray[np.float64]: ...
-    def frames(self) -> NDArray[np.float64]: ...
-    def to_chain(self, settings: Optional[LinkStepSettings] = None) -> Chain: ...
+    def angles(self) -> NDArray[np.float64]:
+        """The angles: shape (n,) in 2D, (n, 2) ``[bend, plane]`` rows in 3D."""
+    def positions(self) -> NDArray[np.float64]:
+        """Forward kinematics: the joints, head first, shape (n + 1, dim)."""
+    def frames(self) -> NDArray[np.float64]:
+        """The link frames as rotation matrices, shape (n, dim, dim): the first column of
+        ``frames()[i]`` is link ``i + 1``'s direction.
+
+        >>> import hypersnake as hs
+        >>> hs.JointAngles([0, 0], [1.0], [0.0]).frames().tolist()
+        [[[1.0, -0.0], [0.0, 1.0]]]
+        """
+    def to_chain(self, settings: Optional[LinkStepSettings] = None) -> Chain:
+        """The chain with these joints and exactly these lengths.
+
+        >>> import hypersnake as hs
+        >>> hs.JointAngles([0, 0], [1.0, 2.0], [0.0, 0.0]).to_chain().positions[-1].tolist()
+        [3.0, 0.0]
+        """
     def __reduce__(self) -> Tuple[Any, ...]: ...
 
 @final
 class ReachReport:
+    """What one reach of a :class:`FixedBaseChain` did.
+
+    - ``status``: ``"reached"`` (the head is within the tolerance), ``"out_of_reach"`` (the
+      target is further from the base than the total length; the arm ends stretched towards
+      it) or ``"not_converged"`` (within the length, but the passes stalled or ran out:
+      obstacles in the way, or a target at the edge of the workspace);
+    - ``head_error``: the head's distance from the target after the last pass;
+    - ``passes``: forward-and-backward passes made;
+    - ``min_clearance``: the smallest ``g - 1`` of any joint near an obstacle after the last
+      pass (inf if none);
+    - ``iterations``, ``fallbacks``: link-step solver work over all passes.
+
+    >>> import hypersnake as hs
+    >>> hs.ReachReport("reached", 0.0, 3).reached
+    True
+    """
     def __new__(
         cls,
         status: _ReachStatus,
@@ -499,63 +1249,134 @@ class ReachReport:
         fallbacks: int = 0,
     ) -> "ReachReport": ...
     @property
-    def status(self) -> _ReachStatus: ...
+    def status(self) -> _ReachStatus:
+        """``"reached"``, ``"out_of_reach"`` or ``"not_converged"``."""
     @property
-    def head_error(self) -> float: ...
+    def head_error(self) -> float:
+        """The head's distance from the target."""
     @property
-    def passes(self) -> int: ...
+    def passes(self) -> int:
+        """Passes made."""
     @property
-    def min_clearance(self) -> float: ...
+    def min_clearance(self) -> float:
+        """The smallest joint clearance ``g - 1`` after the last pass."""
     @property
-    def iterations(self) -> int: ...
+    def iterations(self) -> int:
+        """Link-step solver iterations over all passes."""
     @property
-    def fallbacks(self) -> int: ...
+    def fallbacks(self) -> int:
+        """Link steps solved by the clarabel fallback."""
     @property
-    def reached(self) -> bool: ...
+    def reached(self) -> bool:
+        """Whether the head got within the tolerance."""
     def __reduce__(self) -> Tuple[Any, ...]: ...
     def __eq__(self, value: object, /) -> bool: ...
 
 @final
 class FixedBaseChain:
+    """A chain whose tail joint is anchored at a base (a manipulator): the head reaches for
+    targets by forward and backward passes, as FABRIK does, each link solved by the link step
+    so that obstacles hold in both passes.
+
+    A pass puts the head on the target and lets every link follow from the head (the tail
+    leaves the base), then puts the tail back on the base and lets every link follow from the
+    tail. After every pass the tail is on the base, the lengths are exact and every joint is
+    clear. :meth:`reach` repeats passes until the head is within ``tolerance`` of the target,
+    the passes stall, or ``max_passes`` are spent, and says which in its :class:`ReachReport`.
+    Made from a :class:`Chain` (its joints, lengths and settings; the base is its tail).
+
+    >>> import hypersnake as hs
+    >>> arm = hs.FixedBaseChain(hs.Chain.straight([3, 0], [-1, 0], 3.0, 3))
+    >>> report = arm.reach(hs.Scene([], dim=2), [1.0, 2.0])
+    >>> report.status, bool(report.head_error <= 1e-9), arm.positions[-1].tolist()
+    ('reached', True, [0.0, 0.0])
+    >>> arm.reach(hs.Scene([], dim=2), [5.0, 0.0]).status
+    'out_of_reach'
+    """
     def __new__(
         cls, chain: Chain, tolerance: float = 1e-9, max_passes: int = 1000
     ) -> "FixedBaseChain": ...
     @property
-    def dim(self) -> int: ...
+    def dim(self) -> int:
+        """2 or 3."""
     @property
-    def links(self) -> int: ...
+    def links(self) -> int:
+        """The number of links."""
     @property
-    def positions(self) -> NDArray[np.float64]: ...
+    def positions(self) -> NDArray[np.float64]:
+        """The joints, head first (the last is the base): shape (links + 1, dim)."""
     @property
-    def lengths(self) -> NDArray[np.float64]: ...
+    def lengths(self) -> NDArray[np.float64]:
+        """The link lengths from the head, shape (links,)."""
     @property
-    def base(self) -> NDArray[np.float64]: ...
+    def base(self) -> NDArray[np.float64]:
+        """Where the tail is anchored, shape (dim,)."""
     @property
-    def total_length(self) -> float: ...
+    def total_length(self) -> float:
+        """The sum of the link lengths: the radius of the workspace."""
     @property
-    def tolerance(self) -> float: ...
+    def tolerance(self) -> float:
+        """Distance from the target at which the head counts as there."""
     @property
-    def max_passes(self) -> int: ...
+    def max_passes(self) -> int:
+        """Passes allowed per target."""
     @property
-    def max_bend(self) -> List[float]: ...
+    def max_bend(self) -> List[float]:
+        """The joint limits (radians) of the chain the arm was made from, as given to
+        :meth:`Chain.with_max_bend` (empty: none).
+
+        >>> import hypersnake as hs
+        >>> hs.FixedBaseChain(hs.Chain.straight([0, 4], [0, -1], 4.0, 8).with_max_bend(0.2)).max_bend
+        [0.2]
+        """
     @property
-    def settings(self) -> LinkStepSettings: ...
+    def settings(self) -> LinkStepSettings:
+        """The link-step settings in force."""
     @property
-    def steps_taken(self) -> int: ...
-    def reach(self, scene: Scene, target: ArrayLike) -> ReachReport: ...
-    def reach_pass(self, scene: Scene, target: ArrayLike) -> float: ...
+    def steps_taken(self) -> int:
+        """Targets reached for since the arm was made."""
+    def reach(self, scene: Scene, target: ArrayLike) -> ReachReport:
+        """Passes towards ``target`` (shape (dim,)) until the head is there, the passes stall or
+        the budget runs out; returns the :class:`ReachReport`. Raises (leaving the arm as it
+        was) :class:`HeadInsideObstacleError` for a target inside an obstacle,
+        :class:`InvalidInputError` for a bad target or a base inside an obstacle, and the
+        link-step errors. The GIL is released meanwhile.
+        """
+    def reach_pass(self, scene: Scene, target: ArrayLike) -> float:
+        """One pass (a forward and a backward sweep) towards ``target``; returns the head's
+        distance from it afterwards. Errors as for :meth:`reach`.
+
+        >>> import hypersnake as hs
+        >>> arm = hs.FixedBaseChain(hs.Chain.straight([2, 0], [-1, 0], 2.0, 2))
+        >>> first = arm.reach_pass(hs.Scene([], dim=2), [0.0, 1.5])
+        >>> bool(arm.reach_pass(hs.Scene([], dim=2), [0.0, 1.5]) < first)
+        True
+        """
     def reach_path(
         self, scene: Scene, targets: ArrayLike
-    ) -> Tuple[NDArray[np.float64], List[ReachReport]]: ...
-    def to_chain(self) -> Chain: ...
-    def copy(self) -> "FixedBaseChain": ...
+    ) -> Tuple[NDArray[np.float64], List[ReachReport]]:
+        """Reaches for each of ``targets`` (shape (k, dim)) in turn; returns the joints after each
+        (shape (k, links + 1, dim)) and the reports. Stops at the first error (raised, the arm
+        left after the last target completed).
+
+        >>> import hypersnake as hs
+        >>> arm = hs.FixedBaseChain(hs.Chain.straight([0, 2], [0, -1], 2.0, 4))
+        >>> positions, reports = arm.reach_path(hs.Scene([], dim=2), [[1, 1], [1.5, 0.5]])
+        >>> positions.shape, [r.status for r in reports]
+        ((2, 5, 2), ['reached', 'reached'])
+        """
+    def to_chain(self) -> Chain:
+        """The arm as a free :class:`Chain` (same joints, lengths, settings and joint limits)."""
+    def copy(self) -> "FixedBaseChain":
+        """An independent copy."""
     def __copy__(self) -> "FixedBaseChain": ...
     def __deepcopy__(self, memo: Optional[Any] = None) -> "FixedBaseChain": ...
     def __reduce__(self) -> Tuple[Any, ...]: ...
 
 def _restore_joint_angles_2d(
     head: ArrayLike, lengths: ArrayLike, angles: ArrayLike, base: Tuple[float, float]
-) -> JointAngles: ...
+) -> JointAngles:
+    """Rebuilds 2D joint angles with the base rotation `(cos, sin)` as stored (used by pickling)."""
 def _restore_fixed_base(
     points: ArrayLike,
     lengths: Sequence[float],
@@ -564,4 +1385,7 @@ def _restore_fixed_base(
     max_passes: int,
     steps_taken: int,
     max_bend: Sequence[float] = ...,
-) -> FixedBaseChain: ...
+) -> FixedBaseChain:
+    """Rebuilds an arm from its joints, lengths, settings, reach settings, step count and joint
+    limits (used by pickling).
+    """

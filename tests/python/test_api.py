@@ -198,4 +198,4 @@ def test_segment_clipping_of_a_run_that_failed_at_its_first_step(paper2d):
     # No step, no segment that moved: nothing clipped (this was a reshape error).
     assert hs.segment_clipping(scene, partial) == (0, float("inf"))
     steps, smallest = hs.segment_clipping(scene, hs.simulate(scene, chain, path[:200]))
-    assert steps > 0 and smallest < 0.0
+    assert steps > 0 and smallest == 0.0

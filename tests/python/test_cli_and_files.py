@@ -127,18 +127,77 @@ def test_examples_run_cleanly():
 
 
 def test_plotting_functions(tmp_path, paper2d, paper3d):
-    from hypersnake.plotting import superellipse_boundary, superellipsoid_surface
+    from matplotlib.animation import FuncAnimation
+    from matplotlib.figure import Figure
+
+    from hypersnake.plotting import obstacle_outline, obstacle_surface
 
     for scene, chain, path in (paper2d, paper3d):
         result = hs.simulate(scene, chain, path[:60])
         fig = hs.plot_snapshots(scene, result, [0, 30, 60], out=tmp_path / f"{scene.dim}.png", title="t")
         assert fig.axes and (tmp_path / f"{scene.dim}.png").read_bytes()[:8] == PNG
-        gif = hs.animate(scene, result, tmp_path / f"{scene.dim}.gif", frames=3)
-        assert open(gif, "rb").read(6) in GIF
+        motion = hs.animate(scene, result, tmp_path / f"{scene.dim}.gif", frames=3)
+        assert isinstance(motion, FuncAnimation)
+        assert open(tmp_path / f"{scene.dim}.gif", "rb").read(6) in GIF
+        assert "<script" in motion.to_jshtml()
         with pytest.raises(ValueError):
             hs.plot_snapshots(scene, result, [100])
+        with pytest.raises(ValueError, match="gif"):
+            hs.animate(scene, result, tmp_path / "a.avi")
+        # Into axes of one's own figure: both panels drawn, nothing else made.
+        own = Figure()
+        left = own.add_subplot(1, 2, 1, projection="3d" if scene.dim == 3 else None)
+        right = own.add_subplot(1, 2, 2, projection="3d" if scene.dim == 3 else None)
+        assert hs.plot_snapshots(scene, result, [0, 60], ax=left) is own
+        hs.plot_reach(scene, result.positions[[10, 20]], result.positions[[10, 20], 0], ax=right)
+        assert len(left.lines) >= 3 and len(right.lines) >= 2
+        with pytest.raises(ValueError, match="axes"):
+            hs.plot_snapshots(scene, result, ax=Figure().add_subplot(1, 1, 1, projection="3d" if scene.dim == 2 else None))
+    # Every outline is on its obstacle's surface.
     for obstacle in paper2d[0].obstacles:
-        assert np.allclose(obstacle.gauge(superellipse_boundary(obstacle)), 1.0)
+        assert np.allclose(obstacle.gauge(obstacle_outline(obstacle)), 1.0)
     for obstacle in paper3d[0].obstacles:
-        X, Y, Z = superellipsoid_surface(obstacle, 12)
-        assert np.allclose(obstacle.gauge(np.stack([X.ravel(), Y.ravel(), Z.ravel()], 1)), 1.0)
+        vertices, triangles = obstacle_surface(obstacle, 12)
+        assert np.allclose(obstacle.gauge(vertices), 1.0) and triangles.max() < len(vertices)
+
+
+def test_mp4_with_ffmpeg_or_a_clear_error(tmp_path, paper2d):
+    from matplotlib import animation
+
+    scene, chain, path = paper2d
+    result = hs.simulate(scene, chain, path[:20])
+    if animation.writers.is_available("ffmpeg"):
+        hs.animate(scene, result, tmp_path / "a.mp4", frames=4)
+        assert (tmp_path / "a.mp4").read_bytes()[4:8] == b"ftyp"
+    else:
+        with pytest.raises(RuntimeError, match="ffmpeg"):
+            hs.animate(scene, result, tmp_path / "a.mp4", frames=4)
+
+
+def test_the_camera_follows_the_body(paper3d):
+    """The 3D animation's view holds the body at every frame, and is much smaller than the
+    box of the whole motion (the old view, a thin line in a big empty cube)."""
+    from hypersnake.plotting import _box, _camera
+
+    scene, chain, path = paper3d
+    positions = hs.simulate(scene, chain, path).positions
+    chosen = np.unique(np.linspace(0, len(path), 60).round().astype(np.int64))
+    views = _camera(positions, chosen, 0.0)
+    for view, k in zip(views, chosen):
+        assert np.all(positions[k] >= view[0] - 1e-9) and np.all(positions[k] <= view[1] + 1e-9), k
+    whole = _box(positions, 0.0)
+    assert np.median(views[:, 1] - views[:, 0]) < 0.75 * np.max(whole[1] - whole[0])
+
+
+def test_body_radius_is_drawn_as_capsules(paper2d):
+    from matplotlib.collections import PatchCollection
+
+    scene, chain, path = paper2d
+    body = hs.Chain.from_points(chain.positions, settings=hs.LinkStepSettings(body_radius=0.05))
+    result = hs.simulate(scene, body, path[:40])
+    fig = hs.plot_snapshots(scene, result, [0, 40], body_radius=0.05)
+    capsules = [c for c in fig.axes[0].collections if isinstance(c, PatchCollection)]
+    assert len(capsules) == 2 and all(len(c.get_paths()) == 30 for c in capsules)
+    outline = capsules[0].get_paths()[0].vertices
+    link = hs.Capsule(result.positions[0, 0], result.positions[0, 1], 0.05)
+    assert np.allclose(link.gauge(outline[:-1]), 1.0)

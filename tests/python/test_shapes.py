@@ -863,8 +863,13 @@ def test_snapshots_draw_every_shape(dim, tmp_path):
         assert len(ax.patches) == len(shapes)  # one filled outline per obstacle
     else:
         assert len(ax.collections) >= len(shapes)
-    # The view holds every obstacle.
+    # The view is fitted to the bodies (here a short body at one end of the scene), and
+    # `limits` widens it to every obstacle.
+    assert ax.get_xlim()[0] <= result.positions[..., 0].min() and ax.get_xlim()[1] >= result.positions[..., 0].max()
     lower = np.min([s.bounds[0] for s in shapes], axis=0)
-    assert ax.get_xlim()[0] <= lower[0]
-    gif = hs.animate(scene, result, tmp_path / "shapes.gif", frames=3)
-    assert open(gif, "rb").read(6) == b"GIF89a"
+    upper = np.max([s.bounds[1] for s in shapes], axis=0)
+    assert ax.get_xlim()[0] > lower[0]
+    ax = hs.plot_snapshots(scene, result, limits=[lower, upper]).axes[0]
+    assert ax.get_xlim()[0] <= lower[0] and ax.get_xlim()[1] >= upper[0]
+    hs.animate(scene, result, tmp_path / "shapes.gif", frames=3)
+    assert open(tmp_path / "shapes.gif", "rb").read(6) == b"GIF89a"
