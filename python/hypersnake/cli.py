@@ -72,10 +72,11 @@ def run_experiment(
     from .plotting import animate, plot_snapshots, snapshot_steps
 
     os.makedirs(out, exist_ok=True)
-    simulate(scene, chain, path[: min(len(path), 5)])  # warm-up: first-call costs out of the timing
-    start = time.perf_counter()
     # A bar only on a terminal and only for a run longer than a second.
     progress = {"delay": 1.0, "disable": None, "desc": name, "leave": False}
+    # Warm-up: first-call costs (tqdm's import among them) out of the timing.
+    simulate(scene, chain, path[: min(len(path), 5)], progress=progress)
+    start = time.perf_counter()
     saved = os.path.join(out, f"{name}.npz")
     try:
         result = simulate(scene, chain, path, progress=progress)
@@ -158,7 +159,7 @@ def _plot_whole_body(scene: Scene, joints: Trajectory, body: Trajectory, radius:
     """Both bodies at the step where the most segments of the joints-only one meet an
     obstacle, zoomed there: the paper's rule (red, joints as dots) and the whole body (its
     capsules of the body radius, drawn to scale)."""
-    from .plotting import plot_snapshots
+    from .plotting import _colours, plot_snapshots
 
     positions = joints.positions
     starts, ends = positions[1:, :-1].reshape(-1, 2), positions[1:, 1:].reshape(-1, 2)
@@ -167,13 +168,14 @@ def _plot_whole_body(scene: Scene, joints: Trajectory, body: Trajectory, radius:
     first = int(np.argmax(meets[step - 1]))
     centre = 0.5 * (positions[step, first] + positions[step, first + 1])
     figure = plot_snapshots(scene, body, [step], body_radius=radius, figsize=(6.0, 6.0),
-                            limits=[centre - 1.0, centre + 1.0], legend=False,
+                            limits=[centre - 0.6, centre + 0.6], legend=False,
                             title=f"step {step}: the same head path, two clearance rules")
     axes = figure.axes[0]
-    axes.plot(*positions[step].T, "-o", color="tab:red", ms=3, lw=1.2, zorder=6,
-              label="joints only (the paper): segments cut in")
-    axes.plot([], [], color="tab:blue", lw=6, alpha=0.6, label=f"whole body, radius {radius}")
-    axes.legend(loc="upper left", fontsize=8)
+    (joints_line,) = axes.plot(*positions[step].T, "-o", color="tab:red", ms=3, lw=1.2, zorder=6)
+    (body_line,) = axes.plot([], [], color=_colours(1)[0], lw=6, alpha=0.6)
+    axes.legend([joints_line, body_line], ["joints only (the paper): segments cut in",
+                                           f"whole body, capsules of radius {radius}"],
+                loc="upper left", fontsize=8)
     figure.savefig(out, bbox_inches="tight")
 
 
