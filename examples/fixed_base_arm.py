@@ -1,10 +1,10 @@
-"""A fixed-base arm reaching round obstacles: the picture in the README's "Fixed base" section.
+"""A fixed-base arm reaching round obstacles: the picture in docs/features.md, "Fixed base".
 
 The tail of a 12-link arm (6 long) is anchored at the origin; its head reaches in turn for
 targets behind two obstacles, by FABRIK-style passes in which every link step keeps its joint
 clear. The last target is beyond the arm's length and is reported out of reach.
 
-    python examples/fixed_base_arm.py [OUT.png]      # default examples/fixed_base_arm.png
+    python examples/fixed_base_arm.py [OUT.png]      # default docs/images/fixed_base_arm.png
 """
 
 import sys
@@ -14,7 +14,7 @@ import numpy as np
 import hypersnake as hs
 
 
-def main(out: str = "examples/fixed_base_arm.png") -> None:
+def main(out: str = "docs/images/fixed_base_arm.png") -> None:
     scene = hs.Scene([
         hs.Superellipse([2.0, 2.0], [0.9, 0.5], 0.3, angle=0.6),
         hs.Superellipse([-1.6, 2.6], [0.6, 0.6], 1.0),

@@ -1,6 +1,6 @@
 """A thick body (radius 0.05) winding round every obstacle shape, 2D and 3D.
 
-Writes examples/shapes_2d.png and examples/shapes_3d.png and prints, for each, the smallest
+Writes docs/images/shapes_2d.png and docs/images/shapes_3d.png and prints, for each, the smallest
 clearance of any link (distance minus the body radius) and how many link steps were in contact.
 
     python examples/shapes.py
@@ -13,6 +13,7 @@ import numpy as np
 import hypersnake as hs
 
 HERE = Path(__file__).parent
+IMAGES = HERE.parent / "docs" / "images"
 BODY = hs.LinkStepSettings(body_radius=0.05)
 
 # 2D: the head weaves over and under each shape in turn.
@@ -32,7 +33,7 @@ chain_2d = hs.Chain.straight([-0.5, 0], [-1, 0], 2.0, 25, settings=BODY)
 result_2d = hs.simulate(scene_2d, chain_2d, path_2d)
 print(f"2D: {result_2d.steps} steps, smallest link clearance {result_2d.min_clearance.min():.3e}, "
       f"{int(result_2d.links_in_contact.sum())} link steps in contact")
-hs.plot_snapshots(scene_2d, result_2d, out=str(HERE / "shapes_2d.png"),
+hs.plot_snapshots(scene_2d, result_2d, body_radius=BODY.body_radius, out=str(IMAGES / "shapes_2d.png"),
                   title="a body of radius 0.05 round a disc, a box, a capsule, a hull, an L polygon and a superellipse")
 
 # 3D: a cylinder, a turned box, an L-shaped closed mesh (two boxes' surface) and a ball.
@@ -62,8 +63,8 @@ chain_3d = hs.Chain.straight([-0.5, 0, 0], [-1, 0, 0], 2.0, 25, settings=BODY)
 result_3d = hs.simulate(scene_3d, chain_3d, path_3d)
 print(f"3D: {result_3d.steps} steps, smallest link clearance {result_3d.min_clearance.min():.3e}, "
       f"{int(result_3d.links_in_contact.sum())} link steps in contact")
-hs.plot_snapshots(scene_3d, result_3d, out=str(HERE / "shapes_3d.png"),
+hs.plot_snapshots(scene_3d, result_3d, body_radius=BODY.body_radius, out=str(IMAGES / "shapes_3d.png"),
                   title="a body of radius 0.05 round a cylinder, a box, an L-shaped mesh and a ball")
 # A link whose anchor touches an obstacle to rounding may end up to twice GJK's noise
-# (1e-7 r + 1e-9 l) inside the radius: see README, Guarantees.
+# (1e-7 r + 1e-9 l) inside the radius: see docs/guarantees.md.
 assert np.all(result_2d.min_clearance >= -2e-8) and np.all(result_3d.min_clearance >= -2e-8)

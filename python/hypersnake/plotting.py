@@ -192,6 +192,17 @@ def _box(points: NDArray[np.float64], pad: float) -> NDArray[np.float64]:
     return np.stack([lo - margin, hi + margin])
 
 
+def _neighbourhood(points: NDArray[np.float64], scene: Scene, pad: float) -> NDArray[np.float64]:
+    """The box of ``points`` (:func:`_box`), grown to hold every obstacle that reaches into
+    it, so that what the body passes is drawn whole and the rest of the scene is left out."""
+    view = _box(points, pad)
+    for obstacle in scene.obstacles:
+        bounds = obstacle.bounds
+        if np.all(bounds[0] <= view[1]) and np.all(bounds[1] >= view[0]):
+            view = np.stack([np.minimum(view[0], bounds[0]), np.maximum(view[1], bounds[1])])
+    return view
+
+
 def _apply_limits(ax: Any, limits: NDArray[np.float64]) -> None:
     limits = np.asarray(limits, dtype=np.float64)
     ax.set_xlim(limits[0, 0], limits[1, 0])
@@ -260,7 +271,7 @@ def plot_snapshots(
         Draws into this axes (a 3D axes for a 3D scene) instead of a new figure.
     limits : array_like, optional
         ``[lower, upper]`` corners of the view, shape (2, dim); default: fitted to the bodies
-        shown and the head path.
+        shown, the head path and the obstacles that reach into their box.
     out : path-like, optional
         Writes the figure there (PNG, or any format matplotlib knows).
     title : str, optional
@@ -289,7 +300,7 @@ def plot_snapshots(
         raise ValueError(f"steps: expected step numbers in [0, {result.steps}], got {chosen.tolist()}")
     head_path = positions[:, 0, :] if path is None else np.asarray(path, dtype=np.float64)
     if limits is None:
-        view = _box(np.concatenate([positions[chosen].reshape(-1, dim), head_path]), body_radius)
+        view = _neighbourhood(np.concatenate([positions[chosen].reshape(-1, dim), head_path]), scene, body_radius)
     else:
         view = np.asarray(limits, dtype=np.float64)
     if figsize is None:
@@ -371,7 +382,7 @@ def plot_reach(
         raise ValueError(f"reached: expected {len(poses)} flags, got {len(hits)}")
     dim = poses.shape[2]
     if limits is None:
-        view = _box(np.concatenate([poses.reshape(-1, dim), targets]), body_radius)
+        view = _neighbourhood(np.concatenate([poses.reshape(-1, dim), targets]), scene, body_radius)
     else:
         view = np.asarray(limits, dtype=np.float64)
     width, height = (view[1] - view[0])[:2]
