@@ -37,6 +37,9 @@ plugins:
           paths: [python]
           options:
             docstring_style: numpy
+            docstring_options:
+              # Classes list their constructor's parameters; the stubs spell it __new__.
+              warn_unknown_params: false
             # The extension's docs from its stub (the same text, python/sync_stub_docs.py).
             allow_inspection: false
             show_source: false

@@ -8,6 +8,8 @@ simple polygons and closed triangle meshes), after Menon & Ghosal, *Obstacle avo
 snake robots and one dimensional flexible bodies using optimization*. The work is done in
 Rust (``hypersnake._core``); this package re-exports it and adds pictures and a command line.
 
+Examples
+--------
 >>> import hypersnake as hs
 >>> scene = hs.Scene([hs.Superellipse(centre=[1.5, 1.0], semi_axes=[0.6, 0.6], exponent=0.3)])
 >>> chain = hs.Chain.straight(head=[0, 0], direction=[-1, 0], length=3.0, links=20)

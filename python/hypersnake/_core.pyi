@@ -177,6 +177,8 @@ class Obstacle:
       measures the whole-body clearance with);
     - :attr:`bounds`: an axis-aligned box holding it.
 
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> shapes = [hs.Ball([0, 0], 1.0), hs.Cuboid([3, 0], [0.5, 1.0]), hs.Superellipse([6, 0], [1, 1], 0.5)]
     >>> all(isinstance(s, hs.Obstacle) for s in shapes), [s.kind for s in shapes]
@@ -194,6 +196,8 @@ class Obstacle:
         files spell it,
         but for ``"convex_hull"``, the file's name of the constructor).
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Capsule([0, 0], [1, 0], 0.2).kind
         'capsule'
@@ -204,6 +208,8 @@ class Obstacle:
         (dim,): a ball's or box's centre, the midpoint of a capsule's or cylinder's axis, the
         mean of a polytope's vertices, the centre of a mesh's bounding box.
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Capsule([0, 0], [2, 0], 0.5).centre
         array([1., 0.])
@@ -213,6 +219,8 @@ class Obstacle:
         """The rotation of the obstacle's frame as a (dim, dim) matrix (columns: its axes in
         world coordinates). A capsule's or cylinder's axis is its frame's y axis.
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> import numpy as np
         >>> hs.Cuboid([0, 0], [1, 1], angle=np.pi / 2).rotation_matrix.round(12) + 0.0
@@ -225,6 +233,8 @@ class Obstacle:
         about the centre that lies inside it; for a mesh the half-thickness of its thinnest
         wall.
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Cuboid([0, 0, 0], [1.0, 0.25, 2.0]).inradius
         0.25
@@ -233,6 +243,8 @@ class Obstacle:
     def is_convex(self) -> bool:
         """Whether the shape is convex (every shape but :class:`TriangleMesh`).
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Ball([0, 0, 0], 1.0).is_convex
         True
@@ -241,65 +253,163 @@ class Obstacle:
     def bounds(self) -> NDArray[np.float64]:
         """An axis-aligned box holding the obstacle: ``[lower, upper]``, shape (2, dim).
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Ball([1, 0], 0.5).bounds
         array([[ 0.5, -0.5],
                [ 1.5,  0.5]])
         """
     def gauge(self, points: ArrayLike) -> NDArray[np.float64]:
-        """The gauge at each of ``points`` (shape (n, dim)): < 1 inside, 1 on the surface, > 1
-        outside (see the class docs).
+        """The gauge at each point: < 1 inside, 1 on the surface, > 1 outside (see the class docs).
 
+        Parameters
+        ----------
+        points : array_like
+            Shape (n, dim).
+
+        Returns
+        -------
+        numpy.ndarray
+            float64, shape (n,).
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Ball([0, 0], 2.0).gauge([[3.0, 4.0], [1.0, 0.0]])
         array([2.5, 0.5])
         """
     def clearance(self, points: ArrayLike) -> NDArray[np.float64]:
-        """The clearance ``g - 1`` at each of ``points`` (shape (n, dim)): negative inside, 0 on
-        the surface.
+        """The clearance ``g - 1`` at each point: negative inside, 0 on the surface.
 
+        Parameters
+        ----------
+        points : array_like
+            Shape (n, dim).
+
+        Returns
+        -------
+        numpy.ndarray
+            float64, shape (n,).
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Ball([0, 0], 2.0).clearance([[3.0, 4.0]])
         array([1.5])
         """
     def contains(self, point: ArrayLike) -> bool:
-        """Whether ``point`` (shape (dim,)) lies strictly inside (``g < 1``).
+        """Whether ``point`` lies strictly inside (``g < 1``).
 
+        Parameters
+        ----------
+        point : array_like
+            Shape (dim,).
+
+        Returns
+        -------
+        bool
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Cuboid([0, 0], [1.0, 0.5]).contains([0.9, 0.4])
         True
         """
     def support(self, directions: ArrayLike) -> NDArray[np.float64]:
-        """The support function ``h(n) = max { n . x : x in the obstacle }`` for each of
-        ``directions`` (shape (n, dim); any lengths). For a mesh, that of its convex hull.
+        """The support function ``h(n) = max { n . x : x in the obstacle }`` for each direction. For a
+        mesh, that of its convex hull.
 
+        Parameters
+        ----------
+        directions : array_like
+            Shape (n, dim), any lengths.
+
+        Returns
+        -------
+        numpy.ndarray
+            float64, shape (n,).
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Capsule([0, 0], [4, 0], 0.5).support([[1.0, 0.0], [0.0, 2.0]])
         array([4.5, 1. ])
         """
     def surface_points(self, directions: ArrayLike) -> NDArray[np.float64]:
-        """Where the ray from :attr:`centre` along each of ``directions`` (shape (n, dim),
-        non-zero) leaves the obstacle: points of gauge 1, shape (n, dim), what the pictures
-        draw outlines from. Convex shapes only (a mesh raises :class:`InvalidInputError`: draw
-        its triangles).
+        """Where the ray from :attr:`centre` along each direction leaves the obstacle: points of gauge
+        1. Convex shapes only (a mesh raises :class:`InvalidInputError`: draw its triangles).
 
+        Parameters
+        ----------
+        directions : array_like
+            Shape (n, dim), non-zero.
+
+        Returns
+        -------
+        numpy.ndarray
+            float64, shape (n, dim).
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Cuboid([0, 0], [2.0, 1.0]).surface_points([[1.0, 1.0], [0.0, -3.0]])
         array([[ 1.,  1.],
                [ 0., -1.]])
         """
     def boundary(self, resolution: int = 64) -> Any:
-        """The boundary, for drawing."""
+        """The obstacle's boundary, for drawing: parry's own tessellation of its ball, box, capsule or
+        cylinder, the convex hull parry computes for a polytope, a polygon's or mesh's own vertices,
+        and the paper's parametric form for a superquadric; in world coordinates.
+
+        Parameters
+        ----------
+        resolution : int
+            Points a full turn (3 to 4096) for the curved shapes.
+
+        Returns
+        -------
+        numpy.ndarray or (numpy.ndarray, numpy.ndarray)
+            2D: the vertices of a closed polygon, counter-clockwise, float64 (m, 2). 3D:
+            ``(vertices, triangles)``, float64 (m, 3) and int64 (k, 3).
+
+        Examples
+        --------
+        >>> import hypersnake as hs
+        >>> disc = hs.Ball([1.0, 0.0], 0.5)
+        >>> outline = disc.boundary(32)
+        >>> outline.shape, bool(abs(disc.gauge(outline) - 1).max() < 1e-12)
+        ((32, 2), True)
+        >>> vertices, triangles = hs.Cuboid([0, 0, 0], [1, 2, 3]).boundary()
+        >>> vertices.shape, triangles.shape
+        ((8, 3), (12, 3))
+        """
     def __reduce__(self) -> Tuple[Any, ...]: ...
     def __eq__(self, value: object, /) -> bool: ...
 
 @final
 class Superellipse(Obstacle):
     """A superellipse obstacle (2D), the paper's eq. (8):
-    ``|x'/a1|^(2/eps) + |y'/a2|^(2/eps) <= 1`` in its own frame, turned by ``angle`` (radians)
-    about ``centre``. ``exponent`` (eps) is in (0, 1]: 1 is an ellipse, small values give a
-    rounded rectangle.
+    ``|x'/a1|^(2/eps) + |y'/a2|^(2/eps) <= 1`` in its own frame.
 
+    Parameters
+    ----------
+    centre : array_like
+        Shape (2,).
+    semi_axes : array_like
+        Shape (2,): ``[a1, a2]``, positive.
+    exponent : float
+        eps in (0, 1]: 1 is an ellipse, small values give a rounded rectangle.
+    angle : float
+        The rotation about ``centre``, radians.
+
+    Raises
+    ------
+    InvalidInputError
+        Naming the parameter that is out of range.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> block = hs.Superellipse(centre=[3.0, 0.0], semi_axes=[1.0, 0.5], exponent=0.2, angle=0.3)
     >>> block.contains([3.0, 0.1]), round(float(block.gauge([[5.0, 0.0]])[0]), 3) > 1
@@ -321,10 +431,27 @@ class Superellipse(Obstacle):
 @final
 class Superellipsoid(Obstacle):
     """A superellipsoid obstacle (3D), the paper's eq. (8):
-    ``(|x'/a1|^(2/eps1) + |y'/a2|^(2/eps1))^(eps1/eps2) + |z'/a3|^(2/eps2) <= 1`` in its own
-    frame. ``rotation`` is a quaternion ``[w, x, y, z]`` or a 3x3 rotation matrix (``None``: no
-    rotation); exponents ``[eps1, eps2]`` are each in (0, 1].
+    ``(|x'/a1|^(2/eps1) + |y'/a2|^(2/eps1))^(eps1/eps2) + |z'/a3|^(2/eps2) <= 1`` in its own frame.
 
+    Parameters
+    ----------
+    centre : array_like
+        Shape (3,).
+    semi_axes : array_like
+        Shape (3,): ``[a1, a2, a3]``, positive.
+    exponents : array_like
+        ``[eps1, eps2]``, each in (0, 1].
+    rotation : array_like, optional
+        A quaternion ``[w, x, y, z]`` (normalised) or a 3x3 rotation matrix; ``None``: no
+        rotation.
+
+    Raises
+    ------
+    InvalidInputError
+        Naming the parameter that is out of range.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> cylinder = hs.Superellipsoid([0, 0, 5], [1, 1, 3], [1.0, 0.1])
     >>> cylinder.contains([0.0, 0.9, 7.5])
@@ -349,8 +476,17 @@ class Superellipsoid(Obstacle):
 
 @final
 class Ball(Obstacle):
-    """A disc (2D) or ball (3D) of ``radius`` about ``centre``. Its gauge is ``|x - c| / r``.
+    """A disc (2D) or ball (3D). Its gauge is ``|x - c| / r``.
 
+    Parameters
+    ----------
+    centre : array_like
+        Shape (2,) or (3,); its length sets the dimension.
+    radius : float
+        Positive.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> post = hs.Ball(centre=[2.0, 0.0], radius=0.5)
     >>> post.contains([2.2, 0.0]), post.gauge([[3.0, 0.0]])
@@ -361,6 +497,8 @@ class Ball(Obstacle):
     def radius(self) -> float:
         """The radius.
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Ball([0, 0, 0], 1.5).radius
         1.5
@@ -368,11 +506,22 @@ class Ball(Obstacle):
 
 @final
 class Cuboid(Obstacle):
-    """A rectangle (2D) or box (3D) about ``centre`` with ``half_extents`` along its own axes.
-    In 2D it is turned by ``angle`` (radians); in 3D by ``rotation``, a quaternion
-    ``[w, x, y, z]`` or a 3x3 rotation matrix, as for :class:`Superellipsoid` (``None``: no
-    rotation). Its gauge is ``max_i |(R^T (x - c))_i| / h_i``.
+    """A rectangle (2D) or box (3D). Its gauge is ``max_i |(R^T (x - c))_i| / h_i``.
 
+    Parameters
+    ----------
+    centre : array_like
+        Shape (2,) or (3,); its length sets the dimension.
+    half_extents : array_like
+        Shape (dim,): the half-widths along the box's own axes, positive.
+    angle : float, optional
+        2D: the rotation in radians.
+    rotation : array_like, optional
+        3D: a quaternion ``[w, x, y, z]`` or a 3x3 rotation matrix, as for
+        :class:`Superellipsoid` (``None``: no rotation).
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> wall = hs.Cuboid(centre=[0.0, 2.0], half_extents=[3.0, 0.1], angle=0.0)
     >>> wall.contains([2.9, 2.05]), wall.contains([0.0, 2.2])
@@ -394,6 +543,8 @@ class Cuboid(Obstacle):
     def angle(self) -> Optional[float]:
         """2D: the rotation angle in radians (``None`` in 3D).
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> round(hs.Cuboid([0, 0], [1, 1], angle=0.5).angle, 12)
         0.5
@@ -402,6 +553,8 @@ class Cuboid(Obstacle):
     def quaternion(self) -> Optional[NDArray[np.float64]]:
         """3D: the rotation as a unit quaternion ``[w, x, y, z]``, shape (4,) (``None`` in 2D).
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Cuboid([0, 0, 0], [1, 1, 1]).quaternion
         array([1., 0., 0., 0.])
@@ -411,6 +564,8 @@ class Cuboid(Obstacle):
         """The corners, shape (4, 2) counter-clockwise in 2D or (8, 3) in 3D (corner ``k`` has
         sign ``+`` on axis ``i`` where bit ``i`` of ``k`` is set).
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Cuboid([0, 0], [2.0, 1.0]).corners
         array([[-2., -1.],
@@ -425,6 +580,15 @@ class Capsule(Obstacle):
     capsule in 3D (``start == end`` gives a ball). The obstacle of choice for a rod, a pipe or
     another body of the same kind.
 
+    Parameters
+    ----------
+    start, end : array_like
+        Shape (2,) or (3,) each: the ends of the axis.
+    radius : float
+        Positive.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> rod = hs.Capsule(start=[0.0, 0.0], end=[4.0, 0.0], radius=0.5)
     >>> rod.contains([4.4, 0.0]), float(rod.gauge([[2.0, 1.0]])[0])
@@ -441,6 +605,8 @@ class Capsule(Obstacle):
     def radius(self) -> float:
         """The radius about the axis.
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Capsule([0, 0, 0], [0, 0, 1], 0.25).radius
         0.25
@@ -448,9 +614,17 @@ class Capsule(Obstacle):
 
 @final
 class Cylinder(Obstacle):
-    """A solid circular cylinder (3D only) of ``radius`` whose axis runs from ``start`` to
-    ``end``, the centres of its flat ends.
+    """A solid circular cylinder (3D only).
 
+    Parameters
+    ----------
+    start, end : array_like
+        Shape (3,) each: the centres of its flat ends.
+    radius : float
+        Positive.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> pillar = hs.Cylinder(start=[0, 0, 0], end=[0, 0, 3], radius=0.5)
     >>> pillar.contains([0.4, 0.0, 2.9]), pillar.contains([0.4, 0.0, 3.1])
@@ -467,6 +641,8 @@ class Cylinder(Obstacle):
     def radius(self) -> float:
         """The radius.
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Cylinder([0, 0, 0], [0, 0, 1], 0.25).radius
         0.25
@@ -474,10 +650,17 @@ class Cylinder(Obstacle):
 
 @final
 class ConvexPolytope(Obstacle):
-    """The convex hull of ``points`` (shape (n, 2): a convex polygon; (n, 3): a convex
-    polyhedron); at least dim + 1 points not all on one line (2D) or plane (3D). Points inside
-    the hull are allowed and ignored. Its centre is the mean of the hull's vertices.
+    """The convex hull of a point set: a convex polygon (2D) or polyhedron (3D). Its centre is the
+    mean of the hull's vertices.
 
+    Parameters
+    ----------
+    points : array_like
+        Shape (n, 2) or (n, 3): at least dim + 1 points not all on one line (2D) or plane (3D);
+        points inside the hull are allowed and ignored.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> triangle = hs.ConvexPolytope([[0, 0], [3, 0], [0, 3], [0.5, 0.5]])
     >>> triangle.contains([1.0, 1.0]), triangle.contains([2.0, 2.0]), triangle.dim
@@ -488,6 +671,8 @@ class ConvexPolytope(Obstacle):
     def points(self) -> NDArray[np.float64]:
         """The points as given, shape (n, dim).
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.ConvexPolytope([[0, 0], [1, 0], [0, 1]]).points.shape
         (3, 2)
@@ -495,13 +680,23 @@ class ConvexPolytope(Obstacle):
 
 @final
 class TriangleMesh(Obstacle):
-    """The solid bounded by a closed triangle mesh (3D only): ``vertices`` (shape (n, 3)) and
-    ``triangles`` (integers, shape (m, 3), indices into ``vertices``). Every edge must be
-    shared by exactly two triangles running it in opposite directions (a closed, consistently
-    wound surface); a mesh wound inward is turned outward. It need not be convex: its gauge is
-    ``1 + sd / inradius`` with ``sd`` the signed distance to the surface (negative inside), and
-    the link step's direction is then clear but not always the nearest clear one.
+    """The solid bounded by a closed triangle mesh (3D only).
 
+    Every edge must be shared by exactly two triangles running it in opposite directions (a
+    closed, consistently wound surface); a mesh wound inward is turned outward. It need not be
+    convex: its gauge is ``1 + sd / inradius`` with ``sd`` the signed distance to the surface
+    (negative inside), and the link step's direction is then clear but not always the nearest
+    clear one. :meth:`from_file` reads one from an STL, OBJ or PLY file.
+
+    Parameters
+    ----------
+    vertices : array_like
+        Shape (n, 3).
+    triangles : array_like
+        Integers, shape (m, 3): indices into ``vertices``.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> tetrahedron = hs.TriangleMesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]],
     ...                               [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
@@ -511,7 +706,26 @@ class TriangleMesh(Obstacle):
     def __new__(cls, vertices: ArrayLike, triangles: ArrayLike) -> "TriangleMesh": ...
     @staticmethod
     def from_file(path: Union[str, "os.PathLike[str]"]) -> "TriangleMesh":
-        """Reads a closed mesh from a file (STL, OBJ, PLY, ...) with trimesh."""
+        """Reads a closed triangle mesh from a file (STL, OBJ, PLY and the other formats trimesh
+        reads, the optional extra ``hypersnake[mesh]``), the vertices a format repeats per facet
+        (STL) merged.
+
+        Parameters
+        ----------
+        path : path-like
+            The mesh file.
+
+        Returns
+        -------
+        TriangleMesh
+
+        Raises
+        ------
+        ImportError
+            Without trimesh, naming the extra to install.
+        InvalidInputError
+            Naming the file when it cannot be read as one closed mesh.
+        """
     @property
     def vertices(self) -> NDArray[np.float64]:
         """The vertices as given, shape (n, 3)."""
@@ -519,6 +733,8 @@ class TriangleMesh(Obstacle):
     def triangles(self) -> NDArray[np.int64]:
         """The triangles as given (before any turning outward), int64 of shape (m, 3).
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.TriangleMesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]],
         ...                 [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]).triangles.shape
@@ -527,12 +743,18 @@ class TriangleMesh(Obstacle):
 
 @final
 class Polygon(Obstacle):
-    """The area bounded by a simple polygon (2D only): its ``vertices`` (shape (n, 2), n >= 3)
-    in order, either way round, the closing edge implied; no two edges may cross or touch but
-    neighbours at their shared vertex. It need not be convex (the 2D counterpart of
-    :class:`TriangleMesh`): its gauge is ``1 + sd / inradius`` with ``sd`` the signed distance
-    to the boundary (negative inside).
+    """The area bounded by a simple polygon (2D only), not necessarily convex (the 2D counterpart
+    of :class:`TriangleMesh`): its gauge is ``1 + sd / inradius`` with ``sd`` the signed
+    distance to the boundary (negative inside).
 
+    Parameters
+    ----------
+    vertices : array_like
+        Shape (n, 2), n >= 3, in order, either way round, the closing edge implied; no two edges
+        may cross or touch but neighbours at their shared vertex.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> l = hs.Polygon([[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2]])
     >>> l.contains([0.5, 1.5]), l.contains([1.5, 0.5]), l.contains([1.5, 1.5]), l.is_convex
@@ -543,6 +765,8 @@ class Polygon(Obstacle):
     def vertices(self) -> NDArray[np.float64]:
         """The vertices as given, shape (n, 2).
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Polygon([[0, 0], [1, 0], [0, 1]]).vertices.shape
         (3, 2)
@@ -552,20 +776,35 @@ _Obstacle = Obstacle
 
 @final
 class LinkStepSettings:
-    """Settings of the link-step solver (the same fields, and defaults, as Rust's
-    ``LinkStepSettings``).
+    """Settings of the link-step solver: one flat set of fields, checked when made (the same
+    fields, and defaults, as Rust's ``LinkStepSettings``). Immutable, compared by value.
 
-    - ``angle_tolerance``: width (radians) below which an arc's exit bracket is converged;
-    - ``max_iterations``: iterations of one arc walk before the fallback takes over;
-    - ``search_directions``: 3D only, arcs sampled around the free direction (at least 4);
-    - ``contact_tolerance``: clearance below which an obstacle counts as a contact;
-    - ``fallback``: whether an unconverged walk is handed to the clarabel SOCP fallback
-      (joints mode only);
-    - ``clearance``: what keeps clear of the obstacles: ``"body"`` (every link, as a capsule of
-      radius ``body_radius`` about its segment; the default) or ``"joints"`` (only the joints,
-      the paper's rule: segments may cut corners);
-    - ``body_radius``: the capsules' radius, a finite number >= 0 (and 0 in joints mode).
+    Parameters
+    ----------
+    angle_tolerance : float
+        Width (radians) below which an arc's exit bracket is converged.
+    max_iterations : int
+        Iterations of one arc walk before the fallback takes over.
+    search_directions : int
+        3D only: arcs sampled around the free direction (at least 4).
+    contact_tolerance : float
+        Clearance below which an obstacle counts as a contact.
+    fallback : bool
+        Whether an unconverged walk is handed to the clarabel SOCP fallback (joints mode only).
+    clearance : {"body", "joints"}
+        What keeps clear of the obstacles: ``"body"`` (every link, as a capsule of radius
+        ``body_radius`` about its segment; the default) or ``"joints"`` (only the joints, the
+        paper's rule: segments may cut corners).
+    body_radius : float
+        The capsules' radius, a finite number >= 0 (and 0 in joints mode).
 
+    Raises
+    ------
+    InvalidInputError
+        Naming the setting that is out of range.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> hs.LinkStepSettings(search_directions=16).search_directions
     16
@@ -586,6 +825,8 @@ class LinkStepSettings:
     def paper() -> "LinkStepSettings":
         """The paper's rule: only the joints keep clear (the other fields at their defaults).
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.LinkStepSettings.paper().body_radius
         0.0
@@ -618,6 +859,8 @@ class LinkStepSettings:
 class StepReport:
     """What one chain step did.
 
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 4)
     >>> report = chain.step(hs.Scene([], dim=2), [0.1, 0.0])
@@ -652,18 +895,34 @@ class StepReport:
 
 @final
 class Scene:
-    """The obstacles of a simulation: any mix of :class:`Obstacle` shapes of one dimension
-    (:class:`Superellipse`, :class:`Ball`, :class:`Cuboid`, :class:`Capsule`,
-    :class:`ConvexPolytope`, :class:`Polygon` in 2D; :class:`Superellipsoid`, :class:`Ball`, :class:`Cuboid`,
-    :class:`Capsule`, :class:`Cylinder`, :class:`ConvexPolytope`, :class:`TriangleMesh` in 3D).
-    An empty scene needs ``dim=2`` or ``dim=3``. Immutable; picklable; shared without a copy by
-    every simulation that uses it.
+    """The obstacles of a simulation: any mix of :class:`Obstacle` shapes of one dimension.
 
+    Immutable; picklable; shared without a copy by every simulation that uses it; compared by
+    value. In a notebook it shows a summary of itself.
+
+    Parameters
+    ----------
+    obstacles : iterable of Obstacle, optional
+        2D: :class:`Superellipse`, :class:`Ball`, :class:`Cuboid`, :class:`Capsule`,
+        :class:`ConvexPolytope`, :class:`Polygon`; 3D: :class:`Superellipsoid`, :class:`Ball`,
+        :class:`Cuboid`, :class:`Capsule`, :class:`Cylinder`, :class:`ConvexPolytope`,
+        :class:`TriangleMesh`.
+    dim : {2, 3}, optional
+        Needed for an empty scene; else it must agree with the obstacles.
+
+    Raises
+    ------
+    InvalidInputError
+        For a mix of dimensions, or an item that is no obstacle.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> scene = hs.Scene([hs.Superellipse([2, 0], [0.5, 0.5], 1.0), hs.Ball([0, 3], 0.5)])
     >>> scene.dim, len(scene), len(hs.Scene([], dim=3))
     (2, 2, 0)
-    >>> [type(o).__name__ for o in scene.obstacles]
+    >>> names = [type(o).__name__ for o in scene.obstacles]
+    >>> names
     ['Superellipse', 'Ball']
     """
     def __new__(
@@ -679,26 +938,121 @@ class Scene:
         """
     def __len__(self) -> int: ...
     def clearance(self, points: ArrayLike) -> NDArray[np.float64]:
-        """The smallest clearance ``g - 1`` over all obstacles at each of ``points`` (shape
-        (n, dim)); inf for an empty scene.
+        """The smallest clearance ``g - 1`` over all obstacles at each point.
 
+        Parameters
+        ----------
+        points : array_like
+            Shape (n, dim).
+
+        Returns
+        -------
+        numpy.ndarray
+            float64, shape (n,): negative inside an obstacle; inf for an empty scene.
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Scene([hs.Superellipse([0, 0], [1, 1], 1.0)]).clearance([[2.0, 0.0]])
         array([1.])
         """
     def deepest_containing(self, point: ArrayLike) -> Optional[Tuple[int, float]]:
-        """``(index, gauge)`` of the obstacle that contains ``point`` most deeply, or ``None``.
+        """The obstacle that contains ``point`` most deeply.
 
+        Parameters
+        ----------
+        point : array_like
+            Shape (dim,).
+
+        Returns
+        -------
+        (int, float) or None
+            ``(index, gauge)`` of that obstacle, or ``None`` when the point is in none.
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Scene([hs.Superellipse([0, 0], [1, 1], 1.0)]).deepest_containing([0.5, 0])
         (0, 0.5)
         """
     def segment_distance(self, starts: ArrayLike, ends: ArrayLike) -> NDArray[np.float64]:
-        """The smallest distance from each segment to the scene's obstacles."""
+        """The Euclidean distance from each segment ``starts[k]``-``ends[k]`` to the nearest obstacle
+        of the scene: the core's segment distance (parry's GJK on the obstacle's support map, its
+        normal refined), a certified lower bound, within 1e-12 relative for superquadrics and balls.
+
+        Parameters
+        ----------
+        starts, ends : array_like
+            Shape (n, dim) each.
+
+        Returns
+        -------
+        numpy.ndarray
+            float64, shape (n,): 0 where a segment touches or enters an obstacle (or is within
+            GJK's accuracy of one: see :meth:`segment_meets` for the exact test); inf for an empty
+            scene.
+
+        Examples
+        --------
+        >>> import hypersnake as hs
+        >>> disc = hs.Scene([hs.Ball([0.0, 0.0], 1.0)])
+        >>> disc.segment_distance([[-2.0, 1.5], [-2.0, 0.5]], [[2.0, 1.5], [2.0, 0.5]]).round(12)
+        array([0.5, 0. ])
+        """
     def segment_meets(self, starts: ArrayLike, ends: ArrayLike) -> NDArray[np.bool_]:
-        """Whether each segment touches or enters an obstacle of the scene."""
+        """Whether each segment ``starts[k]``-``ends[k]`` touches or enters an obstacle of the scene,
+        exactly (the smallest gauge along the segment, to 1e-13 of it; for a mesh or a polygon, its
+        facets).
+
+        Parameters
+        ----------
+        starts, ends : array_like
+            Shape (n, dim) each.
+
+        Returns
+        -------
+        numpy.ndarray
+            bool, shape (n,).
+
+        Examples
+        --------
+        >>> import hypersnake as hs
+        >>> disc = hs.Scene([hs.Ball([0.0, 0.0], 1.0)])
+        >>> disc.segment_meets([[-2.0, 0.999], [-2.0, 1.001]], [[2.0, 0.999], [2.0, 1.001]])
+        array([ True, False])
+        """
     def to_json(self, chain: "Chain", path: ArrayLike, *, name: Optional[str] = None) -> str:
-        """The scene file of this scene with ``chain`` and ``path``."""
+        """The text of the scene file (JSON) of this scene with an initial chain and a head path, as
+        the core's ``SceneFile::to_json`` writes it; :func:`load_scene_file` reads it back.
+
+        Every number is written so that it reads back bit for bit; a straight chain is written as
+        one where that rebuilds it exactly, any other as its joints; the chain's settings, follow
+        rule, joint limits and sub-step bound are written too. Rotations come back to rounding where
+        no angle (2D) or unit quaternion (3D) reproduces them exactly.
+
+        Parameters
+        ----------
+        chain : Chain
+            The body before the first step (of this scene's dimension).
+        path : array_like
+            Shape (steps, dim): the head's position after each step.
+        name : str, optional
+            The scene's name.
+
+        Returns
+        -------
+        str
+
+        Examples
+        --------
+        >>> import hypersnake as hs, json
+        >>> scene = hs.Scene([hs.Ball([1.0, 0.5], 0.3)])
+        >>> text = scene.to_json(hs.Chain.straight([0, 0], [-1, 0], 1.0, 4), [[0.1, 0.0]], name="one")
+        >>> json.loads(text)["obstacles"]
+        [{'shape': 'ball', 'centre': [1.0, 0.5], 'radius': 0.3}]
+        >>> hs.parse_scene_file(text)[0] == scene
+        True
+        """
     def _repr_html_(self) -> str: ...
     def __reduce__(self) -> Tuple[Any, ...]: ...
     def __eq__(self, value: object, /) -> bool: ...
@@ -711,6 +1065,8 @@ class Chain:
     :meth:`step`, or a whole head path with :func:`simulate` (which leaves the chain as it
     was). Picklable and copyable.
 
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> chain = hs.Chain.straight(head=[0, 0], direction=[-1, 0], length=5.0, links=30)
     >>> chain.links, chain.dim, chain.positions.shape
@@ -725,15 +1081,33 @@ class Chain:
         settings: Optional[LinkStepSettings] = None,
         follow: _Follow = "projection",
     ) -> "Chain":
-        """A straight chain of ``links`` equal links from ``head`` along ``direction`` (any
-        non-zero length), ``length`` long in all. The dimension is that of ``head``.
+        """A straight chain of ``links`` equal links from ``head`` along ``direction``.
 
-        ``follow`` is how each follower moves: ``"projection"`` (the paper's rule, to the clear
-        point nearest its old position) or ``"exact_tractrix"`` (to the clear point nearest the
-        end of the analytic tractrix of its anchor's straight motion over the step: exact in
-        free space for the first link at any step size; for the others it takes each anchor's
-        motion over a step as straight).
+        Parameters
+        ----------
+        head : array_like
+            Shape (2,) or (3,): joint 0; its length sets the dimension.
+        direction : array_like
+            From the head towards the tail (any non-zero length).
+        length : float
+            The body's whole length.
+        links : int
+            The number of links (at least 1).
+        settings : LinkStepSettings, optional
+            The link-step settings (default ``LinkStepSettings()``).
+        follow : {"projection", "exact_tractrix"}
+            How each follower moves: ``"projection"`` (the paper's rule, to the clear point nearest
+            its old position) or ``"exact_tractrix"`` (to the clear point nearest the end of the
+            analytic tractrix of its anchor's straight motion over the step: exact in free space
+            for the first link at any step size; for the others it takes each anchor's motion over
+            a step as straight).
 
+        Returns
+        -------
+        Chain
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Chain.straight([0, 0, 0], [0, 0, -2], 3.0, 3).positions[-1]
         array([ 0.,  0., -3.])
@@ -744,10 +1118,24 @@ class Chain:
         settings: Optional[LinkStepSettings] = None,
         follow: _Follow = "projection",
     ) -> "Chain":
-        """A chain through ``points`` (shape (n + 1, 2) or (n + 1, 3)), head first; each link's
-        length is the distance between its joints, which must be positive. ``follow`` as for
-        :meth:`straight`.
+        """A chain through the given joints, head first; each link's length is the distance between
+        its joints, which must be positive.
 
+        Parameters
+        ----------
+        points : array_like
+            Shape (links + 1, 2) or (links + 1, 3).
+        settings : LinkStepSettings, optional
+            The link-step settings (default ``LinkStepSettings()``).
+        follow : {"projection", "exact_tractrix"}
+            As for :meth:`straight`.
+
+        Returns
+        -------
+        Chain
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Chain.from_points([[0, 0], [-1, 0], [-1, -2]]).lengths
         array([1., 2.])
@@ -774,17 +1162,32 @@ class Chain:
     def follow(self) -> _Follow:
         """How the followers move: ``"projection"`` or ``"exact_tractrix"`` (see :meth:`straight`).
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 2, follow="exact_tractrix").follow
         'exact_tractrix'
         """
     def with_max_bend(self, max_bend: Union[float, Sequence[float]]) -> "Chain":
-        """The same chain with joint limits: the largest bend (radians, in [0, pi]) between
-        consecutive links, one number for every joint or one per joint between two links
-        (``links - 1`` values); an empty list removes them. Each link step then keeps the
-        obstacles and the limit together; where clear directions exist but none within the
-        limit, the step raises ``InfeasibleLinkStepError`` with ``.step`` and ``.joint``.
+        """The same chain with joint limits: the largest bend between consecutive links.
 
+        Each link step then keeps the obstacles and the limit together; where clear directions
+        exist but none within the limit, the step raises :class:`InfeasibleLinkStepError` with
+        ``.step`` and ``.joint``.
+
+        Parameters
+        ----------
+        max_bend : float or sequence of float
+            Radians in [0, pi]: one number for every joint, or one per joint between two links
+            (``links - 1`` values); an empty list removes the limits.
+
+        Returns
+        -------
+        Chain
+            A new chain; this one is unchanged.
+
+        Examples
+        --------
         >>> import hypersnake as hs, numpy as np
         >>> chain = hs.Chain.straight([0, 0], [-1, 0], 2.0, 10).with_max_bend(0.2)
         >>> path = [[0.0, 0.05 * k] for k in range(1, 21)]        # a sharp turn
@@ -798,17 +1201,31 @@ class Chain:
     def max_bend(self) -> List[float]:
         """The joint limits (radians; empty: none), see ``with_max_bend``.
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 4).max_bend
         []
         """
     def with_max_substeps(self, max_substeps: int) -> "Chain":
-        """The same chain with at most ``max_substeps`` sub-steps per step (at least 1; 1 turns
-        splitting off; default 1024). A step in which a joint would move further than the
-        thinnest obstacle near the body is thick is made again as 2, 4, 8, ... sub-steps, so that
-        no joint jumps and no link sweeps across a thin obstacle; ``StepReport.substeps`` says
-        how many were made.
+        """The same chain with at most ``max_substeps`` sub-steps per step.
 
+        A step in which a joint would move further than the thinnest obstacle near the body is
+        thick is made again as 2, 4, 8, ... sub-steps, so that no joint jumps and no link sweeps
+        across a thin obstacle; ``StepReport.substeps`` says how many were made.
+
+        Parameters
+        ----------
+        max_substeps : int
+            At least 1 (1 turns splitting off); the default is 1024.
+
+        Returns
+        -------
+        Chain
+            A new chain; this one is unchanged.
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> wall = hs.Superellipse([0.5, -0.5], [0.05, 1.0], 0.2)
         >>> chain = hs.Chain.from_points([[0, 0], [1, 0]], settings=hs.LinkStepSettings.paper())
@@ -826,25 +1243,54 @@ class Chain:
         uint8 of shape (links,).
         """
     def step(self, scene: Scene, head: ArrayLike) -> StepReport:
-        """Moves the head to ``head`` (shape (dim,)), then every link follows the one in front;
-        returns the step's :class:`StepReport`. On error the chain is left as it was. The GIL is
+        """One step: moves the head to ``head``, then every link follows the one in front. The GIL is
         released while the step is solved.
 
+        Parameters
+        ----------
+        scene : Scene
+            The obstacles.
+        head : array_like
+            Shape (dim,): the head's new position.
+
+        Returns
+        -------
+        StepReport
+
+        Raises
+        ------
+        HeadInsideObstacleError, InfeasibleLinkStepError, SolverError, InvalidInputError
+            When the step cannot be made; the chain is then left as it was.
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> chain = hs.Chain.straight([0, 0], [-1, 0], 5.0, 30)
         >>> chain.step(hs.Scene([], dim=2), [0.05, 0]).iterations
         0
         """
     def check_clear(self, scene: Scene) -> None:
-        """Raises :class:`InvalidInputError` (with ``joint`` and ``obstacle``) if a joint lies
-        inside an obstacle of ``scene``.
+        """Checks that no joint lies inside an obstacle of ``scene``.
 
+        Parameters
+        ----------
+        scene : Scene
+
+        Raises
+        ------
+        InvalidInputError
+            With ``joint`` and ``obstacle``, if a joint lies inside an obstacle.
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 2).check_clear(hs.Scene([], dim=2))
         """
     def copy(self) -> "Chain":
         """An independent copy.
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 2)
         >>> chain.copy().positions.shape
@@ -858,13 +1304,28 @@ class Chain:
 class Trajectory:
     """The result of :func:`simulate`: every joint at every step and what each step did.
 
-    - ``positions``: float64, shape (steps + 1, links + 1, dim); row 0 is the chain before the
-      first head move (handed over from Rust without a copy);
-    - ``links_in_contact``, ``iterations``, ``fallbacks``: uint32, shape (steps,);
-      ``min_clearance``: float64, shape (steps,) (inf where no obstacle is near the body);
-    - ``link_contacts``: uint8, shape (steps, links): obstacles touching each link's follower;
-    - ``lengths``: float64, shape (links,): the chain's link lengths.
+    Its arrays are handed over from Rust without a copy. Save it with :meth:`save` (``.npz``,
+    read back by :meth:`load`), or turn it into an :class:`xarray.Dataset` with
+    :meth:`to_xarray`. Picklable.
 
+    Parameters
+    ----------
+    positions : array_like
+        Shape (steps + 1, links + 1, dim): every joint at every step, row 0 the chain before the
+        first head move.
+    lengths : array_like
+        Shape (links,): the link lengths.
+    links_in_contact, iterations, fallbacks : array_like
+        Shape (steps,), unsigned integers: per step, the links touching an obstacle, the solver's
+        iterations and the links solved by the fallback.
+    min_clearance : array_like
+        Shape (steps,): per step, the smallest clearance the solver reported (inf where nothing
+        is near the body).
+    link_contacts : array_like
+        Shape (steps, links), uint8: obstacles touching each link's follower after each step.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 2)
     >>> result = hs.simulate(hs.Scene([], dim=2), chain, [[0.1, 0], [0.2, 0]])
@@ -914,6 +1375,13 @@ class Trajectory:
     def max_link_length_error(self) -> float:
         """The largest relative link-length error ``|len - l| / l`` over every link and step.
 
+        Returns
+        -------
+        float
+            0 for a perfect body; NaN if a position was overwritten with NaN.
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> scene, chain, path = hs.paper_experiment_2d()
         >>> hs.simulate(scene, chain, path[:50]).max_link_length_error() < 1e-12
@@ -925,20 +1393,88 @@ class Trajectory:
         *,
         attrs: Optional[Mapping[str, Any]] = None,
     ) -> None:
-        """Writes the trajectory to a NumPy ``.npz`` file (see :meth:`load`)."""
+        """Writes the trajectory to a NumPy ``.npz`` file, compressed (see :meth:`load`).
+
+        The file holds one array per field of the trajectory, its format and the package version,
+        and ``attrs`` as JSON: ``numpy.load`` reads it without pickles.
+
+        Parameters
+        ----------
+        file : str, path-like or binary file
+            Where to write; NumPy appends ``.npz`` to a path without it.
+        attrs : dict, optional
+            JSON-able values to keep with the trajectory (a seed, a scene's name, an error).
+
+        Raises
+        ------
+        InvalidInputError
+            When ``attrs`` is not JSON-able.
+
+        Examples
+        --------
+        >>> import hypersnake as hs, tempfile, os
+        >>> scene, chain, path = hs.paper_experiment_2d()
+        >>> result = hs.simulate(scene, chain, path[:20])
+        >>> with tempfile.TemporaryDirectory() as d:
+        ...     result.save(os.path.join(d, "run.npz"), attrs={"seed": 1})
+        ...     again, attrs = hs.Trajectory.load(os.path.join(d, "run.npz"), attrs=True)
+        >>> bool((again.positions == result.positions).all()), attrs
+        (True, {'seed': 1})
+        """
     @overload
     @staticmethod
     def load(
         file: Union[str, "os.PathLike[str]", IO[bytes]], *, attrs: Literal[False] = False
     ) -> "Trajectory":
-        """Reads a trajectory written by :meth:`save`."""
+        """Reads a trajectory written by :meth:`save`.
+
+        Parameters
+        ----------
+        file : str, path-like or binary file
+            The ``.npz`` file.
+        attrs : bool
+            Whether to return the file's ``attrs`` too.
+
+        Returns
+        -------
+        Trajectory, or (Trajectory, dict) with ``attrs=True``
+            The trajectory, bit for bit as saved.
+
+        Raises
+        ------
+        InvalidInputError
+            When the file cannot be read or is not a hypersnake trajectory.
+        """
     @overload
     @staticmethod
     def load(
         file: Union[str, "os.PathLike[str]", IO[bytes]], *, attrs: Literal[True]
     ) -> Tuple["Trajectory", Dict[str, Any]]: ...
     def to_xarray(self, *, attrs: Optional[Mapping[str, Any]] = None) -> Any:
-        """The trajectory as an :class:`xarray.Dataset` (needs the optional ``xarray``)."""
+        """The trajectory as an :class:`xarray.Dataset` (needs the optional ``xarray``).
+
+        ``positions`` is over (``step``, ``joint``, ``axis``), step 0 the chain before the first
+        move; the per-step reports (``links_in_contact``, ``min_clearance``, ``iterations``,
+        ``fallbacks``, ``link_contacts``) are over ``move``, 1 to steps, the step each reports on;
+        ``lengths`` over ``link``. Write it with ``to_zarr`` or ``to_netcdf``.
+
+        Parameters
+        ----------
+        attrs : dict, optional
+            JSON-able values added to the dataset's ``attrs``.
+
+        Returns
+        -------
+        xarray.Dataset
+
+        Examples
+        --------
+        >>> import hypersnake as hs
+        >>> scene, chain, path = hs.paper_experiment_2d()
+        >>> data = hs.simulate(scene, chain, path[:20]).to_xarray()
+        >>> dict(data.sizes)
+        {'step': 21, 'joint': 31, 'axis': 2, 'move': 20, 'link': 30}
+        """
     def _repr_html_(self) -> str: ...
     def __len__(self) -> int: ...
     def __reduce__(self) -> Tuple[Any, ...]: ...
@@ -952,34 +1488,79 @@ def simulate(
     progress: Union[bool, Mapping[str, Any], None] = None,
     callback: Optional[Callable[[int, NDArray[np.float64]], Optional[bool]]] = None,
 ) -> Trajectory:
-    """Runs a whole head path: ``path[k]`` (shape (steps, dim)) is the head's position after
-    step ``k + 1``. Returns a :class:`Trajectory`. The chain itself is not moved (the
-    simulation runs on a copy; its final configuration is ``result.positions[-1]``).
-    ``settings`` (a :class:`LinkStepSettings`) overrides the chain's for this run. The GIL is
-    released while the simulation runs.
+    """Runs a whole head path and returns the :class:`Trajectory`.
 
-    On failure the error (:class:`HeadInsideObstacleError`, :class:`InfeasibleLinkStepError`,
-    :class:`SolverError`, :class:`InvalidInputError`) carries ``.partial``, the trajectory of
-    the steps completed before it.
+    The chain itself is not moved (the simulation runs on a copy; its final configuration is
+    ``result.positions[-1]``). The GIL is released while the simulation runs. With ``progress``
+    or ``callback`` the run is made in chunks of steps, the GIL released during each, and Python
+    looks in between: the result is the same, bit for bit.
 
+    Parameters
+    ----------
+    scene : Scene
+        The obstacles.
+    chain : Chain
+        The body before the first step.
+    path : array_like
+        Shape (steps, dim): ``path[k]`` is the head's position after step ``k + 1``.
+    settings : LinkStepSettings, optional
+        Overrides the chain's settings for this run.
+    progress : bool or dict, optional
+        ``True`` shows a tqdm progress bar (a widget in a notebook); a dict of tqdm options
+        (``desc``, ``delay``, ``file``, ...) shows one made with them.
+    callback : callable, optional
+        ``callback(step, body)`` for every step, in order, with the step number (from 1) and the
+        body after it (float64, shape (links + 1, dim)). Returning ``False`` stops the run there
+        (the trajectory so far is returned); an exception it raises stops the run and is raised
+        with the completed steps as its ``partial`` attribute.
+
+    Returns
+    -------
+    Trajectory
+
+    Raises
+    ------
+    HeadInsideObstacleError, InfeasibleLinkStepError, SolverError
+        When a step cannot be made; ``.partial`` is the trajectory of the steps completed before
+        it, ``.step`` the failing step.
+    InvalidInputError
+        Naming the argument that is wrong.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> scene, chain, path = hs.paper_experiment_2d()
     >>> result = hs.simulate(scene, chain, path)
     >>> result.positions.shape, int(result.links_in_contact.max()) > 0
     ((541, 31, 2), True)
+    >>> tails = []
+    >>> _ = hs.simulate(scene, chain, path[:10], callback=lambda step, body: tails.append(body[-1]))
+    >>> len(tails)
+    10
     """
 def simulate_batch(
     jobs: Iterable[Sequence[Any]], return_exceptions: bool = False
 ) -> List[Any]:
-    """Runs many independent simulations in parallel (rayon, without the GIL) and returns their
-    :class:`Trajectory` results in input order. Each job is a tuple ``(scene, chain, path)``
-    or ``(scene, chain, path, settings)``, as for :func:`simulate`.
+    """Runs many independent simulations in parallel (rayon, without the GIL).
 
-    If a job fails (its input is invalid, or its run fails), the error of the first failing job
-    (in input order) is raised, with its index in ``.job``; with ``return_exceptions=True`` the
-    exception objects take the failed jobs' places in the returned list instead, and every
-    other job still runs.
+    Parameters
+    ----------
+    jobs : iterable of tuples
+        Each ``(scene, chain, path)`` or ``(scene, chain, path, settings)``, as for
+        :func:`simulate`.
+    return_exceptions : bool
+        If a job fails (its input is invalid, or its run fails), by default the error of the
+        first failing job (in input order) is raised, with its index in ``.job``; with ``True``
+        the exception objects take the failed jobs' places in the returned list instead, and
+        every other job still runs.
 
+    Returns
+    -------
+    list of Trajectory
+        In input order (with ``return_exceptions``, exceptions in the failed jobs' places).
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> scene, chain, path = hs.paper_experiment_2d()
     >>> results = hs.simulate_batch([(scene, chain, path[:100]), (scene, chain, path[:200])])
@@ -987,55 +1568,129 @@ def simulate_batch(
     [100, 200]
     """
 def paper_experiment_2d() -> _Experiment:
-    """The paper's 2D experiment (Menon & Ghosal, Fig. 3-4) as ``(scene, chain, path)``: a body of
-    length 5 with 30 links, 540 head steps of 0.05 through superellipses (the Rust
-    ``hypersnake2d::paper_experiment()``).
+    """The paper's 2D experiment (Menon & Ghosal, Fig. 3-4): a body of length 5 with 30 links, 540
+    head steps of 0.05 through seven superellipses (the Rust ``hypersnake2d::paper_experiment()``).
 
+    Returns
+    -------
+    scene : Scene
+    chain : Chain
+        With the paper's rule (``LinkStepSettings.paper()``: only the joints keep clear).
+    path : numpy.ndarray
+        float64, shape (540, 2).
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> scene, chain, path = hs.paper_experiment_2d()
     >>> scene.dim, chain.links, path.shape
     (2, 30, (540, 2))
     """
 def paper_experiment_3d() -> _Experiment:
-    """The paper's 3D experiment (Fig. 5-6) as ``(scene, chain, path)``: a body of length 30 with
-    40 links, 400 head steps of 0.2 through superellipsoids of mixed shapes (the Rust
+    """The paper's 3D experiment (Fig. 5-6): a body of length 30 with 40 links, 400 head steps of
+    0.2 through seven superellipsoids of mixed shapes (the Rust
     ``hypersnake3d::paper_experiment()``).
 
+    Returns
+    -------
+    scene : Scene
+    chain : Chain
+        With the paper's rule (``LinkStepSettings.paper()``: only the joints keep clear).
+    path : numpy.ndarray
+        float64, shape (400, 3).
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> scene, chain, path = hs.paper_experiment_3d()
     >>> scene.dim, chain.links, path.shape
     (3, 40, (400, 3))
     """
 def parse_scene_file(text: str) -> _Experiment:
-    """Parses a scene file's JSON text (the format of :func:`load_scene_file`) into
-    ``(scene, chain, path)``; the chain carries the file's settings.
+    """Parses a scene file's JSON text into ``(scene, chain, path)`` (the reader of
+    :func:`hypersnake.parse_scene_file`, which adds mesh ``file`` names).
 
+    Parameters
+    ----------
+    text : str
+        The scene file's JSON text.
+
+    Returns
+    -------
+    scene : Scene
+    chain : Chain
+        With the file's settings.
+    path : numpy.ndarray
+        float64, shape (steps, dim).
+
+    Raises
+    ------
+    InvalidInputError
+        Naming the field that is wrong and what was expected.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> text = '''{"dim": 2, "obstacles": [],
     ...   "chain": {"straight": {"head": [0, 0], "direction": [-1, 0], "length": 1, "links": 4}},
     ...   "path": {"points": [[0.1, 0], [0.2, 0]]}}'''
-    >>> scene, chain, path = hs.parse_scene_file(text)
+    >>> scene, chain, path = hs._core.parse_scene_file(text)
     >>> scene.dim, chain.links, path.shape
     (2, 4, (2, 2))
     """
 def load_scene_file(path: Union[str, "os.PathLike[str]"]) -> _Experiment:
-    """Reads a scene file (JSON; the same file loads in Rust with
-    ``hypersnake2d::load_scene_file`` / ``hypersnake3d::load_scene_file``) into
-    ``(scene, chain, path)``. A bad file raises :class:`InvalidInputError` naming the field
-    and what was expected.
+    """Reads a scene file (JSON) into ``(scene, chain, path)`` (the reader of
+    :func:`hypersnake.load_scene_file`, which adds mesh ``file`` names). The same file loads in
+    Rust with ``hypersnake2d::load_scene_file`` / ``hypersnake3d::load_scene_file``.
 
+    Parameters
+    ----------
+    path : path-like
+        The scene file.
+
+    Returns
+    -------
+    scene : Scene
+    chain : Chain
+    path : numpy.ndarray
+        float64, shape (steps, dim).
+
+    Raises
+    ------
+    InvalidInputError
+        When the file cannot be read, or naming the field that is wrong.
+
+    Examples
+    --------
     >>> import hypersnake as hs, pathlib
     >>> files = sorted(pathlib.Path('examples/scenes').glob('*.json'))
-    >>> all(hs.load_scene_file(f)[0].dim in (2, 3) for f in files)
+    >>> all(hs._core.load_scene_file(f)[0].dim in (2, 3) for f in files)
     True
     """
 def rounded_polyline(
     corners: ArrayLike, radius: float, spacing: float, steps: int
 ) -> NDArray[np.float64]:
-    """The polyline through ``corners`` (shape (k, dim)), each interior corner rounded by an arc
-    of ``radius``, sampled every ``spacing`` of arc length: a head path of at most ``steps``
-    points starting one spacing from ``corners[0]``.
+    """A head path: the polyline through ``corners``, each interior corner rounded by an arc of
+    ``radius``, sampled every ``spacing`` of arc length.
 
+    Parameters
+    ----------
+    corners : array_like
+        Shape (k, dim): the polyline's corners, the first where the head starts.
+    radius : float
+        The radius of the arcs that round the interior corners (shrunk to fit short sides).
+    spacing : float
+        The arc length between head positions.
+    steps : int
+        The most head positions to give.
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape (at most steps, dim), starting one spacing from ``corners[0]``.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> hs.rounded_polyline([[0, 0], [2, 0], [2, 2]], 0.5, 0.1, 10)[-1]
     array([1., 0.])
@@ -1048,17 +1703,42 @@ def solve_link_step(
     settings: Optional[LinkStepSettings] = None,
     previous_direction: Optional[ArrayLike] = None,
 ) -> Tuple[NDArray[np.float64], str]:
-    """Solves one link step: the point ``x`` with ``|x - anchor| = length`` nearest
-    ``old_position`` that is clear of every obstacle of ``scene`` (the paper's eq. 6), as one
-    link of a :class:`Chain` step does. Returns ``(position, status)``: ``position`` float64 of
-    shape (dim,), ``status`` one of ``"free"`` (the closed-form tractrix point is clear),
-    ``"contact"`` (the solution touches an obstacle), ``"fallback"`` (solved by the clarabel
-    fallback), ``"infeasible"`` (no clear point at that distance; ``position`` is the free
-    point) or ``"unconverged"`` (likewise).
+    """Solves one link step: the point ``x`` with ``|x - anchor| = length`` nearest ``old_position``
+    that is clear of every obstacle of ``scene`` (the paper's eq. 6), as one link of a
+    :class:`Chain` step does.
 
-    ``previous_direction`` (shape (dim,), default the +x axis) is the direction the link takes
-    when ``old_position == anchor``.
+    Parameters
+    ----------
+    scene : Scene
+        The obstacles.
+    anchor : array_like
+        Shape (dim,): the joint in front, already moved.
+    old_position : array_like
+        Shape (dim,): the follower's position before the step.
+    length : float
+        The link's length (positive).
+    settings : LinkStepSettings, optional
+        The solver's settings (default ``LinkStepSettings()``: whole-body clearance).
+    previous_direction : array_like, optional
+        Shape (dim,): the direction the link takes when ``old_position == anchor`` (default the
+        +x axis).
 
+    Returns
+    -------
+    position : numpy.ndarray
+        float64, shape (dim,): the follower's new position (the free point when infeasible).
+    status : str
+        ``"free"`` (the closed-form tractrix point is clear), ``"contact"`` (the solution
+        touches an obstacle), ``"fallback"`` (solved by the clarabel fallback), ``"infeasible"``
+        (no clear point at that distance) or ``"unconverged"``.
+
+    Raises
+    ------
+    InvalidInputError
+        Naming the argument that is wrong.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> disc = hs.Scene([hs.Superellipse([0, -1], [0.5, 0.5], 1.0)])
     >>> x, status = hs.solve_link_step(disc, [0, 0], [0, -1.2], 1.0)
@@ -1124,11 +1804,24 @@ def _time_link_steps(
 def tractrix_end(
     anchor_from: ArrayLike, anchor_to: ArrayLike, follower: ArrayLike
 ) -> NDArray[np.float64]:
-    """Where a follower ends when its anchor moves in a straight line from ``anchor_from`` to
-    ``anchor_to`` and it started at ``follower`` (link length ``|follower - anchor_from|``):
-    the end point of the analytic tractrix, ``tan(theta_1/2) = tan(theta_0/2) exp(-s/l)`` with
-    ``theta`` the angle between the motion and the link. All three of shape (2,) or (3,).
+    """Where a follower ends when its anchor moves in a straight line: the end point of the
+    analytic tractrix, ``tan(theta_1/2) = tan(theta_0/2) exp(-s/l)`` with ``theta`` the angle
+    between the motion and the link (the step of ``follow="exact_tractrix"`` in free space).
 
+    Parameters
+    ----------
+    anchor_from, anchor_to : array_like
+        Shape (2,) or (3,) each: the anchor's start and end.
+    follower : array_like
+        The follower's start; the link length is ``|follower - anchor_from|``.
+
+    Returns
+    -------
+    numpy.ndarray
+        float64, shape (dim,).
+
+    Examples
+    --------
     >>> import hypersnake as hs, numpy as np
     >>> end = hs.tractrix_end([0, 0], [2, 0], [0, 1])
     >>> bool(np.allclose(end, [2 - np.tanh(2), 1 / np.cosh(2)], atol=1e-12))
@@ -1136,23 +1829,36 @@ def tractrix_end(
     """
 @final
 class JointAngles:
-    """A chain as joint angles: the head position, a base frame, the link lengths and the angles
-    of each link relative to the frame in front of it.
+    """A chain as joint angles: the head position, a base frame, the link lengths and the angles of
+    each link relative to the frame in front of it.
 
     Link ``i`` points from joint ``i - 1`` to joint ``i``; its frame has that direction as first
     axis, and the base frame stands in front of link 1.
 
     - 2D: one angle per link, in (-pi, pi]: ``angles[0]`` is link 1's heading relative to the
       base angle (with ``base=None``, its absolute heading), ``angles[i]`` the angle of link
-      ``i + 1`` relative to link ``i``, counter-clockwise positive. ``base`` is an angle.
+      ``i + 1`` relative to link ``i``, counter-clockwise positive.
     - 3D: two angles per link, ``angles[i] = [bend, plane]``: in the frame in front, the link
       direction is ``(cos bend, sin bend cos plane, sin bend sin plane)``, bend in [0, pi],
       plane in (-pi, pi]; frames are carried by the minimal rotation between consecutive links
-      (parallel transport, no twist). ``base`` is a quaternion ``[w, x, y, z]`` or a rotation
-      matrix.
+      (parallel transport, no twist).
 
     :meth:`positions` is the forward kinematics; the round trip holds to rounding (1e-12).
 
+    Parameters
+    ----------
+    head : array_like
+        Shape (2,) or (3,): joint 0; its length sets the dimension.
+    lengths : array_like
+        Shape (n,): the link lengths, positive.
+    angles : array_like
+        Shape (n,) in 2D, (n, 2) in 3D.
+    base : float or array_like, optional
+        2D: an angle in radians; 3D: a quaternion ``[w, x, y, z]`` or a rotation matrix
+        (``None``: no rotation).
+
+    Examples
+    --------
     >>> import hypersnake as hs, numpy as np
     >>> ja = hs.JointAngles.from_positions([[0, 0], [1, 0], [1, 1]])
     >>> np.round(ja.angles, 12).tolist()
@@ -1171,8 +1877,19 @@ class JointAngles:
     def from_positions(
         points: ArrayLike, base: Optional[Union[float, ArrayLike]] = None
     ) -> "JointAngles":
-        """The joint angles of joints ``points`` (shape (n + 1, 2) or (n + 1, 3), head first);
-        the lengths are the joints' distances, which must be positive.
+        """The joint angles of a chain's joints.
+
+        Parameters
+        ----------
+        points : array_like
+            Shape (n + 1, 2) or (n + 1, 3), head first; the lengths are the joints' distances,
+            which must be positive.
+        base : float or array_like, optional
+            The base frame, as for the constructor.
+
+        Returns
+        -------
+        JointAngles
         """
     @staticmethod
     def from_chain(
@@ -1180,6 +1897,18 @@ class JointAngles:
     ) -> "JointAngles":
         """The joint angles of ``chain``, keeping its exact link lengths.
 
+        Parameters
+        ----------
+        chain : Chain
+        base : float or array_like, optional
+            The base frame, as for the constructor.
+
+        Returns
+        -------
+        JointAngles
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.JointAngles.from_chain(hs.Chain.straight([0, 0, 0], [0, 0, -1], 2.0, 2)).angles.shape
         (2, 2)
@@ -1208,6 +1937,8 @@ class JointAngles:
         """The link frames as rotation matrices, shape (n, dim, dim): the first column of
         ``frames()[i]`` is link ``i + 1``'s direction.
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.JointAngles([0, 0], [1.0], [0.0]).frames().tolist()
         [[[1.0, -0.0], [0.0, 1.0]]]
@@ -1215,6 +1946,8 @@ class JointAngles:
     def to_chain(self, settings: Optional[LinkStepSettings] = None) -> Chain:
         """The chain with these joints and exactly these lengths.
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.JointAngles([0, 0], [1.0, 2.0], [0.0, 0.0]).to_chain().positions[-1].tolist()
         [3.0, 0.0]
@@ -1235,6 +1968,8 @@ class ReachReport:
       pass (inf if none);
     - ``iterations``, ``fallbacks``: link-step solver work over all passes.
 
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> hs.ReachReport("reached", 0.0, 3).reached
     True
@@ -1274,17 +2009,27 @@ class ReachReport:
 
 @final
 class FixedBaseChain:
-    """A chain whose tail joint is anchored at a base (a manipulator): the head reaches for
-    targets by forward and backward passes, as FABRIK does, each link solved by the link step
-    so that obstacles hold in both passes.
+    """A chain whose tail joint is anchored at a base (a manipulator): the head reaches for targets
+    by forward and backward passes, as FABRIK does, each link solved by the link step so that
+    obstacles hold in both passes.
 
-    A pass puts the head on the target and lets every link follow from the head (the tail
-    leaves the base), then puts the tail back on the base and lets every link follow from the
-    tail. After every pass the tail is on the base, the lengths are exact and every joint is
-    clear. :meth:`reach` repeats passes until the head is within ``tolerance`` of the target,
-    the passes stall, or ``max_passes`` are spent, and says which in its :class:`ReachReport`.
-    Made from a :class:`Chain` (its joints, lengths and settings; the base is its tail).
+    A pass puts the head on the target and lets every link follow from the head (the tail leaves
+    the base), then puts the tail back on the base and lets every link follow from the tail.
+    After every pass the tail is on the base, the lengths are exact and every joint is clear.
+    :meth:`reach` repeats passes until the head is within ``tolerance`` of the target, the passes
+    stall, or ``max_passes`` are spent, and says which in its :class:`ReachReport`.
 
+    Parameters
+    ----------
+    chain : Chain
+        Its joints, lengths, settings and joint limits; the base is its tail.
+    tolerance : float
+        Distance from the target at which the head counts as there.
+    max_passes : int
+        Passes allowed per target.
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> arm = hs.FixedBaseChain(hs.Chain.straight([3, 0], [-1, 0], 3.0, 3))
     >>> report = arm.reach(hs.Scene([], dim=2), [1.0, 2.0])
@@ -1325,6 +2070,8 @@ class FixedBaseChain:
         """The joint limits (radians) of the chain the arm was made from, as given to
         :meth:`Chain.with_max_bend` (empty: none).
 
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> hs.FixedBaseChain(hs.Chain.straight([0, 4], [0, -1], 4.0, 8).with_max_bend(0.2)).max_bend
         [0.2]
@@ -1336,16 +2083,49 @@ class FixedBaseChain:
     def steps_taken(self) -> int:
         """Targets reached for since the arm was made."""
     def reach(self, scene: Scene, target: ArrayLike) -> ReachReport:
-        """Passes towards ``target`` (shape (dim,)) until the head is there, the passes stall or
-        the budget runs out; returns the :class:`ReachReport`. Raises (leaving the arm as it
-        was) :class:`HeadInsideObstacleError` for a target inside an obstacle,
-        :class:`InvalidInputError` for a bad target or a base inside an obstacle, and the
-        link-step errors. The GIL is released meanwhile.
+        """Passes towards ``target`` until the head is there, the passes stall or the budget runs out.
+        The GIL is released meanwhile.
+
+        Parameters
+        ----------
+        scene : Scene
+        target : array_like
+            Shape (dim,).
+
+        Returns
+        -------
+        ReachReport
+
+        Raises
+        ------
+        HeadInsideObstacleError
+            For a target inside an obstacle (the arm is left as it was).
+        InvalidInputError
+            For a bad target or a base inside an obstacle.
+        InfeasibleLinkStepError, SolverError
+            From the link steps.
         """
     def reach_pass(self, scene: Scene, target: ArrayLike) -> float:
-        """One pass (a forward and a backward sweep) towards ``target``; returns the head's
-        distance from it afterwards. Errors as for :meth:`reach`.
+        """One pass (a forward and a backward sweep) towards ``target``.
 
+        Parameters
+        ----------
+        scene : Scene
+        target : array_like
+            Shape (dim,).
+
+        Returns
+        -------
+        float
+            The head's distance from the target afterwards.
+
+        Raises
+        ------
+        HeadInsideObstacleError, InvalidInputError, InfeasibleLinkStepError, SolverError
+            As for :meth:`reach`.
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> arm = hs.FixedBaseChain(hs.Chain.straight([2, 0], [-1, 0], 2.0, 2))
         >>> first = arm.reach_pass(hs.Scene([], dim=2), [0.0, 1.5])
@@ -1355,10 +2135,23 @@ class FixedBaseChain:
     def reach_path(
         self, scene: Scene, targets: ArrayLike
     ) -> Tuple[NDArray[np.float64], List[ReachReport]]:
-        """Reaches for each of ``targets`` (shape (k, dim)) in turn; returns the joints after each
-        (shape (k, links + 1, dim)) and the reports. Stops at the first error (raised, the arm
-        left after the last target completed).
+        """Reaches for each target in turn. Stops at the first error (raised, the arm left after the
+        last target completed).
 
+        Parameters
+        ----------
+        scene : Scene
+        targets : array_like
+            Shape (k, dim).
+
+        Returns
+        -------
+        positions : numpy.ndarray
+            float64, shape (k, links + 1, dim): the joints after each target.
+        reports : list of ReachReport
+
+        Examples
+        --------
         >>> import hypersnake as hs
         >>> arm = hs.FixedBaseChain(hs.Chain.straight([0, 2], [0, -1], 2.0, 4))
         >>> positions, reports = arm.reach_path(hs.Scene([], dim=2), [[1, 1], [1.5, 0.5]])

@@ -16,6 +16,8 @@ def progress_bar(progress: Any, total: int) -> Optional[Any]:
     ``delay``, ``disable``, ``file``, ...) that override the defaults. A bar that tqdm itself
     disables (``disable=None`` off a terminal) is no bar: the run then takes the plain path.
 
+    Examples
+    --------
     >>> progress_bar(False, 10) is None
     True
     >>> bar = progress_bar({"disable": True}, 10)

@@ -7,6 +7,8 @@
   reads it), the completed steps of a run that fails too; a run longer than a second shows a
   progress bar on a terminal; ``hypersnake --version`` prints the version.
 
+Examples
+--------
 >>> import hypersnake.cli, tempfile, contextlib, io
 >>> with tempfile.TemporaryDirectory() as d, contextlib.redirect_stdout(io.StringIO()):
 ...     status = hypersnake.cli.main(["run", "examples/scenes/corridor_2d.json", "--out", d, "--frames", "3"])
@@ -62,6 +64,8 @@ def run_experiment(
     ``save`` the trajectory, ``NAME.npz``, also of a run that fails: the steps it completed),
     prints the figures of merit and returns the paths written.
 
+    Examples
+    --------
     >>> import hypersnake as hs, tempfile, contextlib, io
     >>> scene, chain, path = hs.paper_experiment_2d()
     >>> with tempfile.TemporaryDirectory() as d, contextlib.redirect_stdout(io.StringIO()):
@@ -129,6 +133,8 @@ def compare_whole_body(
     radius). In 2D with ``out`` given, also writes ``NAME_whole_body.png``: both bodies at the
     step where the most segments of the joints-only body meet an obstacle.
 
+    Examples
+    --------
     >>> import hypersnake as hs, contextlib, io
     >>> scene, chain, path = hs.paper_experiment_2d()
     >>> with contextlib.redirect_stdout(io.StringIO()):
@@ -208,6 +214,8 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
     """Entry point of the ``hypersnake`` command; returns the exit status (0 on success, 1
     when the scene is invalid or the motion impossible, with the error on stderr).
 
+    Examples
+    --------
     >>> import contextlib, io
     >>> with contextlib.redirect_stderr(io.StringIO()) as err:
     ...     main(["run", "no-such-scene.json"])

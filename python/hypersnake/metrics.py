@@ -1,5 +1,7 @@
 """Figures of merit of a simulation: the paper's claims, measured.
 
+Examples
+--------
 >>> import hypersnake as hs
 >>> scene, chain, path = hs.paper_experiment_2d()
 >>> merit = hs.figures_of_merit(scene, hs.simulate(scene, chain, path))
@@ -35,6 +37,8 @@ class FiguresOfMerit:
       head): the tractrix makes it decay along the body;
     - ``fallbacks``: link steps solved by the fallback solver.
 
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> scene, chain, path = hs.paper_experiment_2d()
     >>> merit = hs.figures_of_merit(scene, hs.simulate(scene, chain, path[:100]))
@@ -55,6 +59,8 @@ class FiguresOfMerit:
     def seconds_per_link_step(self) -> Optional[float]:
         """Wall time per link step (``seconds / (steps * links)``), if the time is known.
 
+        Examples
+        --------
         >>> FiguresOfMerit(1, 2, 0.0, 0.0, 0, 0, np.zeros(3), seconds=1.0).seconds_per_link_step
         0.5
         """
@@ -65,6 +71,8 @@ class FiguresOfMerit:
     def lines(self) -> List[str]:
         """The figures as human-readable lines.
 
+        Examples
+        --------
         >>> FiguresOfMerit(1, 2, 0.0, 0.5, 0, 0, np.array([1.0, 0.5, 0.25])).lines()[0]
         'steps x links:                 1 x 2'
         """
@@ -101,6 +109,8 @@ class FiguresOfMerit:
         """The figures as plain Python values (``mean_displacement`` a list), for JSON, a
         table row or a results database; :meth:`from_dict` reads them back.
 
+        Examples
+        --------
         >>> import json
         >>> merit = FiguresOfMerit(1, 2, 0.0, 0.5, 0, 0, np.array([1.0, 0.5, 0.25]), seconds=0.25)
         >>> json.dumps(merit.to_dict())[:34]
@@ -134,6 +144,8 @@ class FiguresOfMerit:
         """:meth:`to_dict` as JSON text (``options`` go to :func:`json.dumps`; infinities are
         written as ``Infinity``, as Python's ``json`` reads them back).
 
+        Examples
+        --------
         >>> FiguresOfMerit.from_json(FiguresOfMerit(1, 2, 0.0, 0.5, 0, 0, np.zeros(3)).to_json()).links
         2
         """
@@ -155,6 +167,21 @@ def figures_of_merit(
 ) -> FiguresOfMerit:
     """Measures a simulation: link-length error, clearance, contacts, decay along the body.
 
+    Parameters
+    ----------
+    scene : Scene
+        The obstacles; the clearance is recomputed from the positions over every one of them.
+    result : Trajectory
+        A simulation in that scene.
+    seconds : float, optional
+        The simulation's wall time, for the time per link step.
+
+    Returns
+    -------
+    FiguresOfMerit
+
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> scene, chain, path = hs.paper_experiment_3d()
     >>> merit = hs.figures_of_merit(scene, hs.simulate(scene, chain, path[:40]))
@@ -205,6 +232,8 @@ def segment_clipping(scene: Scene, result: Trajectory) -> Tuple[int, float]:
         The smallest segment-to-obstacle distance over those steps (a certified lower bound;
         inf with no obstacle or no step).
 
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> scene, chain, path = hs.paper_experiment_2d()
     >>> steps, smallest = hs.segment_clipping(scene, hs.simulate(scene, chain, path[:200]))

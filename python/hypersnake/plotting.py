@@ -17,6 +17,8 @@ the body and what is near it, not to the whole scene. Figures made here use
 :class:`matplotlib.figure.Figure` on an Agg canvas, so no global backend is touched and no
 display is needed.
 
+Examples
+--------
 >>> import hypersnake as hs
 >>> scene, chain, path = hs.paper_experiment_2d()
 >>> fig = hs.plot_snapshots(scene, hs.simulate(scene, chain, path[:80]))
@@ -58,6 +60,8 @@ OBSTACLE_FACE, OBSTACLE_EDGE, OBSTACLE_ALPHA = "0.72", "0.35", 0.35
 def snapshot_steps(steps: int, count: int = 8) -> NDArray[np.int64]:
     """``count`` steps spread evenly from 0 to ``steps`` (the paper shows 8 snapshots).
 
+    Examples
+    --------
     >>> snapshot_steps(540).tolist()
     [0, 77, 154, 231, 309, 386, 463, 540]
     """
@@ -70,6 +74,8 @@ def obstacle_outline(obstacle: Obstacle, samples: int = 256) -> NDArray[np.float
     as parry tessellates it with ``samples`` points a turn, a rectangle's corners, a convex
     polygon's hull, a simple polygon's vertices.
 
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> outline = obstacle_outline(hs.Capsule([0, 0], [2, 0], 0.5), 64)
     >>> bool(np.allclose(hs.Capsule([0, 0], [2, 0], 0.5).gauge(outline), 1))
@@ -89,6 +95,8 @@ def obstacle_surface(
     balls, capsules, cylinders and boxes as parry tessellates them (``samples`` points a turn),
     a polytope's convex hull (parry's), a mesh's own triangles.
 
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> rod = hs.Cylinder([0, 0, 0], [0, 0, 2], 0.5)
     >>> vertices, triangles = obstacle_surface(rod, 16)
@@ -285,6 +293,8 @@ def plot_snapshots(
     matplotlib.figure.Figure
         The figure drawn on.
 
+    Examples
+    --------
     >>> import hypersnake as hs, tempfile, os
     >>> scene, chain, path = hs.paper_experiment_3d()
     >>> result = hs.simulate(scene, chain, path[:40])
@@ -365,6 +375,8 @@ def plot_reach(
     -------
     matplotlib.figure.Figure
 
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> arm = hs.FixedBaseChain(hs.Chain.straight([0, 2], [0, -1], 2.0, 4))
     >>> poses, reports = arm.reach_path(hs.Scene([], dim=2), [[1, 1], [-1, 1]])
@@ -485,6 +497,8 @@ def animate(
     RuntimeError
         For ``.mp4`` without ffmpeg.
 
+    Examples
+    --------
     >>> import hypersnake as hs, tempfile, os
     >>> scene, chain, path = hs.paper_experiment_2d()
     >>> result = hs.simulate(scene, chain, path[:60])

@@ -3,6 +3,8 @@ here, with one addition on the Python side: a ``triangle_mesh`` may name a mesh 
 (STL, OBJ, PLY, ... read with trimesh, the optional extra ``hypersnake[mesh]``) instead of
 giving ``vertices`` and ``triangles``; a relative path is taken from the scene file's folder.
 
+Examples
+--------
 >>> import hypersnake as hs, tempfile, os
 >>> scene, chain, path = hs.paper_experiment_2d()
 >>> with tempfile.TemporaryDirectory() as d:
@@ -88,6 +90,8 @@ def parse_scene_file(text: str, base: Optional[PathLike] = None) -> Experiment:
     InvalidInputError
         Naming the field that is wrong and what was expected.
 
+    Examples
+    --------
     >>> import hypersnake as hs
     >>> text = '''{"dim": 2, "obstacles": [],
     ...   "chain": {"straight": {"head": [0, 0], "direction": [-1, 0], "length": 1, "links": 4}},
@@ -127,6 +131,8 @@ def load_scene_file(path: PathLike) -> Experiment:
         When the file cannot be read, or naming the field that is wrong and what was
         expected.
 
+    Examples
+    --------
     >>> import hypersnake as hs, pathlib
     >>> files = sorted(pathlib.Path('examples/scenes').glob('*.json'))
     >>> all(hs.load_scene_file(f)[0].dim in (2, 3) for f in files)
@@ -167,6 +173,8 @@ def save_scene_file(
     name : str, optional
         The scene's name (``hypersnake run`` names its output files by it).
 
+    Examples
+    --------
     >>> import hypersnake as hs, tempfile, os
     >>> scene = hs.Scene([hs.Ball([1.0, 0.5], 0.3)])
     >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 5)

@@ -50,8 +50,8 @@ pub fn boundary<'py>(
     }
     match core {
         Dim::D2(o) => {
-            use hypersnake2d as hs;
             use hs::math::parry::shape::{Ball, Capsule, ConvexPolygon, Cuboid};
+            use hypersnake2d as hs;
             let pose = *o.pose();
             let posed = |local: Vec<hs::Point>| -> Vec<hs::Point> {
                 local.iter().map(|p| pose * p).collect()
@@ -63,7 +63,8 @@ pub fn boundary<'py>(
                     posed(
                         (0..resolution)
                             .map(|k| {
-                                let t = std::f64::consts::TAU * f64::from(k) / f64::from(resolution);
+                                let t =
+                                    std::f64::consts::TAU * f64::from(k) / f64::from(resolution);
                                 hs::Point::new(
                                     a[0] * signed_power(t.cos(), eps),
                                     a[1] * signed_power(t.sin(), eps),
@@ -93,9 +94,10 @@ pub fn boundary<'py>(
                         .map(|hull| hull.points().to_vec())
                         .ok_or_else(|| invalid(py, "points: no convex hull (collinear points)"))?
                 }
-                Spec::Polygon { vertices } => {
-                    vertices.chunks_exact(2).map(hs::Point::from_slice).collect()
-                }
+                Spec::Polygon { vertices } => vertices
+                    .chunks_exact(2)
+                    .map(hs::Point::from_slice)
+                    .collect(),
                 Spec::Cylinder { .. } | Spec::TriangleMesh { .. } => {
                     return Err(invalid(py, "a 3D shape in a 2D obstacle"))
                 }
@@ -104,8 +106,8 @@ pub fn boundary<'py>(
             Ok(rows(py, flat, 2))
         }
         Dim::D3(o) => {
-            use hypersnake3d as hs;
             use hs::math::parry::shape::{Ball, Capsule, ConvexPolyhedron, Cuboid, Cylinder};
+            use hypersnake3d as hs;
             let pose = *o.pose();
             let posed = |(local, faces): (Vec<hs::Point>, Vec<[u32; 3]>)| {
                 (local.iter().map(|p| pose * p).collect::<Vec<_>>(), faces)
@@ -115,7 +117,9 @@ pub fn boundary<'py>(
                     let q = o.as_superquadric().expect("a superquadric spec");
                     posed(superquadric_mesh(q.semi_axes(), q.exponents(), resolution))
                 }
-                Spec::Ball { radius, .. } => posed(Ball::new(*radius).to_trimesh(resolution, resolution / 2 + 1)),
+                Spec::Ball { radius, .. } => {
+                    posed(Ball::new(*radius).to_trimesh(resolution, resolution / 2 + 1))
+                }
                 Spec::Cuboid { half_extents, .. } => {
                     posed(Cuboid::new(hs::Vector::from_column_slice(half_extents)).to_trimesh())
                 }
@@ -141,7 +145,10 @@ pub fn boundary<'py>(
                     vertices,
                     triangles: faces,
                 } => (
-                    vertices.chunks_exact(3).map(hs::Point::from_slice).collect(),
+                    vertices
+                        .chunks_exact(3)
+                        .map(hs::Point::from_slice)
+                        .collect(),
                     faces.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect(),
                 ),
                 Spec::Polygon { .. } => return Err(invalid(py, "a 2D shape in a 3D obstacle")),

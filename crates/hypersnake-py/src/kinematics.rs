@@ -47,11 +47,24 @@ fn array_1d(value: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
 // ---------------------------------------------------------------------------------------
 // Exact tractrix
 
-/// Where a follower ends when its anchor moves in a straight line from ``anchor_from`` to
-/// ``anchor_to`` and it started at ``follower`` (link length ``|follower - anchor_from|``):
-/// the end point of the analytic tractrix, ``tan(theta_1/2) = tan(theta_0/2) exp(-s/l)`` with
-/// ``theta`` the angle between the motion and the link. All three of shape (2,) or (3,).
+/// Where a follower ends when its anchor moves in a straight line: the end point of the
+/// analytic tractrix, ``tan(theta_1/2) = tan(theta_0/2) exp(-s/l)`` with ``theta`` the angle
+/// between the motion and the link (the step of ``follow="exact_tractrix"`` in free space).
 ///
+/// Parameters
+/// ----------
+/// anchor_from, anchor_to : array_like
+///     Shape (2,) or (3,) each: the anchor's start and end.
+/// follower : array_like
+///     The follower's start; the link length is ``|follower - anchor_from|``.
+///
+/// Returns
+/// -------
+/// numpy.ndarray
+///     float64, shape (dim,).
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs, numpy as np
 /// >>> end = hs.tractrix_end([0, 0], [2, 0], [0, 1])
 /// >>> bool(np.allclose(end, [2 - np.tanh(2), 1 / np.cosh(2)], atol=1e-12))
@@ -125,23 +138,36 @@ fn base_3d(base: Option<&Bound<'_, PyAny>>) -> PyResult<hypersnake3d::Rotation> 
     }
 }
 
-/// A chain as joint angles: the head position, a base frame, the link lengths and the angles
-/// of each link relative to the frame in front of it.
+/// A chain as joint angles: the head position, a base frame, the link lengths and the angles of
+/// each link relative to the frame in front of it.
 ///
 /// Link ``i`` points from joint ``i - 1`` to joint ``i``; its frame has that direction as first
 /// axis, and the base frame stands in front of link 1.
 ///
 /// - 2D: one angle per link, in (-pi, pi]: ``angles[0]`` is link 1's heading relative to the
 ///   base angle (with ``base=None``, its absolute heading), ``angles[i]`` the angle of link
-///   ``i + 1`` relative to link ``i``, counter-clockwise positive. ``base`` is an angle.
+///   ``i + 1`` relative to link ``i``, counter-clockwise positive.
 /// - 3D: two angles per link, ``angles[i] = [bend, plane]``: in the frame in front, the link
 ///   direction is ``(cos bend, sin bend cos plane, sin bend sin plane)``, bend in [0, pi],
 ///   plane in (-pi, pi]; frames are carried by the minimal rotation between consecutive links
-///   (parallel transport, no twist). ``base`` is a quaternion ``[w, x, y, z]`` or a rotation
-///   matrix.
+///   (parallel transport, no twist).
 ///
 /// :meth:`positions` is the forward kinematics; the round trip holds to rounding (1e-12).
 ///
+/// Parameters
+/// ----------
+/// head : array_like
+///     Shape (2,) or (3,): joint 0; its length sets the dimension.
+/// lengths : array_like
+///     Shape (n,): the link lengths, positive.
+/// angles : array_like
+///     Shape (n,) in 2D, (n, 2) in 3D.
+/// base : float or array_like, optional
+///     2D: an angle in radians; 3D: a quaternion ``[w, x, y, z]`` or a rotation matrix
+///     (``None``: no rotation).
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs, numpy as np
 /// >>> ja = hs.JointAngles.from_positions([[0, 0], [1, 0], [1, 1]])
 /// >>> np.round(ja.angles, 12).tolist()
@@ -196,8 +222,19 @@ impl JointAngles {
         Ok(Self { inner })
     }
 
-    /// The joint angles of joints ``points`` (shape (n + 1, 2) or (n + 1, 3), head first);
-    /// the lengths are the joints' distances, which must be positive.
+    /// The joint angles of a chain's joints.
+    ///
+    /// Parameters
+    /// ----------
+    /// points : array_like
+    ///     Shape (n + 1, 2) or (n + 1, 3), head first; the lengths are the joints' distances,
+    ///     which must be positive.
+    /// base : float or array_like, optional
+    ///     The base frame, as for the constructor.
+    ///
+    /// Returns
+    /// -------
+    /// JointAngles
     #[staticmethod]
     #[pyo3(signature = (points, base = None))]
     fn from_positions(
@@ -222,6 +259,18 @@ impl JointAngles {
 
     /// The joint angles of ``chain``, keeping its exact link lengths.
     ///
+    /// Parameters
+    /// ----------
+    /// chain : Chain
+    /// base : float or array_like, optional
+    ///     The base frame, as for the constructor.
+    ///
+    /// Returns
+    /// -------
+    /// JointAngles
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.JointAngles.from_chain(hs.Chain.straight([0, 0, 0], [0, 0, -1], 2.0, 2)).angles.shape
     /// (2, 2)
@@ -302,6 +351,8 @@ impl JointAngles {
     /// The link frames as rotation matrices, shape (n, dim, dim): the first column of
     /// ``frames()[i]`` is link ``i + 1``'s direction.
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.JointAngles([0, 0], [1.0], [0.0]).frames().tolist()
     /// [[[1.0, -0.0], [0.0, 1.0]]]
@@ -324,6 +375,8 @@ impl JointAngles {
 
     /// The chain with these joints and exactly these lengths.
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.JointAngles([0, 0], [1.0, 2.0], [0.0, 0.0]).to_chain().positions[-1].tolist()
     /// [3.0, 0.0]
@@ -402,6 +455,8 @@ const STATUS_NAMES: [&str; 3] = ["reached", "out_of_reach", "not_converged"];
 ///   pass (inf if none);
 /// - ``iterations``, ``fallbacks``: link-step solver work over all passes.
 ///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> hs.ReachReport("reached", 0.0, 3).reached
 /// True
@@ -503,17 +558,27 @@ impl ReachReport {
     }
 }
 
-/// A chain whose tail joint is anchored at a base (a manipulator): the head reaches for
-/// targets by forward and backward passes, as FABRIK does, each link solved by the link step
-/// so that obstacles hold in both passes.
+/// A chain whose tail joint is anchored at a base (a manipulator): the head reaches for targets
+/// by forward and backward passes, as FABRIK does, each link solved by the link step so that
+/// obstacles hold in both passes.
 ///
-/// A pass puts the head on the target and lets every link follow from the head (the tail
-/// leaves the base), then puts the tail back on the base and lets every link follow from the
-/// tail. After every pass the tail is on the base, the lengths are exact and every joint is
-/// clear. :meth:`reach` repeats passes until the head is within ``tolerance`` of the target,
-/// the passes stall, or ``max_passes`` are spent, and says which in its :class:`ReachReport`.
-/// Made from a :class:`Chain` (its joints, lengths and settings; the base is its tail).
+/// A pass puts the head on the target and lets every link follow from the head (the tail leaves
+/// the base), then puts the tail back on the base and lets every link follow from the tail.
+/// After every pass the tail is on the base, the lengths are exact and every joint is clear.
+/// :meth:`reach` repeats passes until the head is within ``tolerance`` of the target, the passes
+/// stall, or ``max_passes`` are spent, and says which in its :class:`ReachReport`.
 ///
+/// Parameters
+/// ----------
+/// chain : Chain
+///     Its joints, lengths, settings and joint limits; the base is its tail.
+/// tolerance : float
+///     Distance from the target at which the head counts as there.
+/// max_passes : int
+///     Passes allowed per target.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> arm = hs.FixedBaseChain(hs.Chain.straight([3, 0], [-1, 0], 3.0, 3))
 /// >>> report = arm.reach(hs.Scene([], dim=2), [1.0, 2.0])
@@ -647,6 +712,8 @@ impl FixedBaseChain {
     /// The joint limits (radians) of the chain the arm was made from, as given to
     /// :meth:`Chain.with_max_bend` (empty: none).
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.FixedBaseChain(hs.Chain.straight([0, 4], [0, -1], 4.0, 8).with_max_bend(0.2)).max_bend
     /// [0.2]
@@ -667,11 +734,27 @@ impl FixedBaseChain {
         self.offset + dim!(&self.inner, a => a.steps_taken())
     }
 
-    /// Passes towards ``target`` (shape (dim,)) until the head is there, the passes stall or
-    /// the budget runs out; returns the :class:`ReachReport`. Raises (leaving the arm as it
-    /// was) :class:`HeadInsideObstacleError` for a target inside an obstacle,
-    /// :class:`InvalidInputError` for a bad target or a base inside an obstacle, and the
-    /// link-step errors. The GIL is released meanwhile.
+    /// Passes towards ``target`` until the head is there, the passes stall or the budget runs out.
+    /// The GIL is released meanwhile.
+    ///
+    /// Parameters
+    /// ----------
+    /// scene : Scene
+    /// target : array_like
+    ///     Shape (dim,).
+    ///
+    /// Returns
+    /// -------
+    /// ReachReport
+    ///
+    /// Raises
+    /// ------
+    /// HeadInsideObstacleError
+    ///     For a target inside an obstacle (the arm is left as it was).
+    /// InvalidInputError
+    ///     For a bad target or a base inside an obstacle.
+    /// InfeasibleLinkStepError, SolverError
+    ///     From the link steps.
     fn reach(
         &mut self,
         py: Python<'_>,
@@ -691,9 +774,26 @@ impl FixedBaseChain {
         result.map_err(|failure| to_py_err(py, failure, None))
     }
 
-    /// One pass (a forward and a backward sweep) towards ``target``; returns the head's
-    /// distance from it afterwards. Errors as for :meth:`reach`.
+    /// One pass (a forward and a backward sweep) towards ``target``.
     ///
+    /// Parameters
+    /// ----------
+    /// scene : Scene
+    /// target : array_like
+    ///     Shape (dim,).
+    ///
+    /// Returns
+    /// -------
+    /// float
+    ///     The head's distance from the target afterwards.
+    ///
+    /// Raises
+    /// ------
+    /// HeadInsideObstacleError, InvalidInputError, InfeasibleLinkStepError, SolverError
+    ///     As for :meth:`reach`.
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> arm = hs.FixedBaseChain(hs.Chain.straight([2, 0], [-1, 0], 2.0, 2))
     /// >>> first = arm.reach_pass(hs.Scene([], dim=2), [0.0, 1.5])
@@ -717,10 +817,23 @@ impl FixedBaseChain {
         result.map_err(|failure| to_py_err(py, failure, None))
     }
 
-    /// Reaches for each of ``targets`` (shape (k, dim)) in turn; returns the joints after each
-    /// (shape (k, links + 1, dim)) and the reports. Stops at the first error (raised, the arm
-    /// left after the last target completed).
+    /// Reaches for each target in turn. Stops at the first error (raised, the arm left after the
+    /// last target completed).
     ///
+    /// Parameters
+    /// ----------
+    /// scene : Scene
+    /// targets : array_like
+    ///     Shape (k, dim).
+    ///
+    /// Returns
+    /// -------
+    /// positions : numpy.ndarray
+    ///     float64, shape (k, links + 1, dim): the joints after each target.
+    /// reports : list of ReachReport
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> arm = hs.FixedBaseChain(hs.Chain.straight([0, 2], [0, -1], 2.0, 4))
     /// >>> positions, reports = arm.reach_path(hs.Scene([], dim=2), [[1, 1], [1.5, 0.5]])

@@ -37,17 +37,42 @@ fn settings_or_default(settings: Option<&Bound<'_, LinkStepSettings>>) -> LinkSt
     }
 }
 
-/// Solves one link step: the point ``x`` with ``|x - anchor| = length`` nearest
-/// ``old_position`` that is clear of every obstacle of ``scene`` (the paper's eq. 6), as one
-/// link of a :class:`Chain` step does. Returns ``(position, status)``: ``position`` float64 of
-/// shape (dim,), ``status`` one of ``"free"`` (the closed-form tractrix point is clear),
-/// ``"contact"`` (the solution touches an obstacle), ``"fallback"`` (solved by the clarabel
-/// fallback), ``"infeasible"`` (no clear point at that distance; ``position`` is the free
-/// point) or ``"unconverged"`` (likewise).
+/// Solves one link step: the point ``x`` with ``|x - anchor| = length`` nearest ``old_position``
+/// that is clear of every obstacle of ``scene`` (the paper's eq. 6), as one link of a
+/// :class:`Chain` step does.
 ///
-/// ``previous_direction`` (shape (dim,), default the +x axis) is the direction the link takes
-/// when ``old_position == anchor``.
+/// Parameters
+/// ----------
+/// scene : Scene
+///     The obstacles.
+/// anchor : array_like
+///     Shape (dim,): the joint in front, already moved.
+/// old_position : array_like
+///     Shape (dim,): the follower's position before the step.
+/// length : float
+///     The link's length (positive).
+/// settings : LinkStepSettings, optional
+///     The solver's settings (default ``LinkStepSettings()``: whole-body clearance).
+/// previous_direction : array_like, optional
+///     Shape (dim,): the direction the link takes when ``old_position == anchor`` (default the
+///     +x axis).
 ///
+/// Returns
+/// -------
+/// position : numpy.ndarray
+///     float64, shape (dim,): the follower's new position (the free point when infeasible).
+/// status : str
+///     ``"free"`` (the closed-form tractrix point is clear), ``"contact"`` (the solution
+///     touches an obstacle), ``"fallback"`` (solved by the clarabel fallback), ``"infeasible"``
+///     (no clear point at that distance) or ``"unconverged"``.
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     Naming the argument that is wrong.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> disc = hs.Scene([hs.Superellipse([0, -1], [0.5, 0.5], 1.0)])
 /// >>> x, status = hs.solve_link_step(disc, [0, 0], [0, -1.2], 1.0)

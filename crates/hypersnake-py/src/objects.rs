@@ -173,10 +173,26 @@ pub fn restore_obstacle(
 }
 
 /// A superellipse obstacle (2D), the paper's eq. (8):
-/// ``|x'/a1|^(2/eps) + |y'/a2|^(2/eps) <= 1`` in its own frame, turned by ``angle`` (radians)
-/// about ``centre``. ``exponent`` (eps) is in (0, 1]: 1 is an ellipse, small values give a
-/// rounded rectangle.
+/// ``|x'/a1|^(2/eps) + |y'/a2|^(2/eps) <= 1`` in its own frame.
 ///
+/// Parameters
+/// ----------
+/// centre : array_like
+///     Shape (2,).
+/// semi_axes : array_like
+///     Shape (2,): ``[a1, a2]``, positive.
+/// exponent : float
+///     eps in (0, 1]: 1 is an ellipse, small values give a rounded rectangle.
+/// angle : float
+///     The rotation about ``centre``, radians.
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     Naming the parameter that is out of range.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> block = hs.Superellipse(centre=[3.0, 0.0], semi_axes=[1.0, 0.5], exponent=0.2, angle=0.3)
 /// >>> block.contains([3.0, 0.1]), round(float(block.gauge([[5.0, 0.0]])[0]), 3) > 1
@@ -310,10 +326,27 @@ pub(crate) fn rotation3(value: &Bound<'_, PyAny>, name: &str) -> PyResult<hypers
 }
 
 /// A superellipsoid obstacle (3D), the paper's eq. (8):
-/// ``(|x'/a1|^(2/eps1) + |y'/a2|^(2/eps1))^(eps1/eps2) + |z'/a3|^(2/eps2) <= 1`` in its own
-/// frame. ``rotation`` is a quaternion ``[w, x, y, z]`` or a 3x3 rotation matrix (``None``: no
-/// rotation); exponents ``[eps1, eps2]`` are each in (0, 1].
+/// ``(|x'/a1|^(2/eps1) + |y'/a2|^(2/eps1))^(eps1/eps2) + |z'/a3|^(2/eps2) <= 1`` in its own frame.
 ///
+/// Parameters
+/// ----------
+/// centre : array_like
+///     Shape (3,).
+/// semi_axes : array_like
+///     Shape (3,): ``[a1, a2, a3]``, positive.
+/// exponents : array_like
+///     ``[eps1, eps2]``, each in (0, 1].
+/// rotation : array_like, optional
+///     A quaternion ``[w, x, y, z]`` (normalised) or a 3x3 rotation matrix; ``None``: no
+///     rotation.
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     Naming the parameter that is out of range.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> cylinder = hs.Superellipsoid([0, 0, 5], [1, 1, 3], [1.0, 0.1])
 /// >>> cylinder.contains([0.0, 0.9, 7.5])
@@ -404,20 +437,35 @@ fn superquadric_base(core: CoreObstacle) -> PyClassInitializer<Obstacle> {
 // ---------------------------------------------------------------------------------------
 // Settings and reports
 
-/// Settings of the link-step solver (the same fields, and defaults, as Rust's
-/// ``LinkStepSettings``).
+/// Settings of the link-step solver: one flat set of fields, checked when made (the same
+/// fields, and defaults, as Rust's ``LinkStepSettings``). Immutable, compared by value.
 ///
-/// - ``angle_tolerance``: width (radians) below which an arc's exit bracket is converged;
-/// - ``max_iterations``: iterations of one arc walk before the fallback takes over;
-/// - ``search_directions``: 3D only, arcs sampled around the free direction (at least 4);
-/// - ``contact_tolerance``: clearance below which an obstacle counts as a contact;
-/// - ``fallback``: whether an unconverged walk is handed to the clarabel SOCP fallback
-///   (joints mode only);
-/// - ``clearance``: what keeps clear of the obstacles: ``"body"`` (every link, as a capsule of
-///   radius ``body_radius`` about its segment; the default) or ``"joints"`` (only the joints,
-///   the paper's rule: segments may cut corners);
-/// - ``body_radius``: the capsules' radius, a finite number >= 0 (and 0 in joints mode).
+/// Parameters
+/// ----------
+/// angle_tolerance : float
+///     Width (radians) below which an arc's exit bracket is converged.
+/// max_iterations : int
+///     Iterations of one arc walk before the fallback takes over.
+/// search_directions : int
+///     3D only: arcs sampled around the free direction (at least 4).
+/// contact_tolerance : float
+///     Clearance below which an obstacle counts as a contact.
+/// fallback : bool
+///     Whether an unconverged walk is handed to the clarabel SOCP fallback (joints mode only).
+/// clearance : {"body", "joints"}
+///     What keeps clear of the obstacles: ``"body"`` (every link, as a capsule of radius
+///     ``body_radius`` about its segment; the default) or ``"joints"`` (only the joints, the
+///     paper's rule: segments may cut corners).
+/// body_radius : float
+///     The capsules' radius, a finite number >= 0 (and 0 in joints mode).
 ///
+/// Raises
+/// ------
+/// InvalidInputError
+///     Naming the setting that is out of range.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> hs.LinkStepSettings(search_directions=16).search_directions
 /// 16
@@ -545,6 +593,8 @@ impl LinkStepSettings {
 
     /// The paper's rule: only the joints keep clear (the other fields at their defaults).
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.LinkStepSettings.paper().body_radius
     /// 0.0
@@ -595,6 +645,8 @@ impl LinkStepSettings {
 
 /// What one chain step did.
 ///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 4)
 /// >>> report = chain.step(hs.Scene([], dim=2), [0.1, 0.0])
@@ -677,18 +729,34 @@ macro_rules! py_report {
 // ---------------------------------------------------------------------------------------
 // Scene
 
-/// The obstacles of a simulation: any mix of :class:`Obstacle` shapes of one dimension
-/// (:class:`Superellipse`, :class:`Ball`, :class:`Cuboid`, :class:`Capsule`,
-/// :class:`ConvexPolytope`, :class:`Polygon` in 2D; :class:`Superellipsoid`, :class:`Ball`, :class:`Cuboid`,
-/// :class:`Capsule`, :class:`Cylinder`, :class:`ConvexPolytope`, :class:`TriangleMesh` in 3D).
-/// An empty scene needs ``dim=2`` or ``dim=3``. Immutable; picklable; shared without a copy by
-/// every simulation that uses it.
+/// The obstacles of a simulation: any mix of :class:`Obstacle` shapes of one dimension.
 ///
+/// Immutable; picklable; shared without a copy by every simulation that uses it; compared by
+/// value. In a notebook it shows a summary of itself.
+///
+/// Parameters
+/// ----------
+/// obstacles : iterable of Obstacle, optional
+///     2D: :class:`Superellipse`, :class:`Ball`, :class:`Cuboid`, :class:`Capsule`,
+///     :class:`ConvexPolytope`, :class:`Polygon`; 3D: :class:`Superellipsoid`, :class:`Ball`,
+///     :class:`Cuboid`, :class:`Capsule`, :class:`Cylinder`, :class:`ConvexPolytope`,
+///     :class:`TriangleMesh`.
+/// dim : {2, 3}, optional
+///     Needed for an empty scene; else it must agree with the obstacles.
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     For a mix of dimensions, or an item that is no obstacle.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> scene = hs.Scene([hs.Superellipse([2, 0], [0.5, 0.5], 1.0), hs.Ball([0, 3], 0.5)])
 /// >>> scene.dim, len(scene), len(hs.Scene([], dim=3))
 /// (2, 2, 0)
-/// >>> [type(o).__name__ for o in scene.obstacles]
+/// >>> names = [type(o).__name__ for o in scene.obstacles]
+/// >>> names
 /// ['Superellipse', 'Ball']
 #[pyclass(frozen, module = "hypersnake._core")]
 pub struct Scene {
@@ -813,9 +881,20 @@ impl Scene {
         dim!(&*self.inner, s => s.obstacles().len())
     }
 
-    /// The smallest clearance ``g - 1`` over all obstacles at each of ``points`` (shape
-    /// (n, dim)); inf for an empty scene.
+    /// The smallest clearance ``g - 1`` over all obstacles at each point.
     ///
+    /// Parameters
+    /// ----------
+    /// points : array_like
+    ///     Shape (n, dim).
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     float64, shape (n,): negative inside an obstacle; inf for an empty scene.
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Scene([hs.Superellipse([0, 0], [1, 1], 1.0)]).clearance([[2.0, 0.0]])
     /// array([1.])
@@ -833,8 +912,20 @@ impl Scene {
         Ok(out.into_pyarray(py))
     }
 
-    /// ``(index, gauge)`` of the obstacle that contains ``point`` most deeply, or ``None``.
+    /// The obstacle that contains ``point`` most deeply.
     ///
+    /// Parameters
+    /// ----------
+    /// point : array_like
+    ///     Shape (dim,).
+    ///
+    /// Returns
+    /// -------
+    /// (int, float) or None
+    ///     ``(index, gauge)`` of that obstacle, or ``None`` when the point is in none.
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Scene([hs.Superellipse([0, 0], [1, 1], 1.0)]).deepest_containing([0.5, 0])
     /// (0, 0.5)
@@ -843,7 +934,28 @@ impl Scene {
         Ok(dim!(&*self.inner, s => s.deepest_containing(&hs::Point::from_slice(&values))))
     }
 
-    /// The smallest distance from each segment to the scene's obstacles.
+    /// The Euclidean distance from each segment ``starts[k]``-``ends[k]`` to the nearest obstacle
+    /// of the scene: the core's segment distance (parry's GJK on the obstacle's support map, its
+    /// normal refined), a certified lower bound, within 1e-12 relative for superquadrics and balls.
+    ///
+    /// Parameters
+    /// ----------
+    /// starts, ends : array_like
+    ///     Shape (n, dim) each.
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     float64, shape (n,): 0 where a segment touches or enters an obstacle (or is within
+    ///     GJK's accuracy of one: see :meth:`segment_meets` for the exact test); inf for an empty
+    ///     scene.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import hypersnake as hs
+    /// >>> disc = hs.Scene([hs.Ball([0.0, 0.0], 1.0)])
+    /// >>> disc.segment_distance([[-2.0, 1.5], [-2.0, 0.5]], [[2.0, 1.5], [2.0, 0.5]]).round(12)
+    /// array([0.5, 0. ])
     fn segment_distance<'py>(
         &self,
         starts: &Bound<'py, PyAny>,
@@ -868,7 +980,26 @@ impl Scene {
         Ok(input::detached_if_long(py, 64 * a.len(), work).into_pyarray(py))
     }
 
-    /// Whether each segment touches or enters an obstacle of the scene.
+    /// Whether each segment ``starts[k]``-``ends[k]`` touches or enters an obstacle of the scene,
+    /// exactly (the smallest gauge along the segment, to 1e-13 of it; for a mesh or a polygon, its
+    /// facets).
+    ///
+    /// Parameters
+    /// ----------
+    /// starts, ends : array_like
+    ///     Shape (n, dim) each.
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     bool, shape (n,).
+    ///
+    /// Examples
+    /// --------
+    /// >>> import hypersnake as hs
+    /// >>> disc = hs.Scene([hs.Ball([0.0, 0.0], 1.0)])
+    /// >>> disc.segment_meets([[-2.0, 0.999], [-2.0, 1.001]], [[2.0, 0.999], [2.0, 1.001]])
+    /// array([ True, False])
     fn segment_meets<'py>(
         &self,
         starts: &Bound<'py, PyAny>,
@@ -895,7 +1026,36 @@ impl Scene {
         Ok(input::detached_if_long(py, 64 * a.len(), work).into_pyarray(py))
     }
 
-    /// The scene file of this scene with ``chain`` and ``path``.
+    /// The text of the scene file (JSON) of this scene with an initial chain and a head path, as
+    /// the core's ``SceneFile::to_json`` writes it; :func:`load_scene_file` reads it back.
+    ///
+    /// Every number is written so that it reads back bit for bit; a straight chain is written as
+    /// one where that rebuilds it exactly, any other as its joints; the chain's settings, follow
+    /// rule, joint limits and sub-step bound are written too. Rotations come back to rounding where
+    /// no angle (2D) or unit quaternion (3D) reproduces them exactly.
+    ///
+    /// Parameters
+    /// ----------
+    /// chain : Chain
+    ///     The body before the first step (of this scene's dimension).
+    /// path : array_like
+    ///     Shape (steps, dim): the head's position after each step.
+    /// name : str, optional
+    ///     The scene's name.
+    ///
+    /// Returns
+    /// -------
+    /// str
+    ///
+    /// Examples
+    /// --------
+    /// >>> import hypersnake as hs, json
+    /// >>> scene = hs.Scene([hs.Ball([1.0, 0.5], 0.3)])
+    /// >>> text = scene.to_json(hs.Chain.straight([0, 0], [-1, 0], 1.0, 4), [[0.1, 0.0]], name="one")
+    /// >>> json.loads(text)["obstacles"]
+    /// [{'shape': 'ball', 'centre': [1.0, 0.5], 'radius': 0.3}]
+    /// >>> hs.parse_scene_file(text)[0] == scene
+    /// True
     #[pyo3(signature = (chain, path, *, name = None))]
     fn to_json(
         &self,
@@ -965,6 +1125,8 @@ pub const MAX_LINKS: usize = 10_000_000;
 /// :meth:`step`, or a whole head path with :func:`simulate` (which leaves the chain as it
 /// was). Picklable and copyable.
 ///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> chain = hs.Chain.straight(head=[0, 0], direction=[-1, 0], length=5.0, links=30)
 /// >>> chain.links, chain.dim, chain.positions.shape
@@ -1069,15 +1231,33 @@ impl Chain {
 
 #[pymethods]
 impl Chain {
-    /// A straight chain of ``links`` equal links from ``head`` along ``direction`` (any
-    /// non-zero length), ``length`` long in all. The dimension is that of ``head``.
+    /// A straight chain of ``links`` equal links from ``head`` along ``direction``.
     ///
-    /// ``follow`` is how each follower moves: ``"projection"`` (the paper's rule, to the clear
-    /// point nearest its old position) or ``"exact_tractrix"`` (to the clear point nearest the
-    /// end of the analytic tractrix of its anchor's straight motion over the step: exact in
-    /// free space for the first link at any step size; for the others it takes each anchor's
-    /// motion over a step as straight).
+    /// Parameters
+    /// ----------
+    /// head : array_like
+    ///     Shape (2,) or (3,): joint 0; its length sets the dimension.
+    /// direction : array_like
+    ///     From the head towards the tail (any non-zero length).
+    /// length : float
+    ///     The body's whole length.
+    /// links : int
+    ///     The number of links (at least 1).
+    /// settings : LinkStepSettings, optional
+    ///     The link-step settings (default ``LinkStepSettings()``).
+    /// follow : {"projection", "exact_tractrix"}
+    ///     How each follower moves: ``"projection"`` (the paper's rule, to the clear point nearest
+    ///     its old position) or ``"exact_tractrix"`` (to the clear point nearest the end of the
+    ///     analytic tractrix of its anchor's straight motion over the step: exact in free space
+    ///     for the first link at any step size; for the others it takes each anchor's motion over
+    ///     a step as straight).
     ///
+    /// Returns
+    /// -------
+    /// Chain
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Chain.straight([0, 0, 0], [0, 0, -2], 3.0, 3).positions[-1]
     /// array([ 0.,  0., -3.])
@@ -1126,10 +1306,24 @@ impl Chain {
         })
     }
 
-    /// A chain through ``points`` (shape (n + 1, 2) or (n + 1, 3)), head first; each link's
-    /// length is the distance between its joints, which must be positive. ``follow`` as for
-    /// :meth:`straight`.
+    /// A chain through the given joints, head first; each link's length is the distance between
+    /// its joints, which must be positive.
     ///
+    /// Parameters
+    /// ----------
+    /// points : array_like
+    ///     Shape (links + 1, 2) or (links + 1, 3).
+    /// settings : LinkStepSettings, optional
+    ///     The link-step settings (default ``LinkStepSettings()``).
+    /// follow : {"projection", "exact_tractrix"}
+    ///     As for :meth:`straight`.
+    ///
+    /// Returns
+    /// -------
+    /// Chain
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Chain.from_points([[0, 0], [-1, 0], [-1, -2]]).lengths
     /// array([1., 2.])
@@ -1206,6 +1400,8 @@ impl Chain {
 
     /// How the followers move: ``"projection"`` or ``"exact_tractrix"`` (see :meth:`straight`).
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 2, follow="exact_tractrix").follow
     /// 'exact_tractrix'
@@ -1215,12 +1411,25 @@ impl Chain {
         FOLLOW_NAMES[usize::from(exact)]
     }
 
-    /// The same chain with joint limits: the largest bend (radians, in [0, pi]) between
-    /// consecutive links, one number for every joint or one per joint between two links
-    /// (``links - 1`` values); an empty list removes them. Each link step then keeps the
-    /// obstacles and the limit together; where clear directions exist but none within the
-    /// limit, the step raises ``InfeasibleLinkStepError`` with ``.step`` and ``.joint``.
+    /// The same chain with joint limits: the largest bend between consecutive links.
     ///
+    /// Each link step then keeps the obstacles and the limit together; where clear directions
+    /// exist but none within the limit, the step raises :class:`InfeasibleLinkStepError` with
+    /// ``.step`` and ``.joint``.
+    ///
+    /// Parameters
+    /// ----------
+    /// max_bend : float or sequence of float
+    ///     Radians in [0, pi]: one number for every joint, or one per joint between two links
+    ///     (``links - 1`` values); an empty list removes the limits.
+    ///
+    /// Returns
+    /// -------
+    /// Chain
+    ///     A new chain; this one is unchanged.
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs, numpy as np
     /// >>> chain = hs.Chain.straight([0, 0], [-1, 0], 2.0, 10).with_max_bend(0.2)
     /// >>> path = [[0.0, 0.05 * k] for k in range(1, 21)]        # a sharp turn
@@ -1252,6 +1461,8 @@ impl Chain {
 
     /// The joint limits (radians; empty: none), see ``with_max_bend``.
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 4).max_bend
     /// []
@@ -1260,12 +1471,24 @@ impl Chain {
         dim!(&self.inner, c => c.max_bend())
     }
 
-    /// The same chain with at most ``max_substeps`` sub-steps per step (at least 1; 1 turns
-    /// splitting off; default 1024). A step in which a joint would move further than the
-    /// thinnest obstacle near the body is thick is made again as 2, 4, 8, ... sub-steps, so that
-    /// no joint jumps and no link sweeps across a thin obstacle; ``StepReport.substeps`` says
-    /// how many were made.
+    /// The same chain with at most ``max_substeps`` sub-steps per step.
     ///
+    /// A step in which a joint would move further than the thinnest obstacle near the body is
+    /// thick is made again as 2, 4, 8, ... sub-steps, so that no joint jumps and no link sweeps
+    /// across a thin obstacle; ``StepReport.substeps`` says how many were made.
+    ///
+    /// Parameters
+    /// ----------
+    /// max_substeps : int
+    ///     At least 1 (1 turns splitting off); the default is 1024.
+    ///
+    /// Returns
+    /// -------
+    /// Chain
+    ///     A new chain; this one is unchanged.
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> wall = hs.Superellipse([0.5, -0.5], [0.05, 1.0], 0.2)
     /// >>> chain = hs.Chain.from_points([[0, 0], [1, 0]], settings=hs.LinkStepSettings.paper())
@@ -1301,10 +1524,27 @@ impl Chain {
         dim!(&self.inner, c => PyArray1::from_slice(py, c.link_contacts()))
     }
 
-    /// Moves the head to ``head`` (shape (dim,)), then every link follows the one in front;
-    /// returns the step's :class:`StepReport`. On error the chain is left as it was. The GIL is
+    /// One step: moves the head to ``head``, then every link follows the one in front. The GIL is
     /// released while the step is solved.
     ///
+    /// Parameters
+    /// ----------
+    /// scene : Scene
+    ///     The obstacles.
+    /// head : array_like
+    ///     Shape (dim,): the head's new position.
+    ///
+    /// Returns
+    /// -------
+    /// StepReport
+    ///
+    /// Raises
+    /// ------
+    /// HeadInsideObstacleError, InfeasibleLinkStepError, SolverError, InvalidInputError
+    ///     When the step cannot be made; the chain is then left as it was.
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> chain = hs.Chain.straight([0, 0], [-1, 0], 5.0, 30)
     /// >>> chain.step(hs.Scene([], dim=2), [0.05, 0]).iterations
@@ -1330,9 +1570,19 @@ impl Chain {
         result.map_err(|failure| to_py_err(py, failure, None))
     }
 
-    /// Raises :class:`InvalidInputError` (with ``joint`` and ``obstacle``) if a joint lies
-    /// inside an obstacle of ``scene``.
+    /// Checks that no joint lies inside an obstacle of ``scene``.
     ///
+    /// Parameters
+    /// ----------
+    /// scene : Scene
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     With ``joint`` and ``obstacle``, if a joint lies inside an obstacle.
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 2).check_clear(hs.Scene([], dim=2))
     fn check_clear(&self, py: Python<'_>, scene: &Bound<'_, Scene>) -> PyResult<()> {
@@ -1342,6 +1592,8 @@ impl Chain {
 
     /// An independent copy.
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 2)
     /// >>> chain.copy().positions.shape

@@ -52,7 +52,8 @@ impl RawTrajectory {
 
     /// Keeps the first `steps` steps.
     pub(crate) fn truncate(&mut self, steps: usize) {
-        self.positions.truncate((steps + 1) * (self.links + 1) * self.dim);
+        self.positions
+            .truncate((steps + 1) * (self.links + 1) * self.dim);
         self.links_in_contact.truncate(steps);
         self.min_clearance.truncate(steps);
         self.iterations.truncate(steps);
@@ -83,13 +84,28 @@ pub(crate) use raw_trajectory as raw_trajectory_of;
 
 /// The result of :func:`simulate`: every joint at every step and what each step did.
 ///
-/// - ``positions``: float64, shape (steps + 1, links + 1, dim); row 0 is the chain before the
-///   first head move (handed over from Rust without a copy);
-/// - ``links_in_contact``, ``iterations``, ``fallbacks``: uint32, shape (steps,);
-///   ``min_clearance``: float64, shape (steps,) (inf where no obstacle is near the body);
-/// - ``link_contacts``: uint8, shape (steps, links): obstacles touching each link's follower;
-/// - ``lengths``: float64, shape (links,): the chain's link lengths.
+/// Its arrays are handed over from Rust without a copy. Save it with :meth:`save` (``.npz``,
+/// read back by :meth:`load`), or turn it into an :class:`xarray.Dataset` with
+/// :meth:`to_xarray`. Picklable.
 ///
+/// Parameters
+/// ----------
+/// positions : array_like
+///     Shape (steps + 1, links + 1, dim): every joint at every step, row 0 the chain before the
+///     first head move.
+/// lengths : array_like
+///     Shape (links,): the link lengths.
+/// links_in_contact, iterations, fallbacks : array_like
+///     Shape (steps,), unsigned integers: per step, the links touching an obstacle, the solver's
+///     iterations and the links solved by the fallback.
+/// min_clearance : array_like
+///     Shape (steps,): per step, the smallest clearance the solver reported (inf where nothing
+///     is near the body).
+/// link_contacts : array_like
+///     Shape (steps, links), uint8: obstacles touching each link's follower after each step.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 2)
 /// >>> result = hs.simulate(hs.Scene([], dim=2), chain, [[0.1, 0], [0.2, 0]])
@@ -320,6 +336,13 @@ impl Trajectory {
 
     /// The largest relative link-length error ``|len - l| / l`` over every link and step.
     ///
+    /// Returns
+    /// -------
+    /// float
+    ///     0 for a perfect body; NaN if a position was overwritten with NaN.
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> scene, chain, path = hs.paper_experiment_2d()
     /// >>> hs.simulate(scene, chain, path[:50]).max_link_length_error() < 1e-12
@@ -353,7 +376,33 @@ impl Trajectory {
         worst
     }
 
-    /// Writes the trajectory to a NumPy ``.npz`` file (see :meth:`load`).
+    /// Writes the trajectory to a NumPy ``.npz`` file, compressed (see :meth:`load`).
+    ///
+    /// The file holds one array per field of the trajectory, its format and the package version,
+    /// and ``attrs`` as JSON: ``numpy.load`` reads it without pickles.
+    ///
+    /// Parameters
+    /// ----------
+    /// file : str, path-like or binary file
+    ///     Where to write; NumPy appends ``.npz`` to a path without it.
+    /// attrs : dict, optional
+    ///     JSON-able values to keep with the trajectory (a seed, a scene's name, an error).
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     When ``attrs`` is not JSON-able.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import hypersnake as hs, tempfile, os
+    /// >>> scene, chain, path = hs.paper_experiment_2d()
+    /// >>> result = hs.simulate(scene, chain, path[:20])
+    /// >>> with tempfile.TemporaryDirectory() as d:
+    /// ...     result.save(os.path.join(d, "run.npz"), attrs={"seed": 1})
+    /// ...     again, attrs = hs.Trajectory.load(os.path.join(d, "run.npz"), attrs=True)
+    /// >>> bool((again.positions == result.positions).all()), attrs
+    /// (True, {'seed': 1})
     #[pyo3(signature = (file, *, attrs = None))]
     fn save(
         slf: &Bound<'_, Self>,
@@ -365,6 +414,23 @@ impl Trajectory {
     }
 
     /// Reads a trajectory written by :meth:`save`.
+    ///
+    /// Parameters
+    /// ----------
+    /// file : str, path-like or binary file
+    ///     The ``.npz`` file.
+    /// attrs : bool
+    ///     Whether to return the file's ``attrs`` too.
+    ///
+    /// Returns
+    /// -------
+    /// Trajectory, or (Trajectory, dict) with ``attrs=True``
+    ///     The trajectory, bit for bit as saved.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     When the file cannot be read or is not a hypersnake trajectory.
     #[staticmethod]
     #[pyo3(signature = (file, *, attrs = false))]
     fn load<'py>(file: &Bound<'py, PyAny>, attrs: bool) -> PyResult<Bound<'py, PyAny>> {
@@ -372,6 +438,28 @@ impl Trajectory {
     }
 
     /// The trajectory as an :class:`xarray.Dataset` (needs the optional ``xarray``).
+    ///
+    /// ``positions`` is over (``step``, ``joint``, ``axis``), step 0 the chain before the first
+    /// move; the per-step reports (``links_in_contact``, ``min_clearance``, ``iterations``,
+    /// ``fallbacks``, ``link_contacts``) are over ``move``, 1 to steps, the step each reports on;
+    /// ``lengths`` over ``link``. Write it with ``to_zarr`` or ``to_netcdf``.
+    ///
+    /// Parameters
+    /// ----------
+    /// attrs : dict, optional
+    ///     JSON-able values added to the dataset's ``attrs``.
+    ///
+    /// Returns
+    /// -------
+    /// xarray.Dataset
+    ///
+    /// Examples
+    /// --------
+    /// >>> import hypersnake as hs
+    /// >>> scene, chain, path = hs.paper_experiment_2d()
+    /// >>> data = hs.simulate(scene, chain, path[:20]).to_xarray()
+    /// >>> dict(data.sizes)
+    /// {'step': 21, 'joint': 31, 'axis': 2, 'move': 20, 'link': 30}
     #[pyo3(signature = (*, attrs = None))]
     fn to_xarray<'py>(
         slf: &Bound<'py, Self>,
@@ -514,21 +602,55 @@ fn finish(py: Python<'_>, result: JobResult) -> Result<Trajectory, PyErr> {
     }
 }
 
-/// Runs a whole head path: ``path[k]`` (shape (steps, dim)) is the head's position after
-/// step ``k + 1``. Returns a :class:`Trajectory`. The chain itself is not moved (the
-/// simulation runs on a copy; its final configuration is ``result.positions[-1]``).
-/// ``settings`` (a :class:`LinkStepSettings`) overrides the chain's for this run. The GIL is
-/// released while the simulation runs.
+/// Runs a whole head path and returns the :class:`Trajectory`.
 ///
-/// On failure the error (:class:`HeadInsideObstacleError`, :class:`InfeasibleLinkStepError`,
-/// :class:`SolverError`, :class:`InvalidInputError`) carries ``.partial``, the trajectory of
-/// the steps completed before it.
+/// The chain itself is not moved (the simulation runs on a copy; its final configuration is
+/// ``result.positions[-1]``). The GIL is released while the simulation runs. With ``progress``
+/// or ``callback`` the run is made in chunks of steps, the GIL released during each, and Python
+/// looks in between: the result is the same, bit for bit.
 ///
+/// Parameters
+/// ----------
+/// scene : Scene
+///     The obstacles.
+/// chain : Chain
+///     The body before the first step.
+/// path : array_like
+///     Shape (steps, dim): ``path[k]`` is the head's position after step ``k + 1``.
+/// settings : LinkStepSettings, optional
+///     Overrides the chain's settings for this run.
+/// progress : bool or dict, optional
+///     ``True`` shows a tqdm progress bar (a widget in a notebook); a dict of tqdm options
+///     (``desc``, ``delay``, ``file``, ...) shows one made with them.
+/// callback : callable, optional
+///     ``callback(step, body)`` for every step, in order, with the step number (from 1) and the
+///     body after it (float64, shape (links + 1, dim)). Returning ``False`` stops the run there
+///     (the trajectory so far is returned); an exception it raises stops the run and is raised
+///     with the completed steps as its ``partial`` attribute.
+///
+/// Returns
+/// -------
+/// Trajectory
+///
+/// Raises
+/// ------
+/// HeadInsideObstacleError, InfeasibleLinkStepError, SolverError
+///     When a step cannot be made; ``.partial`` is the trajectory of the steps completed before
+///     it, ``.step`` the failing step.
+/// InvalidInputError
+///     Naming the argument that is wrong.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> scene, chain, path = hs.paper_experiment_2d()
 /// >>> result = hs.simulate(scene, chain, path)
 /// >>> result.positions.shape, int(result.links_in_contact.max()) > 0
 /// ((541, 31, 2), True)
+/// >>> tails = []
+/// >>> _ = hs.simulate(scene, chain, path[:10], callback=lambda step, body: tails.append(body[-1]))
+/// >>> len(tails)
+/// 10
 #[pyfunction]
 #[pyo3(signature = (scene, chain, path, settings = None, *, progress = None, callback = None))]
 fn simulate(
@@ -604,15 +726,26 @@ fn prepare_job(py: Python<'_>, k: usize, item: &Bound<'_, PyAny>) -> PyResult<Jo
     Job::new(py, scene, chain, &path, settings, &format!("jobs[{k}]."))
 }
 
-/// Runs many independent simulations in parallel (rayon, without the GIL) and returns their
-/// :class:`Trajectory` results in input order. Each job is a tuple ``(scene, chain, path)``
-/// or ``(scene, chain, path, settings)``, as for :func:`simulate`.
+/// Runs many independent simulations in parallel (rayon, without the GIL).
 ///
-/// If a job fails (its input is invalid, or its run fails), the error of the first failing job
-/// (in input order) is raised, with its index in ``.job``; with ``return_exceptions=True`` the
-/// exception objects take the failed jobs' places in the returned list instead, and every
-/// other job still runs.
+/// Parameters
+/// ----------
+/// jobs : iterable of tuples
+///     Each ``(scene, chain, path)`` or ``(scene, chain, path, settings)``, as for
+///     :func:`simulate`.
+/// return_exceptions : bool
+///     If a job fails (its input is invalid, or its run fails), by default the error of the
+///     first failing job (in input order) is raised, with its index in ``.job``; with ``True``
+///     the exception objects take the failed jobs' places in the returned list instead, and
+///     every other job still runs.
 ///
+/// Returns
+/// -------
+/// list of Trajectory
+///     In input order (with ``return_exceptions``, exceptions in the failed jobs' places).
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> scene, chain, path = hs.paper_experiment_2d()
 /// >>> results = hs.simulate_batch([(scene, chain, path[:100]), (scene, chain, path[:200])])
@@ -727,10 +860,19 @@ macro_rules! paper {
     }};
 }
 
-/// The paper's 2D experiment (Menon & Ghosal, Fig. 3-4) as ``(scene, chain, path)``: a body of
-/// length 5 with 30 links, 540 head steps of 0.05 through superellipses (the Rust
-/// ``hypersnake2d::paper_experiment()``).
+/// The paper's 2D experiment (Menon & Ghosal, Fig. 3-4): a body of length 5 with 30 links, 540
+/// head steps of 0.05 through seven superellipses (the Rust ``hypersnake2d::paper_experiment()``).
 ///
+/// Returns
+/// -------
+/// scene : Scene
+/// chain : Chain
+///     With the paper's rule (``LinkStepSettings.paper()``: only the joints keep clear).
+/// path : numpy.ndarray
+///     float64, shape (540, 2).
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> scene, chain, path = hs.paper_experiment_2d()
 /// >>> scene.dim, chain.links, path.shape
@@ -741,10 +883,20 @@ fn paper_experiment_2d(py: Python<'_>) -> PyResult<Experiment> {
     Ok(paper!(py))
 }
 
-/// The paper's 3D experiment (Fig. 5-6) as ``(scene, chain, path)``: a body of length 30 with
-/// 40 links, 400 head steps of 0.2 through superellipsoids of mixed shapes (the Rust
+/// The paper's 3D experiment (Fig. 5-6): a body of length 30 with 40 links, 400 head steps of
+/// 0.2 through seven superellipsoids of mixed shapes (the Rust
 /// ``hypersnake3d::paper_experiment()``).
 ///
+/// Returns
+/// -------
+/// scene : Scene
+/// chain : Chain
+///     With the paper's rule (``LinkStepSettings.paper()``: only the joints keep clear).
+/// path : numpy.ndarray
+///     float64, shape (400, 3).
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> scene, chain, path = hs.paper_experiment_3d()
 /// >>> scene.dim, chain.links, path.shape
@@ -775,14 +927,34 @@ macro_rules! loaded {
     }};
 }
 
-/// Parses a scene file's JSON text (the format of :func:`load_scene_file`) into
-/// ``(scene, chain, path)``; the chain carries the file's settings.
+/// Parses a scene file's JSON text into ``(scene, chain, path)`` (the reader of
+/// :func:`hypersnake.parse_scene_file`, which adds mesh ``file`` names).
 ///
+/// Parameters
+/// ----------
+/// text : str
+///     The scene file's JSON text.
+///
+/// Returns
+/// -------
+/// scene : Scene
+/// chain : Chain
+///     With the file's settings.
+/// path : numpy.ndarray
+///     float64, shape (steps, dim).
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     Naming the field that is wrong and what was expected.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> text = '''{"dim": 2, "obstacles": [],
 /// ...   "chain": {"straight": {"head": [0, 0], "direction": [-1, 0], "length": 1, "links": 4}},
 /// ...   "path": {"points": [[0.1, 0], [0.2, 0]]}}'''
-/// >>> scene, chain, path = hs.parse_scene_file(text)
+/// >>> scene, chain, path = hs._core.parse_scene_file(text)
 /// >>> scene.dim, chain.links, path.shape
 /// (2, 4, (2, 2))
 #[pyfunction]
@@ -797,14 +969,32 @@ fn parse_scene_file(py: Python<'_>, text: &str) -> PyResult<Experiment> {
     })
 }
 
-/// Reads a scene file (JSON; the same file loads in Rust with
-/// ``hypersnake2d::load_scene_file`` / ``hypersnake3d::load_scene_file``) into
-/// ``(scene, chain, path)``. A bad file raises :class:`InvalidInputError` naming the field
-/// and what was expected.
+/// Reads a scene file (JSON) into ``(scene, chain, path)`` (the reader of
+/// :func:`hypersnake.load_scene_file`, which adds mesh ``file`` names). The same file loads in
+/// Rust with ``hypersnake2d::load_scene_file`` / ``hypersnake3d::load_scene_file``.
 ///
+/// Parameters
+/// ----------
+/// path : path-like
+///     The scene file.
+///
+/// Returns
+/// -------
+/// scene : Scene
+/// chain : Chain
+/// path : numpy.ndarray
+///     float64, shape (steps, dim).
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     When the file cannot be read, or naming the field that is wrong.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs, pathlib
 /// >>> files = sorted(pathlib.Path('examples/scenes').glob('*.json'))
-/// >>> all(hs.load_scene_file(f)[0].dim in (2, 3) for f in files)
+/// >>> all(hs._core.load_scene_file(f)[0].dim in (2, 3) for f in files)
 /// True
 #[pyfunction]
 fn load_scene_file(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Experiment> {
@@ -817,10 +1007,27 @@ fn load_scene_file(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Experim
     parse_scene_file(py, &text)
 }
 
-/// The polyline through ``corners`` (shape (k, dim)), each interior corner rounded by an arc
-/// of ``radius``, sampled every ``spacing`` of arc length: a head path of at most ``steps``
-/// points starting one spacing from ``corners[0]``.
+/// A head path: the polyline through ``corners``, each interior corner rounded by an arc of
+/// ``radius``, sampled every ``spacing`` of arc length.
 ///
+/// Parameters
+/// ----------
+/// corners : array_like
+///     Shape (k, dim): the polyline's corners, the first where the head starts.
+/// radius : float
+///     The radius of the arcs that round the interior corners (shrunk to fit short sides).
+/// spacing : float
+///     The arc length between head positions.
+/// steps : int
+///     The most head positions to give.
+///
+/// Returns
+/// -------
+/// numpy.ndarray
+///     float64, shape (at most steps, dim), starting one spacing from ``corners[0]``.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> hs.rounded_polyline([[0, 0], [2, 0], [2, 2]], 0.5, 0.1, 10)[-1]
 /// array([1., 0.])

@@ -18,20 +18,25 @@ use crate::shapes::Spec;
 /// the last place of `atan2(im, re)`, else `atan2(im, re)` itself (a rotation made from an
 /// angle comes back exactly; any other to rounding).
 fn exact_angle(re: f64, im: f64) -> f64 {
-    let angle = im.atan2(re);
-    let mut candidate = angle;
-    for _ in 0..4 {
-        if candidate.cos() == re && candidate.sin() == im {
-            return candidate;
+    /// The neighbouring double towards +infinity (`up`) or -infinity (finite `x`).
+    fn neighbour(x: f64, up: bool) -> f64 {
+        if x == 0.0 {
+            let tiny = f64::from_bits(1);
+            return if up { tiny } else { -tiny };
         }
-        candidate = candidate.next_up();
+        let bits = x.to_bits();
+        f64::from_bits(if (x > 0.0) == up { bits + 1 } else { bits - 1 })
     }
-    candidate = angle.next_down();
-    for _ in 0..4 {
-        if candidate.cos() == re && candidate.sin() == im {
-            return candidate;
+    let angle = im.atan2(re);
+    let exact = |a: f64| a.cos() == re && a.sin() == im;
+    for up in [true, false] {
+        let mut candidate = angle;
+        for _ in 0..4 {
+            if exact(candidate) {
+                return candidate;
+            }
+            candidate = neighbour(candidate, up);
         }
-        candidate = candidate.next_down();
     }
     angle
 }
@@ -137,7 +142,11 @@ pub fn scene_file_json(
                     links: n,
                 })
             } else {
-                hs::ChainSpec::Points(p.iter().map(|q| q.coords.iter().copied().collect()).collect())
+                hs::ChainSpec::Points(
+                    p.iter()
+                        .map(|q| q.coords.iter().copied().collect())
+                        .collect(),
+                )
             };
             let settings = c.settings();
             hs::SceneFile {

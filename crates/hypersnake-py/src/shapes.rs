@@ -212,6 +212,8 @@ fn rows(values: &[f64], cols: usize) -> String {
 ///   measures the whole-body clearance with);
 /// - :attr:`bounds`: an axis-aligned box holding it.
 ///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> shapes = [hs.Ball([0, 0], 1.0), hs.Cuboid([3, 0], [0.5, 1.0]), hs.Superellipse([6, 0], [1, 1], 0.5)]
 /// >>> all(isinstance(s, hs.Obstacle) for s in shapes), [s.kind for s in shapes]
@@ -299,6 +301,8 @@ impl Obstacle {
     /// files spell it,
     /// but for ``"convex_hull"``, the file's name of the constructor).
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Capsule([0, 0], [1, 0], 0.2).kind
     /// 'capsule'
@@ -311,6 +315,8 @@ impl Obstacle {
     /// (dim,): a ball's or box's centre, the midpoint of a capsule's or cylinder's axis, the
     /// mean of a polytope's vertices, the centre of a mesh's bounding box.
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Capsule([0, 0], [2, 0], 0.5).centre
     /// array([1., 0.])
@@ -322,6 +328,8 @@ impl Obstacle {
     /// The rotation of the obstacle's frame as a (dim, dim) matrix (columns: its axes in
     /// world coordinates). A capsule's or cylinder's axis is its frame's y axis.
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> import numpy as np
     /// >>> hs.Cuboid([0, 0], [1, 1], angle=np.pi / 2).rotation_matrix.round(12) + 0.0
@@ -343,6 +351,8 @@ impl Obstacle {
     /// about the centre that lies inside it; for a mesh the half-thickness of its thinnest
     /// wall.
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Cuboid([0, 0, 0], [1.0, 0.25, 2.0]).inradius
     /// 0.25
@@ -353,6 +363,8 @@ impl Obstacle {
 
     /// Whether the shape is convex (every shape but :class:`TriangleMesh`).
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Ball([0, 0, 0], 1.0).is_convex
     /// True
@@ -363,6 +375,8 @@ impl Obstacle {
 
     /// An axis-aligned box holding the obstacle: ``[lower, upper]``, shape (2, dim).
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Ball([1, 0], 0.5).bounds
     /// array([[ 0.5, -0.5],
@@ -377,9 +391,20 @@ impl Obstacle {
         array2(py, values, dim)
     }
 
-    /// The gauge at each of ``points`` (shape (n, dim)): < 1 inside, 1 on the surface, > 1
-    /// outside (see the class docs).
+    /// The gauge at each point: < 1 inside, 1 on the surface, > 1 outside (see the class docs).
     ///
+    /// Parameters
+    /// ----------
+    /// points : array_like
+    ///     Shape (n, dim).
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     float64, shape (n,).
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Ball([0, 0], 2.0).gauge([[3.0, 4.0], [1.0, 0.0]])
     /// array([2.5, 0.5])
@@ -387,9 +412,20 @@ impl Obstacle {
         Ok(self.gauges(points, "points")?.into_pyarray(points.py()))
     }
 
-    /// The clearance ``g - 1`` at each of ``points`` (shape (n, dim)): negative inside, 0 on
-    /// the surface.
+    /// The clearance ``g - 1`` at each point: negative inside, 0 on the surface.
     ///
+    /// Parameters
+    /// ----------
+    /// points : array_like
+    ///     Shape (n, dim).
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     float64, shape (n,).
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Ball([0, 0], 2.0).clearance([[3.0, 4.0]])
     /// array([1.5])
@@ -402,8 +438,19 @@ impl Obstacle {
         Ok(gauges.into_pyarray(points.py()))
     }
 
-    /// Whether ``point`` (shape (dim,)) lies strictly inside (``g < 1``).
+    /// Whether ``point`` lies strictly inside (``g < 1``).
     ///
+    /// Parameters
+    /// ----------
+    /// point : array_like
+    ///     Shape (dim,).
+    ///
+    /// Returns
+    /// -------
+    /// bool
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Cuboid([0, 0], [1.0, 0.5]).contains([0.9, 0.4])
     /// True
@@ -412,9 +459,21 @@ impl Obstacle {
         Ok(dim!(&*self.core, o => o.contains(&hs::Point::from_slice(&values))))
     }
 
-    /// The support function ``h(n) = max { n . x : x in the obstacle }`` for each of
-    /// ``directions`` (shape (n, dim); any lengths). For a mesh, that of its convex hull.
+    /// The support function ``h(n) = max { n . x : x in the obstacle }`` for each direction. For a
+    /// mesh, that of its convex hull.
     ///
+    /// Parameters
+    /// ----------
+    /// directions : array_like
+    ///     Shape (n, dim), any lengths.
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     float64, shape (n,).
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Capsule([0, 0], [4, 0], 0.5).support([[1.0, 0.0], [0.0, 2.0]])
     /// array([4.5, 1. ])
@@ -431,11 +490,21 @@ impl Obstacle {
         Ok(out.into_pyarray(directions.py()))
     }
 
-    /// Where the ray from :attr:`centre` along each of ``directions`` (shape (n, dim),
-    /// non-zero) leaves the obstacle: points of gauge 1, shape (n, dim), what the pictures
-    /// draw outlines from. Convex shapes only (a mesh raises :class:`InvalidInputError`: draw
-    /// its triangles).
+    /// Where the ray from :attr:`centre` along each direction leaves the obstacle: points of gauge
+    /// 1. Convex shapes only (a mesh raises :class:`InvalidInputError`: draw its triangles).
     ///
+    /// Parameters
+    /// ----------
+    /// directions : array_like
+    ///     Shape (n, dim), non-zero.
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     float64, shape (n, dim).
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Cuboid([0, 0], [2.0, 1.0]).surface_points([[1.0, 1.0], [0.0, -3.0]])
     /// array([[ 1.,  1.],
@@ -471,7 +540,31 @@ impl Obstacle {
         Ok(array2(py, out, dim))
     }
 
-    /// The boundary, for drawing.
+    /// The obstacle's boundary, for drawing: parry's own tessellation of its ball, box, capsule or
+    /// cylinder, the convex hull parry computes for a polytope, a polygon's or mesh's own vertices,
+    /// and the paper's parametric form for a superquadric; in world coordinates.
+    ///
+    /// Parameters
+    /// ----------
+    /// resolution : int
+    ///     Points a full turn (3 to 4096) for the curved shapes.
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray or (numpy.ndarray, numpy.ndarray)
+    ///     2D: the vertices of a closed polygon, counter-clockwise, float64 (m, 2). 3D:
+    ///     ``(vertices, triangles)``, float64 (m, 3) and int64 (k, 3).
+    ///
+    /// Examples
+    /// --------
+    /// >>> import hypersnake as hs
+    /// >>> disc = hs.Ball([1.0, 0.0], 0.5)
+    /// >>> outline = disc.boundary(32)
+    /// >>> outline.shape, bool(abs(disc.gauge(outline) - 1).max() < 1e-12)
+    /// ((32, 2), True)
+    /// >>> vertices, triangles = hs.Cuboid([0, 0, 0], [1, 2, 3]).boundary()
+    /// >>> vertices.shape, triangles.shape
+    /// ((8, 3), (12, 3))
     #[pyo3(signature = (resolution = 64))]
     fn boundary<'py>(&self, py: Python<'py>, resolution: u32) -> PyResult<Bound<'py, PyAny>> {
         crate::boundary::boundary(py, &self.core, &self.spec, resolution)
@@ -726,8 +819,17 @@ macro_rules! field {
     };
 }
 
-/// A disc (2D) or ball (3D) of ``radius`` about ``centre``. Its gauge is ``|x - c| / r``.
+/// A disc (2D) or ball (3D). Its gauge is ``|x - c| / r``.
 ///
+/// Parameters
+/// ----------
+/// centre : array_like
+///     Shape (2,) or (3,); its length sets the dimension.
+/// radius : float
+///     Positive.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> post = hs.Ball(centre=[2.0, 0.0], radius=0.5)
 /// >>> post.contains([2.2, 0.0]), post.gauge([[3.0, 0.0]])
@@ -747,6 +849,8 @@ impl Ball {
 
     /// The radius.
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Ball([0, 0, 0], 1.5).radius
     /// 1.5
@@ -756,11 +860,22 @@ impl Ball {
     }
 }
 
-/// A rectangle (2D) or box (3D) about ``centre`` with ``half_extents`` along its own axes.
-/// In 2D it is turned by ``angle`` (radians); in 3D by ``rotation``, a quaternion
-/// ``[w, x, y, z]`` or a 3x3 rotation matrix, as for :class:`Superellipsoid` (``None``: no
-/// rotation). Its gauge is ``max_i |(R^T (x - c))_i| / h_i``.
+/// A rectangle (2D) or box (3D). Its gauge is ``max_i |(R^T (x - c))_i| / h_i``.
 ///
+/// Parameters
+/// ----------
+/// centre : array_like
+///     Shape (2,) or (3,); its length sets the dimension.
+/// half_extents : array_like
+///     Shape (dim,): the half-widths along the box's own axes, positive.
+/// angle : float, optional
+///     2D: the rotation in radians.
+/// rotation : array_like, optional
+///     3D: a quaternion ``[w, x, y, z]`` or a 3x3 rotation matrix, as for
+///     :class:`Superellipsoid` (``None``: no rotation).
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> wall = hs.Cuboid(centre=[0.0, 2.0], half_extents=[3.0, 0.1], angle=0.0)
 /// >>> wall.contains([2.9, 2.05]), wall.contains([0.0, 2.2])
@@ -821,6 +936,8 @@ impl Cuboid {
 
     /// 2D: the rotation angle in radians (``None`` in 3D).
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> round(hs.Cuboid([0, 0], [1, 1], angle=0.5).angle, 12)
     /// 0.5
@@ -831,6 +948,8 @@ impl Cuboid {
 
     /// 3D: the rotation as a unit quaternion ``[w, x, y, z]``, shape (4,) (``None`` in 2D).
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Cuboid([0, 0, 0], [1, 1, 1]).quaternion
     /// array([1., 0., 0., 0.])
@@ -842,6 +961,8 @@ impl Cuboid {
     /// The corners, shape (4, 2) counter-clockwise in 2D or (8, 3) in 3D (corner ``k`` has
     /// sign ``+`` on axis ``i`` where bit ``i`` of ``k`` is set).
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Cuboid([0, 0], [2.0, 1.0]).corners
     /// array([[-2., -1.],
@@ -875,6 +996,15 @@ impl Cuboid {
 /// capsule in 3D (``start == end`` gives a ball). The obstacle of choice for a rod, a pipe or
 /// another body of the same kind.
 ///
+/// Parameters
+/// ----------
+/// start, end : array_like
+///     Shape (2,) or (3,) each: the ends of the axis.
+/// radius : float
+///     Positive.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> rod = hs.Capsule(start=[0.0, 0.0], end=[4.0, 0.0], radius=0.5)
 /// >>> rod.contains([4.4, 0.0]), float(rod.gauge([[2.0, 1.0]])[0])
@@ -911,6 +1041,8 @@ impl Capsule {
 
     /// The radius about the axis.
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Capsule([0, 0, 0], [0, 0, 1], 0.25).radius
     /// 0.25
@@ -920,9 +1052,17 @@ impl Capsule {
     }
 }
 
-/// A solid circular cylinder (3D only) of ``radius`` whose axis runs from ``start`` to
-/// ``end``, the centres of its flat ends.
+/// A solid circular cylinder (3D only).
 ///
+/// Parameters
+/// ----------
+/// start, end : array_like
+///     Shape (3,) each: the centres of its flat ends.
+/// radius : float
+///     Positive.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> pillar = hs.Cylinder(start=[0, 0, 0], end=[0, 0, 3], radius=0.5)
 /// >>> pillar.contains([0.4, 0.0, 2.9]), pillar.contains([0.4, 0.0, 3.1])
@@ -959,6 +1099,8 @@ impl Cylinder {
 
     /// The radius.
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Cylinder([0, 0, 0], [0, 0, 1], 0.25).radius
     /// 0.25
@@ -968,10 +1110,17 @@ impl Cylinder {
     }
 }
 
-/// The convex hull of ``points`` (shape (n, 2): a convex polygon; (n, 3): a convex
-/// polyhedron); at least dim + 1 points not all on one line (2D) or plane (3D). Points inside
-/// the hull are allowed and ignored. Its centre is the mean of the hull's vertices.
+/// The convex hull of a point set: a convex polygon (2D) or polyhedron (3D). Its centre is the
+/// mean of the hull's vertices.
 ///
+/// Parameters
+/// ----------
+/// points : array_like
+///     Shape (n, 2) or (n, 3): at least dim + 1 points not all on one line (2D) or plane (3D);
+///     points inside the hull are allowed and ignored.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> triangle = hs.ConvexPolytope([[0, 0], [3, 0], [0, 3], [0.5, 0.5]])
 /// >>> triangle.contains([1.0, 1.0]), triangle.contains([2.0, 2.0]), triangle.dim
@@ -990,6 +1139,8 @@ impl ConvexPolytope {
 
     /// The points as given, shape (n, dim).
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.ConvexPolytope([[0, 0], [1, 0], [0, 1]]).points.shape
     /// (3, 2)
@@ -1000,13 +1151,23 @@ impl ConvexPolytope {
     }
 }
 
-/// The solid bounded by a closed triangle mesh (3D only): ``vertices`` (shape (n, 3)) and
-/// ``triangles`` (integers, shape (m, 3), indices into ``vertices``). Every edge must be
-/// shared by exactly two triangles running it in opposite directions (a closed, consistently
-/// wound surface); a mesh wound inward is turned outward. It need not be convex: its gauge is
-/// ``1 + sd / inradius`` with ``sd`` the signed distance to the surface (negative inside), and
-/// the link step's direction is then clear but not always the nearest clear one.
+/// The solid bounded by a closed triangle mesh (3D only).
 ///
+/// Every edge must be shared by exactly two triangles running it in opposite directions (a
+/// closed, consistently wound surface); a mesh wound inward is turned outward. It need not be
+/// convex: its gauge is ``1 + sd / inradius`` with ``sd`` the signed distance to the surface
+/// (negative inside), and the link step's direction is then clear but not always the nearest
+/// clear one. :meth:`from_file` reads one from an STL, OBJ or PLY file.
+///
+/// Parameters
+/// ----------
+/// vertices : array_like
+///     Shape (n, 3).
+/// triangles : array_like
+///     Integers, shape (m, 3): indices into ``vertices``.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> tetrahedron = hs.TriangleMesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]],
 /// ...                               [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
@@ -1032,7 +1193,25 @@ impl TriangleMesh {
         Ok(Obstacle::init(py, 3, spec)?.add_subclass(TriangleMesh))
     }
 
-    /// Reads a closed mesh from a file (STL, OBJ, PLY, ...) with trimesh.
+    /// Reads a closed triangle mesh from a file (STL, OBJ, PLY and the other formats trimesh
+    /// reads, the optional extra ``hypersnake[mesh]``), the vertices a format repeats per facet
+    /// (STL) merged.
+    ///
+    /// Parameters
+    /// ----------
+    /// path : path-like
+    ///     The mesh file.
+    ///
+    /// Returns
+    /// -------
+    /// TriangleMesh
+    ///
+    /// Raises
+    /// ------
+    /// ImportError
+    ///     Without trimesh, naming the extra to install.
+    /// InvalidInputError
+    ///     Naming the file when it cannot be read as one closed mesh.
     #[staticmethod]
     fn from_file<'py>(path: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyAny>> {
         path.py()
@@ -1048,6 +1227,8 @@ impl TriangleMesh {
 
     /// The triangles as given (before any turning outward), int64 of shape (m, 3).
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.TriangleMesh([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]],
     /// ...                 [[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]]).triangles.shape
@@ -1062,12 +1243,18 @@ impl TriangleMesh {
     }
 }
 
-/// The area bounded by a simple polygon (2D only): its ``vertices`` (shape (n, 2), n >= 3)
-/// in order, either way round, the closing edge implied; no two edges may cross or touch but
-/// neighbours at their shared vertex. It need not be convex (the 2D counterpart of
-/// :class:`TriangleMesh`): its gauge is ``1 + sd / inradius`` with ``sd`` the signed distance
-/// to the boundary (negative inside).
+/// The area bounded by a simple polygon (2D only), not necessarily convex (the 2D counterpart
+/// of :class:`TriangleMesh`): its gauge is ``1 + sd / inradius`` with ``sd`` the signed
+/// distance to the boundary (negative inside).
 ///
+/// Parameters
+/// ----------
+/// vertices : array_like
+///     Shape (n, 2), n >= 3, in order, either way round, the closing edge implied; no two edges
+///     may cross or touch but neighbours at their shared vertex.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> l = hs.Polygon([[0, 0], [2, 0], [2, 1], [1, 1], [1, 2], [0, 2]])
 /// >>> l.contains([0.5, 1.5]), l.contains([1.5, 0.5]), l.contains([1.5, 1.5]), l.is_convex
@@ -1086,6 +1273,8 @@ impl Polygon {
 
     /// The vertices as given, shape (n, 2).
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Polygon([[0, 0], [1, 0], [0, 1]]).vertices.shape
     /// (3, 2)

@@ -14,10 +14,10 @@ use numpy::ndarray::Array2;
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 
+use crate::dims;
 use crate::errors::{to_py_err, Failure};
 use crate::objects::ChainKind;
 use crate::run::{raw_trajectory_of, Job, RawTrajectory, Trajectory};
-use crate::dims;
 
 /// The time one chunk of Rust work aims at, in seconds.
 const CHUNK_SECONDS: f64 = 0.05;
@@ -145,7 +145,10 @@ pub fn simulate_watched(
         chunk = ((rate * CHUNK_SECONDS) as usize).clamp(1, 4 * chunk.max(1));
     }
     close(&bar)?;
-    Ok(Trajectory::from_raw(py, whole.expect("at least one chunk ran")))
+    Ok(Trajectory::from_raw(
+        py,
+        whole.expect("at least one chunk ran"),
+    ))
 }
 
 impl RawTrajectory {

@@ -32,8 +32,14 @@ pub use hypersnake2d as dim2;
 /// The 3D library (superellipsoids and parry's 3D shapes): `hypersnake3d`.
 pub use hypersnake3d as dim3;
 
-// The Rust examples of the front page and of the user guide run as doctests of this crate
+// The Rust examples of the front page and of the docs' pages run as doctests of this crate
 // (`cargo test` only: these files are not part of the published crate).
 #[cfg(doctest)]
 #[doc = include_str!("../../../README.md")]
 mod readme {}
+#[cfg(doctest)]
+#[doc = include_str!("../../../docs/guide.md")]
+mod guide {}
+#[cfg(doctest)]
+#[doc = include_str!("../../../docs/features.md")]
+mod features {}
