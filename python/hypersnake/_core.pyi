@@ -1472,8 +1472,8 @@ class Trajectory:
         >>> import hypersnake as hs
         >>> scene, chain, path = hs.paper_experiment_2d()
         >>> data = hs.simulate(scene, chain, path[:20]).to_xarray()
-        >>> dict(data.sizes)
-        {'step': 21, 'joint': 31, 'axis': 2, 'move': 20, 'link': 30}
+        >>> data["positions"].dims, data.sizes["move"]
+        (('step', 'joint', 'axis'), 20)
         """
     def _repr_html_(self) -> str: ...
     def __len__(self) -> int: ...
