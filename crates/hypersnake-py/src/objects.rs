@@ -783,6 +783,28 @@ impl Scene {
     }
 }
 
+/// `$each` for every segment `starts[k]`-`ends[k]` as a numpy array: an expression of the core
+/// scene `$s` and the segment's ends `$a`, `$b` (with `hs` the dimension's crate), the GIL
+/// released when there are many segments.
+macro_rules! per_segment {
+    ($py:expr, $scene:expr, $starts:expr, $ends:expr, |$s:ident, $a:ident, $b:ident| $each:expr) => {{
+        let py = $py;
+        let scene: &SceneKind = $scene;
+        let (starts, ends) = segments(scene, $starts, $ends)?;
+        let work = || {
+            dim!(scene, $s => starts
+                .chunks_exact(hs::DIM)
+                .zip(ends.chunks_exact(hs::DIM))
+                .map(|(a, b)| {
+                    let ($a, $b) = (hs::Point::from_slice(a), hs::Point::from_slice(b));
+                    $each
+                })
+                .collect::<Vec<_>>())
+        };
+        input::detached_if_long(py, 64 * starts.len(), work).into_pyarray(py)
+    }};
+}
+
 #[pymethods]
 impl Scene {
     #[new]
@@ -961,23 +983,17 @@ impl Scene {
         starts: &Bound<'py, PyAny>,
         ends: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        let py = starts.py();
-        let (a, b) = segments(&self.inner, starts, ends)?;
-        let scene = &*self.inner;
-        let work = || -> Vec<f64> {
-            dim!(scene, s => a
-                .chunks_exact(hs::DIM)
-                .zip(b.chunks_exact(hs::DIM))
-                .map(|(a, b)| {
-                    let (a, b) = (hs::Point::from_slice(a), hs::Point::from_slice(b));
-                    s.obstacles()
-                        .iter()
-                        .map(|o| hs::segment_distance(o, &a, &b, f64::INFINITY).distance())
-                        .fold(f64::INFINITY, f64::min)
-                })
-                .collect())
-        };
-        Ok(input::detached_if_long(py, 64 * a.len(), work).into_pyarray(py))
+        Ok(per_segment!(
+            starts.py(),
+            &self.inner,
+            starts,
+            ends,
+            |s, a, b| s
+                .obstacles()
+                .iter()
+                .map(|o| hs::segment_distance(o, &a, &b, f64::INFINITY).distance())
+                .fold(f64::INFINITY, f64::min)
+        ))
     }
 
     /// Whether each segment ``starts[k]``-``ends[k]`` touches or enters an obstacle of the scene,
@@ -1005,25 +1021,20 @@ impl Scene {
         starts: &Bound<'py, PyAny>,
         ends: &Bound<'py, PyAny>,
     ) -> PyResult<Bound<'py, PyArray1<bool>>> {
-        let py = starts.py();
-        let (a, b) = segments(&self.inner, starts, ends)?;
-        let scene = &*self.inner;
-        let work = || -> Vec<bool> {
-            dim!(scene, s => a
-                .chunks_exact(hs::DIM)
-                .zip(b.chunks_exact(hs::DIM))
-                .map(|(a, b)| {
-                    let (a, b) = (hs::Point::from_slice(a), hs::Point::from_slice(b));
-                    let (low, high) = (a.inf(&b), a.sup(&b));
-                    s.obstacles().iter().any(|o| {
-                        let aabb = o.aabb();
-                        (0..hs::DIM).all(|i| aabb.mins[i] <= high[i] && low[i] <= aabb.maxs[i])
-                            && hs::segment_meets(o, &a, &b)
-                    })
+        Ok(per_segment!(
+            starts.py(),
+            &self.inner,
+            starts,
+            ends,
+            |s, a, b| {
+                let (low, high) = (a.inf(&b), a.sup(&b));
+                s.obstacles().iter().any(|o| {
+                    let aabb = o.aabb();
+                    (0..hs::DIM).all(|i| aabb.mins[i] <= high[i] && low[i] <= aabb.maxs[i])
+                        && hs::segment_meets(o, &a, &b)
                 })
-                .collect())
-        };
-        Ok(input::detached_if_long(py, 64 * a.len(), work).into_pyarray(py))
+            }
+        ))
     }
 
     /// The text of the scene file (JSON) of this scene with an initial chain and a head path, as
