@@ -31,6 +31,9 @@ __all__ = [
     "HeadInsideObstacleError",
     "InfeasibleLinkStepError",
     "SolverError",
+    "TooLargeError",
+    "Interrupted",
+    "MAX_SCENE_FILE_BYTES",
     "Obstacle",
     "Ball",
     "Cuboid",
@@ -55,6 +58,8 @@ __all__ = [
     "paper_experiment_3d",
     "parse_scene_file",
     "load_scene_file",
+    "_scene_file_name",
+    "_read_scene_file",
     "rounded_polyline",
     "_rust_simulate_seconds",
     "_rust_paper_positions",
@@ -155,6 +160,46 @@ class SolverError(HypersnakeError):
     >>> issubclass(hs.SolverError, hs.HypersnakeError)
     True
     """
+class TooLargeError(HypersnakeError, MemoryError):
+    """A result too large to hold in memory (the trajectory of a long path for a long chain,
+    say): checked before anything is allocated. Also a ``MemoryError``. The message names the
+    argument and the bytes it would take.
+
+    >>> import hypersnake as hs
+    >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1e5, 10_000_000)
+    >>> try:
+    ...     hs.simulate(hs.Scene([], dim=2), chain, [[0.1 * k, 0.0] for k in range(1, 10_001)])
+    ... except hs.TooLargeError as error:
+    ...     print(isinstance(error, MemoryError), 'path' in str(error), error.partial.steps)
+    True True 0
+    """
+
+class Interrupted(KeyboardInterrupt):
+    """Ctrl-C (a ``KeyboardInterrupt`` from the signal handler) stopped a simulation, a batch, a
+    chain step or a reach while it ran without the GIL. Also a ``KeyboardInterrupt`` (and not an
+    ``Exception``, so that ``except Exception`` does not swallow it); the original interrupt is its
+    ``__cause__``.
+
+    - ``partial``: for :func:`simulate`, the :class:`Trajectory` of the steps completed before the
+      interrupt (``step`` is the one under way, undone); for :func:`simulate_batch`, a list with,
+      for each job, its trajectory so far (complete for the jobs that had finished) or the
+      exception of a job that had failed; for :meth:`FixedBaseChain.reach_path`, the pair
+      ``(positions, reports)`` of the targets reached for before it;
+    - a chain step or reach that is interrupted is undone (the object is left as it was).
+
+    >>> import hypersnake as hs
+    >>> issubclass(hs.Interrupted, KeyboardInterrupt), issubclass(hs.Interrupted, Exception)
+    (True, False)
+    """
+    step: Optional[int]
+    link: Optional[int]
+    obstacle: Optional[int]
+    obstacles: Optional[Tuple[int, ...]]
+    joint: Optional[int]
+    partial: Any
+    job: Optional[int]
+
+MAX_SCENE_FILE_BYTES: int
 
 @disjoint_base
 class Obstacle:
@@ -786,7 +831,8 @@ class LinkStepSettings:
     max_iterations : int
         Iterations of one arc walk before the fallback takes over.
     search_directions : int
-        3D only: arcs sampled around the free direction (at least 4).
+        Accepted (at least 4) but without effect: the 3D search certifies its answer instead
+        of sampling directions.
     contact_tolerance : float
         Clearance below which an obstacle counts as a contact.
     fallback : bool
@@ -839,7 +885,7 @@ class LinkStepSettings:
         """Iterations allowed to one arc walk before the fallback takes over."""
     @property
     def search_directions(self) -> int:
-        """3D only: how many arc directions around the free direction are sampled."""
+        """At least 4; without effect (the 3D search certifies its answer instead of sampling)."""
     @property
     def contact_tolerance(self) -> float:
         """An obstacle whose clearance at the solution is below this counts as a contact."""
@@ -1212,7 +1258,9 @@ class Chain:
 
         A step in which a joint would move further than the thinnest obstacle near the body is
         thick is made again as 2, 4, 8, ... sub-steps, so that no joint jumps and no link sweeps
-        across a thin obstacle; ``StepReport.substeps`` says how many were made.
+        across a thin obstacle; ``StepReport.substeps`` says how many were made. A head that
+        jumps across an obstacle between two clear head positions raises
+        :class:`HeadInsideObstacleError` naming the step and the jump.
 
         Parameters
         ----------
@@ -1244,7 +1292,8 @@ class Chain:
         """
     def step(self, scene: Scene, head: ArrayLike) -> StepReport:
         """One step: moves the head to ``head``, then every link follows the one in front. The GIL is
-        released while the step is solved.
+        released while the step is solved (other threads using this chain wait for the step),
+        and Ctrl-C stops it.
 
         Parameters
         ----------
@@ -1261,6 +1310,8 @@ class Chain:
         ------
         HeadInsideObstacleError, InfeasibleLinkStepError, SolverError, InvalidInputError
             When the step cannot be made; the chain is then left as it was.
+        Interrupted
+            On Ctrl-C (the step is undone).
 
         Examples
         --------
@@ -1522,7 +1573,12 @@ def simulate(
     ------
     HeadInsideObstacleError, InfeasibleLinkStepError, SolverError
         When a step cannot be made; ``.partial`` is the trajectory of the steps completed before
-        it, ``.step`` the failing step.
+        it, ``.step`` the failing step (counted from 1: ``path[step - 1]``).
+    TooLargeError
+        When the trajectory would not fit in memory (checked before the run).
+    Interrupted
+        On Ctrl-C, within milliseconds (with ``progress`` or ``callback`` too), carrying the
+        steps completed in ``.partial`` (a callback may not have seen the last of them).
     InvalidInputError
         Naming the argument that is wrong.
 
@@ -1639,9 +1695,9 @@ def parse_scene_file(text: str) -> _Experiment:
     (2, 4, (2, 2))
     """
 def load_scene_file(path: Union[str, "os.PathLike[str]"]) -> _Experiment:
-    """Reads a scene file (JSON) into ``(scene, chain, path)`` (the reader of
-    :func:`hypersnake.load_scene_file`, which adds mesh ``file`` names). The same file loads in
-    Rust with ``hypersnake2d::load_scene_file`` / ``hypersnake3d::load_scene_file``.
+    """Reads a scene file (JSON) into ``(scene, chain, path)``, as the Rust
+    ``hypersnake2d::load_scene_file`` / ``hypersnake3d::load_scene_file`` do
+    (:func:`hypersnake.load_scene_file` reads mesh ``file`` names too).
 
     Parameters
     ----------
@@ -1666,6 +1722,12 @@ def load_scene_file(path: Union[str, "os.PathLike[str]"]) -> _Experiment:
     >>> files = sorted(pathlib.Path('examples/scenes').glob('*.json'))
     >>> all(hs._core.load_scene_file(f)[0].dim in (2, 3) for f in files)
     True
+    """
+def _scene_file_name(text: str) -> Optional[str]:
+    """The ``name`` a scene file's JSON text gives (``None`` if none), for the command line."""
+def _read_scene_file(path: Union[str, "os.PathLike[str]"]) -> str:
+    """A scene file's text, as the Rust reader reads it (for :func:`hypersnake.load_scene_file`,
+    which then reads the mesh ``file`` names too).
     """
 def rounded_polyline(
     corners: ArrayLike, radius: float, spacing: float, steps: int
@@ -1762,11 +1824,11 @@ def _restore_chain(
     settings: LinkStepSettings,
     steps_taken: int,
     follow: _Follow = "projection",
-    max_bend: Sequence[float] = ...,
+    max_bend: Optional[Sequence[float]] = None,
     max_substeps: int = 1024,
 ) -> Chain:
     """Rebuilds a chain from its joints, lengths, settings, step count and follow rule (used by
-    pickling).
+    pickling): bit for bit, lengths as saved.
     """
 def _rust_simulate_seconds(dim: int, repeats: int) -> List[float]:
     """Benchmark helper: seconds taken by ``repeats`` runs of the Rust ``simulate`` on the paper
@@ -2084,7 +2146,7 @@ class FixedBaseChain:
         """Targets reached for since the arm was made."""
     def reach(self, scene: Scene, target: ArrayLike) -> ReachReport:
         """Passes towards ``target`` until the head is there, the passes stall or the budget runs out.
-        The GIL is released meanwhile.
+        The GIL is released meanwhile (other threads using the arm wait), and Ctrl-C stops it.
 
         Parameters
         ----------
@@ -2104,6 +2166,8 @@ class FixedBaseChain:
             For a bad target or a base inside an obstacle.
         InfeasibleLinkStepError, SolverError
             From the link steps.
+        Interrupted
+            On Ctrl-C (the arm is left as it was).
         """
     def reach_pass(self, scene: Scene, target: ArrayLike) -> float:
         """One pass (a forward and a backward sweep) towards ``target``.
@@ -2136,7 +2200,8 @@ class FixedBaseChain:
         self, scene: Scene, targets: ArrayLike
     ) -> Tuple[NDArray[np.float64], List[ReachReport]]:
         """Reaches for each target in turn. Stops at the first error (raised, the arm left after the
-        last target completed).
+        last target completed; an :class:`Interrupted` carries the ``(positions, reports)`` of the
+        targets completed in ``partial``).
 
         Parameters
         ----------
@@ -2177,7 +2242,7 @@ def _restore_fixed_base(
     tolerance: float,
     max_passes: int,
     steps_taken: int,
-    max_bend: Sequence[float] = ...,
+    max_bend: Optional[Sequence[float]] = None,
 ) -> FixedBaseChain:
     """Rebuilds an arm from its joints, lengths, settings, reach settings, step count and joint
     limits (used by pickling).

@@ -22,16 +22,23 @@ def read_mesh_arrays(path: PathLike) -> Tuple[NDArray[np.float64], NDArray[np.in
     :class:`InvalidInputError` naming the file when it cannot be read as one mesh.
     """
     try:
+        name = os.fspath(path)
+    except TypeError:
+        raise InvalidInputError(f"path: expected a file name (str or os.PathLike), got {type(path).__name__}") from None
+    try:
         import trimesh
     except ImportError:
         raise ImportError(
             "reading mesh files needs trimesh: python3 -m pip install 'hypersnake[mesh]'"
         ) from None
-    name = os.fspath(path)
-    if not os.path.isfile(name):
+    if not os.path.exists(name):
         raise InvalidInputError(f"mesh file: {name} does not exist")
+    if not os.path.isfile(name):
+        raise InvalidInputError(f"mesh file: {name} is not a regular file")
     try:
         mesh: Any = trimesh.load(name, force="mesh", process=True)
+    except MemoryError:
+        raise
     except Exception as error:  # trimesh raises many kinds for unreadable files
         raise InvalidInputError(f"mesh file: cannot read {name}: {error}") from error
     faces = np.asarray(getattr(mesh, "faces", np.zeros((0, 3))), dtype=np.int64)

@@ -14,6 +14,7 @@ from __future__ import annotations
 import html
 import json
 import os
+import zipfile
 from typing import IO, Any, Dict, Mapping, Optional, Tuple, Union
 
 import numpy as np
@@ -65,20 +66,33 @@ def load_trajectory(
 ) -> Union[Trajectory, Tuple[Trajectory, Dict[str, Any]]]:
     """Reads a file written by :func:`save_trajectory`; with ``attrs=True`` also its attrs."""
     name = file if isinstance(file, (str, os.PathLike)) else getattr(file, "name", "file")
+    where = f"trajectory file: {os.fspath(name) if isinstance(name, (str, os.PathLike)) else 'file'}"
     try:
         data = np.load(file, allow_pickle=False)
-    except (OSError, ValueError) as error:
-        raise InvalidInputError(f"trajectory file: cannot read {os.fspath(name)}: {error}") from error
+    except (OSError, ValueError, TypeError, EOFError, zipfile.BadZipFile) as error:
+        raise InvalidInputError(f"{where}: cannot read it: {error}") from error
+    if not isinstance(data, np.lib.npyio.NpzFile):
+        raise InvalidInputError(f"{where}: is not a hypersnake trajectory ({FORMAT}), but a single array")
     with data:
-        if "format" not in data.files or str(data["format"]) != FORMAT:
-            raise InvalidInputError(
-                f"trajectory file: {os.fspath(name)} is not a hypersnake trajectory ({FORMAT})"
-            )
-        missing = [field for field in FIELDS if field not in data.files]
-        if missing:
-            raise InvalidInputError(f"trajectory file: {os.fspath(name)} has no {', '.join(missing)}")
-        trajectory = Trajectory(*(data[field] for field in FIELDS))
-        kept = json.loads(str(data["attrs"])) if "attrs" in data.files else {}
+        # Reading a member decompresses it: a damaged archive or an object array (pickles are
+        # refused) fails here, not at np.load.
+        try:
+            if "format" not in data.files or str(data["format"]) != FORMAT:
+                raise InvalidInputError(f"{where}: is not a hypersnake trajectory ({FORMAT})")
+            missing = [field for field in FIELDS if field not in data.files]
+            if missing:
+                raise InvalidInputError(f"{where}: has no {', '.join(missing)}")
+            arrays = [data[field] for field in FIELDS]
+            text = str(data["attrs"]) if "attrs" in data.files else "{}"
+        except InvalidInputError:
+            raise
+        except (OSError, ValueError, EOFError, KeyError, zipfile.BadZipFile) as error:
+            raise InvalidInputError(f"{where}: cannot read it: {error}") from error
+    trajectory = Trajectory(*arrays)
+    try:
+        kept = json.loads(text)
+    except ValueError as error:
+        raise InvalidInputError(f"{where}: its attrs are not JSON ({error})") from error
     return (trajectory, kept) if attrs else trajectory
 
 

@@ -65,7 +65,8 @@ def snapshot_steps(steps: int, count: int = 8) -> NDArray[np.int64]:
     >>> snapshot_steps(540).tolist()
     [0, 77, 154, 231, 309, 386, 463, 540]
     """
-    return np.unique(np.linspace(0, steps, max(1, count)).round().astype(np.int64))
+    # No more samples than there are steps: a huge count must not allocate a huge array.
+    return np.unique(np.linspace(0, steps, min(max(1, count), steps + 1)).round().astype(np.int64))
 
 
 def obstacle_outline(obstacle: Obstacle, samples: int = 256) -> NDArray[np.float64]:
@@ -516,7 +517,8 @@ def animate(
         raise ValueError(f"out: expected a .gif, .mp4 or .html file, got {os.fspath(out)!r}")  # type: ignore[arg-type]
     if kind == ".mp4" and not animation.writers.is_available("ffmpeg"):
         raise RuntimeError("out: an .mp4 needs ffmpeg on the PATH (or write a .gif)")
-    chosen = np.unique(np.linspace(0, result.steps, max(2, frames)).round().astype(np.int64))
+    # No more frames than there are steps (`frames=10**9` must not allocate gigabytes).
+    chosen = np.unique(np.linspace(0, result.steps, max(2, min(frames, result.steps + 1))).round().astype(np.int64))
     if follow:
         views = _camera(positions, chosen, body_radius)
     else:

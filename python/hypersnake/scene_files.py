@@ -34,11 +34,24 @@ Experiment = Tuple[Scene, Chain, NDArray[np.float64]]
 
 def _with_mesh_files(text: str, folder: str) -> str:
     """The text with every obstacle's mesh ``file`` read into ``vertices`` and ``triangles``;
-    the text itself when no obstacle names a file (or it is no JSON: the Rust reader then
-    reports the syntax error with its line and column)."""
+    the text itself when no obstacle names a file (or it is no JSON, or repeats a key: the
+    Rust reader then reports the error with its line and column or field path)."""
+    if '"file"' not in text:
+        return text
+    duplicates = []
+
+    def pairs(items: Any) -> dict:
+        keys = [key for key, _ in items]
+        if len(set(keys)) != len(keys):
+            duplicates.append(keys)
+        return dict(items)
+
     try:
-        document = json.loads(text)
-    except ValueError:
+        document = json.loads(text, object_pairs_hook=pairs)
+    except (ValueError, RecursionError):
+        return text
+    if duplicates:
+        # The Rust reader names the duplicate field: let it.
         return text
     obstacles = document.get("obstacles") if isinstance(document, dict) else None
     if not isinstance(obstacles, list) or not any(isinstance(o, dict) and "file" in o for o in obstacles):
@@ -138,13 +151,9 @@ def load_scene_file(path: PathLike) -> Experiment:
     >>> all(hs.load_scene_file(f)[0].dim in (2, 3) for f in files)
     True
     """
-    name = os.fspath(path)
-    try:
-        with open(name, encoding="utf-8") as handle:
-            text = handle.read()
-    except (OSError, UnicodeDecodeError) as error:
-        raise InvalidInputError(f"scene file: cannot read {name}: {error}") from error
-    return parse_scene_file(text, base=os.path.dirname(os.path.abspath(name)))
+    # The Rust reader: read once (a pipe or /dev/stdin works), at most MAX_SCENE_FILE_BYTES.
+    text = _core._read_scene_file(path)
+    return parse_scene_file(text, base=os.path.dirname(os.path.abspath(os.fspath(path))))
 
 
 def save_scene_file(
@@ -183,7 +192,13 @@ def save_scene_file(
     ...     hs.load_scene_file(os.path.join(d, "s.json"))[0] == scene
     True
     """
+    if not isinstance(scene, Scene):
+        raise InvalidInputError(f"scene: expected a Scene, got {type(scene).__name__}")
     text = scene.to_json(chain, head_path, name=name)
-    with open(os.fspath(path), "w", encoding="utf-8") as handle:
+    try:
+        target = os.fspath(path)
+    except TypeError:
+        raise InvalidInputError(f"path: expected a file name (str or os.PathLike), got {type(path).__name__}") from None
+    with open(target, "w", encoding="utf-8") as handle:
         handle.write(text)
         handle.write("\n")

@@ -155,8 +155,11 @@ def test_a_moved_chain_is_written_as_its_joints(tmp_path, paper2d):
         scene.to_json(hs.Chain.straight([0, 0, 0], [1, 0, 0], 1.0, 2), [[0, 0]])
 
 
-def test_simulate_with_a_callback_is_the_same_run(paper2d):
-    scene, chain, path = paper2d
+@pytest.mark.parametrize("experiment", ["paper2d", "paper3d"])
+def test_simulate_with_a_callback_is_the_same_run(experiment, request):
+    # In chunks of steps, each chunk starting from a body in contact as the last one left it
+    # (joints within the solver's tolerance of a surface): the same run, bit for bit.
+    scene, chain, path = request.getfixturevalue(experiment)
     plain = hs.simulate(scene, chain, path)
     seen = []
     watched = hs.simulate(scene, chain, path, callback=lambda step, body: seen.append((step, body.copy())))
@@ -193,6 +196,7 @@ def test_a_failing_run_with_a_callback_keeps_its_work():
     with pytest.raises(hs.HeadInsideObstacleError) as watched:
         hs.simulate(scene, chain, path, callback=lambda step, body: steps.append(step))
     assert watched.value.step == plain.value.step
+    assert str(watched.value) == str(plain.value)      # one numbering: "step 7 (path[6])"
     assert watched.value.partial.positions.tobytes() == plain.value.partial.positions.tobytes()
     assert steps == list(range(1, plain.value.partial.steps + 1))
 

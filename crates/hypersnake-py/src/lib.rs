@@ -16,6 +16,8 @@ mod objects;
 mod run;
 mod scene_json;
 mod shapes;
+mod shared;
+mod signals;
 mod watch;
 
 /// A value of the 2D crate or of the 3D crate.

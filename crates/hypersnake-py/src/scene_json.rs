@@ -11,7 +11,7 @@ use pyo3::prelude::*;
 
 use crate::dims;
 use crate::errors::invalid;
-use crate::objects::{Chain, RawRotation, Scene};
+use crate::objects::{ChainKind, RawRotation, Scene};
 use crate::shapes::Spec;
 
 /// The angle whose `(cos, sin)` are `(re, im)` bit for bit, if one lies within a few units in
@@ -45,7 +45,7 @@ fn exact_angle(re: f64, im: f64) -> f64 {
 pub fn scene_file_json(
     py: Python<'_>,
     scene: &Scene,
-    chain: &Chain,
+    chain: &ChainKind,
     path: Vec<f64>,
     name: Option<String>,
 ) -> PyResult<String> {
@@ -177,8 +177,8 @@ pub fn scene_file_json(
             .to_json()
         }};
     }
-    dims!((&chain.inner, &*scene.inner), (c, s) => Ok(write!(c, s)), _ => Err(invalid(
+    dims!((chain, &*scene.inner), (c, s) => Ok(write!(c, s)), _ => Err(invalid(
         py,
-        format!("chain: is {}D, the scene is {}D", chain.inner.dim(), scene.inner.dim()),
+        format!("chain: is {}D, the scene is {}D", chain.dim(), scene.inner.dim()),
     )))
 }

@@ -184,10 +184,25 @@ fn list(values: &[f64]) -> String {
     format!("[{}]", parts.join(", "))
 }
 
-/// `[[1, 2], [3, 4]]` for row-major values with `cols` columns.
+/// `[[1, 2], [3, 4]]` for row-major values with `cols` columns; beyond 1,000 numbers the first
+/// and last three rows and the count, as numpy summarises a long array (a repr of a
+/// 100,000-vertex polygon stays a line).
 fn rows(values: &[f64], cols: usize) -> String {
-    let parts: Vec<String> = values.chunks_exact(cols).map(list).collect();
-    format!("[{}]", parts.join(", "))
+    // As numpy: whole up to 1,000 numbers (a repr that `eval` reads back), else summarised.
+    const SHOWN_NUMBERS: usize = 1000;
+    let all: Vec<&[f64]> = values.chunks_exact(cols).collect();
+    if values.len() <= SHOWN_NUMBERS {
+        let parts: Vec<String> = all.into_iter().map(list).collect();
+        return format!("[{}]", parts.join(", "));
+    }
+    let head: Vec<String> = all[..3].iter().map(|row| list(row)).collect();
+    let tail: Vec<String> = all[all.len() - 3..].iter().map(|row| list(row)).collect();
+    format!(
+        "[{}, ..., {}] ({} rows)",
+        head.join(", "),
+        tail.join(", "),
+        all.len()
+    )
 }
 
 // ---------------------------------------------------------------------------------------
@@ -229,14 +244,8 @@ pub struct Obstacle {
 impl Obstacle {
     fn gauges(&self, points: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
         let (values, _) = input::matrix(points, name, None, Some(self.core.dim()))?;
-        let core = &*self.core;
-        let work = || -> Vec<f64> {
-            dim!(core, o => values
-                .chunks_exact(hs::DIM)
-                .map(|p| o.gauge(&hs::Point::from_slice(p)))
-                .collect())
-        };
-        Ok(input::detached_if_long(points.py(), values.len(), work))
+        let py = points.py();
+        dim!(&*self.core, o => input::map_rows(py, &values, hs::DIM, |p| o.gauge(&hs::Point::from_slice(p))))
     }
 
     fn kind_name(&self) -> &'static str {
@@ -479,14 +488,9 @@ impl Obstacle {
     /// array([4.5, 1. ])
     fn support<'py>(&self, directions: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let (values, _) = input::matrix(directions, "directions", None, Some(self.core.dim()))?;
-        let core = &*self.core;
-        let work = || -> Vec<f64> {
-            dim!(core, o => values
-                .chunks_exact(hs::DIM)
-                .map(|d| o.support_function(&hs::Vector::from_column_slice(d)))
-                .collect())
-        };
-        let out = input::detached_if_long(directions.py(), values.len(), work);
+        let py = directions.py();
+        let out = dim!(&*self.core, o => input::map_rows(py, &values, hs::DIM,
+            |d| o.support_function(&hs::Vector::from_column_slice(d))))?;
         Ok(out.into_pyarray(directions.py()))
     }
 
@@ -566,7 +570,11 @@ impl Obstacle {
     /// >>> vertices.shape, triangles.shape
     /// ((8, 3), (12, 3))
     #[pyo3(signature = (resolution = 64))]
-    fn boundary<'py>(&self, py: Python<'py>, resolution: u32) -> PyResult<Bound<'py, PyAny>> {
+    fn boundary<'py>(
+        &self,
+        py: Python<'py>,
+        #[pyo3(from_py_with = input::resolution)] resolution: u32,
+    ) -> PyResult<Bound<'py, PyAny>> {
         crate::boundary::boundary(py, &self.core, &self.spec, resolution)
     }
 
@@ -778,7 +786,14 @@ fn triangle_indices(value: &Bound<'_, PyAny>) -> PyResult<Vec<u32>> {
     let array = py
         .import("numpy")?
         .call_method1("asarray", (value,))
-        .map_err(|error| describe(format!("could not read it as an array ({error})")))?;
+        .map_err(|error| match input::passed_through(py, error) {
+            Ok(error) => input::with_cause(
+                py,
+                describe(format!("could not read it as an array ({error})")),
+                error,
+            ),
+            Err(interrupt) => interrupt,
+        })?;
     let kind: String = array.getattr("dtype")?.getattr("kind")?.extract()?;
     if !matches!(kind.as_str(), "i" | "u") {
         let dtype = array.getattr("dtype")?.str()?.to_string();
@@ -840,7 +855,10 @@ pub struct Ball;
 #[pymethods]
 impl Ball {
     #[new]
-    fn new(centre: &Bound<'_, PyAny>, radius: f64) -> PyResult<PyClassInitializer<Self>> {
+    fn new(
+        centre: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = input::radius)] radius: f64,
+    ) -> PyResult<PyClassInitializer<Self>> {
         let py = centre.py();
         let centre = input::any_point(centre, "centre")?;
         let dim = centre.len();
@@ -892,7 +910,7 @@ impl Cuboid {
     fn new(
         centre: &Bound<'_, PyAny>,
         half_extents: &Bound<'_, PyAny>,
-        angle: Option<f64>,
+        #[pyo3(from_py_with = input::optional_angle)] angle: Option<f64>,
         rotation: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<PyClassInitializer<Self>> {
         let py = centre.py();
@@ -1018,7 +1036,7 @@ impl Capsule {
     fn new(
         start: &Bound<'_, PyAny>,
         end: &Bound<'_, PyAny>,
-        radius: f64,
+        #[pyo3(from_py_with = input::radius)] radius: f64,
     ) -> PyResult<PyClassInitializer<Self>> {
         let py = start.py();
         let start = input::any_point(start, "start")?;
@@ -1076,7 +1094,7 @@ impl Cylinder {
     fn new(
         start: &Bound<'_, PyAny>,
         end: &Bound<'_, PyAny>,
-        radius: f64,
+        #[pyo3(from_py_with = input::radius)] radius: f64,
     ) -> PyResult<PyClassInitializer<Self>> {
         let py = start.py();
         let start = input::vector(start, "start", 3)
