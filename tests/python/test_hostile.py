@@ -379,6 +379,104 @@ PROBES: List[Probe] = [
         scene, chain, path = hs.parse_scene_file(text)
         hs.simulate(scene, chain, path)
     """, "TooLargeError", ["path"], memory=4 * GIB),
+    # -- results kept, files written and read back, mesh files, progress and callbacks
+    P("trajectory_load_none", "hs.Trajectory.load(None)", "InvalidInputError", ["trajectory file"]),
+    P("trajectory_load_not_a_zip", """
+        import tempfile
+        with tempfile.NamedTemporaryFile(suffix='.npz', delete=False) as handle:
+            handle.write(b'PK\\x03\\x04 not really a zip archive')
+        hs.Trajectory.load(handle.name)
+    """, "InvalidInputError", ["trajectory file"]),
+    P("trajectory_load_one_array", """
+        import io
+        buffer = io.BytesIO()
+        np.save(buffer, np.zeros(3))
+        buffer.seek(0)
+        hs.Trajectory.load(buffer)
+    """, "InvalidInputError", ["not a hypersnake trajectory"]),
+    P("trajectory_load_object_array_is_no_pickle", """
+        import io
+        buffer = io.BytesIO()
+        np.savez(buffer, format=np.array('hypersnake.trajectory/1'), positions=np.array([object()], dtype=object),
+                 lengths=[1.0], links_in_contact=[0], min_clearance=[0.0], iterations=[0], fallbacks=[0], link_contacts=[[0]])
+        buffer.seek(0)
+        hs.Trajectory.load(buffer)
+    """, "InvalidInputError", ["trajectory file"]),
+    P("trajectory_load_inconsistent_arrays", """
+        import io
+        result = hs.simulate(E2, C2, PATH2)
+        arrays = {name: getattr(result, name) for name in ('positions', 'links_in_contact', 'min_clearance', 'iterations', 'fallbacks', 'link_contacts')}
+        buffer = io.BytesIO()
+        np.savez(buffer, format=np.array('hypersnake.trajectory/1'), lengths=[1.0, -1.0], **arrays)
+        buffer.seek(0)
+        hs.Trajectory.load(buffer)
+    """, "InvalidInputError", ["lengths"]),
+    P("trajectory_load_attrs_not_json", """
+        import io
+        result = hs.simulate(E2, C2, PATH2)
+        arrays = {name: getattr(result, name) for name in ('positions', 'lengths', 'links_in_contact', 'min_clearance', 'iterations', 'fallbacks', 'link_contacts')}
+        buffer = io.BytesIO()
+        np.savez(buffer, format=np.array('hypersnake.trajectory/1'), attrs=np.array('{not json'), **arrays)
+        buffer.seek(0)
+        hs.Trajectory.load(buffer, attrs=True)
+    """, "InvalidInputError", ["attrs"]),
+    P("trajectory_save_attrs_not_json", """
+        import io
+        hs.simulate(E2, C2, PATH2).save(io.BytesIO(), attrs={"a": object()})
+    """, "InvalidInputError", ["attrs"]),
+    P("to_json_chain_none", "E2.to_json(None, PATH2)", "InvalidInputError", ["chain"]),
+    P("to_json_name_int", "E2.to_json(C2, PATH2, name=3)", "InvalidInputError", ["name"]),
+    P("to_json_path_of_the_other_dimension", "E2.to_json(C2, [[0.1, 0.0, 0.0]])", "InvalidInputError", ["path"]),
+    P("save_scene_file_scene_str", """
+        import os, tempfile
+        target = os.path.join(tempfile.mkdtemp(), 'never.json')
+        try:
+            hs.save_scene_file(target, 'scene', C2, PATH2)
+        finally:
+            assert not os.path.exists(target)
+    """, "InvalidInputError", ["scene"]),
+    P("save_scene_file_path_none", "hs.save_scene_file(None, E2, C2, PATH2)", "InvalidInputError", ["path"]),
+    P("boundary_resolution_str", "hs.Ball([0, 0], 1.0).boundary('fine')", "InvalidInputError", ["resolution"]),
+    P("boundary_resolution_negative", "hs.Ball([0, 0], 1.0).boundary(-1)", "InvalidInputError", ["resolution"]),
+    P("segment_queries_mismatched", "E2.segment_distance([[0, 0], [1, 1]], [[1, 0]])", "InvalidInputError", ["ends"]),
+    P("mesh_from_file_none", "hs.TriangleMesh.from_file(None)", "InvalidInputError", ["path"]),
+    P("scene_file_mesh_file_is_a_device", """
+        hs.parse_scene_file('{"dim": 3, "obstacles": [{"shape": "triangle_mesh", "file": "/dev/zero"}], '
+                            '"chain": {"points": [[0, 0, 0], [-1, 0, 0]]}, "path": {"points": [[0.1, 0, 0]]}}')
+    """, "InvalidInputError", ["obstacles[0].file", "regular file"]),
+    P("scene_file_deep_nesting_naming_a_file", """hs.parse_scene_file('[' * 100_000 + '"file"' + ']' * 100_000)""", "InvalidInputError", ["scene file"]),
+    P("scene_file_duplicate_key_beside_a_mesh_file", """
+        hs.parse_scene_file('{"dim": 3, "dim": 2, "obstacles": [{"shape": "triangle_mesh", "file": "x.stl"}], '
+                            '"chain": {"points": [[0, 0, 0], [-1, 0, 0]]}, "path": {"points": [[0.1, 0, 0]]}}')
+    """, "InvalidInputError", ["dim"]),
+    P("simulate_callback_not_callable", "hs.simulate(E2, C2, PATH2, callback=3)", "InvalidInputError", ["callback"]),
+    P("simulate_progress_wrong_type", "hs.simulate(E2, C2, PATH2, progress='yes')", "InvalidInputError", ["progress"]),
+    P("simulate_callback_steps_the_chain_it_watches", """
+        def step_the_original(step, body):
+            C2.step(E2, [0.01 * step, 0.0])     # the run works on a copy: the chain is free
+        assert hs.simulate(E2, C2, PATH2, callback=step_the_original).steps == 5
+        assert C2.steps_taken == 5
+    """),
+    P("simulate_callback_raises_keyboardinterrupt", """
+        def stop(step, body):
+            if step == 3:
+                raise KeyboardInterrupt
+        try:
+            hs.simulate(E2, C2, PATH2, callback=stop)
+        except hs.Interrupted as error:
+            assert error.partial.steps == 3 and error.step == 4, (error.partial.steps, error.step)
+            assert type(error.__cause__) is KeyboardInterrupt
+            raise
+    """, "KeyboardInterrupt", ["step 4"]),
+    P("trajectory_too_large_with_a_callback", """
+        chain = hs.Chain.straight([0, 0], [-1, 0], 10.0, 100_000)
+        path = np.c_[np.arange(1, 5_001) * 1e-3, np.zeros(5_000)]
+        try:
+            hs.simulate(hs.Scene([], dim=2), chain, path, callback=lambda step, body: None)
+        except hs.TooLargeError as error:
+            assert error.partial.steps == 0
+            raise
+    """, "TooLargeError", ["8.5"], memory=3 * GIB // 2),
     # -- pickles made by hand
     P("pickle_chain_lengths_mismatch", "hs._core._restore_chain([[0, 0], [-1, 0]], [2.0], hs.LinkStepSettings(), 0)", "InvalidInputError", ["link 0"]),
     P("pickle_chain_nan_length", "hs._core._restore_chain([[0, 0], [-1, 0]], [float('nan')], hs.LinkStepSettings(), 0)", "InvalidInputError"),

@@ -1,7 +1,8 @@
-"""Ctrl-C: the GIL-free loops (``simulate``, ``simulate_batch``, ``Chain.step``, reaches) run
-Python's signal handlers every few milliseconds of work, so that SIGINT stops them within
-0.5 s with an ``hs.Interrupted`` (a ``KeyboardInterrupt``) that carries the steps completed;
-the same for the command line (exit status 130, one line).
+"""Ctrl-C: the GIL-free loops (``simulate``, also in chunks for a progress bar or a per-step
+callback, ``simulate_batch``, ``Chain.step``, reaches) run Python's signal handlers every few
+milliseconds of work, so that SIGINT stops them within 0.5 s with an ``hs.Interrupted`` (a
+``KeyboardInterrupt``) that carries the steps completed; the same for the command line (exit
+status 130, one line).
 
 Each case runs in a fresh interpreter, which says when it is about to start the long call; the
 test waits a moment, sends SIGINT, and the child reports when it caught the interrupt (the
@@ -46,6 +47,35 @@ CASES = {
             again = hs.simulate(scene, chain, long_path[:partial.steps]) if partial.steps else None
             report(caught=caught, steps=partial.steps, step=error.step, keyboard=isinstance(error, KeyboardInterrupt),
                    cause=type(error.__cause__).__name__,
+                   same=bool(again is None or again.positions.tobytes() == partial.positions.tobytes()))
+    """,
+    "simulate_with_a_callback": """
+        scene, chain, path = hs.paper_experiment_3d()
+        long_path = np.concatenate([path] * 200)
+        seen = []
+        ready()
+        try:
+            hs.simulate(scene, chain, long_path, callback=lambda step, body: seen.append(step))
+        except hs.Interrupted as error:
+            caught = time.monotonic()
+            partial = error.partial
+            again = hs.simulate(scene, chain, long_path[:partial.steps]) if partial.steps else None
+            report(caught=caught, steps=partial.steps, keyboard=isinstance(error, KeyboardInterrupt),
+                   same=bool((again is None or again.positions.tobytes() == partial.positions.tobytes())
+                             and seen == list(range(1, len(seen) + 1)) and len(seen) <= partial.steps))
+    """,
+    "simulate_with_a_progress_bar": """
+        import io
+        scene, chain, path = hs.paper_experiment_3d()
+        long_path = np.concatenate([path] * 200)
+        ready()
+        try:
+            hs.simulate(scene, chain, long_path, progress={"file": io.StringIO(), "mininterval": 0.1})
+        except hs.Interrupted as error:
+            caught = time.monotonic()
+            partial = error.partial
+            again = hs.simulate(scene, chain, long_path[:partial.steps]) if partial.steps else None
+            report(caught=caught, steps=partial.steps, keyboard=isinstance(error, KeyboardInterrupt),
                    same=bool(again is None or again.positions.tobytes() == partial.positions.tobytes()))
     """,
     "simulate_batch": """
@@ -125,7 +155,7 @@ def test_ctrl_c_stops_within_half_a_second_and_keeps_the_work(case: str) -> None
     latency = result["caught"] - sent
     assert 0 <= latency < LATENCY, f"{case}: {latency:.3f} s from SIGINT to the exception"
     assert result["keyboard"] and result["same"], result
-    if case in ("simulate", "simulate_batch"):
+    if case.startswith("simulate"):
         assert result["steps"] > 0, result     # a second of work was kept, bit for bit
 
 

@@ -196,7 +196,7 @@ pub fn simulate_interruptible(
     path: &[Point],
     stop: &mut dyn FnMut(usize) -> bool,
 ) -> Result<Trajectory, SimulationError> {
-    let mut trajectory = match Trajectory::starting_from(chain, path.len(), "head path") {
+    let trajectory = match Trajectory::starting_from(chain, path.len(), "head path") {
         Ok(trajectory) => trajectory,
         Err(error) => {
             return Err(SimulationError {
@@ -219,10 +219,68 @@ pub fn simulate_interruptible(
     if let Err(error) = chain.check_clear(scene) {
         return Err(fail(error, trajectory));
     }
+    follow_path(scene, chain, path, 0, stop, trajectory)
+}
+
+/// The next piece of a run under way: the chain, which has followed the run's first `done`
+/// head positions, follows `path` (the run's head positions `done..done + path.len()`),
+/// asking `stop` as [`simulate_interruptible`] does. A long path run piece by piece this way
+/// (to look in between: a progress bar, a callback) gives the pieces of one run's
+/// trajectory, bit for bit, and the same failure. The chain is not checked again before the
+/// piece (its state is the run's own, kept clear by the steps to their tolerance, which a fresh
+/// initial chain's check does not grant); a failure's step counts from the run's first step
+/// (`done + 1` for `path[0]`), and `completed` holds the piece's steps before it. An empty
+/// `path` is an empty piece.
+///
+/// ```
+/// # use hypersnake2d::{simulate, simulate_continued, Chain, Obstacle, Point, Scene, Vector};
+/// let scene = Scene::new(vec![Obstacle::ball(Point::new(1.0, 0.3), 0.25).unwrap()]);
+/// let path: Vec<Point> = (1..=40).map(|k| Point::new(0.05 * k as f64, 0.0)).collect();
+/// let start = Chain::straight(Point::origin(), -Vector::x(), 1.0, 8).unwrap();
+/// let whole = simulate(&scene, &mut start.clone(), &path).unwrap();
+/// let mut chain = start.clone();
+/// let first = simulate(&scene, &mut chain, &path[..15]).unwrap();
+/// let rest = simulate_continued(&scene, &mut chain, &path[15..], 15, &mut |_| false).unwrap();
+/// let joined = [first.positions(), &rest.positions()[9 * 2..]].concat();
+/// assert_eq!(joined, whole.positions());
+/// ```
+#[allow(clippy::result_large_err)]
+pub fn simulate_continued(
+    scene: &Scene,
+    chain: &mut Chain,
+    path: &[Point],
+    done: usize,
+    stop: &mut dyn FnMut(usize) -> bool,
+) -> Result<Trajectory, SimulationError> {
+    match Trajectory::starting_from(chain, path.len(), "head path") {
+        Ok(trajectory) => follow_path(scene, chain, path, done, stop, trajectory),
+        Err(error) => Err(SimulationError {
+            error,
+            completed: Trajectory::start_only(chain),
+        }),
+    }
+}
+
+/// The steps of a run along `path`, recorded into `trajectory`; `done` head positions of the
+/// run came before `path[0]`.
+#[allow(clippy::result_large_err)]
+fn follow_path(
+    scene: &Scene,
+    chain: &mut Chain,
+    path: &[Point],
+    done: usize,
+    stop: &mut dyn FnMut(usize) -> bool,
+    mut trajectory: Trajectory,
+) -> Result<Trajectory, SimulationError> {
     for (index, head) in path.iter().enumerate() {
         match chain.step_interruptible(scene, head, stop) {
             Ok(report) => trajectory.record(chain, report),
-            Err(error) => return Err(fail(error.at_step(index + 1), trajectory)),
+            Err(error) => {
+                return Err(SimulationError {
+                    error: error.at_step(done.saturating_add(index + 1)),
+                    completed: trajectory,
+                })
+            }
         }
     }
     Ok(trajectory)

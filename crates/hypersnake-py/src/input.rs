@@ -333,6 +333,14 @@ pub fn text(value: &Bound<'_, PyAny>, name: &str) -> PyResult<String> {
         .map_err(|error| conversion_error(value, name, "a string", error))
 }
 
+/// A string argument that may be `None` (not given).
+pub fn optional_text(value: &Bound<'_, PyAny>, name: &str) -> PyResult<Option<String>> {
+    if value.is_none() {
+        return Ok(None);
+    }
+    text(value, name).map(Some)
+}
+
 /// A sequence of real numbers (see [`real`] for each).
 pub fn reals(value: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
     let items = value
@@ -407,6 +415,7 @@ named_arguments! {
     clearance: "clearance" => text -> String;
     status: "status" => text -> String;
     scene_text: "text" => text -> String;
+    optional_name: "name" => optional_text -> Option<String>;
     scene: "scene" => instance -> Bound<'py, crate::objects::Scene>;
     chain: "chain" => instance -> Bound<'py, crate::objects::Chain>;
     settings: "settings" => instance -> Bound<'py, crate::objects::LinkStepSettings>;
@@ -483,6 +492,7 @@ integer_arguments! {
     fallbacks: "fallbacks", u32;
     links_in_contact: "links_in_contact", u32;
     substeps: "substeps", u32;
+    resolution: "resolution", u32;
 }
 
 /// A dimension argument that may be `None`.

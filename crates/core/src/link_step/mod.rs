@@ -22,11 +22,14 @@
 //!    obstacles;
 //! 2. in 2D takes the nearer of the two exits (clockwise and counter-clockwise; the way out of
 //!    the most violated obstacle walked first, the other walk stopped at its exit): exact;
-//! 3. in 3D samples `search_directions` arcs around `d`, keeps the shortest exit, and refines
-//!    the arc's direction by a safeguarded secant iteration on the stationarity condition
+//! 3. in 3D descends from the walk that leaves the most violated obstacle steepest: the arc's
+//!    direction moves by a safeguarded secant iteration on the stationarity condition
 //!    `dE/dpsi = 0` of the exit angle `E(psi)` (the Lagrange condition: `d` lies in the plane of
 //!    `u` and the active constraint's gradient), found by implicit differentiation at the
-//!    exit point.
+//!    exit point; then certifies that no clear direction lies nearer `d` than the answer
+//!    (`cap_certificate`: the cap of nearer directions covered by patches, each proved blocked
+//!    by one constraint), or finds one there and descends again from it (`search3`): exact,
+//!    as in 2D.
 //!
 //! When an arc walk does not converge within its iteration budget, a sequential second-order
 //! cone program (clarabel) solves the same step from the best point found

@@ -43,8 +43,9 @@ pub struct LinkStepSettings {
     /// Iterations allowed to one arc walk, and to the 3D direction refinement, before the
     /// fallback solver takes over. Default 500.
     pub max_iterations: u32,
-    /// 3D only: how many arc directions around `d` the global search samples (at least 4).
-    /// More directions make a far-side minimum less likely to be missed. Default 16.
+    /// Accepted and checked (at least 4) so that settings and scene files that give it stay
+    /// valid, but without effect: the 3D search certifies its answer instead of sampling arc
+    /// directions around `d`. Default 16.
     pub search_directions: u32,
     /// An obstacle whose clearance `g - 1` at the solution is below this counts as a contact.
     /// Default 1e-9.
