@@ -827,7 +827,10 @@ class LinkStepSettings:
     Parameters
     ----------
     angle_tolerance : float
-        Width (radians) below which an arc's exit bracket is converged.
+        How near (radians) the answer's angle from the free direction comes to the least
+        angle of any clear direction: exits along an arc are certified to it, and in 3D the
+        cap of directions within the answer's angle less this (at least 1e-9) is certified
+        blocked. Default 1e-10.
     max_iterations : int
         Iterations of one arc walk before the fallback takes over.
     search_directions : int
