@@ -28,7 +28,12 @@ interleaved so that drift of the machine's speed hits all alike. Methods:
   start is a local method and ends at a worse local minimum, or infeasible, on some problems;
   this is what SLSQP costs when asked for hypersnake's (global) answer;
 - ``closed form (Rust-timed)``: ``a + l (q - a)/|q - a|`` (``_time_link_steps(..., "free")``),
-  which ignores the obstacles: the floor.
+  which ignores the obstacles: the floor;
+- ``hypersnake whole body``: the default rule (every link a capsule of radius 1e-3 l) on the
+  same problems, one step a call so that each step is timed in Rust on its own: the mean, the
+  median step and the largest step (each step's median over the rounds). No reference solves
+  this problem; its answers are checked clear of the radius by the scene's certified segment
+  distance, and never nearer the old position than the joints-only answer.
 
 Printed: the median over rounds of the time per link step of each, the ratios to hypersnake
 (Rust-timed), and, for each reference (clarabel, SLSQP), how its answers compare with
@@ -63,6 +68,8 @@ AGREEMENT = 1e-6  # in units of l
 # SLSQP and clarabel solve the paper's formulation (only the joints keep out), so hypersnake
 # runs the paper's rule here too; the whole-body default would answer a different problem.
 PAPER = hs.LinkStepSettings.paper()
+# The whole-body rows: the default rule with this body radius, in units of each link's length.
+BODY_RADIUS = 1e-3
 
 
 # ---------------------------------------------------------------------------------------
@@ -284,6 +291,50 @@ def run_rust(problems: Problems, method: str) -> tuple[np.ndarray, list[str], fl
     return positions, statuses, seconds[0]
 
 
+def run_rust_body(problems: Problems) -> tuple[np.ndarray, list[str], np.ndarray]:
+    """The whole-body default on the same problems, body radius ``BODY_RADIUS`` l: one call a
+    problem (its settings carry its own radius), each step timed in Rust alone."""
+    count = len(problems.scenes)
+    positions = np.empty_like(problems.anchors)
+    statuses: list[str] = []
+    seconds = np.empty(count)
+    for k in range(count):
+        length = float(problems.lengths[k])
+        settings = hs.LinkStepSettings(body_radius=BODY_RADIUS * length)
+        x, status, t = _core._time_link_steps(
+            [problems.scenes[k]],
+            problems.anchors[k : k + 1],
+            problems.olds[k : k + 1],
+            problems.lengths[k : k + 1],
+            "solver",
+            1,
+            settings,
+        )
+        positions[k] = x[0]
+        statuses.append(status[0])
+        seconds[k] = t[0]
+    return positions, statuses, seconds
+
+
+def check_body(problems: Problems, body_x: np.ndarray, body_status: list[str], paper_x: np.ndarray) -> list[str]:
+    """The whole-body answers: each link's segment at least the radius from every obstacle (the
+    scene's certified segment distance), and never nearer the old position than the
+    joints-only answer (checked above against clarabel and SLSQP), whose problem has fewer
+    constraints."""
+    failures = []
+    for k in range(len(problems.scenes)):
+        if body_status[k] == "infeasible":
+            continue
+        a, q, l = problems.anchors[k], problems.olds[k], float(problems.lengths[k])
+        gap = float(problems.scenes[k].segment_distance(a[None, :], body_x[k][None, :])[0]) - BODY_RADIUS * l
+        if gap < -1e-7 * BODY_RADIUS * l - 1e-9 * l:
+            failures.append(f"problem {k}: the whole-body answer is {gap:.3e} inside the radius")
+        better = (np.linalg.norm(paper_x[k] - q) - np.linalg.norm(body_x[k] - q)) / l
+        if better > AGREEMENT:
+            failures.append(f"problem {k}: the whole-body answer is {better:.3e} l nearer than the joints-only one")
+    return failures
+
+
 # ---------------------------------------------------------------------------------------
 # Accuracy
 
@@ -341,10 +392,15 @@ def measure(dim: int, count: int, rounds: int, seed: int, starts: int = 1) -> tu
     # Warm-up (page faults, lazy imports, the first solver's scratch storage).
     run_rust(problems, "solver")
     run_python_loop(problems)
-    times: dict[str, list[float]] = {k: [] for k in ("solver", "python", "socp", "slsqp", "multistart", "free")}
+    run_rust_body(problems)
+    times: dict[str, list[float]] = {k: [] for k in ("solver", "body", "python", "socp", "slsqp", "multistart", "free")}
+    body_steps = []
     for _ in range(rounds):
         hs_x, hs_status, t = run_rust(problems, "solver")
         times["solver"].append(t)
+        body_x, body_status, body_seconds = run_rust_body(problems)
+        times["body"].append(float(body_seconds.sum()))
+        body_steps.append(body_seconds)
         loop_x, _, t = run_python_loop(problems)
         times["python"].append(t)
         socp_x, socp_status, t = run_rust(problems, "socp")
@@ -357,7 +413,11 @@ def measure(dim: int, count: int, rounds: int, seed: int, starts: int = 1) -> tu
         _, _, t = run_rust(problems, "free")
         times["free"].append(t)
     per_step = {k: statistics.median(v) / count for k, v in times.items() if v}
-    failures: list[str] = []
+    # Each whole-body step's median over the rounds: the median and the largest single step.
+    body_step = np.median(np.array(body_steps), axis=0)
+    per_step["body median"] = float(np.median(body_step))
+    per_step["body largest"] = float(body_step.max())
+    failures: list[str] = check_body(problems, body_x, body_status, hs_x)
     if not np.array_equal(hs_x, loop_x):
         failures.append("the Python loop's answers differ from the Rust-timed batch's")
     statuses = {s: hs_status.count(s) for s in sorted(set(hs_status))}
@@ -373,6 +433,9 @@ def measure(dim: int, count: int, rounds: int, seed: int, starts: int = 1) -> tu
     base = per_step["solver"]
     rows = [
         ("hypersnake (Rust-timed)", "solver"),
+        (f"hypersnake whole body r = {BODY_RADIUS:g} l, mean", "body"),
+        ("  the same, median step", "body median"),
+        ("  the same, largest step", "body largest"),
         ("hypersnake (Python loop)", "python"),
         ("clarabel SOCP (Rust-timed)", "socp"),
         ("scipy SLSQP", "slsqp"),
@@ -394,6 +457,13 @@ def measure(dim: int, count: int, rounds: int, seed: int, starts: int = 1) -> tu
             f"largest excess of hypersnake {agreement.largest_excess:.3e} l"
         )
         failures.extend(f"{dim}D: {f}" for f in agreement.failures)
+    body_statuses = {s: body_status.count(s) for s in sorted(set(body_status))}
+    print(f"  whole-body statuses: {body_statuses}")
+    print(
+        f"  whole body: SLSQP (joints-only problem) / hypersnake whole body {per_step['slsqp'] / per_step['body']:.4g} "
+        f"(mean), {per_step['slsqp'] / per_step['body median']:.4g} (median step); largest step "
+        f"{format_time(per_step['body largest'])}"
+    )
     print(
         f"  ratios: SLSQP / hypersnake {per_step['slsqp'] / base:.4g} (target >= 1000), "
         f"clarabel / hypersnake {per_step['socp'] / base:.4g} (target >= 20), "

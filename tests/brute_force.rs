@@ -70,6 +70,13 @@ fn two_dimensional_link_steps_match_brute_force_in_every_case() {
         misses, 0,
         "2D link steps worse than brute force by more than 1e-6 l"
     );
+    // Every exit is certified to the angle tolerance (1e-10): no answer lies further than that
+    // from the nearest clear direction, give or take the reference's rounding.
+    let worst = excesses.iter().copied().fold(0.0, f64::max);
+    assert!(
+        worst <= 1.5e-10,
+        "a 2D answer {worst:e} l short of brute force"
+    );
 }
 
 #[test]

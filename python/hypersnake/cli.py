@@ -100,10 +100,11 @@ def run_experiment(
         result = simulate(scene, chain, path, progress=progress)
     except (HypersnakeError, KeyboardInterrupt) as error:
         # A failed or interrupted run (`hs.Interrupted` carries its steps too) keeps its work.
-        if save and isinstance(getattr(error, "partial", None), Trajectory):
+        partial = getattr(error, "partial", None)
+        if save and isinstance(partial, Trajectory):
             attrs = {"name": name, "complete": False, "error": str(error), "steps_requested": len(path)}
-            error.partial.save(saved, attrs=attrs)
-            print(f"   saved the {error.partial.steps} completed steps of {len(path)} to {saved}")
+            partial.save(saved, attrs=attrs)
+            print(f"   saved the {partial.steps} completed steps of {len(path)} to {saved}")
         raise
     seconds = time.perf_counter() - start
     merit = figures_of_merit(scene, result, seconds)

@@ -236,7 +236,18 @@ fn rotation_onto_y(axis: &Vector) -> Rotation {
 fn radial(local: &Vector) -> (Real, Vector) {
     let mut off_axis = *local;
     off_axis[1] = 0.0;
-    let distance = off_axis.norm();
+    let squared = off_axis.norm_squared();
+    let distance = if squared.is_finite() {
+        squared.sqrt()
+    } else {
+        // Far off the axis the square overflows: the norm of the vector scaled to unit size.
+        let largest = off_axis.amax();
+        if largest.is_finite() {
+            largest * (off_axis / largest).norm()
+        } else {
+            largest
+        }
+    };
     if distance > 0.0 {
         (distance, off_axis / distance)
     } else {
@@ -775,6 +786,14 @@ impl Obstacle {
         }
     }
 
+    /// The capsule, in the obstacle's frame, if this obstacle is one.
+    pub(crate) fn as_capsule(&self) -> Option<&Capsule> {
+        match &self.shape {
+            Shape::Capsule(capsule) => Some(capsule),
+            _ => None,
+        }
+    }
+
     /// The mesh, in the obstacle's frame, if this obstacle is one.
     #[cfg(feature = "dim3")]
     pub(crate) fn as_mesh(&self) -> Option<&TriMesh> {
@@ -801,7 +820,11 @@ fn capsule_gauge(local: &Vector, half_height: Real, radius: Real) -> (Real, Vect
     let a = half_height * half_height - radius * radius;
     let b = along * half_height;
     let c = local.norm_squared();
-    let gauge = c / (b + (b * b - a * c).max(0.0).sqrt());
+    let discriminant = b * b - a * c;
+    if !(c.is_finite() && discriminant.is_finite()) {
+        return far_capsule_gauge(local, half_height, radius);
+    }
+    let gauge = c / (b + discriminant.max(0.0).sqrt());
     let mut cap_centre = Vector::zeros();
     cap_centre.y = (gauge * half_height).copysign(local.y);
     let offset = local - cap_centre;
@@ -813,6 +836,37 @@ fn capsule_gauge(local: &Vector, half_height: Real, radius: Real) -> (Real, Vect
     let projection = normal.dot(local);
     if projection > 0.0 {
         (gauge, normal * (gauge / projection))
+    } else {
+        (gauge, Vector::zeros())
+    }
+}
+
+/// [`capsule_gauge`] where `|x|^2 (r^2 - h^2)` overflows (far from the capsule, or a huge
+/// capsule), which would give NaN or 0: the same root with the point scaled by its largest
+/// coordinate `u` and the capsule by its size `s`, `t = (u / s) tau` with `tau` the root of
+/// `(h'^2 - r'^2) tau^2 - 2 |y'| h' tau + |x'|^2 = 0` (`x' = x / u`, `h' = h / s`, `r' = r / s`).
+#[cold]
+fn far_capsule_gauge(local: &Vector, half_height: Real, radius: Real) -> (Real, Vector) {
+    let u = local.amax();
+    let size = half_height.max(radius);
+    if !(u.is_finite() && u > 0.0 && size > 0.0) {
+        return (Real::INFINITY, Vector::zeros());
+    }
+    let (x, h, r) = (local / u, half_height / size, radius / size);
+    let (b, c) = (x.y.abs() * h, x.norm_squared());
+    let tau = c / (b + (b * b - (h * h - r * r) * c).max(0.0).sqrt());
+    let gauge = (u / size) * tau;
+    let mut cap_centre = Vector::zeros();
+    cap_centre.y = (tau * h).copysign(x.y);
+    let offset = x - cap_centre;
+    let norm = offset.norm();
+    let projection = if norm > 0.0 {
+        offset.dot(&x) / norm
+    } else {
+        0.0
+    };
+    if projection > 0.0 && tau > 0.0 {
+        (gauge, offset / norm * (tau / (size * projection)))
     } else {
         (gauge, Vector::zeros())
     }

@@ -13,7 +13,8 @@
 //! support point moves smoothly with the direction, GJK's normal is therefore polished by the
 //! warm iteration below ([`warm_segment_distance`]: a surface point gives an upper bound, and
 //! the normal is refined until the bounds agree to 1e-12), which the whole-body walk also uses
-//! on its own, started from the normal of the probe before.
+//! on its own, started from the normal of the probe before. A capsule's distance is the
+//! distance to its axis less its radius, in closed form.
 
 use crate::math::parry::query::gjk::{self, CSOPoint, GJKResult, VoronoiSimplex};
 use crate::math::parry::shape::{Segment, SupportMap};
@@ -26,9 +27,9 @@ pub enum SegmentDistance {
     /// Farther than the `max_distance` asked about (no witness computed).
     Beyond,
     /// Apart, at a distance of at least `distance` (a certified lower bound: within 1e-12
-    /// relative of the true distance for superquadrics and balls, and, where GJK's answer
-    /// could not be polished or for other shapes, within GJK's accuracy, about 5e-8 relative
-    /// and at times more).
+    /// relative of the true distance for superquadrics and balls, exact to rounding for
+    /// capsules (a closed form), and, where GJK's answer could not be polished or for other
+    /// shapes, within GJK's accuracy, about 5e-8 relative and at times more).
     Apart {
         /// The certified lower bound of the distance.
         distance: Real,
@@ -89,6 +90,10 @@ pub fn segment_distance(
     if !obstacle.is_convex() {
         return boundary_segment_distance(obstacle, &local_start, &local_end, max_distance);
     }
+    if let Some(capsule) = obstacle.as_capsule() {
+        let found = capsule_segment_distance(capsule, &local_start, &local_end, max_distance);
+        return to_world(found, pose);
+    }
     let found = gjk_segment_distance(
         obstacle,
         |normal| obstacle.local_support_value(normal),
@@ -127,10 +132,20 @@ pub(crate) fn warm_segment_distance(
     max_distance: Real,
     normal_guess: Option<&Vector>,
 ) -> Result<(SegmentDistance, Real, Vector), Unsettled> {
+    let pose = obstacle.pose();
+    if let Some(capsule) = obstacle.as_capsule() {
+        let local_start = pose.inverse_transform_point(start);
+        let local_end = pose.inverse_transform_point(end);
+        let found = capsule_segment_distance(capsule, &local_start, &local_end, max_distance);
+        let normal = match found {
+            SegmentDistance::Apart { normal, .. } => pose.rotation * normal,
+            _ => Vector::zeros(),
+        };
+        return Ok((to_world(found, pose), found.distance(), normal));
+    }
     if !obstacle.has_smooth_support() {
         return Err(Unsettled { may_meet: false });
     }
-    let pose = obstacle.pose();
     let local_start = pose.inverse_transform_point(start);
     let local_end = pose.inverse_transform_point(end);
     let start_normal = match normal_guess {
@@ -163,6 +178,44 @@ fn warm_obstacle_distance(
         max_distance,
         start_normal,
     )
+}
+
+/// A capsule's distance in closed form, in its frame: the distance between the segment and the
+/// capsule's axis, less its radius (exact to rounding; GJK's bound on the rounded shape fell up
+/// to 5e-8 short of it, which a body touching the capsule took for a blocked start).
+fn capsule_segment_distance(
+    capsule: &crate::math::parry::shape::Capsule,
+    local_start: &Point,
+    local_end: &Point,
+    max_distance: Real,
+) -> SegmentDistance {
+    use crate::math::parry::query::closest_points::closest_points_segment_segment_with_locations_nD;
+    use crate::math::parry::shape::SegmentPointLocation;
+    let (a, b) = (&capsule.segment.a, &capsule.segment.b);
+    let (on_link, on_axis) =
+        closest_points_segment_segment_with_locations_nD((local_start, local_end), (a, b));
+    let parameter = |location: SegmentPointLocation| match location {
+        SegmentPointLocation::OnVertex(0) => 0.0,
+        SegmentPointLocation::OnVertex(_) => 1.0,
+        SegmentPointLocation::OnEdge([_, to_end]) => to_end,
+    };
+    let (witness, along_axis) = (parameter(on_link), parameter(on_axis));
+    let link_point = local_start + (local_end - local_start) * witness;
+    let axis_point = a + (b - a) * along_axis;
+    let between = link_point - axis_point;
+    let centre_distance = between.norm();
+    let distance = centre_distance - capsule.radius;
+    if distance.is_nan() || distance <= 0.0 {
+        SegmentDistance::Intersecting
+    } else if distance > max_distance {
+        SegmentDistance::Beyond
+    } else {
+        SegmentDistance::Apart {
+            distance,
+            normal: between / centre_distance,
+            witness,
+        }
+    }
 }
 
 fn to_world(found: SegmentDistance, pose: &Isometry) -> SegmentDistance {

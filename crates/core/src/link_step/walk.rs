@@ -336,30 +336,16 @@ impl LinkStepSolver {
             let certified = (inside + reach).max(outside - uncertified).min(outside);
             if outside - certified <= certificate {
                 // Certified, but the clear end may still sit up to `certificate` past the
-                // surface: settle it by Newton from it, then regula falsi once a probe lands
-                // blocked. Only clear points are ever taken, so the certificate still holds.
-                let mut blocked = (inside, gauge);
-                for _ in 0..6 {
-                    let slope = outside_gradient.dot(&arc.velocity(outside));
-                    let candidate = if blocked.0 == inside && slope > 0.0 {
-                        outside - (outside_gauge - 1.0) / slope
-                    } else {
-                        blocked.0
-                            + (1.0 - blocked.1) * (outside - blocked.0)
-                                / (outside_gauge - blocked.1)
-                    };
-                    if !(candidate > blocked.0 && outside - candidate > tolerance) {
-                        break;
-                    }
-                    let (gauge, gradient) = obstacle.gauge_and_gradient(&arc.point(candidate));
-                    if gauge >= 1.0 {
-                        outside = candidate;
-                        (outside_gauge, outside_gradient) = (gauge, gradient);
-                    } else {
-                        blocked = (candidate, gauge);
-                    }
-                }
-                return Some((outside, outside_gradient, outside));
+                // surface: settle it. Only clear points are ever taken, so the certificate
+                // still holds.
+                let (exit, gradient) = settle_onto_surface(
+                    obstacle,
+                    arc,
+                    (inside, gauge),
+                    (outside, outside_gauge, outside_gradient),
+                    tolerance,
+                );
+                return Some((exit, gradient, exit));
             }
             if outside_gauge - 1.0 <= GRAZING_GAUGE {
                 // The clear end sits on the surface but the blocked end cannot be certified up
@@ -378,7 +364,19 @@ impl LinkStepSolver {
                 }
                 *iterations += 1;
                 match earlier {
-                    None => return Some((outside, outside_gradient, outside)),
+                    // Where the gauge creeps to 1 its slope is small, and the clear end may sit
+                    // well past the surface even so: settle it (1 in 2,000 random 2D steps
+                    // stopped 4e-9 rad late without this).
+                    None => {
+                        let (exit, gradient) = settle_onto_surface(
+                            obstacle,
+                            arc,
+                            (inside, gauge),
+                            (outside, outside_gauge, outside_gradient),
+                            tolerance,
+                        );
+                        return Some((exit, gradient, exit));
+                    }
                     Some((sample, sample_gauge, sample_gradient)) => {
                         outside = sample;
                         outside_gauge = sample_gauge;
@@ -475,3 +473,40 @@ impl LinkStepSolver {
         }
     }
 }
+
+/// Moves the clear end `(t, gauge, gradient)` of an exit bracket onto the surface: Newton from
+/// it, then regula falsi against the blocked end `(t, gauge)` once a probe lands blocked, until
+/// the step is below `tolerance`. Only clear points are taken.
+fn settle_onto_surface(
+    obstacle: &Obstacle,
+    arc: &Arc,
+    blocked_end: (Real, Real),
+    clear_end: (Real, Real, Vector),
+    tolerance: Real,
+) -> (Real, Vector) {
+    let (inside, _) = blocked_end;
+    let mut blocked = blocked_end;
+    let (mut outside, mut outside_gauge, mut outside_gradient) = clear_end;
+    for _ in 0..SETTLE_STEPS {
+        let slope = outside_gradient.dot(&arc.velocity(outside));
+        let candidate = if blocked.0 == inside && slope > 0.0 {
+            outside - (outside_gauge - 1.0) / slope
+        } else {
+            blocked.0 + (1.0 - blocked.1) * (outside - blocked.0) / (outside_gauge - blocked.1)
+        };
+        if !(candidate > blocked.0 && outside - candidate > tolerance) {
+            break;
+        }
+        let (gauge, gradient) = obstacle.gauge_and_gradient(&arc.point(candidate));
+        if gauge >= 1.0 {
+            outside = candidate;
+            (outside_gauge, outside_gradient) = (gauge, gradient);
+        } else {
+            blocked = (candidate, gauge);
+        }
+    }
+    (outside, outside_gradient)
+}
+
+/// Newton and regula-falsi steps that settle an exit onto the surface.
+const SETTLE_STEPS: usize = 6;
