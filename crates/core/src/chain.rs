@@ -2,8 +2,11 @@
 
 use crate::error::Error;
 use crate::link_step::{BendLimit, Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus};
+use crate::math::parry::bounding_volume::BoundingVolume;
+use crate::math::Aabb;
 use crate::math::{Point, Real, Vector};
 use crate::scene::{NearCache, Scene};
+use crate::sweep_depth::{sweep_may_reach, Sweep};
 use crate::tractrix::{tractrix_end_unchecked, Follow};
 
 /// What one chain step did.
@@ -20,9 +23,8 @@ pub struct StepReport {
     pub iterations: u32,
     /// Links solved by the clarabel fallback.
     pub fallbacks: u32,
-    /// How many sub-steps the step was split into (1: not split) so that no joint moved
-    /// further in one sub-step than the thinnest obstacle near it is thick; see
-    /// [`Chain::with_max_substeps`].
+    /// How many sub-steps the step was split into (1: not split) so that no link's motion
+    /// in one sub-step could carry it through an obstacle; see [`Chain::with_max_substeps`].
     pub substeps: u32,
 }
 
@@ -61,17 +63,58 @@ pub struct Chain {
     step_start: Vec<Point>,
     step_start_contacts: Vec<u8>,
     steps_taken: usize,
+    // The tunnelling guard: what each link's flagged moves were at the levels of splitting
+    // tried so far in this step (see `GuardRecord`), the steps begun (keying the records),
+    // and the obstacles near a sweep.
+    guard: Vec<GuardRecord>,
+    steps_begun: u64,
+    sweep_near: Vec<u32>,
 }
+
+/// One link's flagged moves in the step being made: the largest move of a sweep that the
+/// guard could not certify at the last level of splitting (sub-step count) at which the link
+/// was flagged, and the same at the flagged level before, with whether that one had shrunk
+/// from its own predecessor. A move that has not shrunk over two doublings is a jump of the
+/// link step's answer (to another exit), which splitting cannot shrink.
+#[derive(Clone, Copy, Debug, Default)]
+struct GuardRecord {
+    step: u64,
+    pieces: u32,
+    moved: Real,
+    // 0: the link was not flagged at an earlier level of this step.
+    before_pieces: u32,
+    before_moved: Real,
+    before_unshrunk: bool,
+}
+
+impl GuardRecord {
+    /// Whether `moved` at `pieces` sub-steps has not shrunk from the flagged level before.
+    fn unshrunk(&self, pieces: u32, moved: Real) -> bool {
+        self.before_pieces > 0 && {
+            let doublings = (pieces / self.before_pieces).max(1).ilog2() as i32;
+            moved >= UNSHRUNK.powi(doublings) * self.before_moved
+        }
+    }
+}
+
+/// A flagged move at least this share of its size with half as many sub-steps has not shrunk
+/// (a quarter of it, with a quarter as many: halving the head's move halves a move that
+/// follows it; a jump keeps its size).
+const UNSHRUNK: Real = 0.75;
+
+/// How deep (a share of its inradius plus the body radius) a link's straight motion between
+/// two states may enter an obstacle before the step is split. A move shorter than the
+/// inradius reaches at most half of it; so does the guard's certificate.
+const TUNNEL_DEPTH: Real = 0.5;
 
 /// The default bound on sub-steps per step.
 const DEFAULT_MAX_SUBSTEPS: u32 = 1024;
 
-/// What one unsplit (sub-)step found besides its report: how far the furthest joint moved and
-/// how far a joint may move without being able to pass through an obstacle near it.
-struct Advance {
-    report: StepReport,
-    moved: Real,
-    safe: Real,
+/// What one unsplit (sub-)step found: its report, or that a link's motion may have carried it
+/// through an obstacle in a way that splitting can shrink (the sub-step then stopped there).
+enum Advance {
+    Done(StepReport),
+    Split,
 }
 
 fn check_point(field: &'static str, index: usize, point: &Point) -> Result<(), Error> {
@@ -182,6 +225,9 @@ impl Chain {
             link_contacts: vec![0; lengths.len()],
             near: vec![NearCache::default(); lengths.len()],
             step_start_contacts: vec![0; lengths.len()],
+            guard: vec![GuardRecord::default(); lengths.len()],
+            steps_begun: 0,
+            sweep_near: Vec::with_capacity(16),
             positions: points,
             lengths,
             solver: LinkStepSolver::new(LinkStepSettings::default())?,
@@ -235,14 +281,19 @@ impl Chain {
     /// The same chain with at most `max_substeps` sub-steps per step (at least 1; 1 turns
     /// splitting off). Default 1024.
     ///
-    /// A step in which some joint would move further than the smallest inradius of the
-    /// obstacles near the body (their half-thickness, plus the body radius in whole-body mode)
-    /// is made again as 2, 4, 8, ... sub-steps, the head moving along the straight line
-    /// between its two positions, until every joint's move is below that bound, or the bound
-    /// on sub-steps is reached. A joint whose move is shorter than an obstacle is thick cannot
-    /// jump across it (tunnel), and the straight motion of any point of the body between two
-    /// clear states enters no obstacle deeper than half its move. [`StepReport::substeps`] says
-    /// how many sub-steps were made.
+    /// Between two states every point of a link moves on a straight line. A step in which
+    /// that motion of some link (with the paper's rule, of some joint) may reach deeper into
+    /// an obstacle than half the obstacle's inradius (its half-thickness; plus half the body
+    /// radius in whole-body mode) is made again as 2, 4, 8, ... sub-steps, the head moving
+    /// along the straight line between its two positions, until no link's motion reaches that
+    /// deep, or the bound on sub-steps is reached: no link passes through an obstacle between
+    /// two states. Each link is judged by its own motion and the obstacles near it: one that
+    /// moves less than an obstacle's inradius (plus the radius) cannot reach half-way into it;
+    /// one that moves further is checked by a certified bound on the depth of its swept
+    /// motion. A flagged move that does not shrink as the step is split (not by a quarter over
+    /// two doublings) is the link step's answer jumping to another exit, which a finer head
+    /// path makes as well: it splits the step no further. [`StepReport::substeps`] says how
+    /// many sub-steps were made.
     ///
     /// ```
     /// # use hypersnake2d::{Chain, Point, Scene, Superquadric, Vector};
@@ -424,6 +475,7 @@ impl Chain {
         self.step_start.copy_from_slice(&self.positions);
         self.step_start_contacts
             .copy_from_slice(&self.link_contacts);
+        self.steps_begun += 1;
         let start_head = self.positions[0];
         let mut pieces = 1u32;
         let mut max_pieces = self.max_substeps;
@@ -448,21 +500,24 @@ impl Chain {
                     whole = true;
                     break;
                 }
-                let advance = match self.advance(scene, &target, step) {
-                    Ok(advance) => advance,
+                let guarded = pieces < max_pieces;
+                match self.advance(scene, &target, step, pieces, guarded) {
+                    Ok(Advance::Done(done)) => {
+                        // Contacts and clearance describe the state after the step: the last
+                        // sub-step's.
+                        report.links_in_contact = done.links_in_contact;
+                        report.min_clearance = done.min_clearance;
+                        report.iterations += done.iterations;
+                        report.fallbacks += done.fallbacks;
+                    }
+                    Ok(Advance::Split) => {
+                        split = true;
+                        break;
+                    }
                     Err(error) => {
                         self.restore_step_start();
                         return Err(error);
                     }
-                };
-                // Contacts and clearance describe the state after the step: the last sub-step's.
-                report.links_in_contact = advance.report.links_in_contact;
-                report.min_clearance = advance.report.min_clearance;
-                report.iterations += advance.report.iterations;
-                report.fallbacks += advance.report.fallbacks;
-                if advance.moved > advance.safe && pieces < max_pieces {
-                    split = true;
-                    break;
                 }
             }
             if whole {
@@ -498,23 +553,41 @@ impl Chain {
             .copy_from_slice(&self.step_start_contacts);
     }
 
-    /// One unsplit (sub-)step to `head`, committed on success; on error the chain is as it was.
+    /// One unsplit (sub-)step to `head` (one of `pieces` in its step), committed when done; on
+    /// error the chain is as it was. `guarded`: a link whose motion may have carried it
+    /// through an obstacle, by a move that splitting can shrink, stops the sub-step
+    /// ([`Advance::Split`]).
     // The head was checked by `step` (a sub-step's head lies on the straight line between two
     // checked head positions, and is checked there).
-    fn advance(&mut self, scene: &Scene, head: &Point, step: usize) -> Result<Advance, Error> {
+    fn advance(
+        &mut self,
+        scene: &Scene,
+        head: &Point,
+        step: usize,
+        pieces: u32,
+        guarded: bool,
+    ) -> Result<Advance, Error> {
         let mut report = StepReport {
             min_clearance: Real::INFINITY,
             substeps: 1,
             ..StepReport::default()
         };
-        let body_radius = match self.solver.settings().clearance {
-            Clearance::Body => self.solver.settings().body_radius,
-            Clearance::Joints => 0.0,
+        let body = self.solver.settings().clearance == Clearance::Body;
+        let body_radius = if body {
+            self.solver.settings().body_radius
+        } else {
+            0.0
         };
-        // The largest move, squared: a square root is monotone and correctly rounded, so the
-        // root of the largest square is the largest root, with one root a step, not one a link.
-        let mut moved_squared = (head - self.positions[0]).norm_squared();
-        let mut safe = Real::INFINITY;
+        // Below this move no point of the body can reach half-way into any obstacle (a point
+        // moving `m` on a straight line between two clear places is never deeper than `m/2`):
+        // squared, and compared with squared moves, so that a free link takes no root for it.
+        let unguarded_move = scene.smallest_inradius() + body_radius;
+        let unguarded_squared = if guarded {
+            unguarded_move * unguarded_move
+        } else {
+            Real::INFINITY
+        };
+        let mut anchor_moved_squared = (head - self.positions[0]).norm_squared();
         self.next_positions[0] = *head;
         // The anchor is the last link's answer: kept in registers rather than read back.
         let mut anchor = *head;
@@ -576,11 +649,34 @@ impl Chain {
                 LinkStepStatus::Free | LinkStepStatus::Contact => {}
             }
             self.next_positions[link + 1] = outcome.position;
-            anchor = outcome.position;
-            moved_squared = moved_squared.max((outcome.position - old_position).norm_squared());
-            for &index in self.solver.nearby_obstacles() {
-                safe = safe.min(scene.obstacles()[index as usize].inradius() + body_radius);
+            let moved_squared = (outcome.position - old_position).norm_squared();
+            // With the paper's rule only the joint must not pass through an obstacle; in
+            // whole-body mode the whole link, both of whose ends move.
+            let sweep_squared = if body {
+                moved_squared.max(anchor_moved_squared)
+            } else {
+                moved_squared
+            };
+            if sweep_squared >= unguarded_squared {
+                let sweep = if body {
+                    Sweep {
+                        before: [self.positions[link], old_position],
+                        after: [anchor, outcome.position],
+                    }
+                } else {
+                    Sweep {
+                        before: [old_position; 2],
+                        after: [outcome.position; 2],
+                    }
+                };
+                if sweep_may_tunnel(scene, &sweep, body_radius, &mut self.sweep_near)
+                    && self.shrinkable(link, pieces, sweep.largest_move())
+                {
+                    return Ok(Advance::Split);
+                }
             }
+            anchor_moved_squared = moved_squared;
+            anchor = outcome.position;
             self.link_contacts[link] = outcome.contacts.len().min(u8::MAX as usize) as u8;
             if !outcome.contacts.is_empty() {
                 report.links_in_contact += 1;
@@ -589,10 +685,56 @@ impl Chain {
             report.iterations += outcome.iterations;
         }
         std::mem::swap(&mut self.positions, &mut self.next_positions);
-        Ok(Advance {
-            report,
-            moved: moved_squared.sqrt(),
-            safe,
-        })
+        Ok(Advance::Done(report))
     }
+
+    /// Records a flagged move of `link` at this level of splitting (`pieces` sub-steps) and
+    /// says whether splitting further may shrink it: not when it has failed to shrink over
+    /// two doublings.
+    fn shrinkable(&mut self, link: usize, pieces: u32, moved: Real) -> bool {
+        let step = self.steps_begun;
+        let record = &mut self.guard[link];
+        if record.step != step {
+            *record = GuardRecord {
+                step,
+                pieces,
+                moved,
+                ..GuardRecord::default()
+            };
+            return true;
+        }
+        if record.pieces != pieces {
+            // A new level: the last one becomes the level before.
+            let unshrunk = record.unshrunk(record.pieces, record.moved);
+            *record = GuardRecord {
+                step,
+                pieces,
+                moved,
+                before_pieces: record.pieces,
+                before_moved: record.moved,
+                before_unshrunk: unshrunk,
+            };
+        } else {
+            record.moved = record.moved.max(moved);
+        }
+        !(record.before_unshrunk && record.unshrunk(pieces, moved))
+    }
+}
+
+/// Whether the straight motion `sweep` of a link (or joint) may reach deeper than
+/// `TUNNEL_DEPTH` of its inradius plus `radius` into an obstacle: the obstacles whose boxes
+/// meet the sweep's, of those thin enough for its move to matter, certified one by one
+/// ([`sweep_may_reach`]).
+fn sweep_may_tunnel(scene: &Scene, sweep: &Sweep, radius: Real, near: &mut Vec<u32>) -> bool {
+    let moved = sweep.largest_move();
+    let [a0, x0] = sweep.before;
+    let [a1, x1] = sweep.after;
+    let query =
+        Aabb::new(a0.inf(&x0).inf(&a1).inf(&x1), a0.sup(&x0).sup(&a1).sup(&x1)).loosened(radius);
+    scene.obstacles_meeting(&query, near);
+    near.iter().any(|&index| {
+        let obstacle = &scene.obstacles()[index as usize];
+        let reach = obstacle.inradius() + radius;
+        moved >= reach && sweep_may_reach(obstacle, sweep, radius, TUNNEL_DEPTH * reach)
+    })
 }

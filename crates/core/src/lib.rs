@@ -66,6 +66,7 @@ mod scene;
 mod scene_file;
 mod segment_distance;
 mod superquadric;
+mod sweep_depth;
 mod tractrix;
 mod trajectory;
 

@@ -53,6 +53,9 @@ pub struct Scene {
     // linear scan or a filter answers exactly as the tree would.
     aabbs: Vec<Aabb>,
     bvh: Bvh,
+    // The smallest obstacle inradius (infinity when empty): a body whose points all move less
+    // than this (plus the body radius) in a step cannot tunnel through any obstacle.
+    smallest_inradius: Real,
     // Unique to each scene made; a clone shares it, which is sound because a scene never
     // changes once made. Keys the [`NearCache`]s filled from this scene.
     id: u64,
@@ -106,10 +109,15 @@ impl Scene {
         let obstacles: Vec<Obstacle> = obstacles.into_iter().map(Into::into).collect();
         let aabbs: Vec<Aabb> = obstacles.iter().map(Obstacle::aabb).collect();
         let bvh = Bvh::from_leaves(BvhBuildStrategy::Binned, &aabbs);
+        let smallest_inradius = obstacles
+            .iter()
+            .map(Obstacle::inradius)
+            .fold(Real::INFINITY, Real::min);
         Self {
             obstacles,
             aabbs,
             bvh,
+            smallest_inradius,
             id: NEXT_SCENE_ID.fetch_add(1, Ordering::Relaxed),
         }
     }
@@ -127,6 +135,20 @@ impl Scene {
         out.clear();
         let query = Aabb::from_half_extents(*centre, Vector::repeat(radius));
         self.meeting(&query, out);
+    }
+
+    /// The smallest inradius of the obstacles (infinity for an empty scene).
+    #[inline]
+    pub(crate) fn smallest_inradius(&self) -> Real {
+        self.smallest_inradius
+    }
+
+    /// Replaces `out` by the indices, ascending, of the obstacles whose bounding box meets
+    /// `query`.
+    #[inline]
+    pub(crate) fn obstacles_meeting(&self, query: &Aabb, out: &mut Vec<u32>) {
+        out.clear();
+        self.meeting(query, out);
     }
 
     /// Appends to `out` the indices, ascending, of the obstacles whose bounding box meets
