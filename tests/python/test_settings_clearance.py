@@ -60,12 +60,16 @@ def test_body_mode_keeps_the_links_clear_and_joints_mode_may_cut_corners():
 
 
 def test_step_reports_say_how_many_substeps():
-    # A wall 0.04 thick: a small head step is made whole; a long jump that would carry joints
-    # across the wall is split into sub-steps by the core's tunnelling guard.
-    scene = hs.Scene([hs.Superellipse([1.0, 0.0], [0.02, 2.0], 1.0)])
-    small = hs.Chain.from_points([[0.0, 0.0], [0.0, -1.0]]).step(scene, [0.0, 0.01])
+    # A wall 0.1 thick below a link: a small head step is made whole; a long drag of the head
+    # that would sweep the link through the wall is split into sub-steps by the core's
+    # tunnelling guard, and one that carries the link far past the wall, but not through it,
+    # is not.
+    scene = hs.Scene([hs.Superellipse([0.5, -1.6], [0.05, 1.4], 0.2)])
+    small = hs.Chain.from_points([[0.0, 0.0], [1.0, 0.0]]).step(scene, [0.0, -0.01])
     assert small.substeps == 1
-    jump = hs.Chain.from_points([[-0.5, 0.0], [-1.5, 0.0]]).step(scene, [0.5, 3.0])
+    jump = hs.Chain.from_points([[0.0, 0.0], [1.0, 0.0]]).step(scene, [0.0, -2.2])
     assert jump.substeps > 1
+    away = hs.Chain.from_points([[0.0, 0.0], [1.0, 0.0]]).step(scene, [0.0, 2.2])
+    assert away.substeps == 1
     assert pickle.loads(pickle.dumps(jump)) == jump
     assert hs.StepReport(substeps=3).substeps == 3
