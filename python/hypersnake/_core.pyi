@@ -287,6 +287,7 @@ class Chain:
         points: ArrayLike,
         settings: Optional[LinkStepSettings] = None,
         follow: _Follow = "projection",
+        lengths: Optional[ArrayLike] = None,
     ) -> "Chain": ...
     @property
     def dim(self) -> int: ...

@@ -408,7 +408,9 @@ impl Chain {
 
     /// Fails with [`Error::JointInsideObstacle`] if any joint lies inside an obstacle, and in
     /// whole-body mode with [`Error::LinkTooClose`] if a link passes closer to an obstacle than
-    /// the body radius.
+    /// the body radius; both with the link step's tolerances (a joint within 1e-12 of gauge 1
+    /// is on the surface; a link may end `2e-7 r + 2e-9 l` inside the radius), so that every
+    /// state a run produces passes.
     pub fn check_clear(&self, scene: &Scene) -> Result<(), Error> {
         for (joint, point) in self.positions.iter().enumerate() {
             if let Some((obstacle, gauge)) = scene.deepest_containing(point) {
@@ -423,7 +425,9 @@ impl Chain {
         if settings.clearance == Clearance::Body {
             let radius = settings.body_radius;
             for (link, ends) in self.positions.windows(2).enumerate() {
-                if let Some((obstacle, distance)) = scene.segment_within(&ends[0], &ends[1], radius)
+                let length = self.lengths[link];
+                if let Some((obstacle, distance)) =
+                    scene.link_too_close(&ends[0], &ends[1], length, radius)
                 {
                     return Err(Error::LinkTooClose {
                         link,

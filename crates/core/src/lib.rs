@@ -67,6 +67,7 @@ mod scene_file;
 mod segment_distance;
 mod superquadric;
 mod sweep_depth;
+mod tolerance;
 mod tractrix;
 mod trajectory;
 

@@ -5,7 +5,8 @@ use crate::math::parry::bounding_volume::BoundingVolume;
 use crate::math::parry::partitioning::{Bvh, BvhBuildStrategy};
 use crate::math::{Aabb, Point, Real, Vector, DIM};
 use crate::obstacle::Obstacle;
-use crate::segment_distance::{segment_distance, SegmentDistance};
+use crate::segment_distance::{segment_distance, smallest_gauge_on_segment, SegmentDistance};
+use crate::tolerance::{body_tolerance, GAUGE_TOLERANCE};
 use std::sync::atomic::{AtomicU64, Ordering};
 
 /// The identity the next scene made gets (0 is no scene's: an empty [`NearCache`]).
@@ -220,7 +221,9 @@ impl Scene {
         out.retain(|&index| boxes_meet(&aabbs[index as usize], query));
     }
 
-    /// The obstacle that contains the point most deeply (smallest gauge below 1), if any.
+    /// The obstacle that contains the point most deeply (smallest gauge below 1, by more than
+    /// the tolerance of 1e-12 within which a point counts as on the surface, as the link step
+    /// counts it), if any.
     ///
     /// ```
     /// # use hypersnake2d::{Point, Scene, Superquadric};
@@ -228,6 +231,8 @@ impl Scene {
     /// let (index, gauge) = scene.deepest_containing(&Point::new(0.5, 0.0)).unwrap();
     /// assert_eq!(index, 0);
     /// assert!((gauge - 0.5).abs() < 1e-12);
+    /// // On the surface to within the tolerance: not inside.
+    /// assert_eq!(scene.deepest_containing(&Point::new(1.0 - 1e-13, 0.0)), None);
     /// ```
     pub fn deepest_containing(&self, point: &Point) -> Option<(usize, Real)> {
         let query = Aabb::new(*point, *point);
@@ -235,11 +240,61 @@ impl Scene {
         for index in self.bvh.intersect_aabb(&query) {
             let index = index as usize;
             let gauge = self.obstacles[index].gauge(point);
-            if gauge < 1.0 && deepest.is_none_or(|(i, g)| gauge < g || (gauge == g && index < i)) {
+            if gauge < 1.0 - GAUGE_TOLERANCE
+                && deepest.is_none_or(|(i, g)| gauge < g || (gauge == g && index < i))
+            {
                 deepest = Some((index, gauge));
             }
         }
         deepest
+    }
+
+    /// The whole-body check of a link `start`–`end` (of `length`) against the body radius,
+    /// with the link step's tolerances: the obstacle nearest the segment among those it
+    /// comes closer to than `radius` by more than a link may end inside the radius (see
+    /// `tolerance.rs`), with that distance (0 where the segment meets the obstacle: touching,
+    /// or entering it by more than the gauge tolerance); `None` when the link is clear.
+    pub(crate) fn link_too_close(
+        &self,
+        start: &Point,
+        end: &Point,
+        length: Real,
+        radius: Real,
+    ) -> Option<(usize, Real)> {
+        let allowed = radius - body_tolerance(radius, length);
+        let query = Aabb::new(start.inf(end), start.sup(end)).loosened(radius);
+        let mut nearest: Option<(usize, Real)> = None;
+        for index in self.bvh.intersect_aabb(&query) {
+            let index = index as usize;
+            let obstacle = &self.obstacles[index];
+            let distance = match segment_distance(obstacle, start, end, radius) {
+                SegmentDistance::Beyond => continue,
+                SegmentDistance::Apart { distance, .. } if distance >= allowed => continue,
+                SegmentDistance::Apart { distance, .. } => distance,
+                SegmentDistance::Intersecting => {
+                    // Touching, or inside by less than the gauge tolerance, is at the surface:
+                    // the segment scaled about the centre by 1 / (1 - tolerance) meets the
+                    // obstacle exactly where the segment itself dips below that gauge.
+                    let touching = obstacle.is_convex() && {
+                        let centre = obstacle.centre();
+                        let scale = 1.0 / (1.0 - GAUGE_TOLERANCE);
+                        let (a, b) = (
+                            centre + (start - centre) * scale,
+                            centre + (end - centre) * scale,
+                        );
+                        smallest_gauge_on_segment(obstacle, &a, &b).0 >= 1.0
+                    };
+                    if touching && allowed <= 0.0 {
+                        continue;
+                    }
+                    0.0
+                }
+            };
+            if nearest.is_none_or(|(i, d)| distance < d || (distance == d && index < i)) {
+                nearest = Some((index, distance));
+            }
+        }
+        nearest
     }
 
     /// The obstacle nearest to the segment `start`–`end` among those closer than `radius` (a

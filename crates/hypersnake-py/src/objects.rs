@@ -930,9 +930,8 @@ fn with_follow(py: Python<'_>, chain: ChainKind, follow: &str) -> PyResult<Chain
 }
 
 impl Chain {
-    /// A chain through these joints whose lengths are `lengths`: from the points when their
-    /// distances are those lengths bit for bit, else as a straight chain when it is one, else
-    /// from the points (lengths then equal to rounding).
+    /// A chain through these joints with exactly these link lengths (each within 1e-9,
+    /// relative, of its joints' distance).
     pub(crate) fn rebuild(
         py: Python<'_>,
         points: &[f64],
@@ -945,26 +944,9 @@ impl Chain {
                     .chunks_exact(hs::DIM)
                     .map(hs::Point::from_slice)
                     .collect();
-                let from_points =
-                    hs::Chain::from_points(joints.clone()).map_err(|e| core_err(py, &e))?;
-                if from_points.lengths() == lengths {
-                    return Ok(ChainKind::from_core(from_points));
-                }
-                let n = lengths.len();
-                if n >= 1 && lengths.iter().all(|l| *l == lengths[0]) {
-                    for total in [lengths[0] * n as f64, lengths.iter().sum::<f64>()] {
-                        if let Ok(straight) =
-                            hs::Chain::straight(joints[0], joints[1] - joints[0], total, n)
-                        {
-                            if straight.lengths() == lengths
-                                && straight.positions() == joints.as_slice()
-                            {
-                                return Ok(ChainKind::from_core(straight));
-                            }
-                        }
-                    }
-                }
-                Ok(ChainKind::from_core(from_points))
+                hs::Chain::from_points_and_lengths(joints, lengths.to_vec())
+                    .map(ChainKind::from_core)
+                    .map_err(|e| core_err(py, &e))
             }};
         }
         if dim == 2 {
@@ -1041,35 +1023,46 @@ impl Chain {
     }
 
     /// A chain through ``points`` (shape (n + 1, 2) or (n + 1, 3)), head first; each link's
-    /// length is the distance between its joints, which must be positive. ``follow`` as for
-    /// :meth:`straight`.
+    /// length is the distance between its joints, which must be positive, or, with
+    /// ``lengths`` (shape (n,)), exactly those lengths (each within 1e-9, relative, of its
+    /// joints' distance): a state of a run, ``result.positions[k]`` with ``result.lengths``,
+    /// continues bit for bit as the run did. ``follow`` as for :meth:`straight`.
     ///
     /// >>> import hypersnake as hs
     /// >>> hs.Chain.from_points([[0, 0], [-1, 0], [-1, -2]]).lengths
     /// array([1., 2.])
     #[staticmethod]
-    #[pyo3(signature = (points, settings = None, follow = "projection"))]
+    #[pyo3(signature = (points, settings = None, follow = "projection", lengths = None))]
     fn from_points(
         points: &Bound<'_, PyAny>,
         settings: Option<&Bound<'_, LinkStepSettings>>,
         follow: &str,
+        lengths: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let py = points.py();
         let (values, dim) = input::matrix(points, "points", None, None)?;
-        let chain: ChainKind = if dim == 2 {
-            use hypersnake2d as hs;
-            let joints = values
-                .chunks_exact(hs::DIM)
-                .map(hs::Point::from_slice)
-                .collect();
-            ChainKind::from_core(hs::Chain::from_points(joints).map_err(|e| core_err(py, &e))?)
-        } else {
-            use hypersnake3d as hs;
-            let joints = values
-                .chunks_exact(hs::DIM)
-                .map(hs::Point::from_slice)
-                .collect();
-            ChainKind::from_core(hs::Chain::from_points(joints).map_err(|e| core_err(py, &e))?)
+        let chain: ChainKind = match lengths {
+            Some(lengths) => {
+                let count = (values.len() / dim).saturating_sub(1);
+                let lengths = input::vector(lengths, "lengths", count)?;
+                Chain::rebuild(py, &values, dim, &lengths)?
+            }
+            None if dim == 2 => {
+                use hypersnake2d as hs;
+                let joints = values
+                    .chunks_exact(hs::DIM)
+                    .map(hs::Point::from_slice)
+                    .collect();
+                ChainKind::from_core(hs::Chain::from_points(joints).map_err(|e| core_err(py, &e))?)
+            }
+            None => {
+                use hypersnake3d as hs;
+                let joints = values
+                    .chunks_exact(hs::DIM)
+                    .map(hs::Point::from_slice)
+                    .collect();
+                ChainKind::from_core(hs::Chain::from_points(joints).map_err(|e| core_err(py, &e))?)
+            }
         };
         let chain = with_follow(py, chain, follow)?;
         Ok(Self {
