@@ -673,8 +673,13 @@ impl Chain {
                         after: [outcome.position; 2],
                     }
                 };
-                if sweep_may_tunnel(scene, &sweep, body_radius, &mut self.sweep_near)
-                    && self.shrinkable(link, pieces, sweep.largest_move())
+                if sweep_may_tunnel(
+                    scene,
+                    &sweep,
+                    body_radius,
+                    &self.near[link],
+                    &mut self.sweep_near,
+                ) && self.shrinkable(link, pieces, sweep.largest_move())
                 {
                     return Ok(Advance::Split);
                 }
@@ -728,14 +733,21 @@ impl Chain {
 /// Whether the straight motion `sweep` of a link (or joint) may reach deeper than
 /// `TUNNEL_DEPTH` of its inradius plus `radius` into an obstacle: the obstacles whose boxes
 /// meet the sweep's, of those thin enough for its move to matter, certified one by one
-/// ([`sweep_may_reach`]).
-fn sweep_may_tunnel(scene: &Scene, sweep: &Sweep, radius: Real, near: &mut Vec<u32>) -> bool {
+/// ([`sweep_may_reach`]); the obstacles found through the link's broad-phase cache `cache`
+/// where it covers the sweep.
+fn sweep_may_tunnel(
+    scene: &Scene,
+    sweep: &Sweep,
+    radius: Real,
+    cache: &NearCache,
+    near: &mut Vec<u32>,
+) -> bool {
     let moved = sweep.largest_move();
     let [a0, x0] = sweep.before;
     let [a1, x1] = sweep.after;
     let query =
         Aabb::new(a0.inf(&x0).inf(&a1).inf(&x1), a0.sup(&x0).sup(&a1).sup(&x1)).loosened(radius);
-    scene.obstacles_meeting(&query, near);
+    scene.obstacles_meeting(&query, cache, near);
     near.iter().any(|&index| {
         let obstacle = &scene.obstacles()[index as usize];
         let reach = obstacle.inradius() + radius;

@@ -16,12 +16,16 @@ static NEXT_SCENE_ID: AtomicU64 = AtomicU64::new(1);
 /// which is cheaper than descending the tree for so few and needs no sort.
 const LINEAR_SCAN_MAX: usize = 8;
 
-/// The obstacles a [`NearCache`] entry holds at most; a region that meets more is not cached.
-const NEAR_CACHE_CAPACITY: usize = 5;
+/// The obstacles a [`NearCache`] entry holds at most; a region that meets more is cut down
+/// until it fits, or not cached.
+const NEAR_CACHE_CAPACITY: usize = 16;
 
 /// How far a cached region reaches beyond the query that filled it, in multiples of that
-/// query's radius: a link may move this far before its region must be queried again.
+/// query's radius: a link may move this far before its region must be queried again. In
+/// clutter, where such a region meets more obstacles than the cache holds, the margin is
+/// halved, down to `NEAR_CACHE_MARGIN_MIN`, and grows back where the obstacles thin out.
 const NEAR_CACHE_MARGIN: Real = 3.0;
+const NEAR_CACHE_MARGIN_MIN: Real = 0.25;
 
 /// parry's `Aabb::intersects` (every `a.mins <= b.maxs` and every `a.maxs >= b.mins`), written
 /// without its short-circuits so that it compiles to a few packed compares.
@@ -65,13 +69,15 @@ pub struct Scene {
 /// One link's broad-phase cache: a cube known to meet only the obstacles listed (their
 /// bounding boxes, ascending), filled by one tree query and reused while the link's query cube
 /// stays inside it. Allocation-free: the list is inline, and a region that meets more than it
-/// holds is simply not cached.
+/// holds is cut down to a smaller one that fits, or not cached.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct NearCache {
     // The scene it was filled from (0: empty).
     scene: u64,
     centre: Point,
     half_extent: Real,
+    // The margin of the next fill (in query radii): smaller where the last did not fit.
+    margin: Real,
     count: u8,
     indices: [u32; NEAR_CACHE_CAPACITY],
 }
@@ -82,6 +88,7 @@ impl Default for NearCache {
             scene: 0,
             centre: Point::origin(),
             half_extent: 0.0,
+            margin: NEAR_CACHE_MARGIN,
             count: 0,
             indices: [0; NEAR_CACHE_CAPACITY],
         }
@@ -145,10 +152,19 @@ impl Scene {
     }
 
     /// Replaces `out` by the indices, ascending, of the obstacles whose bounding box meets
-    /// `query`.
+    /// `query`: from `cache` (a link's, as its last query left it) when its region holds the
+    /// box, else by the tree (the cache left as it is).
     #[inline]
-    pub(crate) fn obstacles_meeting(&self, query: &Aabb, out: &mut Vec<u32>) {
+    pub(crate) fn obstacles_meeting(&self, query: &Aabb, cache: &NearCache, out: &mut Vec<u32>) {
         out.clear();
+        if cache.scene == self.id && cache.region().contains(query) {
+            for &index in &cache.indices[..cache.count as usize] {
+                if boxes_meet(&self.aabbs[index as usize], query) {
+                    out.push(index);
+                }
+            }
+            return;
+        }
         self.meeting(query, out);
     }
 
@@ -173,8 +189,9 @@ impl Scene {
 
     /// [`obstacles_near`](Self::obstacles_near), the same answer, through a link's cache:
     /// while the query cube lies inside the cached region, the obstacles listed there are a
-    /// superset of the answer and are filtered by the same box test; otherwise a region
-    /// `NEAR_CACHE_MARGIN` radii wider is queried, kept if it fits, and filtered.
+    /// superset of the answer and are filtered by the same box test; otherwise a region some
+    /// radii wider (`NEAR_CACHE_MARGIN`, less in clutter) is queried, kept if it fits (cut
+    /// down until it does), and filtered.
     #[inline]
     pub(crate) fn obstacles_near_cached(
         &self,
@@ -207,17 +224,45 @@ impl Scene {
         cache: &mut NearCache,
         out: &mut Vec<u32>,
     ) {
+        let aabbs = &self.aabbs;
+        let mut margin = cache.margin;
         cache.centre = *centre;
-        cache.half_extent = radius * (1.0 + NEAR_CACHE_MARGIN);
+        cache.half_extent = radius * (1.0 + margin);
         self.meeting(&cache.region(), out);
+        cache.scene = 0;
         if out.len() <= NEAR_CACHE_CAPACITY {
             cache.scene = self.id;
             cache.count = out.len() as u8;
             cache.indices[..out.len()].copy_from_slice(out);
+            if 2 * out.len() <= NEAR_CACHE_CAPACITY {
+                cache.margin = (2.0 * margin).min(NEAR_CACHE_MARGIN);
+            }
         } else {
-            cache.scene = 0;
+            // Too many: a smaller region about the same centre, whose obstacles are those of
+            // the answer that meet it (it lies inside the region queried).
+            while margin > NEAR_CACHE_MARGIN_MIN {
+                margin *= 0.5;
+                cache.half_extent = radius * (1.0 + margin);
+                let region = cache.region();
+                let mut count = 0;
+                for &index in out.iter() {
+                    if boxes_meet(&aabbs[index as usize], &region) {
+                        if count == NEAR_CACHE_CAPACITY {
+                            count += 1;
+                            break;
+                        }
+                        cache.indices[count] = index;
+                        count += 1;
+                    }
+                }
+                if count <= NEAR_CACHE_CAPACITY {
+                    cache.scene = self.id;
+                    cache.count = count as u8;
+                    break;
+                }
+            }
+            cache.margin = margin;
         }
-        let aabbs = &self.aabbs;
         out.retain(|&index| boxes_meet(&aabbs[index as usize], query));
     }
 
@@ -388,7 +433,8 @@ mod tests {
 
     /// A cached query answers exactly what the uncached one and the brute force answer, for
     /// queries that wander off the cached region, jump, change radius, and switch between
-    /// scenes (a cache filled from one scene must not answer for another; a clone may share).
+    /// scenes (a cache filled from one scene must not answer for another; a clone may share),
+    /// among them one so dense that regions are cut down to fit the cache.
     #[test]
     fn a_cached_query_is_never_stale() {
         let mut rng = ChaCha8Rng::seed_from_u64(17);
@@ -397,19 +443,20 @@ mod tests {
             random_scene(&mut rng, 3),
             random_scene(&mut rng, 40),
             random_scene(&mut rng, 400),
+            random_scene(&mut rng, 8000),
         ];
         let clone = scenes[2].clone();
         let mut cache = NearCache::default();
         let (mut cached, mut uncached) = (Vec::new(), Vec::new());
         let mut centre = Point::origin();
         let mut radius: Real = 0.3;
-        let (mut hits, mut refills, mut nonempty) = (0, 0, 0);
-        for step in 0..50_000 {
-            let scene = match step / 500 % 4 {
-                3 => &clone,
+        let (mut hits, mut refills, mut nonempty, mut cut_down) = (0, 0, 0, 0);
+        for step in 0..60_000 {
+            let scene = match step / 500 % 5 {
+                4 => &clone,
                 k => {
                     &scenes[if rng.random_range(0..8) == 0 {
-                        rng.random_range(0..3)
+                        rng.random_range(0..4)
                     } else {
                         k
                     }]
@@ -434,6 +481,7 @@ mod tests {
                 refills += 1;
             }
             nonempty += usize::from(!cached.is_empty());
+            cut_down += usize::from(cache.scene == scene.id && cache.margin < NEAR_CACHE_MARGIN);
         }
         // The test covers both paths and answers that are not empty.
         assert!(
@@ -441,6 +489,7 @@ mod tests {
             "hits {hits}, refills {refills}"
         );
         assert!(nonempty > 5_000, "non-empty answers {nonempty}");
+        assert!(cut_down > 1_000, "regions cut down to fit {cut_down}");
     }
 
     #[test]
