@@ -46,6 +46,9 @@ pub const MEANDER_RADIUS: f64 = 1.2;
 /// Clearance between a turn's obstacle and the meander.
 pub const MEANDER_CLEARANCE: f64 = 0.02;
 
+#[macro_use]
+pub mod moonshot;
+
 macro_rules! shared {
     () => {
         use super::{rng, ChaCha8Rng, Rng};
@@ -312,6 +315,19 @@ macro_rules! shared {
                 contacts
             }
 
+            /// The same workload with the tunnelling guard off (`with_max_substeps(1)`): every
+            /// step made whole.
+            pub fn unguarded(&self) -> Snapshots {
+                Snapshots {
+                    chains: self
+                        .chains
+                        .iter()
+                        .map(|chain| chain.clone().with_max_substeps(1).expect("1 is valid"))
+                        .collect(),
+                    ..self.clone()
+                }
+            }
+
             /// Link steps in one call of [`step_all`](Self::step_all).
             pub fn link_steps(&self) -> u64 {
                 (self.chains.len() * self.links) as u64
@@ -522,6 +538,7 @@ pub mod dim2 {
     use std::f64::consts::{PI, TAU};
 
     shared!();
+    moonshot!();
 
     fn random_unit(rng: &mut ChaCha8Rng) -> Vector {
         let angle: f64 = rng.random_range(0.0..TAU);
@@ -554,6 +571,7 @@ pub mod dim3 {
     use hypersnake3d as hs;
 
     shared!();
+    moonshot!();
 
     fn random_unit(rng: &mut ChaCha8Rng) -> Vector {
         loop {
