@@ -1,7 +1,9 @@
 //! A chain of links and its step: the head moves, then every link follows the one in front.
 
 use crate::error::Error;
-use crate::link_step::{BendLimit, Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus};
+use crate::link_step::{
+    BendLimit, Clearance, LinkStepOutcome, LinkStepSettings, LinkStepSolver, LinkStepStatus,
+};
 use crate::math::parry::bounding_volume::BoundingVolume;
 use crate::math::Aabb;
 use crate::math::{Point, Real, Vector};
@@ -538,19 +540,6 @@ impl Chain {
         }
     }
 
-    /// The joint limit on `link` (its bend from the link in front, already moved), if any.
-    fn bend_limit(&self, link: usize) -> Option<BendLimit> {
-        if link == 0 || self.bend_limits.is_empty() {
-            return None;
-        }
-        let cos_max = self.bend_limits[(link - 1).min(self.bend_limits.len() - 1)];
-        let front = self.next_positions[link] - self.next_positions[link - 1];
-        Some(BendLimit {
-            axis: front / front.norm(),
-            cos_max,
-        })
-    }
-
     fn restore_step_start(&mut self) {
         self.positions.copy_from_slice(&self.step_start);
         self.link_contacts
@@ -576,181 +565,320 @@ impl Chain {
             substeps: 1,
             ..StepReport::default()
         };
-        let body = self.solver.settings().clearance == Clearance::Body;
-        let body_radius = if body {
-            self.solver.settings().body_radius
-        } else {
-            0.0
+        let rule = LinkRule {
+            lengths: &self.lengths,
+            follow: self.follow,
+            bend_limits: &self.bend_limits,
+            max_bend: &self.max_bend,
         };
-        // Below this move no point of the body can reach half-way into any obstacle (a point
-        // moving `m` on a straight line between two clear places is never deeper than `m/2`):
-        // squared, and compared with squared moves, so that a free link takes no root for it.
-        let unguarded_move = scene.smallest_inradius() + body_radius;
-        let unguarded_squared = if guarded {
-            unguarded_move * unguarded_move
-        } else {
-            Real::INFINITY
-        };
+        let guard = Guard::new(scene, self.solver.settings(), guarded);
         let mut anchor_moved_squared = (head - self.positions[0]).norm_squared();
         self.next_positions[0] = *head;
         // The anchor is the last link's answer: kept in registers rather than read back.
         let mut anchor = *head;
-        for link in 0..self.lengths.len() {
-            let length = self.lengths[link];
+        for link in 0..rule.lengths.len() {
+            let front_old = self.positions[link];
             let old_position = self.positions[link + 1];
-            let previous_direction = (old_position - self.positions[link]) / length;
-            // The link step projects its target onto the clear part of the sphere of reach;
-            // the exact rule hands it the tractrix end point, which in free space is already
-            // on the sphere, so the projection keeps it.
-            let target = match self.follow {
-                Follow::Projection => old_position,
-                Follow::ExactTractrix => {
-                    tractrix_end_unchecked(&self.positions[link], &anchor, &old_position)
-                }
-            };
-            let limit = self.bend_limit(link);
-            let outcome = self.solver.solve_limited(
+            // Read only with a joint limit.
+            let anchor_front = &self.next_positions[link.saturating_sub(1)];
+            let outcome = rule.solve(
+                &mut self.solver,
+                &mut self.near[link],
                 scene,
+                link,
+                &front_old,
+                &old_position,
                 &anchor,
-                &target,
-                length,
-                &previous_direction,
-                limit.as_ref(),
-                Some(&mut self.near[link]),
+                anchor_front,
             );
             match outcome.status {
-                LinkStepStatus::Infeasible
-                    if limit.is_some()
-                        && self
-                            .solver
-                            .solve_unchecked(scene, &anchor, &target, length, &previous_direction)
-                            .status
-                            != LinkStepStatus::Infeasible =>
-                {
-                    return Err(Error::BendLimitInfeasible {
-                        step,
-                        joint: link,
-                        link,
-                        max_bend: self.max_bend[(link - 1).min(self.max_bend.len() - 1)],
-                    });
-                }
-                LinkStepStatus::Infeasible => {
-                    return Err(Error::InfeasibleLinkStep {
+                LinkStepStatus::Infeasible | LinkStepStatus::Unconverged => {
+                    // The joints read back, not kept alive in registers for this cold path.
+                    return Err(rule.failure(
+                        &mut self.solver,
+                        scene,
                         step,
                         link,
-                        obstacles: self
-                            .solver
-                            .nearby_obstacles()
-                            .iter()
-                            .map(|&j| j as usize)
-                            .collect(),
-                    })
-                }
-                LinkStepStatus::Unconverged => {
-                    return Err(Error::LinkStepUnconverged { step, link })
+                        &self.positions[link],
+                        &self.positions[link + 1],
+                        &self.next_positions[link],
+                        &self.next_positions[link.saturating_sub(1)],
+                        outcome.status,
+                    ));
                 }
                 LinkStepStatus::Fallback => report.fallbacks += 1,
                 LinkStepStatus::Free | LinkStepStatus::Contact => {}
             }
             self.next_positions[link + 1] = outcome.position;
             let moved_squared = (outcome.position - old_position).norm_squared();
-            // With the paper's rule only the joint must not pass through an obstacle; in
-            // whole-body mode the whole link, both of whose ends move.
-            let sweep_squared = if body {
-                moved_squared.max(anchor_moved_squared)
-            } else {
-                moved_squared
-            };
-            if sweep_squared >= unguarded_squared {
-                let sweep = if body {
-                    Sweep {
-                        before: [self.positions[link], old_position],
-                        after: [anchor, outcome.position],
-                    }
-                } else {
-                    Sweep {
-                        before: [old_position; 2],
-                        after: [outcome.position; 2],
-                    }
-                };
-                if sweep_may_tunnel(
+            if guard.may_matter(anchor_moved_squared, moved_squared) {
+                if let Some(moved) = guard.certify(
                     scene,
-                    &sweep,
-                    body_radius,
+                    [front_old, old_position],
+                    [anchor, outcome.position],
                     &self.near[link],
                     &mut self.sweep_near,
-                ) && self.shrinkable(link, pieces, sweep.largest_move())
-                {
-                    return Ok(Advance::Split);
+                ) {
+                    if shrinkable(&mut self.guard[link], self.steps_begun, pieces, moved) {
+                        return Ok(Advance::Split);
+                    }
                 }
             }
             anchor_moved_squared = moved_squared;
             anchor = outcome.position;
-            self.link_contacts[link] = outcome.contacts.len().min(u8::MAX as usize) as u8;
-            if !outcome.contacts.is_empty() {
-                report.links_in_contact += 1;
-            }
-            report.min_clearance = report.min_clearance.min(outcome.clearance);
-            report.iterations += outcome.iterations;
+            self.link_contacts[link] = contact_count(&outcome);
+            report.add_link(&outcome);
         }
         std::mem::swap(&mut self.positions, &mut self.next_positions);
         Ok(Advance::Done(report))
     }
+}
 
-    /// Records a flagged move of `link` at this level of splitting (`pieces` sub-steps) and
-    /// says whether splitting further may shrink it: not when it has failed to shrink over
-    /// two doublings.
-    fn shrinkable(&mut self, link: usize, pieces: u32, moved: Real) -> bool {
-        let step = self.steps_begun;
-        let record = &mut self.guard[link];
-        if record.step != step {
-            *record = GuardRecord {
-                step,
-                pieces,
-                moved,
-                ..GuardRecord::default()
-            };
-            return true;
+/// Records a flagged move of a link (its guard record `record`) at this level of splitting
+/// (`pieces` sub-steps) of step `step` (the chain's count of steps begun), and says whether
+/// splitting further may shrink it: not when it has failed to shrink over two doublings.
+fn shrinkable(record: &mut GuardRecord, step: u64, pieces: u32, moved: Real) -> bool {
+    if record.step != step {
+        *record = GuardRecord {
+            step,
+            pieces,
+            moved,
+            ..GuardRecord::default()
+        };
+        return true;
+    }
+    if record.pieces != pieces {
+        // A new level: the last one becomes the level before.
+        let unshrunk = record.unshrunk(record.pieces, record.moved);
+        *record = GuardRecord {
+            step,
+            pieces,
+            moved,
+            before_pieces: record.pieces,
+            before_moved: record.moved,
+            before_unshrunk: unshrunk,
+        };
+    } else {
+        record.moved = record.moved.max(moved);
+    }
+    !(record.before_unshrunk && record.unshrunk(pieces, moved))
+}
+
+/// Obstacles touching a link's end after its step, as a chain keeps the count.
+#[inline]
+pub(crate) fn contact_count(outcome: &LinkStepOutcome) -> u8 {
+    outcome.contacts.len().min(u8::MAX as usize) as u8
+}
+
+impl StepReport {
+    /// Takes one link's outcome into the report of its (sub-)step (but for the fallbacks,
+    /// which the caller counts as it reads the status).
+    #[inline]
+    pub(crate) fn add_link(&mut self, outcome: &LinkStepOutcome) {
+        if !outcome.contacts.is_empty() {
+            self.links_in_contact += 1;
         }
-        if record.pieces != pieces {
-            // A new level: the last one becomes the level before.
-            let unshrunk = record.unshrunk(record.pieces, record.moved);
-            *record = GuardRecord {
-                step,
-                pieces,
-                moved,
-                before_pieces: record.pieces,
-                before_moved: record.moved,
-                before_unshrunk: unshrunk,
-            };
-        } else {
-            record.moved = record.moved.max(moved);
-        }
-        !(record.before_unshrunk && record.unshrunk(pieces, moved))
+        self.min_clearance = self.min_clearance.min(outcome.clearance);
+        self.iterations += outcome.iterations;
     }
 }
 
-/// Whether the straight motion `sweep` of a link (or joint) may reach deeper than
-/// `TUNNEL_DEPTH` of its inradius plus `radius` into an obstacle: the obstacles whose boxes
-/// meet the sweep's, of those thin enough for its move to matter, certified one by one
-/// ([`sweep_may_reach`]); the obstacles found through the link's broad-phase cache `cache`
-/// where it covers the sweep.
-fn sweep_may_tunnel(
-    scene: &Scene,
-    sweep: &Sweep,
+/// What a chain's link step needs besides the chain's state: its lengths, follow rule and joint
+/// limits. The one place a link of a chain is stepped, serially or on several threads.
+#[derive(Clone, Copy)]
+pub(crate) struct LinkRule<'a> {
+    lengths: &'a [Real],
+    follow: Follow,
+    bend_limits: &'a [Real],
+    max_bend: &'a [Real],
+}
+
+impl LinkRule<'_> {
+    /// Link `link`'s step: its joints were at `front_old` and `old_position`; the joint in
+    /// front is now at `anchor`, and the one in front of that at `anchor_front` (any point for
+    /// the first link). An outcome that is no step (infeasible, unconverged) is the caller's
+    /// to turn into the chain's error ([`LinkRule::failure`]).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    pub(crate) fn solve(
+        &self,
+        solver: &mut LinkStepSolver,
+        near: &mut NearCache,
+        scene: &Scene,
+        link: usize,
+        front_old: &Point,
+        old_position: &Point,
+        anchor: &Point,
+        anchor_front: &Point,
+    ) -> LinkStepOutcome {
+        let length = self.lengths[link];
+        let previous_direction = (old_position - front_old) / length;
+        let target = self.target(front_old, old_position, anchor);
+        let limit = self.bend_limit(link, anchor, anchor_front);
+        solver.solve_limited(
+            scene,
+            anchor,
+            &target,
+            length,
+            &previous_direction,
+            limit.as_ref(),
+            Some(near),
+        )
+    }
+
+    /// The chain's error for a link step that [`LinkRule::solve`] could not make (same
+    /// arguments, and `solver` as that step left it).
+    #[allow(clippy::too_many_arguments)]
+    #[cold]
+    #[inline(never)]
+    pub(crate) fn failure(
+        &self,
+        solver: &mut LinkStepSolver,
+        scene: &Scene,
+        step: usize,
+        link: usize,
+        front_old: &Point,
+        old_position: &Point,
+        anchor: &Point,
+        anchor_front: &Point,
+        status: LinkStepStatus,
+    ) -> Error {
+        if status == LinkStepStatus::Unconverged {
+            return Error::LinkStepUnconverged { step, link };
+        }
+        let obstacles = solver
+            .nearby_obstacles()
+            .iter()
+            .map(|&j| j as usize)
+            .collect();
+        if self.bend_limit(link, anchor, anchor_front).is_some() {
+            // Infeasible within the limit: is the limit to blame?
+            let length = self.lengths[link];
+            let previous_direction = (old_position - front_old) / length;
+            let target = self.target(front_old, old_position, anchor);
+            let unlimited =
+                solver.solve_unchecked(scene, anchor, &target, length, &previous_direction);
+            if unlimited.status != LinkStepStatus::Infeasible {
+                return Error::BendLimitInfeasible {
+                    step,
+                    joint: link,
+                    link,
+                    max_bend: self.max_bend[(link - 1).min(self.max_bend.len() - 1)],
+                };
+            }
+        }
+        Error::InfeasibleLinkStep {
+            step,
+            link,
+            obstacles,
+        }
+    }
+
+    /// The point the link step projects onto the clear part of the sphere of reach: the old
+    /// position, or with the exact rule the tractrix end point, which in free space is already
+    /// on the sphere, so that the projection keeps it.
+    #[inline(always)]
+    fn target(&self, front_old: &Point, old_position: &Point, anchor: &Point) -> Point {
+        match self.follow {
+            Follow::Projection => *old_position,
+            Follow::ExactTractrix => tractrix_end_unchecked(front_old, anchor, old_position),
+        }
+    }
+
+    /// The joint limit on `link` (its bend from the link in front, already moved, from
+    /// `anchor_front` to `anchor`), if any.
+    #[inline(always)]
+    fn bend_limit(&self, link: usize, anchor: &Point, anchor_front: &Point) -> Option<BendLimit> {
+        if link == 0 || self.bend_limits.is_empty() {
+            return None;
+        }
+        let cos_max = self.bend_limits[(link - 1).min(self.bend_limits.len() - 1)];
+        let front = anchor - anchor_front;
+        Some(BendLimit {
+            axis: front / front.norm(),
+            cos_max,
+        })
+    }
+}
+
+/// The tunnelling guard's test of one link's motion in an unsplit (sub-)step, for the rule in
+/// force (whole body: the link; the paper's rule: its follower joint).
+#[derive(Clone, Copy)]
+pub(crate) struct Guard {
+    body: bool,
     radius: Real,
-    cache: &NearCache,
-    near: &mut Vec<u32>,
-) -> bool {
-    let moved = sweep.largest_move();
-    let [a0, x0] = sweep.before;
-    let [a1, x1] = sweep.after;
-    let query =
-        Aabb::new(a0.inf(&x0).inf(&a1).inf(&x1), a0.sup(&x0).sup(&a1).sup(&x1)).loosened(radius);
-    scene.obstacles_meeting(&query, cache, near);
-    near.iter().any(|&index| {
-        let obstacle = &scene.obstacles()[index as usize];
-        let reach = obstacle.inradius() + radius;
-        moved >= reach && sweep_may_reach(obstacle, sweep, radius, TUNNEL_DEPTH * reach)
-    })
+    // Squared: below this move no point of the body can reach half-way into any obstacle (a
+    // point moving `m` on a straight line between two clear places is never deeper than
+    // `m/2`), compared with squared moves so that a free link takes no root for it; infinite
+    // when the guard is off.
+    unguarded_squared: Real,
+}
+
+impl Guard {
+    /// The guard for `scene` and `settings`; `on: false` flags nothing.
+    pub(crate) fn new(scene: &Scene, settings: &LinkStepSettings, on: bool) -> Self {
+        let body = settings.clearance == Clearance::Body;
+        let radius = if body { settings.body_radius } else { 0.0 };
+        let unguarded = scene.smallest_inradius() + radius;
+        Self {
+            body,
+            radius,
+            unguarded_squared: if on {
+                unguarded * unguarded
+            } else {
+                Real::INFINITY
+            },
+        }
+    }
+
+    /// Whether a link whose ends moved by these squared distances (front, follower) moved
+    /// far enough for its motion to reach half-way into some obstacle of the scene: then
+    /// [`certify`](Self::certify) decides.
+    #[inline(always)]
+    pub(crate) fn may_matter(&self, front_squared: Real, follower_squared: Real) -> bool {
+        let sweep_squared = if self.body {
+            front_squared.max(follower_squared)
+        } else {
+            follower_squared
+        };
+        sweep_squared >= self.unguarded_squared
+    }
+
+    /// Whether the link's straight motion from its ends `before` (front, follower) to `after`
+    /// may reach deeper than `TUNNEL_DEPTH` of an obstacle's inradius plus the radius into it:
+    /// the motion's largest move if so. The obstacles whose boxes meet the sweep's, of those
+    /// thin enough for its move to matter, are certified one by one ([`sweep_may_reach`]),
+    /// found through the link's broad-phase cache `cache` where it covers the sweep.
+    #[inline(never)]
+    pub(crate) fn certify(
+        &self,
+        scene: &Scene,
+        before: [Point; 2],
+        after: [Point; 2],
+        cache: &NearCache,
+        near: &mut Vec<u32>,
+    ) -> Option<Real> {
+        let sweep = if self.body {
+            Sweep { before, after }
+        } else {
+            Sweep {
+                before: [before[1]; 2],
+                after: [after[1]; 2],
+            }
+        };
+        let radius = self.radius;
+        let moved = sweep.largest_move();
+        let [a0, x0] = sweep.before;
+        let [a1, x1] = sweep.after;
+        let query = Aabb::new(a0.inf(&x0).inf(&a1).inf(&x1), a0.sup(&x0).sup(&a1).sup(&x1))
+            .loosened(radius);
+        scene.obstacles_meeting(&query, cache, near);
+        near.iter()
+            .any(|&index| {
+                let obstacle = &scene.obstacles()[index as usize];
+                let reach = obstacle.inradius() + radius;
+                moved >= reach && sweep_may_reach(obstacle, &sweep, radius, TUNNEL_DEPTH * reach)
+            })
+            .then_some(moved)
+    }
 }
