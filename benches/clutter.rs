@@ -14,6 +14,11 @@
 //!   1,000 links among 10,000 small obstacles (semi-axes 0.1-0.3 links, paper rule:
 //!   `small_obstacles`) and 500 links among 500 obstacles of 0.2-0.6 links (whole body:
 //!   `random_field`), both placed as the moonshot's.
+//! - `wavefront_2d` / `wavefront_3d`: `simulate_with` over 16 consecutive steps of one body,
+//!   `<workload>/threads_1` (serial) against `<workload>/threads_2`: the meander in free space
+//!   at 100, 1,000 and 10,000 links (`free_<n>`; below `PARALLEL_MIN_LINKS` the two run the
+//!   same serial code), the same forced onto two threads (`forced_<n>`, `min_links: 0`), and
+//!   the moonshot's 10,000 links among its obstacles, paper rule (`moonshot`).
 //!
 //! Run (from the repository root; `python3 benches/report.py` prints the ratios):
 //!
@@ -130,6 +135,67 @@ macro_rules! guard_group {
     }};
 }
 
+macro_rules! wavefront_group {
+    ($criterion:expr, $dim:ident, $crate_name:ident, $group:literal) => {{
+        use hypersnake_benches::$dim as workload;
+        use $crate_name::{simulate_with, LinkStepSettings, SimulateOptions};
+        let mut group = $criterion.benchmark_group($group);
+        group.sampling_mode(SamplingMode::Flat);
+        let mut runs = Vec::new();
+        for links in [100, 1_000, 10_000] {
+            let snapshots = workload::meander_with(links, false, 60, 16, LinkStepSettings::paper());
+            runs.push((
+                format!("free_{links}"),
+                snapshots.clone(),
+                SimulateOptions::default(),
+            ));
+            let forced = SimulateOptions {
+                min_links: 0,
+                ..SimulateOptions::default()
+            };
+            runs.push((format!("forced_{links}"), snapshots, forced));
+        }
+        let moonshot = workload::moonshot(
+            MOONSHOT_LINKS,
+            MOONSHOT_LINKS,
+            LinkStepSettings::paper(),
+            16,
+        );
+        runs.push((
+            String::from("moonshot"),
+            moonshot.clutter,
+            SimulateOptions::default(),
+        ));
+        for (name, snapshots, options) in runs {
+            group.throughput(Throughput::Elements(snapshots.link_steps()));
+            for threads in [1, 2] {
+                let options = SimulateOptions { threads, ..options };
+                group.bench_function(BenchmarkId::new(&name, format!("threads_{threads}")), |b| {
+                    b.iter_batched_ref(
+                        || snapshots.chains[0].clone(),
+                        |chain| {
+                            black_box(
+                                simulate_with(&snapshots.scene, chain, &snapshots.heads, &options)
+                                    .expect("feasible"),
+                            )
+                        },
+                        BatchSize::PerIteration,
+                    )
+                });
+            }
+        }
+        group.finish();
+    }};
+}
+
+fn wavefront_2d(criterion: &mut Criterion) {
+    wavefront_group!(criterion, dim2, hypersnake2d, "wavefront_2d");
+}
+
+fn wavefront_3d(criterion: &mut Criterion) {
+    wavefront_group!(criterion, dim3, hypersnake3d, "wavefront_3d");
+}
+
 fn moonshot_2d(criterion: &mut Criterion) {
     moonshot_group!(criterion, dim2, hypersnake2d, "moonshot_2d");
 }
@@ -149,6 +215,6 @@ fn guard_3d(criterion: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = criterion_config::config(2);
-    targets = moonshot_2d, moonshot_3d, guard_2d, guard_3d
+    targets = moonshot_2d, moonshot_3d, guard_2d, guard_3d, wavefront_2d, wavefront_3d
 }
 criterion_main!(benches);

@@ -355,7 +355,11 @@ class Trajectory:
     def __reduce__(self) -> Tuple[Any, ...]: ...
 
 def simulate(
-    scene: Scene, chain: Chain, path: ArrayLike, settings: Optional[LinkStepSettings] = None
+    scene: Scene,
+    chain: Chain,
+    path: ArrayLike,
+    settings: Optional[LinkStepSettings] = None,
+    threads: int = 1,
 ) -> Trajectory: ...
 def simulate_batch(
     jobs: Iterable[Sequence[Any]], return_exceptions: bool = False

@@ -6,7 +6,7 @@ use crate::link_step::{
 };
 use crate::math::parry::bounding_volume::BoundingVolume;
 use crate::math::Aabb;
-use crate::math::{Point, Real, Vector};
+use crate::math::{Point, Real, Vector, DIM};
 use crate::scene::{NearCache, Scene};
 use crate::sweep_depth::{sweep_may_reach, Sweep};
 use crate::tractrix::{tractrix_end_unchecked, Follow};
@@ -448,36 +448,7 @@ impl Chain {
     /// On error the chain is left as it was before the step.
     pub fn step(&mut self, scene: &Scene, head: &Point) -> Result<StepReport, Error> {
         let step = self.steps_taken + 1;
-        check_point("head path", step, head)?;
-        // Beyond this, a + l u rounds l away: the chain would silently lose its link lengths.
-        let shortest = self.shortest_length;
-        let coordinate = head.coords.amax();
-        if coordinate > 1e12 * shortest {
-            return Err(Error::HeadOutOfScale {
-                step,
-                coordinate,
-                length: shortest,
-            });
-        }
-        if let Some((obstacle, gauge)) = scene.deepest_containing(head) {
-            return Err(Error::HeadInsideObstacle {
-                step,
-                obstacle,
-                gauge,
-            });
-        }
-        let settings = self.solver.settings();
-        if settings.clearance == Clearance::Body && settings.body_radius > 0.0 {
-            let radius = settings.body_radius;
-            if let Some((obstacle, distance)) = scene.segment_within(head, head, radius) {
-                return Err(Error::HeadTooClose {
-                    step,
-                    obstacle,
-                    distance,
-                    radius,
-                });
-            }
-        }
+        self.check_head(scene, head, step)?;
         self.step_start.copy_from_slice(&self.positions);
         self.step_start_contacts
             .copy_from_slice(&self.link_contacts);
@@ -538,6 +509,80 @@ impl Chain {
             self.restore_step_start();
             pieces = (2 * pieces).min(max_pieces);
         }
+    }
+
+    /// The checks of a head position before step `step` moves the head there.
+    pub(crate) fn check_head(&self, scene: &Scene, head: &Point, step: usize) -> Result<(), Error> {
+        check_point("head path", step, head)?;
+        // Beyond this, a + l u rounds l away: the chain would silently lose its link lengths.
+        let shortest = self.shortest_length;
+        let coordinate = head.coords.amax();
+        if coordinate > 1e12 * shortest {
+            return Err(Error::HeadOutOfScale {
+                step,
+                coordinate,
+                length: shortest,
+            });
+        }
+        if let Some((obstacle, gauge)) = scene.deepest_containing(head) {
+            return Err(Error::HeadInsideObstacle {
+                step,
+                obstacle,
+                gauge,
+            });
+        }
+        let settings = self.solver.settings();
+        if settings.clearance == Clearance::Body && settings.body_radius > 0.0 {
+            let radius = settings.body_radius;
+            if let Some((obstacle, distance)) = scene.segment_within(head, head, radius) {
+                return Err(Error::HeadTooClose {
+                    step,
+                    obstacle,
+                    distance,
+                    radius,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// How a link of this chain is stepped (see [`LinkRule`]).
+    pub(crate) fn link_rule(&self) -> LinkRule<'_> {
+        LinkRule {
+            lengths: &self.lengths,
+            follow: self.follow,
+            bend_limits: &self.bend_limits,
+            max_bend: &self.max_bend,
+        }
+    }
+
+    /// The link-step solver (its settings, and scratch storage to clone).
+    pub(crate) fn solver(&self) -> &LinkStepSolver {
+        &self.solver
+    }
+
+    /// The links' broad-phase caches, taken out for a wavefront to use (and
+    /// [`put_near_caches`](Self::put_near_caches) back): exact whoever uses them.
+    pub(crate) fn take_near_caches(&mut self) -> Vec<NearCache> {
+        std::mem::take(&mut self.near)
+    }
+
+    /// See [`take_near_caches`](Self::take_near_caches).
+    pub(crate) fn put_near_caches(&mut self, near: Vec<NearCache>) {
+        debug_assert_eq!(near.len(), self.lengths.len());
+        self.near = near;
+    }
+
+    /// Sets the chain to the state a run left after `steps` more steps: its joints (flat,
+    /// `DIM` coordinates each) and, when given, the contacts of its last step.
+    pub(crate) fn set_state(&mut self, joints: &[Real], contacts: Option<&[u8]>, steps: usize) {
+        for (point, coordinates) in self.positions.iter_mut().zip(joints.chunks_exact(DIM)) {
+            *point = Point::from_slice(coordinates);
+        }
+        if let Some(contacts) = contacts {
+            self.link_contacts.copy_from_slice(contacts);
+        }
+        self.steps_taken += steps;
     }
 
     fn restore_step_start(&mut self) {

@@ -70,6 +70,7 @@ mod sweep_depth;
 mod tolerance;
 mod tractrix;
 mod trajectory;
+mod wavefront;
 
 pub use chain::{Chain, StepReport};
 pub use error::{Error, SimulationError};
@@ -88,6 +89,7 @@ pub use segment_distance::{segment_distance, segment_meets, SegmentDistance};
 pub use superquadric::Superquadric;
 pub use tractrix::{tractrix_end, Follow};
 pub use trajectory::{simulate, Trajectory};
+pub use wavefront::{simulate_with, SimulateOptions, PARALLEL_MIN_LINKS};
 
 /// The superquadric of this dimension under its usual name.
 #[cfg(feature = "dim2")]

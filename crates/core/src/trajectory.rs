@@ -95,6 +95,23 @@ impl Trajectory {
         worst
     }
 
+    /// A trajectory from its flat parts, as [`into_parts`](Self::into_parts) gives them.
+    pub(crate) fn from_parts(
+        links: usize,
+        positions: Vec<Real>,
+        reports: Vec<StepReport>,
+        link_contacts: Vec<u8>,
+    ) -> Self {
+        debug_assert_eq!(positions.len(), (reports.len() + 1) * (links + 1) * DIM);
+        debug_assert_eq!(link_contacts.len(), reports.len() * links);
+        Self {
+            links,
+            positions,
+            reports,
+            link_contacts,
+        }
+    }
+
     /// Splits into the flat positions, the reports and the contact counts.
     pub fn into_parts(self) -> (Vec<Real>, Vec<StepReport>, Vec<u8>) {
         (self.positions, self.reports, self.link_contacts)
@@ -112,7 +129,30 @@ pub fn simulate(
     chain: &mut Chain,
     path: &[Point],
 ) -> Result<Trajectory, SimulationError> {
-    let mut trajectory = Trajectory::starting_from(chain, path.len());
+    let mut trajectory = begin(scene, chain, path)?;
+    for head in path {
+        match chain.step(scene, head) {
+            Ok(report) => trajectory.record(chain, report),
+            Err(error) => {
+                return Err(SimulationError {
+                    error,
+                    completed: trajectory,
+                })
+            }
+        }
+    }
+    Ok(trajectory)
+}
+
+/// What every run checks before its first step (a path to follow, a chain clear of the
+/// obstacles): the trajectory of the chain as it is, with room for the path.
+#[allow(clippy::result_large_err)]
+pub(crate) fn begin(
+    scene: &Scene,
+    chain: &Chain,
+    path: &[Point],
+) -> Result<Trajectory, SimulationError> {
+    let trajectory = Trajectory::starting_from(chain, path.len());
     let fail = |error, trajectory| SimulationError {
         error,
         completed: trajectory,
@@ -126,12 +166,6 @@ pub fn simulate(
     }
     if let Err(error) = chain.check_clear(scene) {
         return Err(fail(error, trajectory));
-    }
-    for head in path {
-        match chain.step(scene, head) {
-            Ok(report) => trajectory.record(chain, report),
-            Err(error) => return Err(fail(error, trajectory)),
-        }
     }
     Ok(trajectory)
 }

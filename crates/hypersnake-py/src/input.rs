@@ -282,6 +282,7 @@ integer_arguments! {
     fallbacks: "fallbacks", u32;
     links_in_contact: "links_in_contact", u32;
     substeps: "substeps", u32;
+    threads: "threads", usize;
 }
 
 /// A dimension argument that may be `None`.

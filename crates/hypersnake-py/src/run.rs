@@ -356,6 +356,8 @@ struct Job {
     chain: ChainKind,
     path: Vec<f64>,
     offset: usize,
+    // Threads to run the body on (`simulate_with`); 1 in batches, which run jobs in parallel.
+    threads: usize,
 }
 
 /// A finished job: its trajectory, or the failure and the steps completed before it (boxed:
@@ -407,6 +409,7 @@ impl Job {
             chain: inner,
             path,
             offset: chain.offset,
+            threads: 1,
         })
     }
 
@@ -416,11 +419,13 @@ impl Job {
             mut chain,
             path,
             offset,
+            threads,
         } = self;
         dims!((&mut chain, &*scene), (c, s) => {
             let lengths = c.lengths().to_vec();
             let path: Vec<hs::Point> = path.chunks_exact(hs::DIM).map(hs::Point::from_slice).collect();
-            match hs::simulate(s, c, &path) {
+            let options = hs::SimulateOptions { threads, ..hs::SimulateOptions::default() };
+            match hs::simulate_with(s, c, &path, &options) {
                 Ok(trajectory) => Ok(raw_trajectory!(trajectory, lengths)),
                 Err(failure) => Err(Box::new((
                     Failure::from(&failure.error).shifted(offset),
@@ -449,7 +454,9 @@ fn finish(py: Python<'_>, result: JobResult) -> Result<Trajectory, PyErr> {
 /// step ``k + 1``. Returns a :class:`Trajectory`. The chain itself is not moved (the
 /// simulation runs on a copy; its final configuration is ``result.positions[-1]``).
 /// ``settings`` (a :class:`LinkStepSettings`) overrides the chain's for this run. The GIL is
-/// released while the simulation runs.
+/// released while the simulation runs. ``threads`` (at least 1) runs one body on that many
+/// threads, as a wavefront over steps and links, with exactly the serial result (bodies of
+/// fewer than 2,000 links, where threads do not pay, run serially).
 ///
 /// On failure the error (:class:`HeadInsideObstacleError`, :class:`InfeasibleLinkStepError`,
 /// :class:`SolverError`, :class:`InvalidInputError`) carries ``.partial``, the trajectory of
@@ -461,15 +468,20 @@ fn finish(py: Python<'_>, result: JobResult) -> Result<Trajectory, PyErr> {
 /// >>> result.positions.shape, int(result.links_in_contact.max()) > 0
 /// ((541, 31, 2), True)
 #[pyfunction]
-#[pyo3(signature = (scene, chain, path, settings = None))]
+#[pyo3(signature = (scene, chain, path, settings = None, threads = 1))]
 fn simulate(
     py: Python<'_>,
     scene: &Bound<'_, Scene>,
     chain: &Bound<'_, Chain>,
     path: &Bound<'_, PyAny>,
     settings: Option<&Bound<'_, LinkStepSettings>>,
+    #[pyo3(from_py_with = input::threads)] threads: usize,
 ) -> PyResult<Trajectory> {
-    let job = Job::new(py, scene, chain, path, settings, "")?;
+    if threads == 0 {
+        return Err(invalid(py, "threads: expected at least 1, got 0"));
+    }
+    let mut job = Job::new(py, scene, chain, path, settings, "")?;
+    job.threads = threads;
     let result = py.detach(move || job.run());
     finish(py, result)
 }

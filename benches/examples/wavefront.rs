@@ -1,0 +1,76 @@
+//! `simulate_with` on one thread against two, interleaved (one run of each in turn, `rounds`
+//! times) so that both see the same machine: median time per link step of each and their
+//! ratio. The workload: the meander of the `chain_step` benches (`free`: obstacles 1,000 away;
+//! `field`: an obstacle inside every turn) or the moonshot's clutter, 16 consecutive steps of
+//! one body after 60 warm-up steps, paper rule.
+//!
+//! ```sh
+//! cargo run --release -p hypersnake-benches --example wavefront -- 3 free 10000 20
+//! ```
+//!
+//! Arguments: dimension, workload (`free`, `field`, `moonshot`), links, rounds; optionally
+//! `forced` (`min_links: 0`, two threads even below `PARALLEL_MIN_LINKS`).
+
+use std::time::Instant;
+
+macro_rules! run {
+    ($dim:ident, $crate_name:ident, $workload:expr, $links:expr, $rounds:expr, $forced:expr) => {{
+        use hypersnake_benches::$dim as workload;
+        use $crate_name::{simulate_with, LinkStepSettings, SimulateOptions};
+        let settings = LinkStepSettings::paper();
+        let snapshots = match $workload {
+            "free" => workload::meander_with($links, false, 60, 16, settings),
+            "field" => workload::meander_with($links, true, 60, 16, settings),
+            "moonshot" => workload::moonshot($links, $links, settings, 16).clutter,
+            other => panic!("unknown workload {other}"),
+        };
+        let min_links = if $forced { 0 } else { $crate_name::PARALLEL_MIN_LINKS };
+        let mut times = [Vec::new(), Vec::new()];
+        let mut results = Vec::new();
+        for _ in 0..$rounds {
+            for (k, threads) in [1, 2].into_iter().enumerate() {
+                let mut chain = snapshots.chains[0].clone();
+                let options = SimulateOptions { threads, min_links };
+                let start = Instant::now();
+                let trajectory = simulate_with(&snapshots.scene, &mut chain, &snapshots.heads, &options)
+                    .expect("feasible");
+                times[k].push(start.elapsed().as_secs_f64());
+                if results.len() < 2 {
+                    results.push(trajectory);
+                }
+            }
+        }
+        assert_eq!(results[0], results[1], "the two runs differ");
+        let per_link = 1e9 / snapshots.link_steps() as f64;
+        let median = |v: &mut Vec<f64>| {
+            v.sort_unstable_by(f64::total_cmp);
+            v[v.len() / 2]
+        };
+        let (one, two) = (median(&mut times[0]), median(&mut times[1]));
+        println!(
+            "{}D {} n = {}: 1 thread {:.1} ns, 2 threads {:.1} ns a link step (medians of {} interleaved runs): {:.2}x",
+            $crate_name::DIM,
+            $workload,
+            $links,
+            one * per_link,
+            two * per_link,
+            $rounds,
+            one / two
+        );
+    }};
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let arg = |k: usize, default: &str| args.get(k).cloned().unwrap_or_else(|| default.into());
+    let dim: u32 = arg(1, "3").parse().expect("dimension");
+    let workload = arg(2, "free");
+    let links: usize = arg(3, "10000").parse().expect("links");
+    let rounds: usize = arg(4, "20").parse().expect("rounds");
+    let forced = arg(5, "") == "forced";
+    match dim {
+        2 => run!(dim2, hypersnake2d, workload.as_str(), links, rounds, forced),
+        3 => run!(dim3, hypersnake3d, workload.as_str(), links, rounds, forced),
+        _ => panic!("dimension 2 or 3"),
+    }
+}
