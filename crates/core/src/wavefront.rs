@@ -15,7 +15,8 @@
 //! before it, and the wavefront starts again after it.
 
 use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
-use std::sync::{Mutex, MutexGuard, PoisonError};
+use std::sync::{Condvar, Mutex, MutexGuard, PoisonError};
+use std::time::Duration;
 
 use crate::chain::{contact_count, Chain, Guard, LinkRule, StepReport};
 use crate::error::{Error, SimulationError};
@@ -200,9 +201,9 @@ impl Wavefront<'_> {
     ) -> usize {
         let links = self.chain.links();
         let row = (links + 1) * DIM;
-        // Blocks small enough that a step follows close behind the one before, large enough
-        // that waiting on it is rare.
-        let block = (links / (8 * self.threads)).clamp(8, 256);
+        // About 16 blocks a row: a step follows close behind the one before, and the threads
+        // meet rarely.
+        let block = (links / 16).clamp(8, 4096);
         let blocks = links.div_ceil(block);
         // Rows in flight lie within `threads` consecutive steps, each reading the row before:
         // `threads + 2` slots keep the row the next serial step starts from intact.
@@ -227,9 +228,10 @@ impl Wavefront<'_> {
         // Row r's progress in its slot: r (blocks + 1) + the blocks done, so that a slot's
         // value only grows as later rows take it over.
         let per_row = blocks as u64 + 1;
-        let progress: Vec<AtomicU64> = (0..slots)
+        let progress: Vec<Progress> = (0..slots)
             .map(|slot| {
-                AtomicU64::new(if slot == start % slots {
+                let seeded = slot == start % slots;
+                Progress::new(if seeded {
                     start as u64 * per_row + blocks as u64
                 } else {
                     0
@@ -273,7 +275,9 @@ impl Wavefront<'_> {
                 match worker.row(r) {
                     Row::Done => r += self.threads,
                     Row::Stop => {
-                        stop.fetch_min(r, Ordering::AcqRel);
+                        stop.fetch_min(r, Ordering::SeqCst);
+                        // Threads asleep on a later row must see it.
+                        progress.iter().for_each(|slot| slot.wake());
                         break;
                     }
                     Row::Aborted => break,
@@ -287,7 +291,7 @@ impl Wavefront<'_> {
 /// What the threads of one run share.
 struct Shared<'a, 'b> {
     ring: &'a [Vec<Mutex<Vec<Point>>>],
-    progress: &'a [AtomicU64],
+    progress: &'a [Progress],
     stop: &'a AtomicUsize,
     caches: &'a [Mutex<&'b mut [NearCache]>],
     rows: &'a [Mutex<RowOut<'b>>],
@@ -393,30 +397,87 @@ impl Worker<'_, '_, '_> {
                 anchor = outcome.position;
             }
             drop((old_block, new_block, caches));
-            shared.progress[r % slots]
-                .store(r as u64 * shared.per_row + b as u64 + 1, Ordering::Release);
+            shared.progress[r % slots].publish(r as u64 * shared.per_row + b as u64 + 1);
         }
         **report_slot = report;
         Row::Done
     }
 
     /// Waits until `progress` reaches `needed`; `false` when the wavefront stops before row
-    /// `r` meanwhile.
-    fn wait(&self, progress: &AtomicU64, needed: u64, r: usize) -> bool {
-        let mut spins = 0_u32;
-        loop {
-            if progress.load(Ordering::Acquire) >= needed {
+    /// `r` meanwhile. Spins a little (the step before is usually a block ahead), then sleeps
+    /// until woken, so that a thread waiting for one that the system has put aside does not
+    /// take its core.
+    fn wait(&self, progress: &Progress, needed: u64, r: usize) -> bool {
+        let stopped = || self.shared.stop.load(Ordering::SeqCst) < r;
+        for _ in 0..SPINS {
+            if progress.value.load(Ordering::Acquire) >= needed {
                 return true;
             }
-            if self.shared.stop.load(Ordering::Acquire) < r {
+            if stopped() {
                 return false;
             }
-            spins += 1;
-            if spins < 64 {
-                std::hint::spin_loop();
-            } else {
-                std::thread::yield_now();
-            }
+            std::hint::spin_loop();
         }
+        progress.sleep_until(needed, stopped)
+    }
+}
+
+/// Spins before a thread waiting on another sleeps.
+const SPINS: u32 = 2_000;
+
+/// A row's progress in its slot of the ring, and the means to sleep until it grows.
+struct Progress {
+    value: AtomicU64,
+    sleepers: AtomicUsize,
+    lock: Mutex<()>,
+    grown: Condvar,
+}
+
+impl Progress {
+    fn new(value: u64) -> Self {
+        Self {
+            value: AtomicU64::new(value),
+            sleepers: AtomicUsize::new(0),
+            lock: Mutex::new(()),
+            grown: Condvar::new(),
+        }
+    }
+
+    /// Sets the progress, waking any thread asleep on it.
+    fn publish(&self, value: u64) {
+        // Sequentially consistent with `sleep_until`'s count and read: either the sleeper sees
+        // the value, or this sees the sleeper.
+        self.value.store(value, Ordering::SeqCst);
+        if self.sleepers.load(Ordering::SeqCst) > 0 {
+            self.wake();
+        }
+    }
+
+    fn wake(&self) {
+        let _held = lock(&self.lock);
+        self.grown.notify_all();
+    }
+
+    /// Sleeps until the progress reaches `needed` (`true`) or `stopped()` (`false`).
+    fn sleep_until(&self, needed: u64, stopped: impl Fn() -> bool) -> bool {
+        self.sleepers.fetch_add(1, Ordering::SeqCst);
+        let mut held = lock(&self.lock);
+        let reached = loop {
+            if self.value.load(Ordering::SeqCst) >= needed {
+                break true;
+            }
+            if stopped() {
+                break false;
+            }
+            // A bounded sleep: woken by `publish`, or back to look in any case.
+            held = self
+                .grown
+                .wait_timeout(held, Duration::from_millis(1))
+                .unwrap_or_else(PoisonError::into_inner)
+                .0;
+        };
+        drop(held);
+        self.sleepers.fetch_sub(1, Ordering::SeqCst);
+        reached
     }
 }
