@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Summarise the criterion benches: median time per link step of every bench, and the
-issue-4 target ratios, as markdown (for PERFORMANCE.md).
+target ratios (of issues 4 and 18), as markdown (for PERFORMANCE.md).
 
 Reads ``$CARGO_TARGET_DIR/criterion/**/new/{benchmark,estimates}.json`` (default target
 directory ``target``), written by ``cargo bench -p hypersnake-benches``. The time per link step
@@ -79,6 +79,25 @@ def main(argv: list[str] | None = None) -> int:
                 f"chain_step_{dim}/{kind}/100", 1.5, False)
         row(f"{dim} broad phase: 10,000 distant obstacles within 2x of 10", f"broad_phase_{dim}/distant/10000",
             f"broad_phase_{dim}/distant/10", 2, False)
+    print()
+    print("| target (issue 18, `benches/clutter.rs`) | measured | ratio | target | holds |")
+    print("|---|---|---:|---|---|")
+    for dim in ("2d", "3d"):
+        for rule, bound in (("paper", 4), ("body", 10)):
+            row(f"{dim} moonshot, {rule}: clutter within {bound}x of empty space", f"moonshot_{dim}/clutter/{rule}",
+                f"moonshot_{dim}/empty/{rule}", bound, False)
+            row(f"{dim} moonshot, {rule}: guarded within 1.3x of unguarded", f"moonshot_{dim}/clutter/{rule}",
+                f"moonshot_{dim}/clutter_unguarded/{rule}", 1.3, False)
+        for field in ("field", "field_body", "small_obstacles", "random_field"):
+            row(f"{dim} {field}: guarded within 1.3x of unguarded", f"guard_{dim}/{field}/guarded",
+                f"guard_{dim}/{field}/unguarded", 1.3, False)
+        for workload, bound, at_least in (("free_10000", 1.6, True), ("moonshot", 1.6, True),
+                                          ("free_100", 1.0, False), ("free_1000", 1.0, False)):
+            # Serial time over parallel time: at least 1.6 for 10,000 links; for small bodies
+            # two threads no slower (the serial / parallel ratio at least 1, within noise).
+            label = (f"{dim} {workload}: 2 threads {'>= 1.6x' if at_least else 'no slower than 1'}")
+            row(label, f"wavefront_{dim}/{workload}/threads_1", f"wavefront_{dim}/{workload}/threads_2",
+                bound if at_least else 0.95, True)
     return 0
 
 

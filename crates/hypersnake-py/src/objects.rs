@@ -833,7 +833,8 @@ impl Scene {
         Ok(out.into_pyarray(py))
     }
 
-    /// ``(index, gauge)`` of the obstacle that contains ``point`` most deeply, or ``None``.
+    /// ``(index, gauge)`` of the obstacle that contains ``point`` most deeply, or ``None``
+    /// (a point within 1e-12 of gauge 1 is on the surface, as the link step counts it).
     ///
     /// >>> import hypersnake as hs
     /// >>> hs.Scene([hs.Superellipse([0, 0], [1, 1], 1.0)]).deepest_containing([0.5, 0])
