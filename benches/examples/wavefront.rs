@@ -9,9 +9,27 @@
 //! ```
 //!
 //! Arguments: dimension, workload (`free`, `field`, `moonshot`), links, rounds; optionally
-//! `forced` (`min_links: 0`, two threads even below `PARALLEL_MIN_LINKS`).
+//! `forced` (`min_links: 0`, two threads even below `PARALLEL_MIN_LINKS`). Also printed: the
+//! CPU time of all the two-thread runs over that of the one-thread runs (from `/proc`, in
+//! 1/100 s), which says what the threads cost besides the work, whatever the machine's load.
 
 use std::time::Instant;
+
+/// The process's CPU time so far (user and system, all threads, those ended too), in seconds,
+/// from `/proc/self/stat` (clock ticks of 1/100 s); 0 where that is not readable.
+fn cpu_seconds() -> f64 {
+    let Ok(stat) = std::fs::read_to_string("/proc/self/stat") else {
+        return 0.0;
+    };
+    // Fields after the command name (which may hold spaces), from field 3 on.
+    let rest = stat.rsplit_once(')').map_or("", |(_, rest)| rest);
+    let fields: Vec<&str> = rest.split_whitespace().collect();
+    let ticks: f64 = fields[11..13]
+        .iter()
+        .filter_map(|f| f.parse::<f64>().ok())
+        .sum();
+    ticks / 100.0
+}
 
 macro_rules! run {
     ($dim:ident, $crate_name:ident, $workload:expr, $links:expr, $rounds:expr, $forced:expr) => {{
@@ -26,15 +44,17 @@ macro_rules! run {
         };
         let min_links = if $forced { 0 } else { $crate_name::PARALLEL_MIN_LINKS };
         let mut times = [Vec::new(), Vec::new()];
+        let mut cpu = [0.0, 0.0];
         let mut results = Vec::new();
         for _ in 0..$rounds {
             for (k, threads) in [1, 2].into_iter().enumerate() {
                 let mut chain = snapshots.chains[0].clone();
                 let options = SimulateOptions { threads, min_links };
-                let start = Instant::now();
+                let (start, cpu_start) = (Instant::now(), cpu_seconds());
                 let trajectory = simulate_with(&snapshots.scene, &mut chain, &snapshots.heads, &options)
                     .expect("feasible");
                 times[k].push(start.elapsed().as_secs_f64());
+                cpu[k] += cpu_seconds() - cpu_start;
                 if results.len() < 2 {
                     results.push(trajectory);
                 }
@@ -48,14 +68,15 @@ macro_rules! run {
         };
         let (one, two) = (median(&mut times[0]), median(&mut times[1]));
         println!(
-            "{}D {} n = {}: 1 thread {:.1} ns, 2 threads {:.1} ns a link step (medians of {} interleaved runs): {:.2}x",
+            "{}D {} n = {}: 1 thread {:.1} ns, 2 threads {:.1} ns a link step (medians of {} interleaved runs): {:.2}x; CPU time, 2 threads / 1: {:.2}",
             $crate_name::DIM,
             $workload,
             $links,
             one * per_link,
             two * per_link,
             $rounds,
-            one / two
+            one / two,
+            cpu[1] / cpu[0]
         );
     }};
 }

@@ -4,8 +4,9 @@
 //! With the head path known in advance, link `i` of step `t + 1` needs only the joints of step
 //! `t + 1` in front of it (its anchor, and the one before for a joint limit) and its own two
 //! joints after step `t`. So step `t + 1` can follow a little behind step `t` on another
-//! thread: the threads take the steps in turn, each walking its step's links in blocks, and a
-//! block only once the step before has finished that block.
+//! thread. The work is blocks of links: block `b` of step `t + 1` is ready once block `b - 1`
+//! of that step and block `b` of step `t` are done, and every thread takes the lowest ready
+//! block, of up to four steps a thread in flight.
 //!
 //! The result is the serial run's to the bit: every link step is the same function of the
 //! same inputs (the chain's own [`LinkRule`], its per-link broad-phase caches, which answer
@@ -170,17 +171,26 @@ struct Wavefront<'a> {
     threads: usize,
 }
 
-/// How a thread's step ended.
-enum Row {
-    Done,
-    /// The serial run would split it or fail in it: the wavefront stops before it.
-    Stop,
-    /// A step before it stopped the wavefront.
-    Aborted,
+/// A row being made: what it writes of the trajectory (its joints, flat; its links' contacts;
+/// its report), and where its walk along the links stands between two blocks.
+struct RowWork<'a> {
+    joints: &'a mut [Real],
+    contacts: &'a mut [u8],
+    report_slot: &'a mut StepReport,
+    next_block: usize,
+    anchor: Point,
+    anchor_front: Point,
+    front_old: Point,
+    anchor_moved_squared: Real,
+    report: StepReport,
 }
 
-/// What one step writes of the trajectory: its joints (flat), its links' contacts, its report.
-type RowOut<'a> = (&'a mut [Real], &'a mut [u8], &'a mut StepReport);
+/// How a block of links ended.
+enum Block {
+    Done,
+    /// The serial run would split its step or fail in it: the wavefront stops before it.
+    Stop,
+}
 
 /// A lock that a panic elsewhere has not made unusable (the panic itself reaches the caller).
 fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
@@ -191,6 +201,10 @@ impl Wavefront<'_> {
     /// Makes rows `start + 1 ..` on the pool's threads until the path ends or a row must be
     /// made serially; returns that row (`path.len() + 1` when none). Every row before it is
     /// written to `positions`, `reports` and `contacts`; the caches `near` are the chain's.
+    ///
+    /// The work is blocks of links: block `b` of row `r` is ready once block `b - 1` of row
+    /// `r` and block `b` of row `r - 1` are done, and any thread takes the lowest ready one,
+    /// so that a thread the system holds back delays only the block it holds.
     fn run(
         &self,
         pool: &rayon::ThreadPool,
@@ -205,9 +219,12 @@ impl Wavefront<'_> {
         // meet rarely.
         let block = (links / 16).clamp(8, 4096);
         let blocks = links.div_ceil(block);
-        // Rows in flight lie within `threads` consecutive steps, each reading the row before:
-        // `threads + 2` slots keep the row the next serial step starts from intact.
-        let slots = self.threads + 2;
+        // Rows in flight lie within `window` steps after the last row made, each reading the
+        // row before: `window + 2` slots keep the last row made (where a serial step starts)
+        // intact. Several rows a thread: where the system holds a thread back mid-block, the
+        // others still find blocks of later rows to make.
+        let window = ROWS_PER_THREAD * self.threads;
+        let slots = window + 2;
         let start = self.start;
         let ring: Vec<Vec<Mutex<Vec<Point>>>> = (0..slots)
             .map(|slot| {
@@ -215,8 +232,7 @@ impl Wavefront<'_> {
                     .map(|b| {
                         let followers = &self.chain.positions()[1 + b * block..];
                         let count = block.min(links - b * block);
-                        let seed = slot == start % slots;
-                        Mutex::new(if seed {
+                        Mutex::new(if slot == start % slots {
                             followers[..count].to_vec()
                         } else {
                             vec![Point::origin(); count]
@@ -228,77 +244,83 @@ impl Wavefront<'_> {
         // Row r's progress in its slot: r (blocks + 1) + the blocks done, so that a slot's
         // value only grows as later rows take it over.
         let per_row = blocks as u64 + 1;
-        let progress: Vec<Progress> = (0..slots)
+        let progress: Vec<AtomicU64> = (0..slots)
             .map(|slot| {
-                let seeded = slot == start % slots;
-                Progress::new(if seeded {
+                AtomicU64::new(if slot == start % slots {
                     start as u64 * per_row + blocks as u64
                 } else {
                     0
                 })
             })
             .collect();
-        let stop = AtomicUsize::new(usize::MAX);
         let caches: Vec<Mutex<&mut [NearCache]>> = near.chunks_mut(block).map(Mutex::new).collect();
-        let rows: Vec<Mutex<RowOut<'_>>> = positions[(start + 1) * row..]
+        let rows: Vec<Mutex<RowWork<'_>>> = positions[(start + 1) * row..]
             .chunks_exact_mut(row)
             .zip(contacts[start * links..].chunks_exact_mut(links))
             .zip(reports[start..].iter_mut())
-            .map(|((p, c), r)| Mutex::new((p, c, r)))
+            .map(|((joints, contacts), report_slot)| {
+                Mutex::new(RowWork {
+                    joints,
+                    contacts,
+                    report_slot,
+                    next_block: 0,
+                    anchor: Point::origin(),
+                    anchor_front: Point::origin(),
+                    front_old: Point::origin(),
+                    anchor_moved_squared: 0.0,
+                    report: StepReport::default(),
+                })
+            })
             .collect();
-        let rule = self.chain.link_rule();
-        let guard = Guard::new(
-            self.scene,
-            self.chain.solver().settings(),
-            self.chain.max_substeps() > 1,
-        );
         let shared = Shared {
             ring: &ring,
             progress: &progress,
-            stop: &stop,
-            caches: &caches,
+            stop: AtomicUsize::new(usize::MAX),
+            made: AtomicUsize::new(start),
             rows: &rows,
-            rule,
-            guard,
+            caches: &caches,
+            rule: self.chain.link_rule(),
+            guard: Guard::new(
+                self.scene,
+                self.chain.solver().settings(),
+                self.chain.max_substeps() > 1,
+            ),
             block,
+            blocks,
             per_row,
+            window,
+            signal: Signal::default(),
         };
-        pool.broadcast(|context| {
-            let mut worker = Worker {
+        pool.broadcast(|_| {
+            Worker {
                 wavefront: self,
                 shared: &shared,
                 solver: self.chain.solver().clone(),
                 sweep_near: Vec::with_capacity(16),
-            };
-            let mut r = start + 1 + context.index();
-            while r <= self.path.len() && stop.load(Ordering::Acquire) > r {
-                match worker.row(r) {
-                    Row::Done => r += self.threads,
-                    Row::Stop => {
-                        stop.fetch_min(r, Ordering::SeqCst);
-                        // Threads asleep on a later row must see it.
-                        progress.iter().for_each(|slot| slot.wake());
-                        break;
-                    }
-                    Row::Aborted => break,
-                }
             }
+            .work()
         });
-        stop.load(Ordering::Acquire).min(self.path.len() + 1)
+        shared.stop.load(Ordering::SeqCst).min(self.path.len() + 1)
     }
 }
 
 /// What the threads of one run share.
 struct Shared<'a, 'b> {
     ring: &'a [Vec<Mutex<Vec<Point>>>],
-    progress: &'a [Progress],
-    stop: &'a AtomicUsize,
+    progress: &'a [AtomicU64],
+    // The first row that must be made serially (usize::MAX: none so far).
+    stop: AtomicUsize,
+    // The last row made: every row up to it is.
+    made: AtomicUsize,
+    rows: &'a [Mutex<RowWork<'b>>],
     caches: &'a [Mutex<&'b mut [NearCache]>],
-    rows: &'a [Mutex<RowOut<'b>>],
     rule: LinkRule<'a>,
     guard: Guard,
     block: usize,
+    blocks: usize,
     per_row: u64,
+    window: usize,
+    signal: Signal,
 }
 
 /// One thread of a run.
@@ -310,9 +332,76 @@ struct Worker<'a, 'b, 'c> {
 }
 
 impl Worker<'_, '_, '_> {
-    /// Makes row `r` (the state after step `r` of the path) as an unsplit step, or says why
-    /// not.
-    fn row(&mut self, r: usize) -> Row {
+    /// Takes the lowest ready block, again and again, until every row before the stop (or
+    /// the path's end) is made.
+    fn work(&mut self) {
+        let shared = self.shared;
+        // Should a block panic (a bug), the others must not wait for its row for ever: the
+        // run stops, and the panic reaches the caller.
+        let _stop_on_panic = StopOnPanic(&shared.stop);
+        let (start, steps, window) = (
+            self.wavefront.start,
+            self.wavefront.path.len(),
+            shared.window,
+        );
+        loop {
+            let seen = shared.signal.generation();
+            let made = shared.made.load(Ordering::SeqCst);
+            let stop = shared.stop.load(Ordering::SeqCst);
+            let last = (made + window).min(steps).min(stop.saturating_sub(1));
+            if made >= last {
+                if made >= steps || made + 1 >= stop {
+                    return;
+                }
+                shared.signal.wait(seen);
+                continue;
+            }
+            let mut worked = false;
+            for r in made + 1..=last {
+                let Ok(mut work) = shared.rows[r - start - 1].try_lock() else {
+                    continue;
+                };
+                let b = work.next_block;
+                if b == shared.blocks || !self.ready(r - 1, b) {
+                    continue;
+                }
+                match self.block(r, b, &mut work) {
+                    Block::Done => {
+                        work.next_block = b + 1;
+                        shared.progress[r % shared.ring.len()]
+                            .store(r as u64 * shared.per_row + b as u64 + 1, Ordering::SeqCst);
+                        if b + 1 == shared.blocks {
+                            *work.report_slot = work.report;
+                            // Row r - 1 is made (its last block came before this one).
+                            shared.made.fetch_max(r, Ordering::SeqCst);
+                        }
+                    }
+                    Block::Stop => {
+                        shared.stop.fetch_min(r, Ordering::SeqCst);
+                    }
+                }
+                drop(work);
+                shared.signal.notify();
+                worked = true;
+                break;
+            }
+            if !worked {
+                shared.signal.wait(seen);
+            }
+        }
+    }
+
+    /// Whether block `b` of row `r` is done (always, for the row the run starts from).
+    fn ready(&self, r: usize, b: usize) -> bool {
+        let shared = self.shared;
+        r == self.wavefront.start
+            || shared.progress[r % shared.ring.len()].load(Ordering::SeqCst)
+                > r as u64 * shared.per_row + b as u64
+    }
+
+    /// Block `b` of row `r` (the state after step `r` of the path), its links as unsplit link
+    /// steps, or why not.
+    fn block(&mut self, r: usize, b: usize, work: &mut RowWork<'_>) -> Block {
         let Wavefront {
             scene,
             chain,
@@ -321,163 +410,157 @@ impl Worker<'_, '_, '_> {
             ..
         } = *self.wavefront;
         let shared = self.shared;
+        if b == 0 {
+            let step = chain.steps_taken() + (r - start);
+            let head = path[r - 1];
+            if chain.check_head(scene, &head, step).is_err() {
+                return Block::Stop;
+            }
+            let head_old = if r - 1 == start {
+                chain.positions()[0]
+            } else {
+                path[r - 2]
+            };
+            work.joints[..DIM].copy_from_slice(head.coords.as_slice());
+            work.anchor = head;
+            work.anchor_front = head;
+            work.front_old = head_old;
+            work.anchor_moved_squared = (head - head_old).norm_squared();
+            work.report = StepReport {
+                min_clearance: Real::INFINITY,
+                substeps: 1,
+                ..StepReport::default()
+            };
+        }
         let slots = shared.ring.len();
-        let step = chain.steps_taken() + (r - start);
-        let head = path[r - 1];
-        let head_old = if r - 1 == start {
-            chain.positions()[0]
-        } else {
-            path[r - 2]
-        };
-        if chain.check_head(scene, &head, step).is_err() {
-            return Row::Stop;
-        }
-        let mut out = lock(&shared.rows[r - start - 1]);
-        let (joints, link_contacts, report_slot) = &mut *out;
-        joints[..DIM].copy_from_slice(head.coords.as_slice());
-        let mut report = StepReport {
-            min_clearance: Real::INFINITY,
-            substeps: 1,
-            ..StepReport::default()
-        };
-        let (before, after) = (&shared.ring[(r - 1) % slots], &shared.ring[r % slots]);
-        let mut anchor = head;
-        let mut anchor_front = head;
-        let mut front_old = head_old;
-        let mut anchor_moved_squared = (head - head_old).norm_squared();
-        for (b, (old_block, new_block)) in before.iter().zip(after).enumerate() {
-            let needed = (r as u64 - 1) * shared.per_row + b as u64 + 1;
-            if !self.wait(&shared.progress[(r - 1) % slots], needed, r) {
-                return Row::Aborted;
+        let old_block = lock(&shared.ring[(r - 1) % slots][b]);
+        let mut new_block = lock(&shared.ring[r % slots][b]);
+        let mut caches = lock(&shared.caches[b]);
+        let RowWork {
+            joints,
+            contacts,
+            anchor,
+            anchor_front,
+            front_old,
+            anchor_moved_squared,
+            report,
+            ..
+        } = work;
+        for (i, old_position) in old_block.iter().enumerate() {
+            let link = b * shared.block + i;
+            let outcome = shared.rule.solve(
+                &mut self.solver,
+                &mut caches[i],
+                scene,
+                link,
+                front_old,
+                old_position,
+                anchor,
+                anchor_front,
+            );
+            match outcome.status {
+                LinkStepStatus::Infeasible | LinkStepStatus::Unconverged => return Block::Stop,
+                LinkStepStatus::Fallback => report.fallbacks += 1,
+                LinkStepStatus::Free | LinkStepStatus::Contact => {}
             }
-            let old_block = lock(old_block);
-            let mut new_block = lock(new_block);
-            let mut caches = lock(&shared.caches[b]);
-            for (i, old_position) in old_block.iter().enumerate() {
-                let link = b * shared.block + i;
-                let outcome = shared.rule.solve(
-                    &mut self.solver,
-                    &mut caches[i],
-                    scene,
-                    link,
-                    &front_old,
-                    old_position,
-                    &anchor,
-                    &anchor_front,
-                );
-                match outcome.status {
-                    LinkStepStatus::Infeasible | LinkStepStatus::Unconverged => return Row::Stop,
-                    LinkStepStatus::Fallback => report.fallbacks += 1,
-                    LinkStepStatus::Free | LinkStepStatus::Contact => {}
-                }
-                let moved_squared = (outcome.position - old_position).norm_squared();
-                if shared.guard.may_matter(anchor_moved_squared, moved_squared)
-                    && shared
-                        .guard
-                        .certify(
-                            scene,
-                            [front_old, *old_position],
-                            [anchor, outcome.position],
-                            &caches[i],
-                            &mut self.sweep_near,
-                        )
-                        .is_some()
-                {
-                    // The serial step splits here (a first level of splitting always may).
-                    return Row::Stop;
-                }
-                new_block[i] = outcome.position;
-                joints[(link + 1) * DIM..(link + 2) * DIM]
-                    .copy_from_slice(outcome.position.coords.as_slice());
-                link_contacts[link] = contact_count(&outcome);
-                report.add_link(&outcome);
-                anchor_moved_squared = moved_squared;
-                front_old = *old_position;
-                anchor_front = anchor;
-                anchor = outcome.position;
+            let moved_squared = (outcome.position - old_position).norm_squared();
+            if shared
+                .guard
+                .may_matter(*anchor_moved_squared, moved_squared)
+                && shared
+                    .guard
+                    .certify(
+                        scene,
+                        [*front_old, *old_position],
+                        [*anchor, outcome.position],
+                        &caches[i],
+                        &mut self.sweep_near,
+                    )
+                    .is_some()
+            {
+                // The serial step splits here (a first level of splitting always may).
+                return Block::Stop;
             }
-            drop((old_block, new_block, caches));
-            shared.progress[r % slots].publish(r as u64 * shared.per_row + b as u64 + 1);
+            new_block[i] = outcome.position;
+            joints[(link + 1) * DIM..(link + 2) * DIM]
+                .copy_from_slice(outcome.position.coords.as_slice());
+            contacts[link] = contact_count(&outcome);
+            report.add_link(&outcome);
+            *anchor_moved_squared = moved_squared;
+            *front_old = *old_position;
+            *anchor_front = *anchor;
+            *anchor = outcome.position;
         }
-        **report_slot = report;
-        Row::Done
+        Block::Done
+    }
+}
+
+/// Stops a run when dropped by a panic.
+struct StopOnPanic<'a>(&'a AtomicUsize);
+
+impl Drop for StopOnPanic<'_> {
+    fn drop(&mut self) {
+        if std::thread::panicking() {
+            self.0.store(0, Ordering::SeqCst);
+        }
+    }
+}
+
+/// Rows in flight per thread (see [`Wavefront::run`]).
+const ROWS_PER_THREAD: usize = 4;
+
+/// Spins of a thread that found no ready block, before it sleeps.
+const SPINS: u32 = 500;
+
+/// Tells waiting threads that a block is done (or the run stops): a count of such events, and
+/// the means to sleep until it moves.
+#[derive(Default)]
+struct Signal {
+    generation: AtomicU64,
+    sleepers: AtomicUsize,
+    lock: Mutex<()>,
+    moved: Condvar,
+}
+
+impl Signal {
+    fn generation(&self) -> u64 {
+        self.generation.load(Ordering::SeqCst)
     }
 
-    /// Waits until `progress` reaches `needed`; `false` when the wavefront stops before row
-    /// `r` meanwhile. Spins a little (the step before is usually a block ahead), then sleeps
-    /// until woken, so that a thread waiting for one that the system has put aside does not
-    /// take its core.
-    fn wait(&self, progress: &Progress, needed: u64, r: usize) -> bool {
-        let stopped = || self.shared.stop.load(Ordering::SeqCst) < r;
+    fn notify(&self) {
+        // Sequentially consistent with `wait`'s count and read: either the sleeper sees the
+        // new generation, or this sees the sleeper.
+        self.generation.fetch_add(1, Ordering::SeqCst);
+        if self.sleepers.load(Ordering::SeqCst) > 0 {
+            let _held = lock(&self.lock);
+            self.moved.notify_all();
+        }
+    }
+
+    /// Waits until the generation is no longer `seen`: spins a little (a block is usually
+    /// soon done), then sleeps, so that a thread waiting for one that the system has put
+    /// aside does not take its core.
+    fn wait(&self, seen: u64) {
         for _ in 0..SPINS {
-            if progress.value.load(Ordering::Acquire) >= needed {
-                return true;
-            }
-            if stopped() {
-                return false;
+            if self.generation() != seen {
+                return;
             }
             std::hint::spin_loop();
         }
-        progress.sleep_until(needed, stopped)
-    }
-}
-
-/// Spins before a thread waiting on another sleeps.
-const SPINS: u32 = 2_000;
-
-/// A row's progress in its slot of the ring, and the means to sleep until it grows.
-struct Progress {
-    value: AtomicU64,
-    sleepers: AtomicUsize,
-    lock: Mutex<()>,
-    grown: Condvar,
-}
-
-impl Progress {
-    fn new(value: u64) -> Self {
-        Self {
-            value: AtomicU64::new(value),
-            sleepers: AtomicUsize::new(0),
-            lock: Mutex::new(()),
-            grown: Condvar::new(),
-        }
-    }
-
-    /// Sets the progress, waking any thread asleep on it.
-    fn publish(&self, value: u64) {
-        // Sequentially consistent with `sleep_until`'s count and read: either the sleeper sees
-        // the value, or this sees the sleeper.
-        self.value.store(value, Ordering::SeqCst);
-        if self.sleepers.load(Ordering::SeqCst) > 0 {
-            self.wake();
-        }
-    }
-
-    fn wake(&self) {
-        let _held = lock(&self.lock);
-        self.grown.notify_all();
-    }
-
-    /// Sleeps until the progress reaches `needed` (`true`) or `stopped()` (`false`).
-    fn sleep_until(&self, needed: u64, stopped: impl Fn() -> bool) -> bool {
         self.sleepers.fetch_add(1, Ordering::SeqCst);
         let mut held = lock(&self.lock);
-        let reached = loop {
-            if self.value.load(Ordering::SeqCst) >= needed {
-                break true;
-            }
-            if stopped() {
-                break false;
-            }
-            // A bounded sleep: woken by `publish`, or back to look in any case.
-            held = self
-                .grown
+        while self.generation() == seen {
+            // A bounded sleep: woken by `notify`, or back to look in any case.
+            let (next, timeout) = self
+                .moved
                 .wait_timeout(held, Duration::from_millis(1))
-                .unwrap_or_else(PoisonError::into_inner)
-                .0;
-        };
+                .unwrap_or_else(PoisonError::into_inner);
+            held = next;
+            if timeout.timed_out() {
+                break;
+            }
+        }
         drop(held);
         self.sleepers.fetch_sub(1, Ordering::SeqCst);
-        reached
     }
 }
