@@ -1,6 +1,7 @@
 //! The moonshot workload (`benches/src/moonshot.rs`) outside criterion: builds it, prints how
-//! many links touch an obstacle at each measured step, and times the steps (median of
-//! `passes` passes over the kept states), in clutter and in empty space, for `perf record`.
+//! many links touch an obstacle at each kept step, and times the steps in clutter and in empty
+//! space, one pass over the kept states of each in turn (`passes` times, so that both see the
+//! same machine): the medians and their ratio; for `perf record` too.
 //!
 //! ```sh
 //! cargo run --release -p hypersnake-benches --example moonshot -- 3 paper 10000 3
@@ -35,25 +36,38 @@ macro_rules! run {
         } else {
             (moonshot.clutter, moonshot.empty)
         };
-        for (name, snapshots) in [("clutter", &clutter), ("empty", &empty)] {
+        let workloads = [("clutter", &clutter), ("empty", &empty)];
+        for (name, snapshots) in workloads {
             let mut touching = Vec::new();
             for (chain, head) in snapshots.fresh_chains().iter_mut().zip(&snapshots.heads) {
                 let report = chain.step(&snapshots.scene, head).expect("feasible");
                 touching.push((report.links_in_contact, report.substeps, report.fallbacks));
             }
-            let mut times = Vec::new();
-            for _ in 0..$passes {
+            println!("{name}: (links in contact, sub-steps, fallbacks) per step {touching:?}");
+        }
+        // One pass of each in turn, so that both see the same machine.
+        let mut times = [Vec::new(), Vec::new()];
+        for _ in 0..$passes {
+            for (k, (_, snapshots)) in workloads.iter().enumerate() {
                 let mut chains = snapshots.fresh_chains();
                 let start = Instant::now();
                 std::hint::black_box(snapshots.step_all(&mut chains));
-                times.push(start.elapsed().as_secs_f64() / snapshots.chains.len() as f64);
+                times[k].push(start.elapsed().as_secs_f64() / snapshots.chains.len() as f64);
             }
-            times.sort_unstable_by(f64::total_cmp);
-            println!(
-                "{name}: (links in contact, sub-steps, fallbacks) per step {touching:?}; median {:.3} ms a step",
-                1e3 * times[times.len() / 2]
-            );
         }
+        for v in times.iter_mut() {
+            v.sort_unstable_by(f64::total_cmp);
+        }
+        let (clutter_time, empty_time) = (times[0][$passes / 2], times[1][$passes / 2]);
+        println!(
+            "{}D {}: clutter {:.3} ms, empty {:.3} ms a step (medians of {} interleaved passes): {:.1}x",
+            $crate_name::DIM,
+            $rule,
+            1e3 * clutter_time,
+            1e3 * empty_time,
+            $passes,
+            clutter_time / empty_time
+        );
     }};
 }
 
