@@ -103,7 +103,7 @@ mod plane {
         // The first link (0.2) fits in the room; the second (1.0) does not. The error names
         // link 1, and link 0, already solved for this step, is rolled back too.
         let scene = room();
-        let start = Chain::from_points(vec![
+        let splitting = Chain::from_points(vec![
             Point::new(0.0, 0.0),
             Point::new(-0.2, 0.0),
             Point::new(-1.2, 0.0),
@@ -112,6 +112,24 @@ mod plane {
         let mut path: Vec<Point> = (1..=5).map(|k| Point::new(0.1 * k as f64, 0.0)).collect();
         path.push(Point::new(10.0, 10.0));
         path.push(Point::new(0.6, 0.0));
+        // The jump into the room crosses its wall: with sub-steps (the default) the tunnelling
+        // guard splits the step before link 1 is tried, and the head's straight move is refused.
+        let failure = simulate(&scene, &mut splitting.clone(), &path).unwrap_err();
+        assert!(
+            matches!(
+                failure.error,
+                Error::HeadMoveCrossesObstacle {
+                    step: 6,
+                    obstacle: 1,
+                    ..
+                }
+            ),
+            "{}",
+            failure.error
+        );
+        assert_eq!(failure.completed.steps(), 5);
+        // Made whole, the step reaches the room, where link 1 does not fit.
+        let start = splitting.with_max_substeps(1).unwrap();
         let mut chain = start.clone();
         let failure = simulate(&scene, &mut chain, &path).unwrap_err();
         match &failure.error {

@@ -295,6 +295,64 @@ macro_rules! wavefront_tests {
                     simulate(&experiment.scene, &mut chain, &experiment.path).unwrap()
                 );
             }
+
+            /// A run on several threads asked to stop ends with `Interrupted` and a prefix of the
+            /// serial trajectory, bit for bit, the chain left after its last completed step, from
+            /// which it goes on as the serial run does; the stop check is asked while the threads
+            /// work, with the link steps done.
+            #[test]
+            fn an_interrupted_run_on_several_threads_keeps_a_prefix_of_the_serial_run() {
+                let scene = Scene::new(vec![Superquadric::new(
+                    $crate_name::Isometry::from_parts(
+                        Vector::from_fn(|i, _| [5.0, 0.45, 0.0][i]).into(),
+                        $crate_name::Rotation::identity(),
+                    ),
+                    Vector::from_element(0.4),
+                    [1.0; DIM - 1],
+                )
+                .unwrap()]);
+                let fresh = || Chain::straight(Point::origin(), -Vector::x(), 30.0, 3000).unwrap();
+                let path = straight_path(Point::origin(), Vector::x(), 0.01, 1000);
+                let whole = simulate(&scene, &mut fresh(), &path)
+                    .unwrap_or_else(|failure| panic!("{}", failure.error));
+                let options = SimulateOptions {
+                    threads: 2,
+                    min_links: 0,
+                };
+                let (mut work, mut asked) = (0, 0);
+                let mut chain = fresh();
+                let failure = $crate_name::simulate_with_interruptible(
+                    &scene,
+                    &mut chain,
+                    &path,
+                    &options,
+                    &mut |done| {
+                        work += done;
+                        asked += 1;
+                        work > 100 * 3000
+                    },
+                )
+                .unwrap_err();
+                let steps = failure.completed.steps();
+                assert!(
+                    matches!(failure.error, $crate_name::Error::Interrupted { step } if step == steps + 1),
+                    "{}",
+                    failure.error
+                );
+                // Rows in flight (a few a thread) count as work before they are whole.
+                assert!(steps >= 50 && steps < path.len(), "{steps}");
+                assert!(asked >= 2 && work >= 100 * 3000, "{asked} {work}");
+                let row = 3001 * DIM;
+                assert_eq!(
+                    failure.completed.positions(),
+                    &whole.positions()[..(steps + 1) * row]
+                );
+                assert_eq!(failure.completed.reports(), &whole.reports()[..steps]);
+                assert_eq!(chain.steps_taken(), steps);
+                let rest = simulate_with(&scene, &mut chain, &path[steps..], &options)
+                    .unwrap_or_else(|failure| panic!("{}", failure.error));
+                assert_eq!(rest.positions(), &whole.positions()[steps * row..]);
+            }
         }
     };
 }

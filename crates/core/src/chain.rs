@@ -152,14 +152,16 @@ impl Chain {
                 value: total_length,
             });
         }
-        let norm = direction.norm();
-        if !(norm > 0.0 && norm.is_finite()) {
+        // Scaled by its largest component first: the norm of a tiny (1e-160) or huge (1e200)
+        // direction would underflow or overflow, though its direction is plain.
+        let largest = direction.amax();
+        if !(largest > 0.0 && largest.is_finite()) {
             return Err(Error::InvalidSize {
                 field: "direction",
-                reason: format!("must be finite and non-zero, got norm {norm}"),
+                reason: format!("must be finite and non-zero, got largest component {largest}"),
             });
         }
-        let unit = direction / norm;
+        let unit = (direction / largest).normalize();
         let length = total_length / links as Real;
         let points = (0..=links)
             .map(|k| head + unit * (length * k as Real))
@@ -192,7 +194,8 @@ impl Chain {
 
     /// A chain through these joints with these exact link lengths (for restoring a saved
     /// chain bit for bit: lengths recomputed from stepped joints differ in the last bits).
-    /// Each length must be positive and within 1e-9 (relative) of its joints' distance.
+    /// Each length must be positive and within 1e-9 (relative) of its joints' distance, or
+    /// within the rounding of their coordinates (a short link far from the origin).
     ///
     /// ```
     /// # use hypersnake2d::{Chain, Point};
@@ -215,8 +218,19 @@ impl Chain {
             });
         }
         for (link, &value) in lengths.iter().enumerate() {
-            let distance = (points[link + 1] - points[link]).norm();
-            if !(value > 0.0 && value.is_finite() && (distance - value).abs() <= 1e-9 * value) {
+            let (a, b) = (points[link], points[link + 1]);
+            let distance = (b - a).norm();
+            // Each coordinate is rounded to half an ulp of its magnitude: far from the origin
+            // that is more than 1e-9 of a short link (0.15 at 1e7: 1.9e-9 / 0.15).
+            // Beyond 1e12 lengths from the origin (as for a head, `HeadOutOfScale`) the
+            // rounding swamps the length: no such link can be kept.
+            let magnitude = a.coords.amax().max(b.coords.amax());
+            let rounding = 4.0 * Real::EPSILON * magnitude;
+            if !(value > 0.0
+                && value.is_finite()
+                && magnitude <= 1e12 * value
+                && (distance - value).abs() <= 1e-9 * value + rounding)
+            {
                 return Err(Error::InvalidLinkLength { link, value });
             }
         }
@@ -227,7 +241,9 @@ impl Chain {
             link_contacts: vec![0; lengths.len()],
             near: vec![NearCache::default(); lengths.len()],
             step_start_contacts: vec![0; lengths.len()],
-            guard: vec![GuardRecord::default(); lengths.len()],
+            // Filled at the first flagged move: a body that never meets a thin obstacle (a long
+            // one in free space) does not pay for it.
+            guard: Vec::new(),
             steps_begun: 0,
             sweep_near: Vec::with_capacity(16),
             positions: points,
@@ -447,15 +463,28 @@ impl Chain {
     ///
     /// On error the chain is left as it was before the step.
     pub fn step(&mut self, scene: &Scene, head: &Point) -> Result<StepReport, Error> {
+        self.step_interruptible(scene, head, &mut |_| false)
+    }
+
+    /// [`step`](Self::step), asking `stop` at least every 64 link steps (and before each
+    /// sub-step) whether to stop, with the link steps done since it was last asked; when it
+    /// returns true the step is undone and fails with [`Error::Interrupted`]. See
+    /// [`simulate_interruptible`](crate::simulate_interruptible).
+    pub fn step_interruptible(
+        &mut self,
+        scene: &Scene,
+        head: &Point,
+        stop: &mut dyn FnMut(usize) -> bool,
+    ) -> Result<StepReport, Error> {
         let step = self.steps_taken + 1;
-        self.check_head(scene, head, step)?;
+        self.check_head(scene, head, &self.positions[0], step)?;
         self.step_start.copy_from_slice(&self.positions);
         self.step_start_contacts
             .copy_from_slice(&self.link_contacts);
         self.steps_begun += 1;
         let start_head = self.positions[0];
         let mut pieces = 1u32;
-        let mut max_pieces = self.max_substeps;
+        let max_pieces = self.max_substeps;
         loop {
             let mut report = StepReport {
                 min_clearance: Real::INFINITY,
@@ -463,7 +492,6 @@ impl Chain {
                 ..StepReport::default()
             };
             let mut split = false;
-            let mut whole = false;
             for piece in 1..=pieces {
                 let fraction = piece as Real / pieces as Real;
                 let target = if piece == pieces {
@@ -471,14 +499,25 @@ impl Chain {
                 } else {
                     start_head + (head - start_head) * fraction
                 };
-                if piece < pieces && scene.deepest_containing(&target).is_some() {
-                    // The straight line between the two head positions enters an obstacle:
-                    // sub-steps cannot follow it, so the step is made whole.
-                    whole = true;
-                    break;
+                if piece < pieces {
+                    if let Some((obstacle, _)) = scene.deepest_containing(&target) {
+                        // The straight line between the two head positions enters an
+                        // obstacle: no sub-steps can follow it, and the whole step would
+                        // carry the body through it.
+                        self.restore_step_start();
+                        return Err(Error::HeadMoveCrossesObstacle {
+                            step,
+                            obstacle,
+                            jump: (head - start_head).norm(),
+                        });
+                    }
+                }
+                if stop(1 + self.lengths.len() % 64) {
+                    self.restore_step_start();
+                    return Err(Error::Interrupted { step });
                 }
                 let guarded = pieces < max_pieces;
-                match self.advance(scene, &target, step, pieces, guarded) {
+                match self.advance(scene, &target, step, pieces, guarded, stop) {
                     Ok(Advance::Done(done)) => {
                         // Contacts and clearance describe the state after the step: the last
                         // sub-step's.
@@ -497,11 +536,6 @@ impl Chain {
                     }
                 }
             }
-            if whole {
-                self.restore_step_start();
-                (pieces, max_pieces) = (1, 1);
-                continue;
-            }
             if !split {
                 self.steps_taken = step;
                 return Ok(report);
@@ -511,12 +545,20 @@ impl Chain {
         }
     }
 
-    /// The checks of a head position before step `step` moves the head there.
-    pub(crate) fn check_head(&self, scene: &Scene, head: &Point, step: usize) -> Result<(), Error> {
+    /// The checks of a head position before step `step` moves the head there from
+    /// `previous` (the head's position before the step).
+    pub(crate) fn check_head(
+        &self,
+        scene: &Scene,
+        head: &Point,
+        previous: &Point,
+        step: usize,
+    ) -> Result<(), Error> {
         check_point("head path", step, head)?;
-        // Beyond this, a + l u rounds l away: the chain would silently lose its link lengths.
+        // Beyond this, a + l u rounds l away: the chain would silently lose its link lengths;
+        // and a jump this long would overflow the distances of the link steps.
         let shortest = self.shortest_length;
-        let coordinate = head.coords.amax();
+        let coordinate = head.coords.amax().max((head - previous).amax());
         if coordinate > 1e12 * shortest {
             return Err(Error::HeadOutOfScale {
                 step,
@@ -604,6 +646,7 @@ impl Chain {
         step: usize,
         pieces: u32,
         guarded: bool,
+        stop: &mut dyn FnMut(usize) -> bool,
     ) -> Result<Advance, Error> {
         let mut report = StepReport {
             min_clearance: Real::INFINITY,
@@ -622,6 +665,10 @@ impl Chain {
         // The anchor is the last link's answer: kept in registers rather than read back.
         let mut anchor = *head;
         for link in 0..rule.lengths.len() {
+            // `step` undoes a failed advance, an interrupted one too.
+            if link % 64 == 63 && stop(64) {
+                return Err(Error::Interrupted { step });
+            }
             let front_old = self.positions[link];
             let old_position = self.positions[link + 1];
             // Read only with a joint limit.
@@ -629,6 +676,7 @@ impl Chain {
             let outcome = rule.solve(
                 &mut self.solver,
                 &mut self.near[link],
+                report.min_clearance,
                 scene,
                 link,
                 &front_old,
@@ -664,6 +712,9 @@ impl Chain {
                     &self.near[link],
                     &mut self.sweep_near,
                 ) {
+                    if self.guard.is_empty() {
+                        self.guard = vec![GuardRecord::default(); rule.lengths.len()];
+                    }
                     if shrinkable(&mut self.guard[link], self.steps_begun, pieces, moved) {
                         return Ok(Advance::Split);
                     }
@@ -674,6 +725,7 @@ impl Chain {
             self.link_contacts[link] = contact_count(&outcome);
             report.add_link(&outcome);
         }
+        self.solver.set_clearance_cutoff(Real::INFINITY);
         std::mem::swap(&mut self.positions, &mut self.next_positions);
         Ok(Advance::Done(report))
     }
@@ -742,13 +794,17 @@ impl LinkRule<'_> {
     /// Link `link`'s step: its joints were at `front_old` and `old_position`; the joint in
     /// front is now at `anchor`, and the one in front of that at `anchor_front` (any point for
     /// the first link). An outcome that is no step (infeasible, unconverged) is the caller's
-    /// to turn into the chain's error ([`LinkRule::failure`]).
+    /// to turn into the chain's error ([`LinkRule::failure`]). `cutoff`: the smallest clearance
+    /// of the (sub-)step's links before this one, which this link's clearance need only be
+    /// exact below (see [`LinkStepSolver::set_clearance_cutoff`]), so that the step's smallest
+    /// clearance is exact; the cutoff stays set on `solver`.
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
     pub(crate) fn solve(
         &self,
         solver: &mut LinkStepSolver,
         near: &mut NearCache,
+        cutoff: Real,
         scene: &Scene,
         link: usize,
         front_old: &Point,
@@ -760,6 +816,8 @@ impl LinkRule<'_> {
         let previous_direction = (old_position - front_old) / length;
         let target = self.target(front_old, old_position, anchor);
         let limit = self.bend_limit(link, anchor, anchor_front);
+        // A clearance the step's smallest so far already undercuts need not be exact.
+        solver.set_clearance_cutoff(cutoff);
         solver.solve_limited(
             scene,
             anchor,

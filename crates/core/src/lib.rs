@@ -56,7 +56,6 @@ mod fixed_base;
 mod head_path;
 mod joint_angles;
 mod link_step;
-mod link_step_socp;
 pub mod math;
 mod obstacle;
 mod paper_scenes;
@@ -77,10 +76,10 @@ pub use error::{Error, SimulationError};
 pub use fixed_base::{FixedBaseChain, ReachReport, ReachSettings, ReachStatus};
 pub use head_path::rounded_polyline;
 pub use joint_angles::{JointAngles, ANGLES_PER_LINK};
+pub use link_step::socp::solve_link_step_socp;
 pub use link_step::{
     Clearance, Contacts, LinkStepOutcome, LinkStepSettings, LinkStepSolver, LinkStepStatus,
 };
-pub use link_step_socp::solve_link_step_socp;
 pub use math::{Aabb, Exponents, Isometry, Point, Real, Rotation, Vector, DIM};
 pub use obstacle::{Obstacle, ObstacleKind};
 pub use paper_scenes::{paper_experiment, Experiment};
@@ -88,8 +87,11 @@ pub use scene::Scene;
 pub use segment_distance::{segment_distance, segment_meets, SegmentDistance};
 pub use superquadric::Superquadric;
 pub use tractrix::{tractrix_end, Follow};
-pub use trajectory::{simulate, Trajectory};
-pub use wavefront::{simulate_with, SimulateOptions, PARALLEL_MIN_LINKS};
+pub use trajectory::{simulate, simulate_continued, simulate_interruptible, Trajectory};
+pub use wavefront::{
+    simulate_continued_with, simulate_with, simulate_with_interruptible, SimulateOptions,
+    PARALLEL_MIN_LINKS,
+};
 
 /// The superquadric of this dimension under its usual name.
 #[cfg(feature = "dim2")]

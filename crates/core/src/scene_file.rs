@@ -36,11 +36,14 @@
 //!   ..]}` (head first).
 //! - `path`: `{"points": [[..], ..]}` (one head position per step) or `{"rounded_polyline":
 //!   {"corners", "radius", "spacing", "steps"}}` (see [`rounded_polyline`]).
-//! - `settings` (optional, every field optional): the fields of [`LinkStepSettings`].
+//! - `settings` (optional, every field optional): the fields of [`LinkStepSettings`], and the
+//!   chain's `follow` rule (`"projection"` or `"exact_tractrix"`), joint limits `max_bend`
+//!   (radians: one for every joint, or one per joint) and `max_substeps`.
 //!
 //! Unknown fields are rejected, so that a misspelt name does not pass silently. Every error
-//! is an [`Error::SceneFile`] naming the field and what was expected (with serde_json's line
-//! and column for syntax and type errors).
+//! is an [`Error::SceneFile`] naming the field (as a path: `obstacles[2].semi_axes`) and what
+//! was expected, with serde_json's line and column for syntax and type errors. A file larger
+//! than [`MAX_SCENE_FILE_BYTES`] is refused before it is read whole.
 //!
 //! ```
 //! # #[cfg(feature = "dim2")] {
@@ -67,6 +70,7 @@ use crate::math::{Exponents, Isometry, Point, Real, DIM};
 use crate::obstacle::Obstacle;
 use crate::scene::Scene;
 use crate::superquadric::Superquadric;
+use crate::tractrix::Follow;
 
 /// One obstacle of a scene file: its `shape` (a superquadric when absent) and the fields of
 /// that shape; a field that the shape does not take is an error.
@@ -192,6 +196,27 @@ pub struct SettingsSpec {
     /// See [`LinkStepSettings::body_radius`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub body_radius: Option<Real>,
+    /// How the followers move ([`Chain::with_follow`]): `"projection"` (the default) or
+    /// `"exact_tractrix"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub follow: Option<FollowSpec>,
+    /// Joint limits ([`Chain::with_max_bend`]): one angle in radians for every joint, or one
+    /// per joint between two links; none by default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_bend: Option<Vec<Real>>,
+    /// The bound on sub-steps per step ([`Chain::with_max_substeps`]; default 1024).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_substeps: Option<u32>,
+}
+
+/// The follow rule of a scene file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FollowSpec {
+    /// [`Follow::Projection`].
+    Projection,
+    /// [`Follow::ExactTractrix`].
+    ExactTractrix,
 }
 
 /// The clearance rule of a scene file.
@@ -239,6 +264,10 @@ pub struct LoadedScene {
     /// The link-step settings (defaults for fields the file leaves out).
     pub settings: LinkStepSettings,
 }
+
+/// The most bytes a scene file may hold (256 MiB): [`load_scene_file`] stops reading there, so
+/// that a huge file (or `/dev/zero`) is an error and not a process that runs out of memory.
+pub const MAX_SCENE_FILE_BYTES: usize = 256 << 20;
 
 /// The most links a scene file's straight chain may have.
 const MAX_LINKS: usize = 10_000_000;
@@ -497,12 +526,43 @@ impl SettingsSpec {
         settings.validate().map_err(|e| in_field("settings", e))?;
         Ok(settings)
     }
+
+    /// The chain with these settings and the chain-level ones (follow rule, joint limits,
+    /// sub-step bound) applied.
+    fn apply(&self, chain: Chain) -> Result<Chain, Error> {
+        let mut chain = chain
+            .with_settings(self.to_settings()?)
+            .map_err(|e| in_field("settings", e))?
+            .with_follow(match self.follow {
+                Some(FollowSpec::ExactTractrix) => Follow::ExactTractrix,
+                Some(FollowSpec::Projection) | None => Follow::Projection,
+            });
+        if let Some(max_bend) = &self.max_bend {
+            chain = chain
+                .with_max_bend(max_bend)
+                .map_err(|e| in_field("settings.max_bend", e))?;
+        }
+        if let Some(max_substeps) = self.max_substeps {
+            chain = chain
+                .with_max_substeps(max_substeps)
+                .map_err(|e| in_field("settings.max_substeps", e))?;
+        }
+        Ok(chain)
+    }
 }
 
 impl SceneFile {
-    /// Parses the JSON text (no checks beyond its structure).
+    /// Parses the JSON text (no checks beyond its structure); an error names the field's path.
+    ///
+    /// ```
+    /// # use hypersnake2d::SceneFile;
+    /// let text = r#"{"dim": 2, "obstacles": [{"centre": [0, 0], "semi_axes": "wide"}],
+    ///   "chain": {"points": [[0, 0], [1, 0]]}, "path": {"points": [[0, 1]]}}"#;
+    /// let err = SceneFile::from_json(text).unwrap_err().to_string();
+    /// assert!(err.contains("`obstacles[0].semi_axes`") && err.contains("line 1"), "{err}");
+    /// ```
     pub fn from_json(text: &str) -> Result<Self, Error> {
-        serde_json::from_str(text).map_err(|e| file_error(e.to_string()))
+        parse_json(text)
     }
 
     /// The JSON text of this file, pretty-printed.
@@ -524,7 +584,8 @@ impl SceneFile {
             .enumerate()
             .map(|(k, spec)| spec.to_obstacle(k))
             .collect::<Result<Vec<_>, _>>()?;
-        let settings = self.settings.clone().unwrap_or_default().to_settings()?;
+        let settings_spec = self.settings.clone().unwrap_or_default();
+        let settings = settings_spec.to_settings()?;
         let chain = match &self.chain {
             ChainSpec::Straight(spec) if spec.links > MAX_LINKS => {
                 return Err(file_error(format!(
@@ -542,9 +603,7 @@ impl SceneFile {
             ChainSpec::Points(rows) => Chain::from_points(points("chain.points", rows)?)
                 .map_err(|e| in_field("chain.points", e))?,
         };
-        let chain = chain
-            .with_settings(settings)
-            .map_err(|e| in_field("settings", e))?;
+        let chain = settings_spec.apply(chain)?;
         let path = match &self.path {
             PathSpec::Points(rows) => points("path.points", rows)?,
             PathSpec::RoundedPolyline(spec) => {
@@ -597,12 +656,73 @@ pub fn scene_file_dim(text: &str) -> Result<usize, Error> {
     struct Dim {
         dim: usize,
     }
-    let Dim { dim } = serde_json::from_str(text).map_err(|e| file_error(e.to_string()))?;
+    let Dim { dim } = parse_json(text)?;
     if dim == 2 || dim == 3 {
         Ok(dim)
     } else {
         Err(file_error(format!("`dim`: expected 2 or 3, got {dim}")))
     }
+}
+
+/// Parses JSON text into `T`; an error names the path of the field where it arose (and
+/// serde_json's line and column).
+fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Error> {
+    let mut deserializer = serde_json::Deserializer::from_str(text);
+    let value = serde_path_to_error::deserialize(&mut deserializer).map_err(|error| {
+        let path = error.path().to_string();
+        let inner = error.into_inner();
+        if path == "." || inner.is_syntax() || inner.is_eof() {
+            file_error(inner.to_string())
+        } else {
+            file_error(format!("`{path}`: {inner}"))
+        }
+    })?;
+    deserializer
+        .end()
+        .map_err(|error| file_error(error.to_string()))?;
+    Ok(value)
+}
+
+/// The name a scene file gives (`None` if it gives none), read without checking the rest.
+///
+/// ```
+/// # use hypersnake2d::scene_file_name;
+/// assert_eq!(scene_file_name(r#"{"dim": 2, "name": "maze"}"#).unwrap().as_deref(), Some("maze"));
+/// assert_eq!(scene_file_name(r#"{"dim": 2}"#).unwrap(), None);
+/// ```
+pub fn scene_file_name(text: &str) -> Result<Option<String>, Error> {
+    #[derive(Deserialize)]
+    struct Name {
+        #[serde(default)]
+        name: Option<String>,
+    }
+    Ok(parse_json::<Name>(text)?.name)
+}
+
+/// Reads a scene file's text: at most [`MAX_SCENE_FILE_BYTES`] (a larger file is an error
+/// before it is read whole), read once (a pipe or `/dev/stdin` works), as UTF-8.
+pub fn read_scene_file(path: impl AsRef<Path>) -> Result<String, Error> {
+    use std::io::Read;
+    let path = path.as_ref();
+    let cannot = |e: std::io::Error| file_error(format!("cannot read {}: {e}", path.display()));
+    let file = std::fs::File::open(path).map_err(cannot)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_SCENE_FILE_BYTES as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    if bytes.len() > MAX_SCENE_FILE_BYTES {
+        return Err(file_error(format!(
+            "{} is larger than {MAX_SCENE_FILE_BYTES} bytes, the most a scene file may hold",
+            path.display()
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        file_error(format!(
+            "{} is not UTF-8 text (invalid byte at offset {})",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        ))
+    })
 }
 
 /// Parses and checks a scene file's JSON text.
@@ -612,10 +732,7 @@ pub fn parse_scene_file(text: &str) -> Result<LoadedScene, Error> {
 
 /// Reads, parses and checks a scene file.
 pub fn load_scene_file(path: impl AsRef<Path>) -> Result<LoadedScene, Error> {
-    let path = path.as_ref();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| file_error(format!("cannot read {}: {e}", path.display())))?;
-    parse_scene_file(&text)
+    parse_scene_file(&read_scene_file(path)?)
 }
 
 #[cfg(test)]
@@ -627,7 +744,7 @@ mod tests {
       "obstacles": [{"centre": [1.5, 1.0], "semi_axes": [0.6, 0.6], "exponents": [0.3], "angle": 0.5}],
       "chain": {"straight": {"head": [0, 0], "direction": [-1, 0], "length": 3.0, "links": 20}},
       "path": {"rounded_polyline": {"corners": [[0, 0], [2.1, 0], [2.1, 2]], "radius": 0.3, "spacing": 0.1, "steps": 40}},
-      "settings": {"max_iterations": 50}}"#;
+      "settings": {"max_iterations": 50, "follow": "exact_tractrix", "max_bend": [0.5], "max_substeps": 16}}"#;
     #[cfg(feature = "dim3")]
     const GOOD: &str = r#"{"dim": 3, "name": "t",
       "obstacles": [{"centre": [1.5, 1.0, 0], "semi_axes": [0.6, 0.6, 0.6], "exponents": [0.3, 1], "euler": [0.1, 0.2, 0.3]},
@@ -643,6 +760,17 @@ mod tests {
         assert_eq!(loaded.name, "t");
         assert_eq!(loaded.settings.max_iterations, 50);
         assert_eq!(loaded.chain.settings().max_iterations, 50);
+        #[cfg(feature = "dim2")]
+        {
+            assert_eq!(loaded.chain.follow(), Follow::ExactTractrix);
+            assert_eq!(loaded.chain.max_bend(), vec![0.5]);
+            assert_eq!(loaded.chain.max_substeps(), 16);
+        }
+        #[cfg(feature = "dim3")]
+        assert_eq!(
+            (loaded.chain.follow(), loaded.chain.max_substeps()),
+            (Follow::Projection, 1024)
+        );
         assert!(!loaded.path.is_empty());
         let again = SceneFile::from_json(&file.to_json()).unwrap();
         assert_eq!(again, file);
@@ -756,6 +884,18 @@ mod tests {
                 "max_iterations",
             ),
             (GOOD.replace("\"dim\": ", "\"dim\": 1"), "dim"),
+            (
+                GOOD.replace("\"max_iterations\": 50", "\"max_bend\": [4.0]"),
+                "max_bend",
+            ),
+            (
+                GOOD.replace("\"max_iterations\": 50", "\"max_substeps\": 0"),
+                "max_substeps",
+            ),
+            (
+                GOOD.replace("\"max_iterations\": 50", "\"follow\": \"exact\""),
+                "exact",
+            ),
             (
                 GOOD.replace("\"centre\": [1.5, 1.0", "\"centre\": [1.5"),
                 "centre",

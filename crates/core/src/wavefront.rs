@@ -12,10 +12,13 @@
 //! same inputs (the chain's own [`LinkRule`], its per-link broad-phase caches, which answer
 //! exactly whoever asks), the step reports are sums and minima. A step that the serial run
 //! would not make in one piece (the tunnelling guard flags a link, or it fails: any error)
-//! stops the wavefront before it; that step is made by [`Chain::step`] itself from the state
-//! before it, and the wavefront starts again after it.
+//! stops the wavefront before it; that step is made by [`Chain::step_interruptible`] itself
+//! from the state before it, and the wavefront starts again after it. A caller's stop check is
+//! asked on the calling thread while the others work (a signal handler may have to run there);
+//! when it says to stop, the threads leave their blocks within 64 link steps, and the run ends
+//! after the last whole row.
 
-use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 use std::sync::{Condvar, Mutex, MutexGuard, PoisonError};
 use std::time::Duration;
 
@@ -24,7 +27,9 @@ use crate::error::{Error, SimulationError};
 use crate::link_step::LinkStepStatus;
 use crate::math::{Point, Real, DIM};
 use crate::scene::{NearCache, Scene};
-use crate::trajectory::{begin, simulate, Trajectory};
+use crate::trajectory::{
+    begin, follow_path, simulate_continued, simulate_interruptible, Trajectory,
+};
 
 /// Bodies with fewer links than this run serially: the threads would wait on each other more
 /// than they work (`benches/clutter.rs`, group `wavefront`).
@@ -54,8 +59,8 @@ impl Default for SimulateOptions {
     }
 }
 
-/// [`simulate`] on `options.threads` threads: the same trajectory, the same error and partial
-/// trajectory, the chain left in the same state, to the bit.
+/// [`simulate`](crate::simulate) on `options.threads` threads: the same trajectory, the same
+/// error and partial trajectory, the chain left in the same state, to the bit.
 ///
 /// ```
 /// # use hypersnake2d::{simulate, simulate_with, Chain, Point, Scene, SimulateOptions, Superquadric, Vector};
@@ -75,6 +80,86 @@ pub fn simulate_with(
     path: &[Point],
     options: &SimulateOptions,
 ) -> Result<Trajectory, SimulationError> {
+    simulate_with_interruptible(scene, chain, path, options, &mut |_| false)
+}
+
+/// [`simulate_interruptible`] on `options.threads` threads: the run of [`simulate_with`],
+/// asking `stop` whether to stop. While the threads work, `stop` is asked from the calling
+/// thread (which only waits for them) about every millisecond, with the link steps done
+/// since it was last asked; the steps that the wavefront makes alone (see the module) ask it
+/// as [`simulate_interruptible`] does. When it returns true the run ends with
+/// [`Error::Interrupted`] and every step completed before the first one not finished, the
+/// chain left after the last of them: a prefix of the serial run's trajectory, bit for bit.
+///
+/// ```
+/// # use hypersnake2d::{simulate_with_interruptible, Chain, Error, Point, Scene, SimulateOptions, Vector};
+/// let chain = Chain::straight(Point::origin(), -Vector::x(), 50.0, 500).unwrap();
+/// let path: Vec<Point> = (1..=1000).map(|k| Point::new(0.05 * k as f64, 0.0)).collect();
+/// let options = SimulateOptions { threads: 2, min_links: 0 };
+/// let mut chain = chain.clone();
+/// let failure = simulate_with_interruptible(&Scene::default(), &mut chain, &path, &options, &mut |_| true)
+///     .unwrap_err();
+/// assert!(matches!(failure.error, Error::Interrupted { .. }));
+/// assert_eq!(failure.error.step(), Some(failure.completed.steps() + 1));
+/// assert_eq!(chain.steps_taken(), failure.completed.steps());
+/// ```
+#[allow(clippy::result_large_err)]
+pub fn simulate_with_interruptible(
+    scene: &Scene,
+    chain: &mut Chain,
+    path: &[Point],
+    options: &SimulateOptions,
+    stop: &mut dyn FnMut(usize) -> bool,
+) -> Result<Trajectory, SimulationError> {
+    check_threads(chain, options)?;
+    if serial(chain, path, options) {
+        return simulate_interruptible(scene, chain, path, stop);
+    }
+    let trajectory = begin(scene, chain, path)?;
+    run_wavefront(scene, chain, path, 0, options, stop, trajectory)
+}
+
+/// [`simulate_continued`] on `options.threads` threads, asking `stop` as
+/// [`simulate_with_interruptible`] does: the next piece of a run under way, bit for bit the
+/// serial piece.
+///
+/// ```
+/// # use hypersnake2d::{simulate, simulate_continued_with, Chain, Point, Scene, SimulateOptions, Vector};
+/// let path: Vec<Point> = (1..=40).map(|k| Point::new(0.05 * k as f64, 0.0)).collect();
+/// let start = Chain::straight(Point::origin(), -Vector::x(), 50.0, 500).unwrap();
+/// let whole = simulate(&Scene::default(), &mut start.clone(), &path).unwrap();
+/// let mut chain = start.clone();
+/// let first = simulate(&Scene::default(), &mut chain, &path[..15]).unwrap();
+/// let options = SimulateOptions { threads: 2, min_links: 0 };
+/// let rest = simulate_continued_with(&Scene::default(), &mut chain, &path[15..], 15, &options, &mut |_| false)
+///     .unwrap();
+/// let joined = [first.positions(), &rest.positions()[501 * 2..]].concat();
+/// assert_eq!(joined, whole.positions());
+/// ```
+#[allow(clippy::result_large_err)]
+pub fn simulate_continued_with(
+    scene: &Scene,
+    chain: &mut Chain,
+    path: &[Point],
+    done: usize,
+    options: &SimulateOptions,
+    stop: &mut dyn FnMut(usize) -> bool,
+) -> Result<Trajectory, SimulationError> {
+    check_threads(chain, options)?;
+    if serial(chain, path, options) {
+        return simulate_continued(scene, chain, path, done, stop);
+    }
+    match Trajectory::starting_from(chain, path.len(), "head path") {
+        Ok(trajectory) => run_wavefront(scene, chain, path, done, options, stop, trajectory),
+        Err(error) => Err(SimulationError {
+            error,
+            completed: Trajectory::start_only(chain),
+        }),
+    }
+}
+
+#[allow(clippy::result_large_err)]
+fn check_threads(chain: &Chain, options: &SimulateOptions) -> Result<(), SimulationError> {
     if options.threads == 0 {
         return Err(SimulationError {
             error: Error::InvalidSetting {
@@ -82,36 +167,65 @@ pub fn simulate_with(
                 value: 0.0,
                 expected: "at least 1",
             },
-            completed: Trajectory::starting_from(chain, 0),
+            completed: Trajectory::start_only(chain),
         });
     }
-    if options.threads == 1 || chain.links() < options.min_links.max(1) || path.len() < 2 {
-        return simulate(scene, chain, path);
-    }
+    Ok(())
+}
+
+/// Whether the run is made serially: one thread, a short body or a path of one step.
+fn serial(chain: &Chain, path: &[Point], options: &SimulateOptions) -> bool {
+    options.threads == 1 || chain.links() < options.min_links.max(1) || path.len() < 2
+}
+
+/// The steps of a run along `path` as a wavefront, recorded into `trajectory` (the chain's
+/// state, with room for the path); `done` head positions of the run came before `path[0]`.
+#[allow(clippy::result_large_err)]
+fn run_wavefront(
+    scene: &Scene,
+    chain: &mut Chain,
+    path: &[Point],
+    done: usize,
+    options: &SimulateOptions,
+    stop: &mut dyn FnMut(usize) -> bool,
+    trajectory: Trajectory,
+) -> Result<Trajectory, SimulationError> {
     let pool = match rayon::ThreadPoolBuilder::new()
         .num_threads(options.threads)
         .build()
     {
         Ok(pool) => pool,
         // No threads to be had: the serial run is the same run.
-        Err(_) => return simulate(scene, chain, path),
+        Err(_) => return follow_path(scene, chain, path, done, stop, trajectory),
     };
-    let trajectory = begin(scene, chain, path)?;
     let links = chain.links();
     let row = (links + 1) * DIM;
     let mut positions = trajectory.into_parts().0;
     positions.resize((path.len() + 1) * row, 0.0);
     let mut reports = vec![StepReport::default(); path.len()];
     let mut contacts = vec![0_u8; path.len() * links];
-    // Rows 0..=done are made.
-    let mut done = 0;
+    // Rows 0..=made are made.
+    let mut made = 0;
+    let fail = |error: Error,
+                made: usize,
+                mut positions: Vec<Real>,
+                mut reports: Vec<_>,
+                mut contacts: Vec<u8>| {
+        positions.truncate((made + 1) * row);
+        reports.truncate(made);
+        contacts.truncate(made * links);
+        SimulationError {
+            error: error.at_step(done.saturating_add(made + 1)),
+            completed: Trajectory::from_parts(links, positions, reports, contacts),
+        }
+    };
     loop {
         let mut near = chain.take_near_caches();
-        let stop = Wavefront {
+        let ended = Wavefront {
             scene,
             chain,
             path,
-            start: done,
+            start: made,
             threads: options.threads,
         }
         .run(
@@ -120,45 +234,52 @@ pub fn simulate_with(
             &mut positions,
             &mut reports,
             &mut contacts,
+            stop,
         );
         chain.put_near_caches(near);
-        let made = stop - 1;
-        if made > done {
-            let last = &contacts[(made - 1) * links..made * links];
+        let last = ended.next - 1;
+        if last > made {
+            let last_contacts = &contacts[(last - 1) * links..last * links];
             chain.set_state(
-                &positions[made * row..(made + 1) * row],
-                Some(last),
-                made - done,
+                &positions[last * row..(last + 1) * row],
+                Some(last_contacts),
+                last - made,
             );
-            done = made;
+            made = last;
         }
-        if stop > path.len() {
+        if ended.next > path.len() {
             break;
         }
-        match chain.step(scene, &path[stop - 1]) {
+        if ended.interrupted {
+            let error = Error::Interrupted {
+                step: chain.steps_taken() + 1,
+            };
+            return Err(fail(error, made, positions, reports, contacts));
+        }
+        match chain.step_interruptible(scene, &path[ended.next - 1], stop) {
             Ok(report) => {
-                for (slot, point) in positions[stop * row..(stop + 1) * row]
+                for (slot, point) in positions[ended.next * row..(ended.next + 1) * row]
                     .chunks_exact_mut(DIM)
                     .zip(chain.positions())
                 {
                     slot.copy_from_slice(point.coords.as_slice());
                 }
-                contacts[(stop - 1) * links..stop * links].copy_from_slice(chain.link_contacts());
-                reports[stop - 1] = report;
-                done = stop;
+                contacts[(ended.next - 1) * links..ended.next * links]
+                    .copy_from_slice(chain.link_contacts());
+                reports[ended.next - 1] = report;
+                made = ended.next;
             }
-            Err(error) => {
-                positions.truncate((done + 1) * row);
-                reports.truncate(done);
-                contacts.truncate(done * links);
-                return Err(SimulationError {
-                    error,
-                    completed: Trajectory::from_parts(links, positions, reports, contacts),
-                });
-            }
+            Err(error) => return Err(fail(error, made, positions, reports, contacts)),
         }
     }
     Ok(Trajectory::from_parts(links, positions, reports, contacts))
+}
+
+/// How one run of the wavefront ended: the first row it did not make (`path.len() + 1` when
+/// it made them all), and whether `stop` asked it to end.
+struct Ended {
+    next: usize,
+    interrupted: bool,
 }
 
 /// One run of the wavefront: the rows (states after each step) after `start`, whose state is
@@ -190,6 +311,8 @@ enum Block {
     Done,
     /// The serial run would split its step or fail in it: the wavefront stops before it.
     Stop,
+    /// `stop` said to stop: the block was left part-way.
+    Interrupted,
 }
 
 /// A lock that a panic elsewhere has not made unusable (the panic itself reaches the caller).
@@ -198,8 +321,9 @@ fn lock<T>(mutex: &Mutex<T>) -> MutexGuard<'_, T> {
 }
 
 impl Wavefront<'_> {
-    /// Makes rows `start + 1 ..` on the pool's threads until the path ends or a row must be
-    /// made serially; returns that row (`path.len() + 1` when none). Every row before it is
+    /// Makes rows `start + 1 ..` on the pool's threads until the path ends, a row must be
+    /// made serially or `stop` (asked on this thread while the others work) says to stop;
+    /// returns the first row not made (`path.len() + 1` when none). Every row before it is
     /// written to `positions`, `reports` and `contacts`; the caches `near` are the chain's.
     ///
     /// The work is blocks of links: block `b` of row `r` is ready once block `b - 1` of row
@@ -212,7 +336,8 @@ impl Wavefront<'_> {
         positions: &mut [Real],
         reports: &mut [StepReport],
         contacts: &mut [u8],
-    ) -> usize {
+        stop: &mut dyn FnMut(usize) -> bool,
+    ) -> Ended {
         let links = self.chain.links();
         let row = (links + 1) * DIM;
         // About 16 blocks a row: a step follows close behind the one before, and the threads
@@ -290,17 +415,52 @@ impl Wavefront<'_> {
             per_row,
             window,
             signal: Signal::default(),
+            interrupted: AtomicBool::new(false),
+            link_steps: AtomicUsize::new(0),
+            finished: Finished::default(),
         };
-        pool.broadcast(|_| {
-            Worker {
-                wavefront: self,
-                shared: &shared,
-                solver: self.chain.solver().clone(),
-                sweep_near: Vec::with_capacity(16),
+        let interrupted = std::thread::scope(|scope| {
+            let workers = scope.spawn(|| {
+                pool.broadcast(|_| {
+                    Worker {
+                        wavefront: self,
+                        shared: &shared,
+                        solver: self.chain.solver().clone(),
+                        sweep_near: Vec::with_capacity(16),
+                    }
+                    .work()
+                });
+                shared.finished.set();
+            });
+            // This thread only asks `stop`: a caller's stop check may need to be asked from
+            // its own thread (Python's signal handlers run on the main thread only).
+            let mut interrupted = false;
+            while !shared.finished.wait(POLL_INTERVAL) && !workers.is_finished() {
+                if !interrupted && stop(shared.link_steps.swap(0, Ordering::Relaxed)) {
+                    interrupted = true;
+                    shared.interrupted.store(true, Ordering::SeqCst);
+                    shared.signal.notify();
+                }
             }
-            .work()
+            if let Err(panic) = workers.join() {
+                std::panic::resume_unwind(panic);
+            }
+            interrupted
         });
-        shared.stop.load(Ordering::SeqCst).min(self.path.len() + 1)
+        let next = shared.stop.load(Ordering::SeqCst).min(self.path.len() + 1);
+        if interrupted {
+            // Every row up to the last made is whole: the run ends after it.
+            let made = shared.made.load(Ordering::SeqCst);
+            Ended {
+                next: next.min(made + 1),
+                interrupted: made < self.path.len(),
+            }
+        } else {
+            Ended {
+                next,
+                interrupted: false,
+            }
+        }
     }
 }
 
@@ -321,6 +481,12 @@ struct Shared<'a, 'b> {
     per_row: u64,
     window: usize,
     signal: Signal,
+    // Set when `stop` said to stop: the threads leave their blocks and return.
+    interrupted: AtomicBool,
+    // Link steps done since `stop` was last asked.
+    link_steps: AtomicUsize,
+    // Set when every thread has returned.
+    finished: Finished,
 }
 
 /// One thread of a run.
@@ -345,6 +511,9 @@ impl Worker<'_, '_, '_> {
             shared.window,
         );
         loop {
+            if shared.interrupted.load(Ordering::SeqCst) {
+                return;
+            }
             let seen = shared.signal.generation();
             let made = shared.made.load(Ordering::SeqCst);
             let stop = shared.stop.load(Ordering::SeqCst);
@@ -379,6 +548,8 @@ impl Worker<'_, '_, '_> {
                     Block::Stop => {
                         shared.stop.fetch_min(r, Ordering::SeqCst);
                     }
+                    // The run ends: the row is not made.
+                    Block::Interrupted => {}
                 }
                 drop(work);
                 shared.signal.notify();
@@ -413,14 +584,14 @@ impl Worker<'_, '_, '_> {
         if b == 0 {
             let step = chain.steps_taken() + (r - start);
             let head = path[r - 1];
-            if chain.check_head(scene, &head, step).is_err() {
-                return Block::Stop;
-            }
             let head_old = if r - 1 == start {
                 chain.positions()[0]
             } else {
                 path[r - 2]
             };
+            if chain.check_head(scene, &head, &head_old, step).is_err() {
+                return Block::Stop;
+            }
             work.joints[..DIM].copy_from_slice(head.coords.as_slice());
             work.anchor = head;
             work.anchor_front = head;
@@ -447,10 +618,15 @@ impl Worker<'_, '_, '_> {
             ..
         } = work;
         for (i, old_position) in old_block.iter().enumerate() {
+            // As often as a serial step asks its stop check.
+            if i % 64 == 63 && shared.interrupted.load(Ordering::Relaxed) {
+                return Block::Interrupted;
+            }
             let link = b * shared.block + i;
             let outcome = shared.rule.solve(
                 &mut self.solver,
                 &mut caches[i],
+                report.min_clearance,
                 scene,
                 link,
                 front_old,
@@ -491,6 +667,9 @@ impl Worker<'_, '_, '_> {
             *anchor_front = *anchor;
             *anchor = outcome.position;
         }
+        shared
+            .link_steps
+            .fetch_add(old_block.len(), Ordering::Relaxed);
         Block::Done
     }
 }
@@ -503,6 +682,36 @@ impl Drop for StopOnPanic<'_> {
         if std::thread::panicking() {
             self.0.store(0, Ordering::SeqCst);
         }
+    }
+}
+
+/// How often the calling thread asks `stop` while the threads work.
+const POLL_INTERVAL: Duration = Duration::from_millis(1);
+
+/// That every thread of a run has returned, and the means to wait for it.
+#[derive(Default)]
+struct Finished {
+    done: Mutex<bool>,
+    moved: Condvar,
+}
+
+impl Finished {
+    fn set(&self) {
+        *lock(&self.done) = true;
+        self.moved.notify_all();
+    }
+
+    /// Whether the threads have returned, waiting at most `timeout` for them.
+    fn wait(&self, timeout: Duration) -> bool {
+        let done = lock(&self.done);
+        if *done {
+            return true;
+        }
+        let (done, _) = self
+            .moved
+            .wait_timeout(done, timeout)
+            .unwrap_or_else(PoisonError::into_inner);
+        *done
     }
 }
 

@@ -9,6 +9,8 @@ use pyo3::types::{PyList, PyTuple};
 
 use crate::errors::{invalid, to_py_err, Failure};
 use crate::shapes::{CoreObstacle, Obstacle, Spec};
+use crate::shared::Shared;
+use crate::signals::Signals;
 use crate::{dim, dims, input, Dim};
 
 /// The core superquadric of either dimension.
@@ -133,6 +135,17 @@ pub fn restore_obstacle(
     rotation: Vec<f64>,
 ) -> PyResult<Py<PyAny>> {
     let bad = || invalid(py, "_restore_obstacle: inconsistent obstacle state");
+    // The rotation is taken as it is (bit for bit), so it must be a unit one: a pickle made by
+    // hand with another would give a wrong gauge, not an error.
+    let norm = rotation.iter().map(|v| v * v).sum::<f64>().sqrt();
+    if (norm - 1.0).abs() > 1e-12 || norm.is_nan() {
+        return Err(invalid(
+            py,
+            format!(
+                "_restore_obstacle: rotation {rotation:?} is not a unit rotation (norm {norm})"
+            ),
+        ));
+    }
     match (
         centre.len(),
         semi_axes.len(),
@@ -173,10 +186,26 @@ pub fn restore_obstacle(
 }
 
 /// A superellipse obstacle (2D), the paper's eq. (8):
-/// ``|x'/a1|^(2/eps) + |y'/a2|^(2/eps) <= 1`` in its own frame, turned by ``angle`` (radians)
-/// about ``centre``. ``exponent`` (eps) is in (0, 1]: 1 is an ellipse, small values give a
-/// rounded rectangle.
+/// ``|x'/a1|^(2/eps) + |y'/a2|^(2/eps) <= 1`` in its own frame.
 ///
+/// Parameters
+/// ----------
+/// centre : array_like
+///     Shape (2,).
+/// semi_axes : array_like
+///     Shape (2,): ``[a1, a2]``, positive.
+/// exponent : float
+///     eps in (0, 1]: 1 is an ellipse, small values give a rounded rectangle.
+/// angle : float
+///     The rotation about ``centre``, radians.
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     Naming the parameter that is out of range.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> block = hs.Superellipse(centre=[3.0, 0.0], semi_axes=[1.0, 0.5], exponent=0.2, angle=0.3)
 /// >>> block.contains([3.0, 0.1]), round(float(block.gauge([[5.0, 0.0]])[0]), 3) > 1
@@ -194,8 +223,8 @@ impl Superellipse {
     fn new(
         centre: &Bound<'_, PyAny>,
         semi_axes: &Bound<'_, PyAny>,
-        exponent: f64,
-        angle: f64,
+        #[pyo3(from_py_with = input::exponent)] exponent: f64,
+        #[pyo3(from_py_with = input::angle)] angle: f64,
     ) -> PyResult<PyClassInitializer<Self>> {
         let py = centre.py();
         let centre = input::vector(centre, "centre", 2)?;
@@ -310,10 +339,27 @@ pub(crate) fn rotation3(value: &Bound<'_, PyAny>, name: &str) -> PyResult<hypers
 }
 
 /// A superellipsoid obstacle (3D), the paper's eq. (8):
-/// ``(|x'/a1|^(2/eps1) + |y'/a2|^(2/eps1))^(eps1/eps2) + |z'/a3|^(2/eps2) <= 1`` in its own
-/// frame. ``rotation`` is a quaternion ``[w, x, y, z]`` or a 3x3 rotation matrix (``None``: no
-/// rotation); exponents ``[eps1, eps2]`` are each in (0, 1].
+/// ``(|x'/a1|^(2/eps1) + |y'/a2|^(2/eps1))^(eps1/eps2) + |z'/a3|^(2/eps2) <= 1`` in its own frame.
 ///
+/// Parameters
+/// ----------
+/// centre : array_like
+///     Shape (3,).
+/// semi_axes : array_like
+///     Shape (3,): ``[a1, a2, a3]``, positive.
+/// exponents : array_like
+///     ``[eps1, eps2]``, each in (0, 1].
+/// rotation : array_like, optional
+///     A quaternion ``[w, x, y, z]`` (normalised) or a 3x3 rotation matrix; ``None``: no
+///     rotation.
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     Naming the parameter that is out of range.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> cylinder = hs.Superellipsoid([0, 0, 5], [1, 1, 3], [1.0, 0.1])
 /// >>> cylinder.contains([0.0, 0.9, 7.5])
@@ -404,20 +450,39 @@ fn superquadric_base(core: CoreObstacle) -> PyClassInitializer<Obstacle> {
 // ---------------------------------------------------------------------------------------
 // Settings and reports
 
-/// Settings of the link-step solver (the same fields, and defaults, as Rust's
-/// ``LinkStepSettings``).
+/// Settings of the link-step solver: one flat set of fields, checked when made (the same
+/// fields, and defaults, as Rust's ``LinkStepSettings``). Immutable, compared by value.
 ///
-/// - ``angle_tolerance``: width (radians) below which an arc's exit bracket is converged;
-/// - ``max_iterations``: iterations of one arc walk before the fallback takes over;
-/// - ``search_directions``: 3D only, arcs sampled around the free direction (at least 4);
-/// - ``contact_tolerance``: clearance below which an obstacle counts as a contact;
-/// - ``fallback``: whether an unconverged walk is handed to the clarabel SOCP fallback
-///   (joints mode only);
-/// - ``clearance``: what keeps clear of the obstacles: ``"body"`` (every link, as a capsule of
-///   radius ``body_radius`` about its segment; the default) or ``"joints"`` (only the joints,
-///   the paper's rule: segments may cut corners);
-/// - ``body_radius``: the capsules' radius, a finite number >= 0 (and 0 in joints mode).
+/// Parameters
+/// ----------
+/// angle_tolerance : float
+///     How near (radians) the answer's angle from the free direction comes to the least
+///     angle of any clear direction: exits along an arc are certified to it, and in 3D the
+///     cap of directions within the answer's angle less this (at least 1e-9) is certified
+///     blocked. Default 1e-10.
+/// max_iterations : int
+///     Iterations of one arc walk before the fallback takes over.
+/// search_directions : int
+///     Accepted (at least 4) but without effect: the 3D search certifies its answer instead
+///     of sampling directions.
+/// contact_tolerance : float
+///     Clearance below which an obstacle counts as a contact.
+/// fallback : bool
+///     Whether an unconverged walk is handed to the clarabel SOCP fallback (joints mode only).
+/// clearance : {"body", "joints"}
+///     What keeps clear of the obstacles: ``"body"`` (every link, as a capsule of radius
+///     ``body_radius`` about its segment; the default) or ``"joints"`` (only the joints, the
+///     paper's rule: segments may cut corners).
+/// body_radius : float
+///     The capsules' radius, a finite number >= 0 (and 0 in joints mode).
 ///
+/// Raises
+/// ------
+/// InvalidInputError
+///     Naming the setting that is out of range.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> hs.LinkStepSettings(search_directions=16).search_directions
 /// 16
@@ -432,7 +497,7 @@ pub struct LinkStepSettings {
     /// Iterations allowed to one arc walk before the fallback takes over.
     #[pyo3(get)]
     pub max_iterations: u32,
-    /// 3D only: how many arc directions around the free direction are sampled.
+    /// At least 4; without effect (the 3D search certifies its answer instead of sampling).
     #[pyo3(get)]
     pub search_directions: u32,
     /// An obstacle whose clearance at the solution is below this counts as a contact.
@@ -510,21 +575,24 @@ impl LinkStepSettings {
         search_directions = core_defaults().search_directions,
         contact_tolerance = core_defaults().contact_tolerance,
         fallback = core_defaults().fallback,
-        clearance = default_clearance(),
+        clearance = default_clearance().to_string(),
         body_radius = core_defaults().body_radius,
     ))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
-        angle_tolerance: f64,
+        #[pyo3(from_py_with = input::angle_tolerance)] angle_tolerance: f64,
         #[pyo3(from_py_with = input::max_iterations)] max_iterations: u32,
         #[pyo3(from_py_with = input::search_directions)] search_directions: u32,
-        contact_tolerance: f64,
-        fallback: bool,
-        clearance: &str,
-        body_radius: f64,
+        #[pyo3(from_py_with = input::contact_tolerance)] contact_tolerance: f64,
+        #[pyo3(from_py_with = input::fallback)] fallback: bool,
+        #[pyo3(from_py_with = input::clearance)] clearance: String,
+        #[pyo3(from_py_with = input::body_radius)] body_radius: f64,
     ) -> PyResult<Self> {
-        let Some(clearance) = CLEARANCE_NAMES.iter().find(|name| **name == clearance) else {
+        let Some(clearance) = CLEARANCE_NAMES
+            .iter()
+            .find(|name| **name == clearance.as_str())
+        else {
             return Err(invalid(
                 py,
                 format!("clearance: is {clearance:?}, expected one of {CLEARANCE_NAMES:?}"),
@@ -545,6 +613,8 @@ impl LinkStepSettings {
 
     /// The paper's rule: only the joints keep clear (the other fields at their defaults).
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.LinkStepSettings.paper().body_radius
     /// 0.0
@@ -595,6 +665,8 @@ impl LinkStepSettings {
 
 /// What one chain step did.
 ///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 4)
 /// >>> report = chain.step(hs.Scene([], dim=2), [0.1, 0.0])
@@ -626,7 +698,7 @@ impl StepReport {
     #[pyo3(signature = (links_in_contact = 0, min_clearance = f64::INFINITY, iterations = 0, fallbacks = 0, substeps = 1))]
     fn new(
         #[pyo3(from_py_with = input::links_in_contact)] links_in_contact: u32,
-        min_clearance: f64,
+        #[pyo3(from_py_with = input::min_clearance)] min_clearance: f64,
         #[pyo3(from_py_with = input::iterations)] iterations: u32,
         #[pyo3(from_py_with = input::fallbacks)] fallbacks: u32,
         #[pyo3(from_py_with = input::substeps)] substeps: u32,
@@ -677,18 +749,34 @@ macro_rules! py_report {
 // ---------------------------------------------------------------------------------------
 // Scene
 
-/// The obstacles of a simulation: any mix of :class:`Obstacle` shapes of one dimension
-/// (:class:`Superellipse`, :class:`Ball`, :class:`Cuboid`, :class:`Capsule`,
-/// :class:`ConvexPolytope`, :class:`Polygon` in 2D; :class:`Superellipsoid`, :class:`Ball`, :class:`Cuboid`,
-/// :class:`Capsule`, :class:`Cylinder`, :class:`ConvexPolytope`, :class:`TriangleMesh` in 3D).
-/// An empty scene needs ``dim=2`` or ``dim=3``. Immutable; picklable; shared without a copy by
-/// every simulation that uses it.
+/// The obstacles of a simulation: any mix of :class:`Obstacle` shapes of one dimension.
 ///
+/// Immutable; picklable; shared without a copy by every simulation that uses it; compared by
+/// value. In a notebook it shows a summary of itself.
+///
+/// Parameters
+/// ----------
+/// obstacles : iterable of Obstacle, optional
+///     2D: :class:`Superellipse`, :class:`Ball`, :class:`Cuboid`, :class:`Capsule`,
+///     :class:`ConvexPolytope`, :class:`Polygon`; 3D: :class:`Superellipsoid`, :class:`Ball`,
+///     :class:`Cuboid`, :class:`Capsule`, :class:`Cylinder`, :class:`ConvexPolytope`,
+///     :class:`TriangleMesh`.
+/// dim : {2, 3}, optional
+///     Needed for an empty scene; else it must agree with the obstacles.
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     For a mix of dimensions, or an item that is no obstacle.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> scene = hs.Scene([hs.Superellipse([2, 0], [0.5, 0.5], 1.0), hs.Ball([0, 3], 0.5)])
 /// >>> scene.dim, len(scene), len(hs.Scene([], dim=3))
 /// (2, 2, 0)
-/// >>> [type(o).__name__ for o in scene.obstacles]
+/// >>> names = [type(o).__name__ for o in scene.obstacles]
+/// >>> names
 /// ['Superellipse', 'Ball']
 #[pyclass(frozen, module = "hypersnake._core")]
 pub struct Scene {
@@ -715,6 +803,25 @@ impl Scene {
     }
 }
 
+/// `$each` for every segment `starts[k]`-`ends[k]` as a numpy array: an expression of the core
+/// scene `$s` and the segment's ends `$a`, `$b` (with `hs` the dimension's crate), the GIL
+/// released (and Ctrl-C polled) when there are many segments (`input::map_rows`).
+macro_rules! per_segment {
+    ($py:expr, $scene:expr, $starts:expr, $ends:expr, |$s:ident, $a:ident, $b:ident| $each:expr) => {{
+        let py = $py;
+        let scene: &SceneKind = $scene;
+        let rows = segments(scene, $starts, $ends)?;
+        dim!(scene, $s => input::map_rows(py, &rows, 2 * hs::DIM, |row| {
+            let ($a, $b) = (
+                hs::Point::from_slice(&row[..hs::DIM]),
+                hs::Point::from_slice(&row[hs::DIM..]),
+            );
+            $each
+        }))?
+        .into_pyarray(py)
+    }};
+}
+
 #[pymethods]
 impl Scene {
     #[new]
@@ -728,9 +835,10 @@ impl Scene {
         let mut three = Vec::new();
         let mut specs = Vec::new();
         if let Some(obstacles) = obstacles.filter(|o| !o.is_none()) {
-            let items = obstacles.try_iter().map_err(|_| {
-                invalid(
+            let items = obstacles.try_iter().map_err(|error| {
+                input::refused(
                     py,
+                    error,
                     "obstacles: expected a sequence of obstacles (Superellipse, Ball, Cuboid, ...)",
                 )
             })?;
@@ -813,35 +921,184 @@ impl Scene {
         dim!(&*self.inner, s => s.obstacles().len())
     }
 
-    /// The smallest clearance ``g - 1`` over all obstacles at each of ``points`` (shape
-    /// (n, dim)); inf for an empty scene.
+    /// The smallest clearance ``g - 1`` over all obstacles at each point.
     ///
+    /// Parameters
+    /// ----------
+    /// points : array_like
+    ///     Shape (n, dim).
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     float64, shape (n,): negative inside an obstacle; inf for an empty scene.
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Scene([hs.Superellipse([0, 0], [1, 1], 1.0)]).clearance([[2.0, 0.0]])
     /// array([1.])
     fn clearance<'py>(&self, points: &Bound<'py, PyAny>) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let py = points.py();
         let (values, _) = input::matrix(points, "points", None, Some(self.inner.dim()))?;
-        let scene = &*self.inner;
-        let work = || -> Vec<f64> {
-            dim!(scene, s => values
-                .chunks_exact(hs::DIM)
-                .map(|p| s.clearance(&hs::Point::from_slice(p)))
-                .collect())
-        };
-        let out = input::detached_if_long(py, values.len(), work);
+        let out = dim!(&*self.inner, s => input::map_rows(py, &values, hs::DIM,
+            |p| s.clearance(&hs::Point::from_slice(p))))?;
         Ok(out.into_pyarray(py))
     }
 
-    /// ``(index, gauge)`` of the obstacle that contains ``point`` most deeply, or ``None``
-    /// (a point within 1e-12 of gauge 1 is on the surface, as the link step counts it).
+    /// The obstacle that contains ``point`` most deeply (a point within 1e-12 of gauge 1 is
+    /// on the surface, as the link step counts it).
     ///
+    /// Parameters
+    /// ----------
+    /// point : array_like
+    ///     Shape (dim,).
+    ///
+    /// Returns
+    /// -------
+    /// (int, float) or None
+    ///     ``(index, gauge)`` of that obstacle, or ``None`` when the point is in none.
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Scene([hs.Superellipse([0, 0], [1, 1], 1.0)]).deepest_containing([0.5, 0])
     /// (0, 0.5)
     fn deepest_containing(&self, point: &Bound<'_, PyAny>) -> PyResult<Option<(usize, f64)>> {
         let values = input::vector(point, "point", self.inner.dim())?;
         Ok(dim!(&*self.inner, s => s.deepest_containing(&hs::Point::from_slice(&values))))
+    }
+
+    /// The Euclidean distance from each segment ``starts[k]``-``ends[k]`` to the nearest obstacle
+    /// of the scene: the core's segment distance (parry's GJK on the obstacle's support map, its
+    /// normal refined), a certified lower bound, within 1e-12 relative for superquadrics and balls.
+    ///
+    /// Parameters
+    /// ----------
+    /// starts, ends : array_like
+    ///     Shape (n, dim) each.
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     float64, shape (n,): 0 where a segment touches or enters an obstacle (or is within
+    ///     GJK's accuracy of one: see :meth:`segment_meets` for the exact test); inf for an empty
+    ///     scene.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import hypersnake as hs
+    /// >>> disc = hs.Scene([hs.Ball([0.0, 0.0], 1.0)])
+    /// >>> disc.segment_distance([[-2.0, 1.5], [-2.0, 0.5]], [[2.0, 1.5], [2.0, 0.5]]).round(12)
+    /// array([0.5, 0. ])
+    fn segment_distance<'py>(
+        &self,
+        starts: &Bound<'py, PyAny>,
+        ends: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        Ok(per_segment!(
+            starts.py(),
+            &self.inner,
+            starts,
+            ends,
+            |s, a, b| s
+                .obstacles()
+                .iter()
+                .map(|o| hs::segment_distance(o, &a, &b, f64::INFINITY).distance())
+                .fold(f64::INFINITY, f64::min)
+        ))
+    }
+
+    /// Whether each segment ``starts[k]``-``ends[k]`` touches or enters an obstacle of the scene,
+    /// exactly (the smallest gauge along the segment, to 1e-13 of it; for a mesh or a polygon, its
+    /// facets).
+    ///
+    /// Parameters
+    /// ----------
+    /// starts, ends : array_like
+    ///     Shape (n, dim) each.
+    ///
+    /// Returns
+    /// -------
+    /// numpy.ndarray
+    ///     bool, shape (n,).
+    ///
+    /// Examples
+    /// --------
+    /// >>> import hypersnake as hs
+    /// >>> disc = hs.Scene([hs.Ball([0.0, 0.0], 1.0)])
+    /// >>> disc.segment_meets([[-2.0, 0.999], [-2.0, 1.001]], [[2.0, 0.999], [2.0, 1.001]])
+    /// array([ True, False])
+    fn segment_meets<'py>(
+        &self,
+        starts: &Bound<'py, PyAny>,
+        ends: &Bound<'py, PyAny>,
+    ) -> PyResult<Bound<'py, PyArray1<bool>>> {
+        Ok(per_segment!(
+            starts.py(),
+            &self.inner,
+            starts,
+            ends,
+            |s, a, b| {
+                let (low, high) = (a.inf(&b), a.sup(&b));
+                s.obstacles().iter().any(|o| {
+                    let aabb = o.aabb();
+                    (0..hs::DIM).all(|i| aabb.mins[i] <= high[i] && low[i] <= aabb.maxs[i])
+                        && hs::segment_meets(o, &a, &b)
+                })
+            }
+        ))
+    }
+
+    /// The text of the scene file (JSON) of this scene with an initial chain and a head path, as
+    /// the core's ``SceneFile::to_json`` writes it; :func:`load_scene_file` reads it back.
+    ///
+    /// Every number is written so that it reads back bit for bit; a straight chain is written as
+    /// one where that rebuilds it exactly, any other as its joints; the chain's settings, follow
+    /// rule, joint limits and sub-step bound are written too. Rotations come back to rounding where
+    /// no angle (2D) or unit quaternion (3D) reproduces them exactly.
+    ///
+    /// Parameters
+    /// ----------
+    /// chain : Chain
+    ///     The body before the first step (of this scene's dimension).
+    /// path : array_like
+    ///     Shape (steps, dim): the head's position after each step.
+    /// name : str, optional
+    ///     The scene's name.
+    ///
+    /// Returns
+    /// -------
+    /// str
+    ///
+    /// Examples
+    /// --------
+    /// >>> import hypersnake as hs, json
+    /// >>> scene = hs.Scene([hs.Ball([1.0, 0.5], 0.3)])
+    /// >>> text = scene.to_json(hs.Chain.straight([0, 0], [-1, 0], 1.0, 4), [[0.1, 0.0]], name="one")
+    /// >>> json.loads(text)["obstacles"]
+    /// [{'shape': 'ball', 'centre': [1.0, 0.5], 'radius': 0.3}]
+    /// >>> hs.parse_scene_file(text)[0] == scene
+    /// True
+    #[pyo3(signature = (chain, path, *, name = None))]
+    fn to_json(
+        &self,
+        py: Python<'_>,
+        #[pyo3(from_py_with = input::chain)] chain: Bound<'_, Chain>,
+        path: &Bound<'_, PyAny>,
+        #[pyo3(from_py_with = input::optional_name)] name: Option<String>,
+    ) -> PyResult<String> {
+        let (path, _) = input::matrix(path, "path", None, Some(self.inner.dim()))?;
+        // The chain as it stands (a step of another thread finishes first).
+        chain.get().read(py, |state| {
+            crate::scene_json::scene_file_json(py, self, &state.inner, path, name)
+        })?
+    }
+
+    fn _repr_html_(slf: &Bound<'_, Self>) -> PyResult<String> {
+        crate::run::results(slf.py())?
+            .call_method1("scene_html", (slf,))?
+            .extract()
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
@@ -868,6 +1125,22 @@ impl Scene {
     }
 }
 
+/// The segments `starts[k]`-`ends[k]` (shapes (n, dim)), checked, as one flat array of rows
+/// `[start, end]` (2 dim numbers a row).
+fn segments(
+    scene: &SceneKind,
+    starts: &Bound<'_, PyAny>,
+    ends: &Bound<'_, PyAny>,
+) -> PyResult<Vec<f64>> {
+    let dim = scene.dim();
+    let (a, _) = input::matrix(starts, "starts", None, Some(dim))?;
+    let (b, _) = input::matrix(ends, "ends", Some(a.len() / dim), Some(dim))?;
+    Ok(a.chunks_exact(dim)
+        .zip(b.chunks_exact(dim))
+        .flat_map(|(a, b)| a.iter().chain(b).copied())
+        .collect())
+}
+
 // ---------------------------------------------------------------------------------------
 // Chain
 
@@ -880,12 +1153,22 @@ pub const MAX_LINKS: usize = 10_000_000;
 /// :meth:`step`, or a whole head path with :func:`simulate` (which leaves the chain as it
 /// was). Picklable and copyable.
 ///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> chain = hs.Chain.straight(head=[0, 0], direction=[-1, 0], length=5.0, links=30)
 /// >>> chain.links, chain.dim, chain.positions.shape
 /// (30, 2, (31, 2))
-#[pyclass(module = "hypersnake._core")]
+#[pyclass(frozen, module = "hypersnake._core")]
 pub struct Chain {
+    /// Shared by the Python threads that use the chain: a step takes it out while it runs,
+    /// and everything else waits for it meanwhile (see `shared.rs`).
+    state: Shared<ChainState>,
+}
+
+/// What a Python chain holds.
+#[derive(Clone)]
+pub struct ChainState {
     pub inner: ChainKind,
     /// Steps taken before this object was restored from a pickle.
     pub offset: usize,
@@ -931,15 +1214,32 @@ fn with_follow(py: Python<'_>, chain: ChainKind, follow: &str) -> PyResult<Chain
 }
 
 impl Chain {
-    /// A chain through these joints with exactly these link lengths (each within 1e-9,
-    /// relative, of its joints' distance).
+    pub fn new(inner: ChainKind, offset: usize) -> Self {
+        Self {
+            state: Shared::new(ChainState { inner, offset }),
+        }
+    }
+
+    /// Runs `read` on the chain's state, once no step of another thread has it.
+    pub fn read<R>(&self, py: Python<'_>, read: impl FnOnce(&ChainState) -> R) -> PyResult<R> {
+        self.state.read(py, "chain", read)
+    }
+
+    /// A copy of the chain's state, once no step of another thread has it.
+    pub fn snapshot(&self, py: Python<'_>) -> PyResult<ChainState> {
+        self.read(py, ChainState::clone)
+    }
+
+    /// A chain through these joints with exactly these lengths (as a pickle saved them: the
+    /// lengths of a stepped chain differ from its joints' distances in the last bits, and a
+    /// restored chain must go on as the original does).
     pub(crate) fn rebuild(
         py: Python<'_>,
         points: &[f64],
         dim: usize,
         lengths: &[f64],
     ) -> PyResult<ChainKind> {
-        macro_rules! attempt {
+        macro_rules! exact {
             () => {{
                 let joints: Vec<hs::Point> = points
                     .chunks_exact(hs::DIM)
@@ -952,41 +1252,65 @@ impl Chain {
         }
         if dim == 2 {
             use hypersnake2d as hs;
-            attempt!()
+            exact!()
         } else {
             use hypersnake3d as hs;
-            attempt!()
+            exact!()
         }
     }
+}
 
+impl ChainState {
     pub fn steps_total(&self) -> usize {
-        self.offset + dim!(&self.inner, c => c.steps_taken())
+        self.offset
+            .saturating_add(dim!(&self.inner, c => c.steps_taken()))
     }
 }
 
 #[pymethods]
 impl Chain {
-    /// A straight chain of ``links`` equal links from ``head`` along ``direction`` (any
-    /// non-zero length), ``length`` long in all. The dimension is that of ``head``.
+    /// A straight chain of ``links`` equal links from ``head`` along ``direction``.
     ///
-    /// ``follow`` is how each follower moves: ``"projection"`` (the paper's rule, to the clear
-    /// point nearest its old position) or ``"exact_tractrix"`` (to the clear point nearest the
-    /// end of the analytic tractrix of its anchor's straight motion over the step: exact in
-    /// free space for the first link at any step size; for the others it takes each anchor's
-    /// motion over a step as straight).
+    /// Parameters
+    /// ----------
+    /// head : array_like
+    ///     Shape (2,) or (3,): joint 0; its length sets the dimension.
+    /// direction : array_like
+    ///     From the head towards the tail (any non-zero length).
+    /// length : float
+    ///     The body's whole length.
+    /// links : int
+    ///     The number of links (at least 1).
+    /// settings : LinkStepSettings, optional
+    ///     The link-step settings (default ``LinkStepSettings()``).
+    /// follow : {"projection", "exact_tractrix"}
+    ///     How each follower moves: ``"projection"`` (the paper's rule, to the clear point nearest
+    ///     its old position) or ``"exact_tractrix"`` (to the clear point nearest the end of the
+    ///     analytic tractrix of its anchor's straight motion over the step: exact in free space
+    ///     for the first link at any step size; for the others it takes each anchor's motion over
+    ///     a step as straight).
     ///
+    /// Returns
+    /// -------
+    /// Chain
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Chain.straight([0, 0, 0], [0, 0, -2], 3.0, 3).positions[-1]
     /// array([ 0.,  0., -3.])
     #[staticmethod]
-    #[pyo3(signature = (head, direction, length, links, settings = None, follow = "projection"))]
+    #[pyo3(signature = (head, direction, length, links, settings = None, follow = String::from("projection")),
+           text_signature = "(head, direction, length, links, settings=None, follow='projection')")]
     fn straight(
         head: &Bound<'_, PyAny>,
         direction: &Bound<'_, PyAny>,
-        length: f64,
+        #[pyo3(from_py_with = input::length)] length: f64,
         links: &Bound<'_, PyAny>,
-        settings: Option<&Bound<'_, LinkStepSettings>>,
-        follow: &str,
+        #[pyo3(from_py_with = input::optional_settings)] settings: Option<
+            Bound<'_, LinkStepSettings>,
+        >,
+        #[pyo3(from_py_with = input::follow)] follow: String,
     ) -> PyResult<Self> {
         let py = head.py();
         let head = input::any_point(head, "head")?;
@@ -1016,28 +1340,45 @@ impl Chain {
                 .map_err(|e| core_err(py, &e))?,
             )
         };
-        let chain = with_follow(py, chain, follow)?;
-        Ok(Self {
-            inner: with_settings(py, chain, settings)?,
-            offset: 0,
-        })
+        let chain = with_follow(py, chain, &follow)?;
+        Ok(Self::new(with_settings(py, chain, settings.as_ref())?, 0))
     }
 
-    /// A chain through ``points`` (shape (n + 1, 2) or (n + 1, 3)), head first; each link's
-    /// length is the distance between its joints, which must be positive, or, with
-    /// ``lengths`` (shape (n,)), exactly those lengths (each within 1e-9, relative, of its
-    /// joints' distance): a state of a run, ``result.positions[k]`` with ``result.lengths``,
-    /// continues bit for bit as the run did. ``follow`` as for :meth:`straight`.
+    /// A chain through the given joints, head first; each link's length is the distance between
+    /// its joints, which must be positive, or, with ``lengths``, exactly those lengths: a state
+    /// of a run, ``result.positions[k]`` with ``result.lengths``, continues bit for bit as the
+    /// run did.
     ///
+    /// Parameters
+    /// ----------
+    /// points : array_like
+    ///     Shape (links + 1, 2) or (links + 1, 3).
+    /// settings : LinkStepSettings, optional
+    ///     The link-step settings (default ``LinkStepSettings()``).
+    /// follow : {"projection", "exact_tractrix"}
+    ///     As for :meth:`straight`.
+    /// lengths : array_like, optional
+    ///     Shape (links,): the links' lengths, each within 1e-9 (relative) of its joints'
+    ///     distance; by default the distances themselves.
+    ///
+    /// Returns
+    /// -------
+    /// Chain
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Chain.from_points([[0, 0], [-1, 0], [-1, -2]]).lengths
     /// array([1., 2.])
     #[staticmethod]
-    #[pyo3(signature = (points, settings = None, follow = "projection", lengths = None))]
+    #[pyo3(signature = (points, settings = None, follow = String::from("projection"), lengths = None),
+           text_signature = "(points, settings=None, follow='projection', lengths=None)")]
     fn from_points(
         points: &Bound<'_, PyAny>,
-        settings: Option<&Bound<'_, LinkStepSettings>>,
-        follow: &str,
+        #[pyo3(from_py_with = input::optional_settings)] settings: Option<
+            Bound<'_, LinkStepSettings>,
+        >,
+        #[pyo3(from_py_with = input::follow)] follow: String,
         lengths: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let py = points.py();
@@ -1065,70 +1406,83 @@ impl Chain {
                 ChainKind::from_core(hs::Chain::from_points(joints).map_err(|e| core_err(py, &e))?)
             }
         };
-        let chain = with_follow(py, chain, follow)?;
-        Ok(Self {
-            inner: with_settings(py, chain, settings)?,
-            offset: 0,
-        })
+        let chain = with_follow(py, chain, &follow)?;
+        Ok(Self::new(with_settings(py, chain, settings.as_ref())?, 0))
     }
 
     /// 2 or 3.
     #[getter]
-    fn dim(&self) -> usize {
-        self.inner.dim()
+    fn dim(&self, py: Python<'_>) -> PyResult<usize> {
+        self.read(py, |s| s.inner.dim())
     }
 
     /// The number of links.
     #[getter]
-    fn links(&self) -> usize {
-        dim!(&self.inner, c => c.links())
+    fn links(&self, py: Python<'_>) -> PyResult<usize> {
+        self.read(py, |s| dim!(&s.inner, c => c.links()))
     }
 
     /// The joints, head first: a new float64 array of shape (links + 1, dim).
     #[getter]
-    fn positions<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let (values, dim) = dim!(&self.inner, c => (
-            c.positions().iter().flat_map(|p| p.coords.iter().copied()).collect::<Vec<f64>>(),
-            hs::DIM,
-        ));
-        array2(py, values, dim)
+    fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (values, dim) = self.read(py, |s| {
+            dim!(&s.inner, c => (
+                c.positions().iter().flat_map(|p| p.coords.iter().copied()).collect::<Vec<f64>>(),
+                hs::DIM,
+            ))
+        })?;
+        Ok(array2(py, values, dim))
     }
 
     /// The link lengths from the head, shape (links,).
     #[getter]
-    fn lengths<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        dim!(&self.inner, c => flat(py, c.lengths()))
+    fn lengths<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.read(py, |s| dim!(&s.inner, c => flat(py, c.lengths())))
     }
 
     /// Steps taken since the chain was made.
     #[getter]
-    fn steps_taken(&self) -> usize {
-        self.steps_total()
+    fn steps_taken(&self, py: Python<'_>) -> PyResult<usize> {
+        self.read(py, ChainState::steps_total)
     }
 
     /// The link-step settings in force.
     #[getter]
-    fn settings(&self) -> LinkStepSettings {
-        dim!(&self.inner, c => py_settings!(c.settings()))
+    fn settings(&self, py: Python<'_>) -> PyResult<LinkStepSettings> {
+        self.read(py, |s| dim!(&s.inner, c => py_settings!(c.settings())))
     }
 
     /// How the followers move: ``"projection"`` or ``"exact_tractrix"`` (see :meth:`straight`).
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 2, follow="exact_tractrix").follow
     /// 'exact_tractrix'
     #[getter]
-    fn follow(&self) -> &'static str {
-        let exact = dim!(&self.inner, c => c.follow() == hs::Follow::ExactTractrix);
-        FOLLOW_NAMES[usize::from(exact)]
+    fn follow(&self, py: Python<'_>) -> PyResult<&'static str> {
+        self.read(py, |s| follow_name(&s.inner))
     }
 
-    /// The same chain with joint limits: the largest bend (radians, in [0, pi]) between
-    /// consecutive links, one number for every joint or one per joint between two links
-    /// (``links - 1`` values); an empty list removes them. Each link step then keeps the
-    /// obstacles and the limit together; where clear directions exist but none within the
-    /// limit, the step raises ``InfeasibleLinkStepError`` with ``.step`` and ``.joint``.
+    /// The same chain with joint limits: the largest bend between consecutive links.
     ///
+    /// Each link step then keeps the obstacles and the limit together; where clear directions
+    /// exist but none within the limit, the step raises :class:`InfeasibleLinkStepError` with
+    /// ``.step`` and ``.joint``.
+    ///
+    /// Parameters
+    /// ----------
+    /// max_bend : float or sequence of float
+    ///     Radians in [0, pi]: one number for every joint, or one per joint between two links
+    ///     (``links - 1`` values); an empty list removes the limits.
+    ///
+    /// Returns
+    /// -------
+    /// Chain
+    ///     A new chain; this one is unchanged.
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs, numpy as np
     /// >>> chain = hs.Chain.straight([0, 0], [-1, 0], 2.0, 10).with_max_bend(0.2)
     /// >>> path = [[0.0, 0.05 * k] for k in range(1, 21)]        # a sharp turn
@@ -1138,42 +1492,52 @@ impl Chain {
     /// >>> bool(bends.max() <= 0.2 + 1e-9), chain.max_bend
     /// (True, [0.2])
     fn with_max_bend(&self, py: Python<'_>, max_bend: &Bound<'_, PyAny>) -> PyResult<Chain> {
-        let angles: Vec<f64> = if let Ok(angle) = max_bend.extract::<f64>() {
-            vec![angle]
-        } else if let Ok(angles) = max_bend.extract::<Vec<f64>>() {
-            angles
-        } else {
-            return Err(invalid(
-                py,
-                "max_bend: expected a number or a sequence of numbers (radians)",
-            ));
-        };
-        let inner = dim!(self.inner.clone(), c => c
+        let angles: Vec<f64> =
+            if max_bend.cast::<pyo3::types::PyString>().is_err() && max_bend.try_iter().is_ok() {
+                input::reals(max_bend, "max_bend")?
+            } else {
+                vec![input::real(max_bend, "max_bend")?]
+            };
+        let state = self.snapshot(py)?;
+        let inner = dim!(state.inner, c => c
             .with_max_bend(&angles)
             .map(<ChainKind as FromCore<hs::Chain>>::from_core)
             .map_err(|e| core_err(py, &e)))?;
-        Ok(Chain {
-            inner,
-            offset: self.offset,
-        })
+        Ok(Chain::new(inner, state.offset))
     }
 
     /// The joint limits (radians; empty: none), see ``with_max_bend``.
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 4).max_bend
     /// []
     #[getter]
-    fn max_bend(&self) -> Vec<f64> {
-        dim!(&self.inner, c => c.max_bend())
+    fn max_bend(&self, py: Python<'_>) -> PyResult<Vec<f64>> {
+        self.read(py, |s| dim!(&s.inner, c => c.max_bend()))
     }
 
-    /// The same chain with at most ``max_substeps`` sub-steps per step (at least 1; 1 turns
-    /// splitting off; default 1024). A step in which a joint would move further than the
-    /// thinnest obstacle near the body is thick is made again as 2, 4, 8, ... sub-steps, so that
-    /// no joint jumps and no link sweeps across a thin obstacle; ``StepReport.substeps`` says
-    /// how many were made.
+    /// The same chain with at most ``max_substeps`` sub-steps per step.
     ///
+    /// A step in which a joint would move further than the thinnest obstacle near the body is
+    /// thick is made again as 2, 4, 8, ... sub-steps, so that no joint jumps and no link sweeps
+    /// across a thin obstacle; ``StepReport.substeps`` says how many were made. A head that
+    /// jumps across an obstacle between two clear head positions raises
+    /// :class:`HeadInsideObstacleError` naming the step and the jump.
+    ///
+    /// Parameters
+    /// ----------
+    /// max_substeps : int
+    ///     At least 1 (1 turns splitting off); the default is 1024.
+    ///
+    /// Returns
+    /// -------
+    /// Chain
+    ///     A new chain; this one is unchanged.
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> wall = hs.Superellipse([0.5, -0.5], [0.05, 1.0], 0.2)
     /// >>> chain = hs.Chain.from_points([[0, 0], [1, 0]], settings=hs.LinkStepSettings.paper())
@@ -1186,145 +1550,204 @@ impl Chain {
         py: Python<'_>,
         #[pyo3(from_py_with = input::max_substeps)] max_substeps: u32,
     ) -> PyResult<Chain> {
-        let inner = dim!(self.inner.clone(), c => c
+        let state = self.snapshot(py)?;
+        let inner = dim!(state.inner, c => c
             .with_max_substeps(max_substeps)
             .map(<ChainKind as FromCore<hs::Chain>>::from_core)
             .map_err(|e| core_err(py, &e)))?;
-        Ok(Chain {
-            inner,
-            offset: self.offset,
-        })
+        Ok(Chain::new(inner, state.offset))
     }
 
     /// The bound on sub-steps per step, see ``with_max_substeps``.
     #[getter]
-    fn max_substeps(&self) -> u32 {
-        dim!(&self.inner, c => c.max_substeps())
+    fn max_substeps(&self, py: Python<'_>) -> PyResult<u32> {
+        self.read(py, |s| dim!(&s.inner, c => c.max_substeps()))
     }
 
     /// For the last step, the number of obstacles touching each link's follower point,
     /// uint8 of shape (links,).
     #[getter]
-    fn link_contacts<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<u8>> {
-        dim!(&self.inner, c => PyArray1::from_slice(py, c.link_contacts()))
+    fn link_contacts<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<u8>>> {
+        self.read(
+            py,
+            |s| dim!(&s.inner, c => PyArray1::from_slice(py, c.link_contacts())),
+        )
     }
 
-    /// Moves the head to ``head`` (shape (dim,)), then every link follows the one in front;
-    /// returns the step's :class:`StepReport`. On error the chain is left as it was. The GIL is
-    /// released while the step is solved.
+    /// One step: moves the head to ``head``, then every link follows the one in front. The GIL is
+    /// released while the step is solved (other threads using this chain wait for the step),
+    /// and Ctrl-C stops it.
     ///
+    /// Parameters
+    /// ----------
+    /// scene : Scene
+    ///     The obstacles.
+    /// head : array_like
+    ///     Shape (dim,): the head's new position.
+    ///
+    /// Returns
+    /// -------
+    /// StepReport
+    ///
+    /// Raises
+    /// ------
+    /// HeadInsideObstacleError, InfeasibleLinkStepError, SolverError, InvalidInputError
+    ///     When the step cannot be made; the chain is then left as it was.
+    /// Interrupted
+    ///     On Ctrl-C (the step is undone).
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> chain = hs.Chain.straight([0, 0], [-1, 0], 5.0, 30)
     /// >>> chain.step(hs.Scene([], dim=2), [0.05, 0]).iterations
     /// 0
     fn step(
-        &mut self,
+        &self,
         py: Python<'_>,
-        scene: &Bound<'_, Scene>,
+        #[pyo3(from_py_with = input::scene)] scene: Bound<'_, Scene>,
         head: &Bound<'_, PyAny>,
     ) -> PyResult<StepReport> {
         let scene = Arc::clone(&scene.get().inner);
-        let dim = self.inner.dim();
+        let dim = self.dim(py)?;
         let head = input::vector(head, "head", dim)?;
-        let offset = self.offset;
-        let chain = &mut self.inner;
+        let mut signals = Signals::new(py);
+        let mut taken = self.state.take(py, "chain")?;
+        let offset = taken.offset;
+        let state = &mut *taken;
         let result: Result<StepReport, Failure> = py.detach(|| {
-            dims!((chain, &*scene), (c, s) => c
-                .step(s, &hs::Point::from_slice(&head))
+            let stop = &mut |done| signals.stop(done);
+            dims!((&mut state.inner, &*scene), (c, s) => c
+                .step_interruptible(s, &hs::Point::from_slice(&head), stop)
                 .map(|r| py_report!(r))
                 .map_err(|e| Failure::from(&e).shifted(offset)),
             _ => Err(Failure::invalid(format!("scene: is {}D, the chain is {dim}D", scene.dim()))))
         });
-        result.map_err(|failure| to_py_err(py, failure, None))
+        drop(taken);
+        result.map_err(|failure| crate::errors::run_err(py, failure, None, signals.raised))
     }
 
-    /// Raises :class:`InvalidInputError` (with ``joint`` and ``obstacle``) if a joint lies
-    /// inside an obstacle of ``scene``.
+    /// Checks that no joint lies inside an obstacle of ``scene``.
     ///
+    /// Parameters
+    /// ----------
+    /// scene : Scene
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     With ``joint`` and ``obstacle``, if a joint lies inside an obstacle.
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.Chain.straight([0, 0], [-1, 0], 1.0, 2).check_clear(hs.Scene([], dim=2))
-    fn check_clear(&self, py: Python<'_>, scene: &Bound<'_, Scene>) -> PyResult<()> {
-        dims!((&self.inner, &*scene.get().inner), (c, s) => c.check_clear(s).map_err(|e| core_err(py, &e)),
-            _ => Err(invalid(py, format!("scene: is {}D, the chain is {}D", scene.get().inner.dim(), self.inner.dim()))))
+    fn check_clear(
+        &self,
+        py: Python<'_>,
+        #[pyo3(from_py_with = input::scene)] scene: Bound<'_, Scene>,
+    ) -> PyResult<()> {
+        let scene_inner = &*scene.get().inner;
+        self.read(py, |s| {
+            dims!((&s.inner, scene_inner), (c, sc) => c.check_clear(sc).map_err(|e| core_err(py, &e)),
+                _ => Err(invalid(py, format!("scene: is {}D, the chain is {}D", scene_inner.dim(), s.inner.dim()))))
+        })?
     }
 
     /// An independent copy.
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 2)
     /// >>> chain.copy().positions.shape
     /// (3, 2)
-    fn copy(&self) -> Self {
-        Self {
-            inner: self.inner.clone(),
-            offset: self.offset,
-        }
+    fn copy(&self, py: Python<'_>) -> PyResult<Self> {
+        let state = self.snapshot(py)?;
+        Ok(Self::new(state.inner, state.offset))
     }
 
-    fn __copy__(&self) -> Self {
-        self.copy()
+    fn __copy__(&self, py: Python<'_>) -> PyResult<Self> {
+        self.copy(py)
     }
 
     #[pyo3(signature = (memo = None))]
-    fn __deepcopy__(&self, memo: Option<&Bound<'_, PyAny>>) -> Self {
+    fn __deepcopy__(&self, py: Python<'_>, memo: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
         let _ = memo;
-        self.copy()
+        self.copy(py)
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
         let restore = py.import("hypersnake._core")?.getattr("_restore_chain")?;
+        let state = self.snapshot(py)?;
+        let (points, lengths, dim) = dim!(&state.inner, c => (
+            c.positions().iter().flat_map(|p| p.coords.iter().copied()).collect::<Vec<f64>>(),
+            c.lengths().to_vec(),
+            hs::DIM,
+        ));
         let args = (
-            self.positions(py),
-            self.lengths(py),
-            self.settings(),
-            self.steps_total(),
-            self.follow(),
-            self.max_bend(),
-            self.max_substeps(),
+            array2(py, points, dim),
+            flat(py, &lengths),
+            dim!(&state.inner, c => py_settings!(c.settings())),
+            state.steps_total(),
+            follow_name(&state.inner),
+            dim!(&state.inner, c => c.max_bend()),
+            dim!(&state.inner, c => c.max_substeps()),
         )
             .into_pyobject(py)?
             .into_any();
         PyTuple::new(py, [restore, args])
     }
 
-    fn __repr__(&self) -> String {
-        format!(
-            "<Chain dim={} links={} steps_taken={} follow={}>",
-            self.inner.dim(),
-            self.links(),
-            self.steps_total(),
-            self.follow()
-        )
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        self.read(py, |s| {
+            format!(
+                "<Chain dim={} links={} steps_taken={} follow={}>",
+                s.inner.dim(),
+                dim!(&s.inner, c => c.links()),
+                s.steps_total(),
+                follow_name(&s.inner)
+            )
+        })
     }
 }
 
+/// The Python name of a chain's follow rule.
+fn follow_name(chain: &ChainKind) -> &'static str {
+    let exact = dim!(chain, c => c.follow() == hs::Follow::ExactTractrix);
+    FOLLOW_NAMES[usize::from(exact)]
+}
+
 /// Rebuilds a chain from its joints, lengths, settings, step count and follow rule (used by
-/// pickling).
+/// pickling): bit for bit, lengths as saved.
 #[pyfunction]
-#[pyo3(name = "_restore_chain", signature = (points, lengths, settings, steps_taken, follow = "projection", max_bend = Vec::new(), max_substeps = 1024))]
+#[pyo3(name = "_restore_chain", signature = (points, lengths, settings, steps_taken, follow = String::from("projection"), max_bend = None, max_substeps = 1024),
+       text_signature = "(points, lengths, settings, steps_taken, follow='projection', max_bend=None, max_substeps=1024)")]
 #[allow(clippy::too_many_arguments)]
 pub fn restore_chain(
     py: Python<'_>,
     points: &Bound<'_, PyAny>,
-    lengths: Vec<f64>,
-    settings: &Bound<'_, LinkStepSettings>,
-    steps_taken: usize,
-    follow: &str,
-    max_bend: Vec<f64>,
-    max_substeps: u32,
+    lengths: &Bound<'_, PyAny>,
+    #[pyo3(from_py_with = input::settings)] settings: Bound<'_, LinkStepSettings>,
+    #[pyo3(from_py_with = input::path_steps)] steps_taken: usize,
+    #[pyo3(from_py_with = input::follow)] follow: String,
+    max_bend: Option<&Bound<'_, PyAny>>,
+    #[pyo3(from_py_with = input::max_substeps)] max_substeps: u32,
 ) -> PyResult<Chain> {
     let (values, dim) = input::matrix(points, "points", None, None)?;
-    let inner = with_follow(py, Chain::rebuild(py, &values, dim, &lengths)?, follow)?;
-    let inner = with_settings(py, inner, Some(settings))?;
+    let lengths = input::reals(lengths, "lengths")?;
+    let max_bend = match max_bend {
+        Some(value) if !value.is_none() => input::reals(value, "max_bend")?,
+        _ => Vec::new(),
+    };
+    let inner = with_follow(py, Chain::rebuild(py, &values, dim, &lengths)?, &follow)?;
+    let inner = with_settings(py, inner, Some(&settings))?;
     let inner = dim!(inner, c => c
         .with_max_bend(&max_bend)
         .and_then(|c| c.with_max_substeps(max_substeps))
         .map(<ChainKind as FromCore<hs::Chain>>::from_core)
         .map_err(|e| core_err(py, &e)))?;
-    Ok(Chain {
-        inner,
-        offset: steps_taken,
-    })
+    Ok(Chain::new(inner, steps_taken))
 }
 
 pub fn register(module: &Bound<'_, PyModule>) -> PyResult<()> {
