@@ -187,7 +187,8 @@ def test_a_callback_that_raises_keeps_the_completed_steps(paper2d):
 
 
 def test_a_failing_run_with_a_callback_keeps_its_work():
-    scene = hs.Scene([hs.Ball([1.0, 0.0], 0.3)])
+    # path[6] = (0.7, 0) is inside the ball, not on its surface (which counts as outside).
+    scene = hs.Scene([hs.Ball([1.0, 0.0], 0.35)])
     chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 4)
     path = [[0.1 * k, 0.0] for k in range(1, 12)]
     with pytest.raises(hs.HeadInsideObstacleError) as plain:
