@@ -98,7 +98,8 @@ macro_rules! paper_scene_tests {
             /// The run made one step a piece (as `simulate(..., callback=...)` does in Python,
             /// in chunks): each piece starts from the body the last one left, joints in
             /// contact within the solver's tolerance of a surface (which the initial chain's
-            /// check would refuse), and the pieces join into the one run, bit for bit.
+            /// check accepts, with the same tolerances), and the pieces join into the one run,
+            /// bit for bit.
             #[test]
             fn a_run_made_in_pieces_is_the_same_run() {
                 let experiment = paper_experiment();
@@ -111,9 +112,10 @@ macro_rules! paper_scene_tests {
                     .flat_map(|p| p.coords.iter().copied())
                     .collect::<Vec<f64>>();
                 let mut reports = Vec::new();
-                let mut refused_as_initial = 0;
+                let (mut refused_as_initial, mut from_contact) = (0, 0);
                 for (done, head) in experiment.path.iter().enumerate() {
                     refused_as_initial += usize::from(chain.check_clear(&experiment.scene).is_err());
+                    from_contact += usize::from(chain.link_contacts().iter().any(|&c| c > 0));
                     let piece = simulate_continued(
                         &experiment.scene,
                         &mut chain,
@@ -125,7 +127,8 @@ macro_rules! paper_scene_tests {
                     positions.extend_from_slice(&piece.positions()[(piece.links() + 1) * DIM..]);
                     reports.extend_from_slice(piece.reports());
                 }
-                assert!(refused_as_initial > 0, "no piece started from a body in contact");
+                assert!(from_contact > 0, "no piece started from a body in contact");
+                assert_eq!(refused_as_initial, 0, "a state of the run refused as an initial one");
                 let same = positions.len() == whole.positions().len()
                     && positions
                         .iter()

@@ -1006,7 +1006,8 @@ class Scene:
         array([1.])
         """
     def deepest_containing(self, point: ArrayLike) -> Optional[Tuple[int, float]]:
-        """The obstacle that contains ``point`` most deeply.
+        """The obstacle that contains ``point`` most deeply (a point within 1e-12 of gauge 1 is
+        on the surface, as the link step counts it).
 
         Parameters
         ----------
@@ -1166,9 +1167,12 @@ class Chain:
         points: ArrayLike,
         settings: Optional[LinkStepSettings] = None,
         follow: _Follow = "projection",
+        lengths: Optional[ArrayLike] = None,
     ) -> "Chain":
         """A chain through the given joints, head first; each link's length is the distance between
-        its joints, which must be positive.
+        its joints, which must be positive, or, with ``lengths``, exactly those lengths: a state
+        of a run, ``result.positions[k]`` with ``result.lengths``, continues bit for bit as the
+        run did.
 
         Parameters
         ----------
@@ -1178,6 +1182,9 @@ class Chain:
             The link-step settings (default ``LinkStepSettings()``).
         follow : {"projection", "exact_tractrix"}
             As for :meth:`straight`.
+        lengths : array_like, optional
+            Shape (links,): the links' lengths, each within 1e-9 (relative) of its joints'
+            distance; by default the distances themselves.
 
         Returns
         -------
@@ -1541,6 +1548,7 @@ def simulate(
     *,
     progress: Union[bool, Mapping[str, Any], None] = None,
     callback: Optional[Callable[[int, NDArray[np.float64]], Optional[bool]]] = None,
+    threads: int = 1,
 ) -> Trajectory:
     """Runs a whole head path and returns the :class:`Trajectory`.
 
@@ -1567,6 +1575,10 @@ def simulate(
         body after it (float64, shape (links + 1, dim)). Returning ``False`` stops the run there
         (the trajectory so far is returned); an exception it raises stops the run and is raised
         with the completed steps as its ``partial`` attribute.
+    threads : int, optional
+        Threads to run the one body on (at least 1; default 1): a wavefront over steps and
+        links, with exactly the serial result, error and partial trajectory. Bodies of fewer
+        than 2,000 links, where threads do not pay, run serially.
 
     Returns
     -------

@@ -1,8 +1,8 @@
 """Ctrl-C: the GIL-free loops (``simulate``, also in chunks for a progress bar or a per-step
-callback, ``simulate_batch``, ``Chain.step``, reaches) run Python's signal handlers every few
-milliseconds of work, so that SIGINT stops them within 0.5 s with an ``hs.Interrupted`` (a
-``KeyboardInterrupt``) that carries the steps completed; the same for the command line (exit
-status 130, one line).
+callback and on several threads, ``simulate_batch``, ``Chain.step``, reaches) run Python's
+signal handlers every few milliseconds of work, so that SIGINT stops them within 0.5 s with an
+``hs.Interrupted`` (a ``KeyboardInterrupt``) that carries the steps completed; the same for the
+command line (exit status 130, one line).
 
 Each case runs in a fresh interpreter, which says when it is about to start the long call; the
 test waits a moment, sends SIGINT, and the child reports when it caught the interrupt (the
@@ -77,6 +77,24 @@ CASES = {
             again = hs.simulate(scene, chain, long_path[:partial.steps]) if partial.steps else None
             report(caught=caught, steps=partial.steps, keyboard=isinstance(error, KeyboardInterrupt),
                    same=bool(again is None or again.positions.tobytes() == partial.positions.tobytes()))
+    """,
+    "simulate_on_two_threads": """
+        # A long whole body between two rows of balls 0.005 clear of it, on two threads (a
+        # wavefront): about ten seconds of work.
+        balls = [hs.Ball([0.25 * k, side * 0.25], 0.08) for k in range(-130, 130) for side in (-1, 1)]
+        scene = hs.Scene(balls)
+        chain = hs.Chain.straight([0, 0], [-1, 0], 30.0, 3000, settings=hs.LinkStepSettings(body_radius=0.165))
+        long_path = np.stack([0.01 * np.arange(1, 1001), np.zeros(1000)], axis=1)
+        ready()
+        try:
+            hs.simulate(scene, chain, long_path, threads=2)
+        except hs.Interrupted as error:
+            caught = time.monotonic()
+            partial = error.partial
+            again = hs.simulate(scene, chain, long_path[:partial.steps]) if partial.steps else None
+            report(caught=caught, steps=partial.steps, step=error.step, keyboard=isinstance(error, KeyboardInterrupt),
+                   same=bool(error.step == partial.steps + 1
+                             and (again is None or again.positions.tobytes() == partial.positions.tobytes())))
     """,
     "simulate_batch": """
         scene, chain, path = hs.paper_experiment_3d()

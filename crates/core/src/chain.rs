@@ -1,9 +1,14 @@
 //! A chain of links and its step: the head moves, then every link follows the one in front.
 
 use crate::error::Error;
-use crate::link_step::{BendLimit, Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus};
-use crate::math::{Point, Real, Vector};
+use crate::link_step::{
+    BendLimit, Clearance, LinkStepOutcome, LinkStepSettings, LinkStepSolver, LinkStepStatus,
+};
+use crate::math::parry::bounding_volume::BoundingVolume;
+use crate::math::Aabb;
+use crate::math::{Point, Real, Vector, DIM};
 use crate::scene::{NearCache, Scene};
+use crate::sweep_depth::{sweep_may_reach, Sweep};
 use crate::tractrix::{tractrix_end_unchecked, Follow};
 
 /// What one chain step did.
@@ -20,9 +25,8 @@ pub struct StepReport {
     pub iterations: u32,
     /// Links solved by the clarabel fallback.
     pub fallbacks: u32,
-    /// How many sub-steps the step was split into (1: not split) so that no joint moved
-    /// further in one sub-step than the thinnest obstacle near it is thick; see
-    /// [`Chain::with_max_substeps`].
+    /// How many sub-steps the step was split into (1: not split) so that no link's motion
+    /// in one sub-step could carry it through an obstacle; see [`Chain::with_max_substeps`].
     pub substeps: u32,
 }
 
@@ -61,17 +65,58 @@ pub struct Chain {
     step_start: Vec<Point>,
     step_start_contacts: Vec<u8>,
     steps_taken: usize,
+    // The tunnelling guard: what each link's flagged moves were at the levels of splitting
+    // tried so far in this step (see `GuardRecord`), the steps begun (keying the records),
+    // and the obstacles near a sweep.
+    guard: Vec<GuardRecord>,
+    steps_begun: u64,
+    sweep_near: Vec<u32>,
 }
+
+/// One link's flagged moves in the step being made: the largest move of a sweep that the
+/// guard could not certify at the last level of splitting (sub-step count) at which the link
+/// was flagged, and the same at the flagged level before, with whether that one had shrunk
+/// from its own predecessor. A move that has not shrunk over two doublings is a jump of the
+/// link step's answer (to another exit), which splitting cannot shrink.
+#[derive(Clone, Copy, Debug, Default)]
+struct GuardRecord {
+    step: u64,
+    pieces: u32,
+    moved: Real,
+    // 0: the link was not flagged at an earlier level of this step.
+    before_pieces: u32,
+    before_moved: Real,
+    before_unshrunk: bool,
+}
+
+impl GuardRecord {
+    /// Whether `moved` at `pieces` sub-steps has not shrunk from the flagged level before.
+    fn unshrunk(&self, pieces: u32, moved: Real) -> bool {
+        self.before_pieces > 0 && {
+            let doublings = (pieces / self.before_pieces).max(1).ilog2() as i32;
+            moved >= UNSHRUNK.powi(doublings) * self.before_moved
+        }
+    }
+}
+
+/// A flagged move at least this share of its size with half as many sub-steps has not shrunk
+/// (a quarter of it, with a quarter as many: halving the head's move halves a move that
+/// follows it; a jump keeps its size).
+const UNSHRUNK: Real = 0.75;
+
+/// How deep (a share of its inradius plus the body radius) a link's straight motion between
+/// two states may enter an obstacle before the step is split. A move shorter than the
+/// inradius reaches at most half of it; so does the guard's certificate.
+const TUNNEL_DEPTH: Real = 0.5;
 
 /// The default bound on sub-steps per step.
 const DEFAULT_MAX_SUBSTEPS: u32 = 1024;
 
-/// What one unsplit (sub-)step found besides its report: how far the furthest joint moved and
-/// how far a joint may move without being able to pass through an obstacle near it.
-struct Advance {
-    report: StepReport,
-    moved: Real,
-    safe: Real,
+/// What one unsplit (sub-)step found: its report, or that a link's motion may have carried it
+/// through an obstacle in a way that splitting can shrink (the sub-step then stopped there).
+enum Advance {
+    Done(StepReport),
+    Split,
 }
 
 fn check_point(field: &'static str, index: usize, point: &Point) -> Result<(), Error> {
@@ -196,6 +241,11 @@ impl Chain {
             link_contacts: vec![0; lengths.len()],
             near: vec![NearCache::default(); lengths.len()],
             step_start_contacts: vec![0; lengths.len()],
+            // Filled at the first flagged move: a body that never meets a thin obstacle (a long
+            // one in free space) does not pay for it.
+            guard: Vec::new(),
+            steps_begun: 0,
+            sweep_near: Vec::with_capacity(16),
             positions: points,
             lengths,
             solver: LinkStepSolver::new(LinkStepSettings::default())?,
@@ -249,14 +299,19 @@ impl Chain {
     /// The same chain with at most `max_substeps` sub-steps per step (at least 1; 1 turns
     /// splitting off). Default 1024.
     ///
-    /// A step in which some joint would move further than the smallest inradius of the
-    /// obstacles near the body (their half-thickness, plus the body radius in whole-body mode)
-    /// is made again as 2, 4, 8, ... sub-steps, the head moving along the straight line
-    /// between its two positions, until every joint's move is below that bound, or the bound
-    /// on sub-steps is reached. A joint whose move is shorter than an obstacle is thick cannot
-    /// jump across it (tunnel), and the straight motion of any point of the body between two
-    /// clear states enters no obstacle deeper than half its move. [`StepReport::substeps`] says
-    /// how many sub-steps were made.
+    /// Between two states every point of a link moves on a straight line. A step in which
+    /// that motion of some link (with the paper's rule, of some joint) may reach deeper into
+    /// an obstacle than half the obstacle's inradius (its half-thickness; plus half the body
+    /// radius in whole-body mode) is made again as 2, 4, 8, ... sub-steps, the head moving
+    /// along the straight line between its two positions, until no link's motion reaches that
+    /// deep, or the bound on sub-steps is reached: no link passes through an obstacle between
+    /// two states. Each link is judged by its own motion and the obstacles near it: one that
+    /// moves less than an obstacle's inradius (plus the radius) cannot reach half-way into it;
+    /// one that moves further is checked by a certified bound on the depth of its swept
+    /// motion. A flagged move that does not shrink as the step is split (not by a quarter over
+    /// two doublings) is the link step's answer jumping to another exit, which a finer head
+    /// path makes as well: it splits the step no further. [`StepReport::substeps`] says how
+    /// many sub-steps were made.
     ///
     /// ```
     /// # use hypersnake2d::{Chain, Point, Scene, Superquadric, Vector};
@@ -371,7 +426,9 @@ impl Chain {
 
     /// Fails with [`Error::JointInsideObstacle`] if any joint lies inside an obstacle, and in
     /// whole-body mode with [`Error::LinkTooClose`] if a link passes closer to an obstacle than
-    /// the body radius.
+    /// the body radius; both with the link step's tolerances (a joint within 1e-12 of gauge 1
+    /// is on the surface; a link may end `2e-7 r + 2e-9 l` inside the radius), so that every
+    /// state a run produces passes.
     pub fn check_clear(&self, scene: &Scene) -> Result<(), Error> {
         for (joint, point) in self.positions.iter().enumerate() {
             if let Some((obstacle, gauge)) = scene.deepest_containing(point) {
@@ -386,7 +443,9 @@ impl Chain {
         if settings.clearance == Clearance::Body {
             let radius = settings.body_radius;
             for (link, ends) in self.positions.windows(2).enumerate() {
-                if let Some((obstacle, distance)) = scene.segment_within(&ends[0], &ends[1], radius)
+                let length = self.lengths[link];
+                if let Some((obstacle, distance)) =
+                    scene.link_too_close(&ends[0], &ends[1], length, radius)
                 {
                     return Err(Error::LinkTooClose {
                         link,
@@ -418,40 +477,11 @@ impl Chain {
         stop: &mut dyn FnMut(usize) -> bool,
     ) -> Result<StepReport, Error> {
         let step = self.steps_taken + 1;
-        check_point("head path", step, head)?;
-        // Beyond this, a + l u rounds l away: the chain would silently lose its link lengths;
-        // and a jump this long would overflow the distances of the link steps.
-        let shortest = self.shortest_length;
-        let coordinate = head.coords.amax().max((head - self.positions[0]).amax());
-        if coordinate > 1e12 * shortest {
-            return Err(Error::HeadOutOfScale {
-                step,
-                coordinate,
-                length: shortest,
-            });
-        }
-        if let Some((obstacle, gauge)) = scene.deepest_containing(head) {
-            return Err(Error::HeadInsideObstacle {
-                step,
-                obstacle,
-                gauge,
-            });
-        }
-        let settings = self.solver.settings();
-        if settings.clearance == Clearance::Body && settings.body_radius > 0.0 {
-            let radius = settings.body_radius;
-            if let Some((obstacle, distance)) = scene.segment_within(head, head, radius) {
-                return Err(Error::HeadTooClose {
-                    step,
-                    obstacle,
-                    distance,
-                    radius,
-                });
-            }
-        }
+        self.check_head(scene, head, &self.positions[0], step)?;
         self.step_start.copy_from_slice(&self.positions);
         self.step_start_contacts
             .copy_from_slice(&self.link_contacts);
+        self.steps_begun += 1;
         let start_head = self.positions[0];
         let mut pieces = 1u32;
         let max_pieces = self.max_substeps;
@@ -486,21 +516,24 @@ impl Chain {
                     self.restore_step_start();
                     return Err(Error::Interrupted { step });
                 }
-                let advance = match self.advance(scene, &target, step, stop) {
-                    Ok(advance) => advance,
+                let guarded = pieces < max_pieces;
+                match self.advance(scene, &target, step, pieces, guarded, stop) {
+                    Ok(Advance::Done(done)) => {
+                        // Contacts and clearance describe the state after the step: the last
+                        // sub-step's.
+                        report.links_in_contact = done.links_in_contact;
+                        report.min_clearance = done.min_clearance;
+                        report.iterations += done.iterations;
+                        report.fallbacks += done.fallbacks;
+                    }
+                    Ok(Advance::Split) => {
+                        split = true;
+                        break;
+                    }
                     Err(error) => {
                         self.restore_step_start();
                         return Err(error);
                     }
-                };
-                // Contacts and clearance describe the state after the step: the last sub-step's.
-                report.links_in_contact = advance.report.links_in_contact;
-                report.min_clearance = advance.report.min_clearance;
-                report.iterations += advance.report.iterations;
-                report.fallbacks += advance.report.fallbacks;
-                if advance.moved > advance.safe && pieces < max_pieces {
-                    split = true;
-                    break;
                 }
             }
             if !split {
@@ -512,17 +545,86 @@ impl Chain {
         }
     }
 
-    /// The joint limit on `link` (its bend from the link in front, already moved), if any.
-    fn bend_limit(&self, link: usize) -> Option<BendLimit> {
-        if link == 0 || self.bend_limits.is_empty() {
-            return None;
+    /// The checks of a head position before step `step` moves the head there from
+    /// `previous` (the head's position before the step).
+    pub(crate) fn check_head(
+        &self,
+        scene: &Scene,
+        head: &Point,
+        previous: &Point,
+        step: usize,
+    ) -> Result<(), Error> {
+        check_point("head path", step, head)?;
+        // Beyond this, a + l u rounds l away: the chain would silently lose its link lengths;
+        // and a jump this long would overflow the distances of the link steps.
+        let shortest = self.shortest_length;
+        let coordinate = head.coords.amax().max((head - previous).amax());
+        if coordinate > 1e12 * shortest {
+            return Err(Error::HeadOutOfScale {
+                step,
+                coordinate,
+                length: shortest,
+            });
         }
-        let cos_max = self.bend_limits[(link - 1).min(self.bend_limits.len() - 1)];
-        let front = self.next_positions[link] - self.next_positions[link - 1];
-        Some(BendLimit {
-            axis: front / front.norm(),
-            cos_max,
-        })
+        if let Some((obstacle, gauge)) = scene.deepest_containing(head) {
+            return Err(Error::HeadInsideObstacle {
+                step,
+                obstacle,
+                gauge,
+            });
+        }
+        let settings = self.solver.settings();
+        if settings.clearance == Clearance::Body && settings.body_radius > 0.0 {
+            let radius = settings.body_radius;
+            if let Some((obstacle, distance)) = scene.segment_within(head, head, radius) {
+                return Err(Error::HeadTooClose {
+                    step,
+                    obstacle,
+                    distance,
+                    radius,
+                });
+            }
+        }
+        Ok(())
+    }
+
+    /// How a link of this chain is stepped (see [`LinkRule`]).
+    pub(crate) fn link_rule(&self) -> LinkRule<'_> {
+        LinkRule {
+            lengths: &self.lengths,
+            follow: self.follow,
+            bend_limits: &self.bend_limits,
+            max_bend: &self.max_bend,
+        }
+    }
+
+    /// The link-step solver (its settings, and scratch storage to clone).
+    pub(crate) fn solver(&self) -> &LinkStepSolver {
+        &self.solver
+    }
+
+    /// The links' broad-phase caches, taken out for a wavefront to use (and
+    /// [`put_near_caches`](Self::put_near_caches) back): exact whoever uses them.
+    pub(crate) fn take_near_caches(&mut self) -> Vec<NearCache> {
+        std::mem::take(&mut self.near)
+    }
+
+    /// See [`take_near_caches`](Self::take_near_caches).
+    pub(crate) fn put_near_caches(&mut self, near: Vec<NearCache>) {
+        debug_assert_eq!(near.len(), self.lengths.len());
+        self.near = near;
+    }
+
+    /// Sets the chain to the state a run left after `steps` more steps: its joints (flat,
+    /// `DIM` coordinates each) and, when given, the contacts of its last step.
+    pub(crate) fn set_state(&mut self, joints: &[Real], contacts: Option<&[u8]>, steps: usize) {
+        for (point, coordinates) in self.positions.iter_mut().zip(joints.chunks_exact(DIM)) {
+            *point = Point::from_slice(coordinates);
+        }
+        if let Some(contacts) = contacts {
+            self.link_contacts.copy_from_slice(contacts);
+        }
+        self.steps_taken += steps;
     }
 
     fn restore_step_start(&mut self) {
@@ -531,7 +633,10 @@ impl Chain {
             .copy_from_slice(&self.step_start_contacts);
     }
 
-    /// One unsplit (sub-)step to `head`, committed on success; on error the chain is as it was.
+    /// One unsplit (sub-)step to `head` (one of `pieces` in its step), committed when done; on
+    /// error the chain is as it was. `guarded`: a link whose motion may have carried it
+    /// through an obstacle, by a move that splitting can shrink, stops the sub-step
+    /// ([`Advance::Split`]).
     // The head was checked by `step` (a sub-step's head lies on the straight line between two
     // checked head positions, and is checked there).
     fn advance(
@@ -539,6 +644,8 @@ impl Chain {
         scene: &Scene,
         head: &Point,
         step: usize,
+        pieces: u32,
+        guarded: bool,
         stop: &mut dyn FnMut(usize) -> bool,
     ) -> Result<Advance, Error> {
         let mut report = StepReport {
@@ -546,99 +653,335 @@ impl Chain {
             substeps: 1,
             ..StepReport::default()
         };
-        let body_radius = match self.solver.settings().clearance {
-            Clearance::Body => self.solver.settings().body_radius,
-            Clearance::Joints => 0.0,
+        let rule = LinkRule {
+            lengths: &self.lengths,
+            follow: self.follow,
+            bend_limits: &self.bend_limits,
+            max_bend: &self.max_bend,
         };
-        // The largest move, squared: a square root is monotone and correctly rounded, so the
-        // root of the largest square is the largest root, with one root a step, not one a link.
-        let mut moved_squared = (head - self.positions[0]).norm_squared();
-        let mut safe = Real::INFINITY;
+        let guard = Guard::new(scene, self.solver.settings(), guarded);
+        let mut anchor_moved_squared = (head - self.positions[0]).norm_squared();
         self.next_positions[0] = *head;
         // The anchor is the last link's answer: kept in registers rather than read back.
         let mut anchor = *head;
-        for link in 0..self.lengths.len() {
+        for link in 0..rule.lengths.len() {
             // `step` undoes a failed advance, an interrupted one too.
             if link % 64 == 63 && stop(64) {
                 return Err(Error::Interrupted { step });
             }
-            let length = self.lengths[link];
+            let front_old = self.positions[link];
             let old_position = self.positions[link + 1];
-            let previous_direction = (old_position - self.positions[link]) / length;
-            // The link step projects its target onto the clear part of the sphere of reach;
-            // the exact rule hands it the tractrix end point, which in free space is already
-            // on the sphere, so the projection keeps it.
-            let target = match self.follow {
-                Follow::Projection => old_position,
-                Follow::ExactTractrix => {
-                    tractrix_end_unchecked(&self.positions[link], &anchor, &old_position)
-                }
-            };
-            let limit = self.bend_limit(link);
-            // A clearance the step's smallest so far already undercuts need not be exact.
-            self.solver.set_clearance_cutoff(report.min_clearance);
-            let outcome = self.solver.solve_limited(
+            // Read only with a joint limit.
+            let anchor_front = &self.next_positions[link.saturating_sub(1)];
+            let outcome = rule.solve(
+                &mut self.solver,
+                &mut self.near[link],
+                report.min_clearance,
                 scene,
+                link,
+                &front_old,
+                &old_position,
                 &anchor,
-                &target,
-                length,
-                &previous_direction,
-                limit.as_ref(),
-                Some(&mut self.near[link]),
+                anchor_front,
             );
             match outcome.status {
-                LinkStepStatus::Infeasible
-                    if limit.is_some()
-                        && self
-                            .solver
-                            .solve_unchecked(scene, &anchor, &target, length, &previous_direction)
-                            .status
-                            != LinkStepStatus::Infeasible =>
-                {
-                    return Err(Error::BendLimitInfeasible {
-                        step,
-                        joint: link,
-                        link,
-                        max_bend: self.max_bend[(link - 1).min(self.max_bend.len() - 1)],
-                    });
-                }
-                LinkStepStatus::Infeasible => {
-                    return Err(Error::InfeasibleLinkStep {
+                LinkStepStatus::Infeasible | LinkStepStatus::Unconverged => {
+                    // The joints read back, not kept alive in registers for this cold path.
+                    return Err(rule.failure(
+                        &mut self.solver,
+                        scene,
                         step,
                         link,
-                        obstacles: self
-                            .solver
-                            .nearby_obstacles()
-                            .iter()
-                            .map(|&j| j as usize)
-                            .collect(),
-                    })
-                }
-                LinkStepStatus::Unconverged => {
-                    return Err(Error::LinkStepUnconverged { step, link })
+                        &self.positions[link],
+                        &self.positions[link + 1],
+                        &self.next_positions[link],
+                        &self.next_positions[link.saturating_sub(1)],
+                        outcome.status,
+                    ));
                 }
                 LinkStepStatus::Fallback => report.fallbacks += 1,
                 LinkStepStatus::Free | LinkStepStatus::Contact => {}
             }
             self.next_positions[link + 1] = outcome.position;
+            let moved_squared = (outcome.position - old_position).norm_squared();
+            if guard.may_matter(anchor_moved_squared, moved_squared) {
+                if let Some(moved) = guard.certify(
+                    scene,
+                    [front_old, old_position],
+                    [anchor, outcome.position],
+                    &self.near[link],
+                    &mut self.sweep_near,
+                ) {
+                    if self.guard.is_empty() {
+                        self.guard = vec![GuardRecord::default(); rule.lengths.len()];
+                    }
+                    if shrinkable(&mut self.guard[link], self.steps_begun, pieces, moved) {
+                        return Ok(Advance::Split);
+                    }
+                }
+            }
+            anchor_moved_squared = moved_squared;
             anchor = outcome.position;
-            moved_squared = moved_squared.max((outcome.position - old_position).norm_squared());
-            for &index in self.solver.nearby_obstacles() {
-                safe = safe.min(scene.obstacles()[index as usize].inradius() + body_radius);
-            }
-            self.link_contacts[link] = outcome.contacts.len().min(u8::MAX as usize) as u8;
-            if !outcome.contacts.is_empty() {
-                report.links_in_contact += 1;
-            }
-            report.min_clearance = report.min_clearance.min(outcome.clearance);
-            report.iterations += outcome.iterations;
+            self.link_contacts[link] = contact_count(&outcome);
+            report.add_link(&outcome);
         }
         self.solver.set_clearance_cutoff(Real::INFINITY);
         std::mem::swap(&mut self.positions, &mut self.next_positions);
-        Ok(Advance {
-            report,
-            moved: moved_squared.sqrt(),
-            safe,
+        Ok(Advance::Done(report))
+    }
+}
+
+/// Records a flagged move of a link (its guard record `record`) at this level of splitting
+/// (`pieces` sub-steps) of step `step` (the chain's count of steps begun), and says whether
+/// splitting further may shrink it: not when it has failed to shrink over two doublings.
+fn shrinkable(record: &mut GuardRecord, step: u64, pieces: u32, moved: Real) -> bool {
+    if record.step != step {
+        *record = GuardRecord {
+            step,
+            pieces,
+            moved,
+            ..GuardRecord::default()
+        };
+        return true;
+    }
+    if record.pieces != pieces {
+        // A new level: the last one becomes the level before.
+        let unshrunk = record.unshrunk(record.pieces, record.moved);
+        *record = GuardRecord {
+            step,
+            pieces,
+            moved,
+            before_pieces: record.pieces,
+            before_moved: record.moved,
+            before_unshrunk: unshrunk,
+        };
+    } else {
+        record.moved = record.moved.max(moved);
+    }
+    !(record.before_unshrunk && record.unshrunk(pieces, moved))
+}
+
+/// Obstacles touching a link's end after its step, as a chain keeps the count.
+#[inline]
+pub(crate) fn contact_count(outcome: &LinkStepOutcome) -> u8 {
+    outcome.contacts.len().min(u8::MAX as usize) as u8
+}
+
+impl StepReport {
+    /// Takes one link's outcome into the report of its (sub-)step (but for the fallbacks,
+    /// which the caller counts as it reads the status).
+    #[inline]
+    pub(crate) fn add_link(&mut self, outcome: &LinkStepOutcome) {
+        if !outcome.contacts.is_empty() {
+            self.links_in_contact += 1;
+        }
+        self.min_clearance = self.min_clearance.min(outcome.clearance);
+        self.iterations += outcome.iterations;
+    }
+}
+
+/// What a chain's link step needs besides the chain's state: its lengths, follow rule and joint
+/// limits. The one place a link of a chain is stepped, serially or on several threads.
+#[derive(Clone, Copy)]
+pub(crate) struct LinkRule<'a> {
+    lengths: &'a [Real],
+    follow: Follow,
+    bend_limits: &'a [Real],
+    max_bend: &'a [Real],
+}
+
+impl LinkRule<'_> {
+    /// Link `link`'s step: its joints were at `front_old` and `old_position`; the joint in
+    /// front is now at `anchor`, and the one in front of that at `anchor_front` (any point for
+    /// the first link). An outcome that is no step (infeasible, unconverged) is the caller's
+    /// to turn into the chain's error ([`LinkRule::failure`]). `cutoff`: the smallest clearance
+    /// of the (sub-)step's links before this one, which this link's clearance need only be
+    /// exact below (see [`LinkStepSolver::set_clearance_cutoff`]), so that the step's smallest
+    /// clearance is exact; the cutoff stays set on `solver`.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    pub(crate) fn solve(
+        &self,
+        solver: &mut LinkStepSolver,
+        near: &mut NearCache,
+        cutoff: Real,
+        scene: &Scene,
+        link: usize,
+        front_old: &Point,
+        old_position: &Point,
+        anchor: &Point,
+        anchor_front: &Point,
+    ) -> LinkStepOutcome {
+        let length = self.lengths[link];
+        let previous_direction = (old_position - front_old) / length;
+        let target = self.target(front_old, old_position, anchor);
+        let limit = self.bend_limit(link, anchor, anchor_front);
+        // A clearance the step's smallest so far already undercuts need not be exact.
+        solver.set_clearance_cutoff(cutoff);
+        solver.solve_limited(
+            scene,
+            anchor,
+            &target,
+            length,
+            &previous_direction,
+            limit.as_ref(),
+            Some(near),
+        )
+    }
+
+    /// The chain's error for a link step that [`LinkRule::solve`] could not make (same
+    /// arguments, and `solver` as that step left it).
+    #[allow(clippy::too_many_arguments)]
+    #[cold]
+    #[inline(never)]
+    pub(crate) fn failure(
+        &self,
+        solver: &mut LinkStepSolver,
+        scene: &Scene,
+        step: usize,
+        link: usize,
+        front_old: &Point,
+        old_position: &Point,
+        anchor: &Point,
+        anchor_front: &Point,
+        status: LinkStepStatus,
+    ) -> Error {
+        if status == LinkStepStatus::Unconverged {
+            return Error::LinkStepUnconverged { step, link };
+        }
+        let obstacles = solver
+            .nearby_obstacles()
+            .iter()
+            .map(|&j| j as usize)
+            .collect();
+        if self.bend_limit(link, anchor, anchor_front).is_some() {
+            // Infeasible within the limit: is the limit to blame?
+            let length = self.lengths[link];
+            let previous_direction = (old_position - front_old) / length;
+            let target = self.target(front_old, old_position, anchor);
+            let unlimited =
+                solver.solve_unchecked(scene, anchor, &target, length, &previous_direction);
+            if unlimited.status != LinkStepStatus::Infeasible {
+                return Error::BendLimitInfeasible {
+                    step,
+                    joint: link,
+                    link,
+                    max_bend: self.max_bend[(link - 1).min(self.max_bend.len() - 1)],
+                };
+            }
+        }
+        Error::InfeasibleLinkStep {
+            step,
+            link,
+            obstacles,
+        }
+    }
+
+    /// The point the link step projects onto the clear part of the sphere of reach: the old
+    /// position, or with the exact rule the tractrix end point, which in free space is already
+    /// on the sphere, so that the projection keeps it.
+    #[inline(always)]
+    fn target(&self, front_old: &Point, old_position: &Point, anchor: &Point) -> Point {
+        match self.follow {
+            Follow::Projection => *old_position,
+            Follow::ExactTractrix => tractrix_end_unchecked(front_old, anchor, old_position),
+        }
+    }
+
+    /// The joint limit on `link` (its bend from the link in front, already moved, from
+    /// `anchor_front` to `anchor`), if any.
+    #[inline(always)]
+    fn bend_limit(&self, link: usize, anchor: &Point, anchor_front: &Point) -> Option<BendLimit> {
+        if link == 0 || self.bend_limits.is_empty() {
+            return None;
+        }
+        let cos_max = self.bend_limits[(link - 1).min(self.bend_limits.len() - 1)];
+        let front = anchor - anchor_front;
+        Some(BendLimit {
+            axis: front / front.norm(),
+            cos_max,
         })
+    }
+}
+
+/// The tunnelling guard's test of one link's motion in an unsplit (sub-)step, for the rule in
+/// force (whole body: the link; the paper's rule: its follower joint).
+#[derive(Clone, Copy)]
+pub(crate) struct Guard {
+    body: bool,
+    radius: Real,
+    // Squared: below this move no point of the body can reach half-way into any obstacle (a
+    // point moving `m` on a straight line between two clear places is never deeper than
+    // `m/2`), compared with squared moves so that a free link takes no root for it; infinite
+    // when the guard is off.
+    unguarded_squared: Real,
+}
+
+impl Guard {
+    /// The guard for `scene` and `settings`; `on: false` flags nothing.
+    pub(crate) fn new(scene: &Scene, settings: &LinkStepSettings, on: bool) -> Self {
+        let body = settings.clearance == Clearance::Body;
+        let radius = if body { settings.body_radius } else { 0.0 };
+        let unguarded = scene.smallest_inradius() + radius;
+        Self {
+            body,
+            radius,
+            unguarded_squared: if on {
+                unguarded * unguarded
+            } else {
+                Real::INFINITY
+            },
+        }
+    }
+
+    /// Whether a link whose ends moved by these squared distances (front, follower) moved
+    /// far enough for its motion to reach half-way into some obstacle of the scene: then
+    /// [`certify`](Self::certify) decides.
+    #[inline(always)]
+    pub(crate) fn may_matter(&self, front_squared: Real, follower_squared: Real) -> bool {
+        let sweep_squared = if self.body {
+            front_squared.max(follower_squared)
+        } else {
+            follower_squared
+        };
+        sweep_squared >= self.unguarded_squared
+    }
+
+    /// Whether the link's straight motion from its ends `before` (front, follower) to `after`
+    /// may reach deeper than `TUNNEL_DEPTH` of an obstacle's inradius plus the radius into it:
+    /// the motion's largest move if so. The obstacles whose boxes meet the sweep's, of those
+    /// thin enough for its move to matter, are certified one by one ([`sweep_may_reach`]),
+    /// found through the link's broad-phase cache `cache` where it covers the sweep.
+    #[inline(never)]
+    pub(crate) fn certify(
+        &self,
+        scene: &Scene,
+        before: [Point; 2],
+        after: [Point; 2],
+        cache: &NearCache,
+        near: &mut Vec<u32>,
+    ) -> Option<Real> {
+        let sweep = if self.body {
+            Sweep { before, after }
+        } else {
+            Sweep {
+                before: [before[1]; 2],
+                after: [after[1]; 2],
+            }
+        };
+        let radius = self.radius;
+        let moved = sweep.largest_move();
+        let [a0, x0] = sweep.before;
+        let [a1, x1] = sweep.after;
+        let query = Aabb::new(a0.inf(&x0).inf(&a1).inf(&x1), a0.sup(&x0).sup(&a1).sup(&x1))
+            .loosened(radius);
+        scene.obstacles_meeting(&query, cache, near);
+        near.iter()
+            .any(|&index| {
+                let obstacle = &scene.obstacles()[index as usize];
+                let reach = obstacle.inradius() + radius;
+                moved >= reach && sweep_may_reach(obstacle, &sweep, radius, TUNNEL_DEPTH * reach)
+            })
+            .then_some(moved)
     }
 }

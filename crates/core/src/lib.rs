@@ -65,8 +65,11 @@ mod scene;
 mod scene_file;
 mod segment_distance;
 mod superquadric;
+mod sweep_depth;
+mod tolerance;
 mod tractrix;
 mod trajectory;
+mod wavefront;
 
 pub use chain::{Chain, StepReport};
 pub use error::{Error, SimulationError};
@@ -85,6 +88,10 @@ pub use segment_distance::{segment_distance, segment_meets, SegmentDistance};
 pub use superquadric::Superquadric;
 pub use tractrix::{tractrix_end, Follow};
 pub use trajectory::{simulate, simulate_continued, simulate_interruptible, Trajectory};
+pub use wavefront::{
+    simulate_continued_with, simulate_with, simulate_with_interruptible, SimulateOptions,
+    PARALLEL_MIN_LINKS,
+};
 
 /// The superquadric of this dimension under its usual name.
 #[cfg(feature = "dim2")]

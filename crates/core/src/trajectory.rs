@@ -84,7 +84,7 @@ impl Trajectory {
 
     /// A trajectory holding only the chain's present configuration (the `completed` part of a
     /// run that could not start).
-    fn start_only(chain: &Chain) -> Self {
+    pub(crate) fn start_only(chain: &Chain) -> Self {
         Self {
             links: chain.links(),
             positions: chain
@@ -149,6 +149,23 @@ impl Trajectory {
         worst
     }
 
+    /// A trajectory from its flat parts, as [`into_parts`](Self::into_parts) gives them.
+    pub(crate) fn from_parts(
+        links: usize,
+        positions: Vec<Real>,
+        reports: Vec<StepReport>,
+        link_contacts: Vec<u8>,
+    ) -> Self {
+        debug_assert_eq!(positions.len(), (reports.len() + 1) * (links + 1) * DIM);
+        debug_assert_eq!(link_contacts.len(), reports.len() * links);
+        Self {
+            links,
+            positions,
+            reports,
+            link_contacts,
+        }
+    }
+
     /// Splits into the flat positions, the reports and the contact counts.
     pub fn into_parts(self) -> (Vec<Real>, Vec<StepReport>, Vec<u8>) {
         (self.positions, self.reports, self.link_contacts)
@@ -196,6 +213,18 @@ pub fn simulate_interruptible(
     path: &[Point],
     stop: &mut dyn FnMut(usize) -> bool,
 ) -> Result<Trajectory, SimulationError> {
+    let trajectory = begin(scene, chain, path)?;
+    follow_path(scene, chain, path, 0, stop, trajectory)
+}
+
+/// What every run checks before its first step (a path to follow, a chain clear of the
+/// obstacles): the trajectory of the chain as it is, with room for the path.
+#[allow(clippy::result_large_err)]
+pub(crate) fn begin(
+    scene: &Scene,
+    chain: &Chain,
+    path: &[Point],
+) -> Result<Trajectory, SimulationError> {
     let trajectory = match Trajectory::starting_from(chain, path.len(), "head path") {
         Ok(trajectory) => trajectory,
         Err(error) => {
@@ -219,7 +248,7 @@ pub fn simulate_interruptible(
     if let Err(error) = chain.check_clear(scene) {
         return Err(fail(error, trajectory));
     }
-    follow_path(scene, chain, path, 0, stop, trajectory)
+    Ok(trajectory)
 }
 
 /// The next piece of a run under way: the chain, which has followed the run's first `done`
@@ -264,7 +293,7 @@ pub fn simulate_continued(
 /// The steps of a run along `path`, recorded into `trajectory`; `done` head positions of the
 /// run came before `path[0]`.
 #[allow(clippy::result_large_err)]
-fn follow_path(
+pub(crate) fn follow_path(
     scene: &Scene,
     chain: &mut Chain,
     path: &[Point],

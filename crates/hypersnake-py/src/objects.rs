@@ -946,7 +946,8 @@ impl Scene {
         Ok(out.into_pyarray(py))
     }
 
-    /// The obstacle that contains ``point`` most deeply.
+    /// The obstacle that contains ``point`` most deeply (a point within 1e-12 of gauge 1 is
+    /// on the surface, as the link step counts it).
     ///
     /// Parameters
     /// ----------
@@ -1344,7 +1345,9 @@ impl Chain {
     }
 
     /// A chain through the given joints, head first; each link's length is the distance between
-    /// its joints, which must be positive.
+    /// its joints, which must be positive, or, with ``lengths``, exactly those lengths: a state
+    /// of a run, ``result.positions[k]`` with ``result.lengths``, continues bit for bit as the
+    /// run did.
     ///
     /// Parameters
     /// ----------
@@ -1354,6 +1357,9 @@ impl Chain {
     ///     The link-step settings (default ``LinkStepSettings()``).
     /// follow : {"projection", "exact_tractrix"}
     ///     As for :meth:`straight`.
+    /// lengths : array_like, optional
+    ///     Shape (links,): the links' lengths, each within 1e-9 (relative) of its joints'
+    ///     distance; by default the distances themselves.
     ///
     /// Returns
     /// -------
@@ -1365,31 +1371,40 @@ impl Chain {
     /// >>> hs.Chain.from_points([[0, 0], [-1, 0], [-1, -2]]).lengths
     /// array([1., 2.])
     #[staticmethod]
-    #[pyo3(signature = (points, settings = None, follow = String::from("projection")),
-           text_signature = "(points, settings=None, follow='projection')")]
+    #[pyo3(signature = (points, settings = None, follow = String::from("projection"), lengths = None),
+           text_signature = "(points, settings=None, follow='projection', lengths=None)")]
     fn from_points(
         points: &Bound<'_, PyAny>,
         #[pyo3(from_py_with = input::optional_settings)] settings: Option<
             Bound<'_, LinkStepSettings>,
         >,
         #[pyo3(from_py_with = input::follow)] follow: String,
+        lengths: Option<&Bound<'_, PyAny>>,
     ) -> PyResult<Self> {
         let py = points.py();
         let (values, dim) = input::matrix(points, "points", None, None)?;
-        let chain: ChainKind = if dim == 2 {
-            use hypersnake2d as hs;
-            let joints = values
-                .chunks_exact(hs::DIM)
-                .map(hs::Point::from_slice)
-                .collect();
-            ChainKind::from_core(hs::Chain::from_points(joints).map_err(|e| core_err(py, &e))?)
-        } else {
-            use hypersnake3d as hs;
-            let joints = values
-                .chunks_exact(hs::DIM)
-                .map(hs::Point::from_slice)
-                .collect();
-            ChainKind::from_core(hs::Chain::from_points(joints).map_err(|e| core_err(py, &e))?)
+        let chain: ChainKind = match lengths {
+            Some(lengths) => {
+                let count = (values.len() / dim).saturating_sub(1);
+                let lengths = input::vector(lengths, "lengths", count)?;
+                Chain::rebuild(py, &values, dim, &lengths)?
+            }
+            None if dim == 2 => {
+                use hypersnake2d as hs;
+                let joints = values
+                    .chunks_exact(hs::DIM)
+                    .map(hs::Point::from_slice)
+                    .collect();
+                ChainKind::from_core(hs::Chain::from_points(joints).map_err(|e| core_err(py, &e))?)
+            }
+            None => {
+                use hypersnake3d as hs;
+                let joints = values
+                    .chunks_exact(hs::DIM)
+                    .map(hs::Point::from_slice)
+                    .collect();
+                ChainKind::from_core(hs::Chain::from_points(joints).map_err(|e| core_err(py, &e))?)
+            }
         };
         let chain = with_follow(py, chain, &follow)?;
         Ok(Self::new(with_settings(py, chain, settings.as_ref())?, 0))

@@ -535,6 +535,8 @@ pub(crate) struct Job {
     pub(crate) scene: Arc<SceneKind>,
     pub(crate) chain: ChainKind,
     pub(crate) path: Vec<f64>,
+    // Threads to run the body on (`simulate_with`); 1 in batches, which run jobs in parallel.
+    pub(crate) threads: usize,
 }
 
 /// A finished job: its trajectory, or the failure and the steps completed before it (boxed:
@@ -581,6 +583,7 @@ impl Job {
             scene,
             chain: inner,
             path,
+            threads: 1,
         })
     }
 
@@ -592,11 +595,13 @@ impl Job {
             scene,
             mut chain,
             path,
+            threads,
         } = self;
         dims!((&mut chain, &*scene), (c, s) => {
             let lengths = c.lengths().to_vec();
             let path: Vec<hs::Point> = path.chunks_exact(hs::DIM).map(hs::Point::from_slice).collect();
-            match hs::simulate_interruptible(s, c, &path, stop) {
+            let options = hs::SimulateOptions { threads, ..hs::SimulateOptions::default() };
+            match hs::simulate_with_interruptible(s, c, &path, &options, stop) {
                 Ok(trajectory) => Ok(raw_trajectory!(trajectory, lengths)),
                 Err(failure) => Err(Box::new((
                     Failure::from(&failure.error).on_path(),
@@ -645,6 +650,10 @@ fn finish(py: Python<'_>, result: JobResult, raised: Option<PyErr>) -> Result<Tr
 ///     body after it (float64, shape (links + 1, dim)). Returning ``False`` stops the run there
 ///     (the trajectory so far is returned); an exception it raises stops the run and is raised
 ///     with the completed steps as its ``partial`` attribute.
+/// threads : int, optional
+///     Threads to run the one body on (at least 1; default 1): a wavefront over steps and
+///     links, with exactly the serial result, error and partial trajectory. Bodies of fewer
+///     than 2,000 links, where threads do not pay, run serially.
 ///
 /// Returns
 /// -------
@@ -675,7 +684,9 @@ fn finish(py: Python<'_>, result: JobResult, raised: Option<PyErr>) -> Result<Tr
 /// >>> len(tails)
 /// 10
 #[pyfunction]
-#[pyo3(signature = (scene, chain, path, settings = None, *, progress = None, callback = None))]
+#[pyo3(signature = (scene, chain, path, settings = None, *, progress = None, callback = None, threads = 1))]
+// The Python signature's arguments, one each.
+#[allow(clippy::too_many_arguments)]
 fn simulate(
     py: Python<'_>,
     #[pyo3(from_py_with = input::scene)] scene: Bound<'_, Scene>,
@@ -684,8 +695,13 @@ fn simulate(
     #[pyo3(from_py_with = input::optional_settings)] settings: Option<Bound<'_, LinkStepSettings>>,
     progress: Option<&Bound<'_, PyAny>>,
     callback: Option<&Bound<'_, PyAny>>,
+    #[pyo3(from_py_with = input::threads)] threads: usize,
 ) -> PyResult<Trajectory> {
-    let job = Job::new(py, &scene, &chain, path, settings.as_ref(), "")?;
+    if threads == 0 {
+        return Err(invalid(py, "threads: expected at least 1, got 0"));
+    }
+    let mut job = Job::new(py, &scene, &chain, path, settings.as_ref(), "")?;
+    job.threads = threads;
     let callback = match callback.filter(|c| !c.is_none()) {
         Some(callback) if !callback.is_callable() => {
             return Err(invalid(

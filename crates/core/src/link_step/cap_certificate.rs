@@ -987,6 +987,9 @@ pub(super) fn certify_by_one(
     scratch: &mut CapScratch,
 ) -> bool {
     use std::f64::consts::{FRAC_PI_2, TAU};
+    // This certificate's own count: the step's iterations must not depend on what the solver
+    // solved before (a run resumed from a state reports what the whole run did).
+    scratch.evaluations = 0;
     let kind = rule.one_cover(k);
     if kind == OneCover::None || !(angle > 0.0 && angle < FRAC_PI_2 - 1e-3) {
         return false;
