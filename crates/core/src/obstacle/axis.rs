@@ -1,0 +1,30 @@
+//! What the shapes built about an axis (capsule, cylinder) share: their frame's y axis is the
+//! axis.
+
+use crate::math::{Real, Rotation, Vector};
+
+/// The rotation that turns the local y axis (a capsule's or cylinder's axis) onto `axis`.
+pub(super) fn rotation_onto_y(axis: &Vector) -> Rotation {
+    #[cfg(feature = "dim2")]
+    {
+        Rotation::new((-axis.x).atan2(axis.y))
+    }
+    #[cfg(feature = "dim3")]
+    {
+        Rotation::rotation_between(&Vector::y(), axis)
+            .unwrap_or_else(|| Rotation::from_axis_angle(&Vector::x_axis(), std::f64::consts::PI))
+    }
+}
+
+/// The distance from the local y axis and the unit vector away from it (zero on the axis).
+#[inline]
+pub(super) fn radial(local: &Vector) -> (Real, Vector) {
+    let mut off_axis = *local;
+    off_axis[1] = 0.0;
+    let distance = off_axis.norm();
+    if distance > 0.0 {
+        (distance, off_axis / distance)
+    } else {
+        (0.0, Vector::zeros())
+    }
+}

@@ -1,0 +1,72 @@
+//! The points within a radius of a segment (a stadium in 2D).
+
+use super::axis::{radial, rotation_onto_y};
+use super::checks::{check_point, check_positive, invalid};
+use super::{Obstacle, Shape};
+use crate::error::Error;
+use crate::math::parry::shape::Capsule;
+use crate::math::{Isometry, Point, Real, Vector};
+
+impl Obstacle {
+    /// The points within `radius` of the segment from `start` to `end` (a stadium in 2D).
+    /// `start == end` gives a ball.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Obstacle, Point};
+    /// let rod = Obstacle::capsule(Point::new(0.0, 0.0), Point::new(4.0, 0.0), 0.5).unwrap();
+    /// assert!(rod.contains(&Point::new(4.4, 0.0)));
+    /// assert!((rod.gauge(&Point::new(2.0, 1.0)) - 2.0).abs() < 1e-12);
+    /// ```
+    pub fn capsule(start: Point, end: Point, radius: Real) -> Result<Self, Error> {
+        check_point(&start, "start")?;
+        check_point(&end, "end")?;
+        check_positive(radius, "radius")?;
+        let axis = end - start;
+        let half_height = 0.5 * axis.norm();
+        if !half_height.is_finite() {
+            return Err(invalid("end", half_height, "a finite distance from start"));
+        }
+        let pose = Isometry::from_parts(
+            nalgebra::center(&start, &end).coords.into(),
+            rotation_onto_y(&axis),
+        );
+        Ok(Self::from_shape(
+            pose,
+            Shape::Capsule(Capsule::new_y(half_height, radius)),
+            radius,
+        ))
+    }
+}
+
+/// The Minkowski gauge of a capsule of half-height `h` (along y) and radius `r` about its
+/// centre: the smallest `t` with `dist(x, [-t h, t h] e_y) <= t r`. On the cylindrical part
+/// `t = rho / r`; on a cap the root of `(h^2 - r^2) t^2 - 2 |y| h t + |x|^2 = 0` below
+/// `|y| / h`, in the cancellation-free form. The gradient is `g n / (n . x)` with `n` the unit
+/// normal of the scaled capsule at `x` (Euler's relation for a degree-one function).
+#[inline]
+pub(super) fn capsule_gauge(local: &Vector, half_height: Real, radius: Real) -> (Real, Vector) {
+    let (distance, away) = radial(local);
+    let cylindrical = distance / radius;
+    let along = local.y.abs();
+    if along <= cylindrical * half_height {
+        return (cylindrical, away / radius);
+    }
+    let a = half_height * half_height - radius * radius;
+    let b = along * half_height;
+    let c = local.norm_squared();
+    let gauge = c / (b + (b * b - a * c).max(0.0).sqrt());
+    let mut cap_centre = Vector::zeros();
+    cap_centre.y = (gauge * half_height).copysign(local.y);
+    let offset = local - cap_centre;
+    let norm = offset.norm();
+    if norm == 0.0 || gauge == 0.0 {
+        return (gauge, Vector::zeros());
+    }
+    let normal = offset / norm;
+    let projection = normal.dot(local);
+    if projection > 0.0 {
+        (gauge, normal * (gauge / projection))
+    } else {
+        (gauge, Vector::zeros())
+    }
+}

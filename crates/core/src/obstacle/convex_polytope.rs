@@ -1,0 +1,102 @@
+//! The convex hull of a set of points: a convex polygon (2D) or polyhedron (3D).
+
+use super::checks::{check_point, invalid};
+use super::{Obstacle, Shape};
+use crate::error::Error;
+use crate::math::{Isometry, Point, Real, Vector, DIM};
+
+#[cfg(feature = "dim2")]
+pub(super) use crate::math::parry::shape::ConvexPolygon as ParryPolytope;
+#[cfg(feature = "dim3")]
+pub(super) use crate::math::parry::shape::ConvexPolyhedron as ParryPolytope;
+
+/// A convex polytope about its centre (the mean of its hull's vertices): parry's hull in the
+/// obstacle's frame and its facets as planes `n . x = d` with `d > 0`.
+#[derive(Clone, Debug)]
+pub(super) struct Polytope {
+    pub(super) hull: ParryPolytope,
+    // (unit outward normal / offset): the gauge is the largest `n . x / d`.
+    pub(super) scaled_normals: Vec<Vector>,
+}
+
+impl Obstacle {
+    /// The convex hull of `points` (at least `DIM + 1` of them, not all on one line or
+    /// plane), about the mean of the hull's vertices.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Obstacle, Point};
+    /// let triangle = Obstacle::convex_hull(&[
+    ///     Point::new(0.0, 0.0), Point::new(3.0, 0.0), Point::new(0.0, 3.0), Point::new(0.5, 0.5),
+    /// ]).unwrap();
+    /// assert!(triangle.contains(&Point::new(1.0, 1.0)));
+    /// assert!(!triangle.contains(&Point::new(2.0, 2.0)));
+    /// ```
+    pub fn convex_hull(points: &[Point]) -> Result<Self, Error> {
+        if points.len() <= DIM {
+            return Err(invalid(
+                "points",
+                points.len() as Real,
+                "at least DIM + 1 points",
+            ));
+        }
+        for point in points {
+            check_point(point, "points")?;
+        }
+        let world_hull = ParryPolytope::from_convex_hull(points)
+            .ok_or_else(|| invalid("points", points.len() as Real, "points spanning a solid"))?;
+        let vertices = world_hull.points();
+        let centre = Point::from(
+            vertices
+                .iter()
+                .fold(Vector::zeros(), |sum, vertex| sum + vertex.coords)
+                / vertices.len() as Real,
+        );
+        let local: Vec<Point> = vertices.iter().map(|v| Point::from(v - centre)).collect();
+        let hull = ParryPolytope::from_convex_hull(&local)
+            .ok_or_else(|| invalid("points", points.len() as Real, "points spanning a solid"))?;
+        let planes = facet_planes(&hull);
+        let extent = local.iter().map(|v| v.coords.norm()).fold(0.0, Real::max);
+        let inradius = planes
+            .iter()
+            .map(|(_, offset)| *offset)
+            .fold(Real::INFINITY, Real::min);
+        if inradius.is_nan() || inradius <= 1e-9 * extent {
+            return Err(invalid("points", inradius, "points spanning a solid"));
+        }
+        let scaled_normals = planes
+            .iter()
+            .map(|(normal, offset)| normal / *offset)
+            .collect();
+        Ok(Self::from_shape(
+            Isometry::from(centre.coords),
+            Shape::Polytope(Box::new(Polytope {
+                hull,
+                scaled_normals,
+            })),
+            inradius,
+        ))
+    }
+}
+
+/// Each facet of a hull about the origin as (unit outward normal, offset > 0).
+#[cfg(feature = "dim2")]
+fn facet_planes(hull: &ParryPolytope) -> Vec<(Vector, Real)> {
+    hull.points()
+        .iter()
+        .zip(hull.normals())
+        .map(|(point, normal)| (normal.into_inner(), normal.dot(&point.coords)))
+        .collect()
+}
+
+#[cfg(feature = "dim3")]
+fn facet_planes(hull: &ParryPolytope) -> Vec<(Vector, Real)> {
+    let adjacent = hull.vertices_adj_to_face();
+    hull.faces()
+        .iter()
+        .map(|face| {
+            let vertex = hull.points()[adjacent[face.first_vertex_or_edge as usize] as usize];
+            let normal = face.normal.into_inner();
+            (normal, normal.dot(&vertex.coords))
+        })
+        .collect()
+}

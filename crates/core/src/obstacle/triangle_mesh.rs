@@ -1,0 +1,149 @@
+//! A closed, consistently oriented triangle mesh, taken as the solid it bounds (3D only).
+
+use super::boundary::{box_frame, half_thinnest_wall};
+use super::checks::{check_point, invalid};
+use super::{Obstacle, Shape};
+use crate::error::Error;
+use crate::math::parry::shape::{TriMesh, TriMeshFlags};
+use crate::math::{Isometry, Point, Real, Vector};
+
+/// A closed triangle mesh as a solid, in the obstacle's frame (which is the world frame
+/// translated to the mesh's bounding-box centre).
+#[cfg(feature = "dim3")]
+#[derive(Clone, Debug)]
+pub(super) struct Mesh {
+    pub(super) mesh: TriMesh,
+}
+
+impl Obstacle {
+    /// The solid bounded by a closed triangle mesh: `vertices` and `triangles` (indices into
+    /// `vertices`). Every edge must be shared by exactly two triangles that run it in opposite
+    /// directions (a closed, consistently wound surface); a mesh wound inward is turned
+    /// outward. Not convex: see [`Obstacle::is_convex`].
+    ///
+    /// ```
+    /// # use hypersnake3d::{Obstacle, Point};
+    /// // A tetrahedron.
+    /// let vertices = vec![
+    ///     Point::new(0.0, 0.0, 0.0), Point::new(1.0, 0.0, 0.0),
+    ///     Point::new(0.0, 1.0, 0.0), Point::new(0.0, 0.0, 1.0),
+    /// ];
+    /// let triangles = vec![[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]];
+    /// let solid = Obstacle::triangle_mesh(vertices, triangles).unwrap();
+    /// assert!(solid.contains(&Point::new(0.1, 0.1, 0.1)));
+    /// assert!(!solid.contains(&Point::new(0.5, 0.5, 0.5)));
+    /// ```
+    pub fn triangle_mesh(vertices: Vec<Point>, triangles: Vec<[u32; 3]>) -> Result<Self, Error> {
+        if vertices.len() < 4 || triangles.len() < 4 {
+            return Err(invalid(
+                "triangles",
+                triangles.len() as Real,
+                "a closed mesh (at least 4 vertices and 4 triangles)",
+            ));
+        }
+        for vertex in &vertices {
+            check_point(vertex, "vertices")?;
+        }
+        let mut triangles = triangles;
+        let count = vertices.len() as u32;
+        for triangle in &triangles {
+            for &index in triangle {
+                if index >= count {
+                    return Err(invalid(
+                        "triangles",
+                        index as Real,
+                        "vertex indices below the number of vertices",
+                    ));
+                }
+            }
+            if triangle[0] == triangle[1]
+                || triangle[1] == triangle[2]
+                || triangle[0] == triangle[2]
+            {
+                return Err(invalid(
+                    "triangles",
+                    triangle[0] as Real,
+                    "three distinct vertices per triangle",
+                ));
+            }
+        }
+        // Closed and consistently wound: every directed edge once, and its reverse once.
+        let mut edges: Vec<(u32, u32)> = triangles
+            .iter()
+            .flat_map(|t| [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])])
+            .collect();
+        edges.sort_unstable();
+        let repeated = edges.windows(2).any(|pair| pair[0] == pair[1]);
+        let unmatched = edges
+            .iter()
+            .filter(|(a, b)| edges.binary_search(&(*b, *a)).is_err())
+            .count();
+        if repeated || unmatched > 0 {
+            return Err(invalid(
+                "triangles",
+                unmatched as Real,
+                "a closed, consistently wound surface (edges without an opposite twin counted)",
+            ));
+        }
+        let (centre, local, scale) = box_frame(&vertices);
+        let volume: Real = triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| local[i as usize].coords);
+                a.dot(&b.cross(&c))
+            })
+            .sum::<Real>()
+            / 6.0;
+        if volume.is_nan() || volume.abs() <= 1e-12 * scale * scale * scale {
+            return Err(invalid("vertices", volume, "a mesh enclosing a volume"));
+        }
+        if volume < 0.0 {
+            for triangle in &mut triangles {
+                triangle.swap(1, 2);
+            }
+        }
+        let mesh = TriMesh::with_flags(local, triangles, TriMeshFlags::ORIENTED)
+            .map_err(|_| invalid("triangles", 0.0, "a valid triangle mesh"))?;
+        let inradius = mesh_half_thickness(&mesh, scale);
+        Ok(Self::from_shape(
+            Isometry::from(centre.coords),
+            Shape::Mesh(Box::new(Mesh { mesh })),
+            inradius,
+        ))
+    }
+
+    /// The mesh's stand-in gauge `1 + sd / s` (see [`Obstacle::distance_gauge`]), inside
+    /// and outside told by parry's pseudo-normals.
+    pub(super) fn mesh_gauge(&self, mesh: &Mesh, point: &Point) -> (Real, Vector) {
+        use crate::math::parry::query::PointQueryWithLocation;
+        let mesh = &mesh.mesh;
+        self.distance_gauge(
+            point,
+            &mesh.local_aabb(),
+            |local| mesh.project_local_point_and_get_location(&local, false),
+            |(triangle, _)| mesh.triangle(triangle).normal(),
+        )
+    }
+}
+
+/// Half the thinnest wall of a mesh: ray casts inward from every facet centre (along its
+/// normal) and every vertex (along its pseudo-normal).
+#[cfg(feature = "dim3")]
+fn mesh_half_thickness(mesh: &TriMesh, scale: Real) -> Real {
+    let facets = (0..mesh.indices().len() as u32).filter_map(|index| {
+        let triangle = mesh.triangle(index);
+        triangle
+            .normal()
+            .map(|normal| (triangle.center(), normal.into_inner()))
+    });
+    let vertices = mesh
+        .pseudo_normals()
+        .into_iter()
+        .flat_map(|pseudo_normals| {
+            mesh.vertices()
+                .iter()
+                .copied()
+                .zip(pseudo_normals.vertices_pseudo_normal.iter().copied())
+        });
+    half_thinnest_wall(mesh, facets.chain(vertices), scale)
+}
