@@ -1,7 +1,7 @@
 //! What the two shapes that are not convex (the 3D triangle mesh, the 2D polygon) share: their
 //! frame, their stand-in inradius and their stand-in gauge.
 
-use super::Obstacle;
+use super::shape::Frame;
 use crate::math::{Aabb, Point, Real, Vector};
 
 /// The frame of a mesh or polygon: the centre of its vertices' bounding box, the vertices
@@ -44,65 +44,89 @@ pub(super) fn half_thinnest_wall(
 
 /// Beyond ~1.3e154 (a coordinate in the obstacle's frame) a point's squared distance to a mesh
 /// or polygon overflows in parry's projection, which then panics: points beyond this, a
-/// margin below that, take [`Obstacle::far_gauge`].
+/// margin below that, take `far_gauge`.
 const FAR_COORDINATE: Real = 1e150;
 
-impl Obstacle {
-    /// The stand-in gauge `1 + sd / s` of a point so far out (a coordinate beyond
-    /// `FAR_COORDINATE`) that the obstacle is a point beside its distance: `sd = |local|`,
-    /// off by the obstacle's size, ~1e-140 relative at most for a sane obstacle. None nearer.
-    pub(super) fn far_gauge(&self, local: &Point) -> Option<(Real, Vector)> {
-        let largest = local.coords.amax();
-        if largest <= FAR_COORDINATE || largest.is_nan() {
-            return None;
-        }
-        if largest.is_infinite() {
-            return Some((Real::INFINITY, Vector::zeros()));
-        }
-        // The norm of the scaled vector: the plain norm squares past the largest double.
-        let scaled = local.coords / largest;
-        let scaled_norm = scaled.norm();
-        Some((
-            1.0 + largest * scaled_norm / self.inradius,
-            self.rotation_matrix * (scaled / scaled_norm) / self.inradius,
-        ))
+/// The stand-in gauge `1 + sd / s` of a point of the frame so far out (a coordinate beyond
+/// `FAR_COORDINATE`) that the obstacle is a point beside its distance: `sd = |local|`, off by
+/// the obstacle's size, ~1e-140 relative at most for a sane obstacle; with the unit outward
+/// direction (`None`: no gradient, at infinity). None nearer.
+fn far_gauge(local: &Point, inradius: Real) -> Option<(Real, Option<Vector>)> {
+    let largest = local.coords.amax();
+    if largest <= FAR_COORDINATE || largest.is_nan() {
+        return None;
     }
+    if largest.is_infinite() {
+        return Some((Real::INFINITY, None));
+    }
+    // The norm of the scaled vector: the plain norm squares past the largest double.
+    let scaled = local.coords / largest;
+    let scaled_norm = scaled.norm();
+    Some((
+        1.0 + largest * scaled_norm / inradius,
+        Some(scaled / scaled_norm),
+    ))
+}
 
-    /// The stand-in gauge of a mesh or polygon, `1 + sd / s`, from `project` (parry's
-    /// projection of a point in the obstacle's frame onto the boundary, with the feature it
-    /// lands on); its gradient is the unit vector from the nearest boundary point, outward
-    /// (`facet_normal` of that feature on the boundary itself), over `s`. `bounds` is the
-    /// boundary's box in the obstacle's frame.
-    ///
-    /// Far out, parry's answer needs two corrections: the features tie in distance to rounding
-    /// and the side the kept one's normal tells may be the far one (a point 1e20 from a unit
-    /// cube mesh came out inside), so a point outside the box is outside; and beyond
-    /// `FAR_COORDINATE` the projection squares past the largest double and panics, so
-    /// [`far_gauge`](Self::far_gauge) answers instead.
-    pub(super) fn distance_gauge<Feature>(
-        &self,
-        point: &Point,
-        bounds: &Aabb,
-        project: impl FnOnce(Point) -> (crate::math::parry::query::PointProjection, Feature),
-        facet_normal: impl FnOnce(Feature) -> Option<nalgebra::Unit<Vector>>,
-    ) -> (Real, Vector) {
-        let local = Point::from(self.local_point(point));
-        if let Some(far) = self.far_gauge(&local) {
-            return far;
-        }
-        let (mut projection, feature) = project(local);
-        projection.is_inside &= bounds.contains_local_point(&local);
-        let offset = local - projection.point;
-        let distance = offset.norm();
-        let sign = if projection.is_inside { -1.0 } else { 1.0 };
-        let local_gradient = if distance > 1e-14 * self.inradius {
-            offset * (sign / distance)
-        } else {
-            facet_normal(feature).map_or(Vector::zeros(), |n| n.into_inner())
-        };
-        (
-            1.0 + sign * distance / self.inradius,
-            self.rotation_matrix * local_gradient / self.inradius,
-        )
+/// The stand-in gauge of a mesh or polygon, `1 + sd / s` with `s` its `inradius`, at a point
+/// of its frame, from `project` (parry's projection of the point onto the boundary, with the
+/// feature it lands on); with the gradient's direction, the unit vector from the nearest
+/// boundary point outward (`facet_normal` of that feature on the boundary itself; `None` at
+/// infinity, where there is no gradient). The gradient itself is that over `s`
+/// ([`in_frame`], [`in_world`]). `bounds` is the boundary's box in the frame.
+///
+/// Far out, parry's answer needs two corrections: the features tie in distance to rounding
+/// and the side the kept one's normal tells may be the far one (a point 1e20 from a unit
+/// cube mesh came out inside), so a point outside the box is outside; and beyond
+/// `FAR_COORDINATE` the projection squares past the largest double and panics, so
+/// `far_gauge` answers instead.
+pub(super) fn distance_gauge<Feature>(
+    local: Point,
+    inradius: Real,
+    bounds: &Aabb,
+    project: impl FnOnce(Point) -> (crate::math::parry::query::PointProjection, Feature),
+    facet_normal: impl FnOnce(Feature) -> Option<nalgebra::Unit<Vector>>,
+) -> (Real, Option<Vector>) {
+    if let Some(far) = far_gauge(&local, inradius) {
+        return far;
     }
+    let (mut projection, feature) = project(local);
+    projection.is_inside &= bounds.contains_local_point(&local);
+    let offset = local - projection.point;
+    let distance = offset.norm();
+    let sign = if projection.is_inside { -1.0 } else { 1.0 };
+    let unit = if distance > 1e-14 * inradius {
+        offset * (sign / distance)
+    } else {
+        facet_normal(feature).map_or(Vector::zeros(), |n| n.into_inner())
+    };
+    (1.0 + sign * distance / inradius, Some(unit))
+}
+
+/// A [`distance_gauge`] with its gradient in the frame.
+#[inline]
+pub(super) fn in_frame((gauge, unit): (Real, Option<Vector>), inradius: Real) -> (Real, Vector) {
+    (gauge, unit.map_or(Vector::zeros(), |unit| unit / inradius))
+}
+
+/// A [`distance_gauge`] with its gradient in the world frame.
+#[inline]
+pub(super) fn in_world((gauge, unit): (Real, Option<Vector>), frame: &Frame) -> (Real, Vector) {
+    let gradient = unit.map_or(Vector::zeros(), |unit| {
+        frame.rotation_matrix * unit / frame.inradius
+    });
+    (gauge, gradient)
+}
+
+/// The vertex furthest along `direction`: the support point of the boundary's convex hull.
+pub(super) fn furthest_vertex(vertices: &[Point], direction: &Vector) -> Point {
+    vertices
+        .iter()
+        .copied()
+        .max_by(|a, b| {
+            direction
+                .dot(&a.coords)
+                .total_cmp(&direction.dot(&b.coords))
+        })
+        .unwrap_or_else(Point::origin)
 }

@@ -2,10 +2,11 @@
 
 use super::axis::{radial, rotation_onto_y};
 use super::checks::{check_point, check_positive, invalid};
-use super::{Obstacle, Shape};
+use super::shape::{AnyShape, Shape};
+use super::{Obstacle, ObstacleKind};
 use crate::error::Error;
-use crate::math::parry::shape::Capsule;
-use crate::math::{Isometry, Point, Real, Vector};
+use crate::math::parry::shape::{Capsule, Shape as _, SupportMap};
+use crate::math::{Aabb, Isometry, Point, Real, Vector};
 
 impl Obstacle {
     /// The points within `radius` of the segment from `start` to `end` (a stadium in 2D).
@@ -32,7 +33,7 @@ impl Obstacle {
         );
         Ok(Self::from_shape(
             pose,
-            Shape::Capsule(Capsule::new_y(half_height, radius)),
+            AnyShape::Capsule(Capsule::new_y(half_height, radius)),
             radius,
         ))
     }
@@ -44,7 +45,7 @@ impl Obstacle {
 /// `|y| / h`, in the cancellation-free form. The gradient is `g n / (n . x)` with `n` the unit
 /// normal of the scaled capsule at `x` (Euler's relation for a degree-one function).
 #[inline]
-pub(super) fn capsule_gauge(local: &Vector, half_height: Real, radius: Real) -> (Real, Vector) {
+fn capsule_gauge(local: &Vector, half_height: Real, radius: Real) -> (Real, Vector) {
     let (distance, away) = radial(local);
     let cylindrical = distance / radius;
     let along = local.y.abs();
@@ -68,5 +69,32 @@ pub(super) fn capsule_gauge(local: &Vector, half_height: Real, radius: Real) -> 
         (gauge, normal * (gauge / projection))
     } else {
         (gauge, Vector::zeros())
+    }
+}
+
+impl Shape for Capsule {
+    fn kind(&self) -> ObstacleKind {
+        ObstacleKind::Capsule
+    }
+
+    fn aabb(&self, pose: &Isometry) -> Aabb {
+        self.compute_aabb(pose)
+    }
+
+    #[inline]
+    fn local_gauge(&self, local: &Vector) -> (Real, Vector) {
+        capsule_gauge(local, self.half_height(), self.radius)
+    }
+
+    #[inline]
+    fn support_point(&self, direction: &Vector) -> Point {
+        self.local_support_point(direction)
+    }
+
+    fn same_as(&self, other: &AnyShape) -> bool {
+        matches!(other, AnyShape::Capsule(other)
+            if other.segment.a == self.segment.a
+                && other.segment.b == self.segment.b
+                && other.radius == self.radius)
     }
 }

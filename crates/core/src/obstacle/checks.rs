@@ -1,6 +1,6 @@
 //! The checks every shape constructor makes of its input, and the error they give.
 
-use super::Error;
+use crate::error::Error;
 use crate::math::{Isometry, Point, Real};
 
 pub(super) fn invalid(field: &'static str, value: Real, expected: &'static str) -> Error {

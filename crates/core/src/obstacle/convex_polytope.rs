@@ -1,22 +1,24 @@
 //! The convex hull of a set of points: a convex polygon (2D) or polyhedron (3D).
 
 use super::checks::{check_point, invalid};
-use super::{Obstacle, Shape};
+use super::shape::{AnyShape, Frame, Shape};
+use super::{Obstacle, ObstacleKind};
 use crate::error::Error;
-use crate::math::{Isometry, Point, Real, Vector, DIM};
+use crate::math::parry::shape::{Shape as _, SupportMap};
+use crate::math::{Aabb, Isometry, Point, Real, Vector, DIM};
 
 #[cfg(feature = "dim2")]
-pub(super) use crate::math::parry::shape::ConvexPolygon as ParryPolytope;
+use crate::math::parry::shape::ConvexPolygon as ParryPolytope;
 #[cfg(feature = "dim3")]
-pub(super) use crate::math::parry::shape::ConvexPolyhedron as ParryPolytope;
+use crate::math::parry::shape::ConvexPolyhedron as ParryPolytope;
 
 /// A convex polytope about its centre (the mean of its hull's vertices): parry's hull in the
 /// obstacle's frame and its facets as planes `n . x = d` with `d > 0`.
 #[derive(Clone, Debug)]
-pub(super) struct Polytope {
+pub(super) struct ConvexPolytope {
     pub(super) hull: ParryPolytope,
     // (unit outward normal / offset): the gauge is the largest `n . x / d`.
-    pub(super) scaled_normals: Vec<Vector>,
+    scaled_normals: Vec<Vector>,
 }
 
 impl Obstacle {
@@ -69,7 +71,7 @@ impl Obstacle {
             .collect();
         Ok(Self::from_shape(
             Isometry::from(centre.coords),
-            Shape::Polytope(Box::new(Polytope {
+            AnyShape::ConvexPolytope(Box::new(ConvexPolytope {
                 hull,
                 scaled_normals,
             })),
@@ -99,4 +101,47 @@ fn facet_planes(hull: &ParryPolytope) -> Vec<(Vector, Real)> {
             (normal, normal.dot(&vertex.coords))
         })
         .collect()
+}
+
+impl Shape for ConvexPolytope {
+    fn kind(&self) -> ObstacleKind {
+        ObstacleKind::ConvexPolytope
+    }
+
+    fn aabb(&self, pose: &Isometry) -> Aabb {
+        self.hull.compute_aabb(pose)
+    }
+
+    /// The largest `n . x / d` over the facets (0 where all are negative: at the centre).
+    #[inline]
+    fn local_gauge(&self, local: &Vector) -> (Real, Vector) {
+        let mut best = (Real::NEG_INFINITY, Vector::zeros());
+        for scaled_normal in &self.scaled_normals {
+            let value = scaled_normal.dot(local);
+            if value > best.0 {
+                best = (value, *scaled_normal);
+            }
+        }
+        if best.0 <= 0.0 {
+            (0.0, Vector::zeros())
+        } else {
+            best
+        }
+    }
+
+    /// Not symmetric about its centre: the larger gauge of the two ways.
+    #[inline]
+    fn gauge_of_direction(&self, frame: &Frame, direction: &Vector) -> Real {
+        let local = frame.local_vector(direction);
+        self.local_gauge(&local).0.max(self.local_gauge(&-local).0)
+    }
+
+    #[inline]
+    fn support_point(&self, direction: &Vector) -> Point {
+        self.hull.local_support_point(direction)
+    }
+
+    fn same_as(&self, other: &AnyShape) -> bool {
+        matches!(other, AnyShape::ConvexPolytope(other) if other.hull.points() == self.hull.points())
+    }
 }

@@ -1,11 +1,12 @@
 //! A solid circular cylinder (3D only).
 
-use super::axis::rotation_onto_y;
+use super::axis::{radial, rotation_onto_y};
 use super::checks::{check_point, check_positive, invalid};
-use super::{Obstacle, Shape};
+use super::shape::{AnyShape, Shape};
+use super::{Obstacle, ObstacleKind};
 use crate::error::Error;
-use crate::math::parry::shape::Cylinder;
-use crate::math::{Isometry, Point, Real};
+use crate::math::parry::shape::{Cylinder, Shape as _, SupportMap};
+use crate::math::{Aabb, Isometry, Point, Real, Vector};
 
 impl Obstacle {
     /// A solid circular cylinder whose axis runs from `start` to `end` (the centres of its
@@ -31,8 +32,44 @@ impl Obstacle {
         );
         Ok(Self::from_shape(
             pose,
-            Shape::Cylinder(Cylinder::new(half_height, radius)),
+            AnyShape::Cylinder(Cylinder::new(half_height, radius)),
             half_height.min(radius),
         ))
+    }
+}
+
+impl Shape for Cylinder {
+    fn kind(&self) -> ObstacleKind {
+        ObstacleKind::Cylinder
+    }
+
+    fn aabb(&self, pose: &Isometry) -> Aabb {
+        self.compute_aabb(pose)
+    }
+
+    /// The larger of the distance from the axis over the radius and the height over the
+    /// half-height.
+    #[inline]
+    fn local_gauge(&self, local: &Vector) -> (Real, Vector) {
+        let (distance, away) = radial(local);
+        let across = distance / self.radius;
+        let along = local.y.abs() / self.half_height;
+        if across >= along {
+            (across, away / self.radius)
+        } else {
+            (
+                along,
+                Vector::y() * (1.0 / self.half_height).copysign(local.y),
+            )
+        }
+    }
+
+    #[inline]
+    fn support_point(&self, direction: &Vector) -> Point {
+        self.local_support_point(direction)
+    }
+
+    fn same_as(&self, other: &AnyShape) -> bool {
+        matches!(other, AnyShape::Cylinder(other) if other == self)
     }
 }

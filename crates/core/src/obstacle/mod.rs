@@ -13,6 +13,11 @@
 //!   `(1 - g) r` inside;
 //! - a **support map** for parry's GJK (the whole-body rule);
 //! - a bounding box for the broad phase.
+//!
+//! Each shape is a file that implements those questions (the `Shape` trait of `shape.rs`) and
+//! the shape's validating constructor; `shape.rs` lists the shapes once, in `AnyShape`, which
+//! [`Obstacle`] dispatches on. A new shape is a new file, a variant of `AnyShape` (and of its
+//! `dispatch!`) and of [`ObstacleKind`].
 
 mod axis;
 mod ball;
@@ -25,27 +30,20 @@ mod cuboid;
 mod cylinder;
 #[cfg(feature = "dim2")]
 mod polygon;
+mod shape;
+mod superquadric;
 #[cfg(feature = "dim3")]
 mod triangle_mesh;
 
-use crate::error::Error;
-use crate::math::parry::shape::{Ball, Capsule, Cuboid, Shape as _, SupportMap};
-use crate::math::{Aabb, Isometry, Point, Real, Vector, DIM};
+use crate::math::parry::shape::SupportMap;
+use crate::math::{Aabb, Isometry, Point, Real, Vector};
 use crate::superquadric::Superquadric;
-#[cfg(feature = "dim3")]
-use axis::radial;
-use capsule::capsule_gauge;
-use convex_polytope::Polytope;
-use nalgebra::SMatrix;
+use shape::{dispatch, AnyShape, Frame, Shape};
 
 #[cfg(feature = "dim2")]
 use crate::math::parry::shape::Polyline;
 #[cfg(feature = "dim3")]
-use crate::math::parry::shape::{Cylinder, TriMesh};
-#[cfg(feature = "dim2")]
-use polygon::Polygon;
-#[cfg(feature = "dim3")]
-use triangle_mesh::Mesh;
+use crate::math::parry::shape::TriMesh;
 
 /// Which kind of shape an [`Obstacle`] is.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -90,21 +88,6 @@ impl ObstacleKind {
     }
 }
 
-#[derive(Clone, Debug)]
-enum Shape {
-    Superquadric(Superquadric),
-    Ball(Ball),
-    Cuboid(Cuboid),
-    Capsule(Capsule),
-    #[cfg(feature = "dim3")]
-    Cylinder(Cylinder),
-    Polytope(Box<Polytope>),
-    #[cfg(feature = "dim3")]
-    Mesh(Box<Mesh>),
-    #[cfg(feature = "dim2")]
-    Polygon(Box<Polygon>),
-}
-
 /// An obstacle: any of the shapes of [`ObstacleKind`] with a pose. What a [`Scene`](crate::Scene)
 /// holds; a [`Superquadric`] converts into one with `into()`.
 ///
@@ -117,79 +100,34 @@ enum Shape {
 /// ```
 #[derive(Clone, Debug)]
 pub struct Obstacle {
-    pose: Isometry,
-    rotation_matrix: SMatrix<Real, DIM, DIM>,
-    shape: Shape,
-    inradius: Real,
+    frame: Frame,
+    shape: AnyShape,
     aabb: Aabb,
 }
 
 impl From<Superquadric> for Obstacle {
     fn from(superquadric: Superquadric) -> Self {
-        Obstacle {
-            pose: *superquadric.pose(),
-            rotation_matrix: superquadric
-                .pose()
-                .rotation
-                .to_rotation_matrix()
-                .into_inner(),
-            inradius: superquadric.inradius(),
-            aabb: superquadric.aabb(),
-            shape: Shape::Superquadric(superquadric),
-        }
+        let inradius = superquadric.inradius();
+        Self::from_shape(
+            *superquadric.pose(),
+            AnyShape::Superquadric(superquadric),
+            inradius,
+        )
     }
 }
 
 impl PartialEq for Obstacle {
     fn eq(&self, other: &Self) -> bool {
-        if self.pose != other.pose {
-            return false;
-        }
-        match (&self.shape, &other.shape) {
-            (Shape::Superquadric(a), Shape::Superquadric(b)) => a == b,
-            (Shape::Ball(a), Shape::Ball(b)) => a.radius == b.radius,
-            (Shape::Cuboid(a), Shape::Cuboid(b)) => a.half_extents == b.half_extents,
-            (Shape::Capsule(a), Shape::Capsule(b)) => {
-                a.segment.a == b.segment.a && a.segment.b == b.segment.b && a.radius == b.radius
-            }
-            #[cfg(feature = "dim3")]
-            (Shape::Cylinder(a), Shape::Cylinder(b)) => {
-                a.half_height == b.half_height && a.radius == b.radius
-            }
-            (Shape::Polytope(a), Shape::Polytope(b)) => a.hull.points() == b.hull.points(),
-            #[cfg(feature = "dim2")]
-            (Shape::Polygon(a), Shape::Polygon(b)) => {
-                a.boundary.vertices() == b.boundary.vertices()
-            }
-            #[cfg(feature = "dim3")]
-            (Shape::Mesh(a), Shape::Mesh(b)) => {
-                a.mesh.vertices() == b.mesh.vertices() && a.mesh.indices() == b.mesh.indices()
-            }
-            _ => false,
-        }
+        self.frame.pose == other.frame.pose && self.shape == other.shape
     }
 }
 
 impl Obstacle {
-    fn from_shape(pose: Isometry, shape: Shape, inradius: Real) -> Self {
-        let aabb = match &shape {
-            Shape::Superquadric(s) => s.aabb(),
-            Shape::Ball(s) => s.compute_aabb(&pose),
-            Shape::Cuboid(s) => s.compute_aabb(&pose),
-            Shape::Capsule(s) => s.compute_aabb(&pose),
-            #[cfg(feature = "dim3")]
-            Shape::Cylinder(s) => s.compute_aabb(&pose),
-            Shape::Polytope(s) => s.hull.compute_aabb(&pose),
-            #[cfg(feature = "dim3")]
-            Shape::Mesh(s) => s.mesh.compute_aabb(&pose),
-            #[cfg(feature = "dim2")]
-            Shape::Polygon(s) => s.boundary.aabb(&pose),
-        };
+    fn from_shape(pose: Isometry, shape: AnyShape, inradius: Real) -> Self {
+        let aabb = dispatch!(&shape, s => Shape::aabb(s, &pose));
         Obstacle {
-            pose,
-            rotation_matrix: pose.rotation.to_rotation_matrix().into_inner(),
+            frame: Frame::new(pose, inradius),
             shape,
-            inradius,
             aabb,
         }
     }
@@ -203,19 +141,7 @@ impl Obstacle {
     /// assert!(rod.is_convex());
     /// ```
     pub fn kind(&self) -> ObstacleKind {
-        match &self.shape {
-            Shape::Superquadric(_) => ObstacleKind::Superquadric,
-            Shape::Ball(_) => ObstacleKind::Ball,
-            Shape::Cuboid(_) => ObstacleKind::Cuboid,
-            Shape::Capsule(_) => ObstacleKind::Capsule,
-            #[cfg(feature = "dim3")]
-            Shape::Cylinder(_) => ObstacleKind::Cylinder,
-            Shape::Polytope(_) => ObstacleKind::ConvexPolytope,
-            #[cfg(feature = "dim3")]
-            Shape::Mesh(_) => ObstacleKind::TriangleMesh,
-            #[cfg(feature = "dim2")]
-            Shape::Polygon(_) => ObstacleKind::Polygon,
-        }
+        dispatch!(&self.shape, s => Shape::kind(s))
     }
 
     /// The superquadric, if this obstacle is one.
@@ -228,34 +154,27 @@ impl Obstacle {
     /// ```
     pub fn as_superquadric(&self) -> Option<&Superquadric> {
         match &self.shape {
-            Shape::Superquadric(superquadric) => Some(superquadric),
+            AnyShape::Superquadric(superquadric) => Some(superquadric),
             _ => None,
         }
     }
 
-    /// Whether the shape is convex (every kind but the triangle mesh). The link step's
-    /// guarantees of the nearest clear direction rest on convexity; on a mesh the direction
-    /// found is clear, but may not be the nearest one.
+    /// Whether the shape is convex (every kind but the triangle mesh and the polygon). The
+    /// link step's guarantees of the nearest clear direction rest on convexity; on a mesh the
+    /// direction found is clear, but may not be the nearest one.
+    #[inline]
     pub fn is_convex(&self) -> bool {
-        #[cfg(feature = "dim3")]
-        if let Shape::Mesh(_) = self.shape {
-            return false;
-        }
-        #[cfg(feature = "dim2")]
-        if let Shape::Polygon(_) = self.shape {
-            return false;
-        }
-        true
+        dispatch!(&self.shape, s => Shape::is_convex(s))
     }
 
     /// The obstacle's pose: its frame's rotation, then the translation to its centre.
     pub fn pose(&self) -> &Isometry {
-        &self.pose
+        &self.frame.pose
     }
 
     /// The obstacle's centre (the origin of its frame).
     pub fn centre(&self) -> Point {
-        self.pose.translation.vector.into()
+        self.frame.pose.translation.vector.into()
     }
 
     /// A length `r` such that `1 / r` bounds the gauge's gradient: for a convex shape the
@@ -269,7 +188,7 @@ impl Obstacle {
     /// assert_eq!(plank.aabb().maxs.x, 2.0);
     /// ```
     pub fn inradius(&self) -> Real {
-        self.inradius
+        self.frame.inradius
     }
 
     /// An axis-aligned box that contains the obstacle.
@@ -277,22 +196,15 @@ impl Obstacle {
         self.aabb
     }
 
-    #[inline]
-    fn local_vector(&self, world: &Vector) -> Vector {
-        self.rotation_matrix.tr_mul(world)
-    }
-
-    #[inline]
-    fn local_point(&self, point: &Point) -> Vector {
-        self.local_vector(&(point.coords - self.pose.translation.vector))
-    }
-
     /// The gauge `g` at a point: < 1 inside, 1 on the surface, > 1 outside (module docs).
+    // This and the next three: the link step's inner loops. The superquadric's answer is
+    // inlined, the other shapes' are one call (`AnyShape`'s), as inlining them all would crowd
+    // the paper's shape out of its callers.
     #[inline]
     pub fn gauge(&self, point: &Point) -> Real {
         match &self.shape {
-            Shape::Superquadric(s) => s.gauge(point),
-            _ => self.gauge_and_gradient(point).0,
+            AnyShape::Superquadric(s) => Shape::gauge(s, &self.frame, point),
+            _ => self.shape.gauge(&self.frame, point),
         }
     }
 
@@ -320,19 +232,10 @@ impl Obstacle {
     /// ```
     #[inline]
     pub fn gauge_and_gradient(&self, point: &Point) -> (Real, Vector) {
-        if let Shape::Superquadric(s) = &self.shape {
-            return s.gauge_and_gradient(point);
+        match &self.shape {
+            AnyShape::Superquadric(s) => Shape::gauge_and_gradient(s, &self.frame, point),
+            _ => self.shape.gauge_and_gradient(&self.frame, point),
         }
-        #[cfg(feature = "dim3")]
-        if let Shape::Mesh(mesh) = &self.shape {
-            return self.mesh_gauge(mesh, point);
-        }
-        #[cfg(feature = "dim2")]
-        if let Shape::Polygon(polygon) = &self.shape {
-            return self.polygon_gauge(polygon, point);
-        }
-        let (gauge, local_gradient) = self.local_gauge(&self.local_point(point));
-        (gauge, self.rotation_matrix * local_gradient)
     }
 
     /// A bound on how much a displacement can raise the gauge: for a convex shape the larger
@@ -348,16 +251,8 @@ impl Obstacle {
     #[inline]
     pub fn gauge_of_direction(&self, direction: &Vector) -> Real {
         match &self.shape {
-            Shape::Superquadric(s) => s.gauge_of_direction(direction),
-            #[cfg(feature = "dim3")]
-            Shape::Mesh(_) => Real::INFINITY,
-            #[cfg(feature = "dim2")]
-            Shape::Polygon(_) => Real::INFINITY,
-            Shape::Polytope(_) => {
-                let local = self.local_vector(direction);
-                self.local_gauge(&local).0.max(self.local_gauge(&-local).0)
-            }
-            _ => self.local_gauge(&self.local_vector(direction)).0,
+            AnyShape::Superquadric(s) => Shape::gauge_of_direction(s, &self.frame, direction),
+            _ => self.shape.gauge_of_direction(&self.frame, direction),
         }
     }
 
@@ -367,8 +262,8 @@ impl Obstacle {
     #[inline]
     pub(crate) fn gauge_of_direction_bound(&self, direction: &Vector) -> Real {
         match &self.shape {
-            Shape::Superquadric(s) => s.gauge_of_direction_bound(direction),
-            _ => self.gauge_of_direction(direction),
+            AnyShape::Superquadric(s) => Shape::gauge_of_direction_bound(s, &self.frame, direction),
+            _ => self.shape.gauge_of_direction_bound(&self.frame, direction),
         }
     }
 
@@ -382,76 +277,9 @@ impl Obstacle {
     /// assert!((point - Point::new(1.0, 2.0)).norm() < 1e-15);
     /// ```
     pub fn surface_point(&self, direction: &Vector) -> Option<Point> {
-        if !self.is_convex() {
-            return None;
-        }
-        let gauge = match &self.shape {
-            Shape::Superquadric(s) => s.gauge_of_direction(direction),
-            _ => self.local_gauge(&self.local_vector(direction)).0,
-        };
+        let gauge =
+            dispatch!(&self.shape, s => Shape::displacement_gauge(s, &self.frame, direction))?;
         (gauge > 0.0 && gauge.is_finite()).then(|| self.centre() + direction / gauge)
-    }
-
-    /// The Minkowski gauge of a convex, non-superquadric shape at a point in its frame, and
-    /// its gradient in that frame.
-    #[inline]
-    fn local_gauge(&self, local: &Vector) -> (Real, Vector) {
-        match &self.shape {
-            Shape::Ball(ball) => {
-                let norm = local.norm();
-                if norm > 0.0 {
-                    (norm / ball.radius, local / (norm * ball.radius))
-                } else {
-                    (0.0, Vector::zeros())
-                }
-            }
-            Shape::Cuboid(cuboid) => {
-                let mut best = (0.0, Vector::zeros());
-                for i in 0..DIM {
-                    let value = local[i].abs() / cuboid.half_extents[i];
-                    if value > best.0 {
-                        let mut gradient = Vector::zeros();
-                        gradient[i] = (1.0 / cuboid.half_extents[i]).copysign(local[i]);
-                        best = (value, gradient);
-                    }
-                }
-                best
-            }
-            Shape::Capsule(capsule) => capsule_gauge(local, capsule.half_height(), capsule.radius),
-            #[cfg(feature = "dim3")]
-            Shape::Cylinder(cylinder) => {
-                let (distance, away) = radial(local);
-                let across = distance / cylinder.radius;
-                let along = local.y.abs() / cylinder.half_height;
-                if across >= along {
-                    (across, away / cylinder.radius)
-                } else {
-                    (
-                        along,
-                        Vector::y() * (1.0 / cylinder.half_height).copysign(local.y),
-                    )
-                }
-            }
-            Shape::Polytope(polytope) => {
-                let mut best = (Real::NEG_INFINITY, Vector::zeros());
-                for scaled_normal in &polytope.scaled_normals {
-                    let value = scaled_normal.dot(local);
-                    if value > best.0 {
-                        best = (value, *scaled_normal);
-                    }
-                }
-                if best.0 <= 0.0 {
-                    (0.0, Vector::zeros())
-                } else {
-                    best
-                }
-            }
-            Shape::Superquadric(_) => unreachable!("superquadrics have their own gauge"),
-            #[cfg(feature = "dim3")]
-            Shape::Mesh(_) => unreachable!("a mesh has no Minkowski gauge"),
-            #[cfg(feature = "dim2")]
-            Shape::Polygon(_) => unreachable!("a polygon has no Minkowski gauge"),
-        }
     }
 
     /// The support function `h(n) = max { n . x : x in the obstacle }` in world coordinates.
@@ -462,20 +290,14 @@ impl Obstacle {
     /// assert!((rod.support_function(&Vector::new(1.0, 0.0)) - 4.5).abs() < 1e-12);
     /// ```
     pub fn support_function(&self, direction: &Vector) -> Real {
-        direction.dot(&self.pose.translation.vector)
-            + self.local_support_value(&self.local_vector(direction))
+        direction.dot(&self.frame.pose.translation.vector)
+            + self.local_support_value(&self.frame.local_vector(direction))
     }
 
     /// The support function in the obstacle's frame.
     #[inline]
     pub(crate) fn local_support_value(&self, direction: &Vector) -> Real {
-        match &self.shape {
-            Shape::Superquadric(s) => s.local_support(direction).0,
-            // `|n| r`: parry's support point divides by `|n|`, NaN for n = 0, and 0 where `|n|`
-            // overflows.
-            Shape::Ball(_) => self.local_smooth_support(direction).0,
-            _ => direction.dot(&self.local_support_point(direction).coords),
-        }
+        dispatch!(&self.shape, s => Shape::support_value(s, direction))
     }
 
     /// The support function and support point together, in the obstacle's frame, for the
@@ -483,59 +305,28 @@ impl Obstacle {
     /// [`has_smooth_support`](Self::has_smooth_support)); NaN for the others.
     #[inline]
     pub(crate) fn local_smooth_support(&self, direction: &Vector) -> (Real, Vector) {
-        match &self.shape {
-            Shape::Superquadric(s) => s.local_support(direction),
-            Shape::Ball(ball) => {
-                let mut norm = direction.norm();
-                if !(norm.is_finite() && norm > 0.0) {
-                    // Squared, the components over- or underflowed: scaled by the largest.
-                    let largest = direction.amax();
-                    if largest > 0.0 && largest.is_finite() {
-                        norm = largest * (direction / largest).norm();
-                    }
-                }
-                let point = if norm > 0.0 {
-                    direction * (ball.radius / norm)
-                } else {
-                    Vector::zeros()
-                };
-                (norm * ball.radius, point)
-            }
-            _ => (Real::NAN, Vector::repeat(Real::NAN)),
-        }
+        dispatch!(&self.shape, s => Shape::smooth_support(s, direction))
     }
 
     /// The gauge and its gradient at a point in the obstacle's frame, for the shapes of
     /// [`local_smooth_support`](Self::local_smooth_support) (NaN for the others).
     #[inline]
     pub(crate) fn local_smooth_gauge(&self, local: &Vector) -> (Real, Vector) {
-        match &self.shape {
-            Shape::Superquadric(s) => s.local_gauge_and_gradient(local),
-            Shape::Ball(ball) => {
-                let norm = local.norm();
-                let gradient = if norm > 0.0 {
-                    local / (norm * ball.radius)
-                } else {
-                    Vector::zeros()
-                };
-                (norm / ball.radius, gradient)
-            }
-            _ => (Real::NAN, Vector::repeat(Real::NAN)),
-        }
+        dispatch!(&self.shape, s => Shape::smooth_gauge(s, local))
     }
 
     /// Whether [`local_smooth_support`](Self::local_smooth_support) and
     /// [`local_smooth_gauge`](Self::local_smooth_gauge) answer for this obstacle.
     #[inline]
     pub(crate) fn has_smooth_support(&self) -> bool {
-        matches!(self.shape, Shape::Superquadric(_) | Shape::Ball(_))
+        dispatch!(&self.shape, s => Shape::has_smooth_support(s))
     }
 
     /// The polygon's boundary, in the obstacle's frame, if this obstacle is one.
     #[cfg(feature = "dim2")]
     pub(crate) fn as_polygon(&self) -> Option<&Polyline> {
         match &self.shape {
-            Shape::Polygon(polygon) => Some(&polygon.boundary),
+            AnyShape::Polygon(polygon) => Some(&polygon.boundary),
             _ => None,
         }
     }
@@ -544,7 +335,7 @@ impl Obstacle {
     #[cfg(feature = "dim3")]
     pub(crate) fn as_mesh(&self) -> Option<&TriMesh> {
         match &self.shape {
-            Shape::Mesh(mesh) => Some(&mesh.mesh),
+            AnyShape::TriangleMesh(mesh) => Some(&mesh.mesh),
             _ => None,
         }
     }
@@ -555,39 +346,7 @@ impl Obstacle {
 impl SupportMap for Obstacle {
     #[inline]
     fn local_support_point(&self, direction: &Vector) -> Point {
-        match &self.shape {
-            Shape::Superquadric(s) => s.local_support_point(direction),
-            Shape::Ball(s) => s.local_support_point(direction),
-            Shape::Cuboid(s) => s.local_support_point(direction),
-            Shape::Capsule(s) => s.local_support_point(direction),
-            #[cfg(feature = "dim3")]
-            Shape::Cylinder(s) => s.local_support_point(direction),
-            Shape::Polytope(s) => s.hull.local_support_point(direction),
-            #[cfg(feature = "dim2")]
-            Shape::Polygon(s) => s
-                .boundary
-                .vertices()
-                .iter()
-                .copied()
-                .max_by(|a, b| {
-                    direction
-                        .dot(&a.coords)
-                        .total_cmp(&direction.dot(&b.coords))
-                })
-                .unwrap_or_else(Point::origin),
-            #[cfg(feature = "dim3")]
-            Shape::Mesh(s) => s
-                .mesh
-                .vertices()
-                .iter()
-                .copied()
-                .max_by(|a, b| {
-                    direction
-                        .dot(&a.coords)
-                        .total_cmp(&direction.dot(&b.coords))
-                })
-                .unwrap_or_else(Point::origin),
-        }
+        dispatch!(&self.shape, s => Shape::support_point(s, direction))
     }
 }
 

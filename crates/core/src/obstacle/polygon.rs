@@ -1,21 +1,24 @@
 //! A simple polygon, not necessarily convex, taken as the area it bounds (2D only).
 
-use super::boundary::{box_frame, half_thinnest_wall};
+use super::boundary::{
+    box_frame, distance_gauge, furthest_vertex, half_thinnest_wall, in_frame, in_world,
+};
 use super::checks::{check_point, invalid};
-use super::{Obstacle, Shape};
+use super::shape::{AnyShape, Frame, Shape};
+use super::{Obstacle, ObstacleKind};
 use crate::error::Error;
 use crate::math::parry::shape::Polyline;
-use crate::math::{Isometry, Point, Real, Vector};
+use crate::math::{Aabb, Isometry, Point, Real, Vector};
 
 /// A simple polygon as an area, in the obstacle's frame (the world frame translated to the
 /// polygon's bounding-box centre): its boundary as a closed, counter-clockwise polyline.
-#[cfg(feature = "dim2")]
 #[derive(Clone, Debug)]
 pub(super) struct Polygon {
     pub(super) boundary: Polyline,
+    /// The stand-in gauge's length `s`: half the polygon's thinnest part.
+    inradius: Real,
 }
 
-#[cfg(feature = "dim2")]
 impl Obstacle {
     /// The area bounded by a simple polygon: its `vertices` in order (either way round; the
     /// closing edge from the last back to the first is implied). At least three vertices, no
@@ -80,25 +83,13 @@ impl Obstacle {
         let inradius = polygon_half_thickness(&boundary, scale);
         Ok(Self::from_shape(
             Isometry::from(centre.coords),
-            Shape::Polygon(Box::new(Polygon { boundary })),
+            AnyShape::Polygon(Box::new(Polygon { boundary, inradius })),
             inradius,
         ))
-    }
-
-    /// The polygon's stand-in gauge `1 + sd / s` (see [`Obstacle::distance_gauge`]).
-    pub(super) fn polygon_gauge(&self, polygon: &Polygon, point: &Point) -> (Real, Vector) {
-        let boundary = &polygon.boundary;
-        self.distance_gauge(
-            point,
-            &boundary.local_aabb(),
-            |local| boundary.project_local_point_assuming_solid_interior_ccw(local),
-            |(segment, _)| boundary.segment(segment).normal(),
-        )
     }
 }
 
 /// Whether two closed segments share a point (orientation tests, collinear overlaps included).
-#[cfg(feature = "dim2")]
 fn segments_meet((a, b): (Point, Point), (c, d): (Point, Point)) -> bool {
     let cross =
         |o: &Point, p: &Point, q: &Point| (p.x - o.x) * (q.y - o.y) - (p.y - o.y) * (q.x - o.x);
@@ -120,7 +111,6 @@ fn segments_meet((a, b): (Point, Point), (c, d): (Point, Point)) -> bool {
 
 /// Half the thinnest part of a polygon: ray casts inward from every edge's middle (along its
 /// normal) and every vertex (along the bisector).
-#[cfg(feature = "dim2")]
 fn polygon_half_thickness(boundary: &Polyline, scale: Real) -> Real {
     let count = boundary.num_segments() as u32;
     let casts = (0..count)
@@ -138,4 +128,49 @@ fn polygon_half_thickness(boundary: &Polyline, scale: Real) -> Real {
         })
         .flatten();
     half_thinnest_wall(boundary, casts, scale)
+}
+
+impl Polygon {
+    /// The stand-in gauge `1 + sd / s` at a point of the frame (`boundary::distance_gauge`).
+    #[inline]
+    fn distance_gauge(&self, local: &Vector) -> (Real, Option<Vector>) {
+        let boundary = &self.boundary;
+        distance_gauge(
+            Point::from(*local),
+            self.inradius,
+            &boundary.local_aabb(),
+            |local| boundary.project_local_point_assuming_solid_interior_ccw(local),
+            |(segment, _)| boundary.segment(segment).normal(),
+        )
+    }
+}
+
+impl Shape for Polygon {
+    fn kind(&self) -> ObstacleKind {
+        ObstacleKind::Polygon
+    }
+
+    fn is_convex(&self) -> bool {
+        false
+    }
+
+    fn aabb(&self, pose: &Isometry) -> Aabb {
+        self.boundary.aabb(pose)
+    }
+
+    fn local_gauge(&self, local: &Vector) -> (Real, Vector) {
+        in_frame(self.distance_gauge(local), self.inradius)
+    }
+
+    fn gauge_and_gradient(&self, frame: &Frame, point: &Point) -> (Real, Vector) {
+        in_world(self.distance_gauge(&frame.local_point(point)), frame)
+    }
+
+    fn support_point(&self, direction: &Vector) -> Point {
+        furthest_vertex(self.boundary.vertices(), direction)
+    }
+
+    fn same_as(&self, other: &AnyShape) -> bool {
+        matches!(other, AnyShape::Polygon(other) if other.boundary.vertices() == self.boundary.vertices())
+    }
 }

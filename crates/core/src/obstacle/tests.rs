@@ -1,6 +1,8 @@
 use super::*;
+use crate::error::Error;
 #[cfg(feature = "dim3")]
 use crate::math::Rotation;
+use crate::math::DIM;
 
 fn finite_difference_gradient(obstacle: &Obstacle, point: &Point) -> Vector {
     let step = 1e-6;
@@ -85,17 +87,17 @@ fn sample_points() -> Vec<Point> {
 /// on the shape scaled about its centre (independent of our closed forms).
 fn reference_gauge(obstacle: &Obstacle, point: &Point) -> Real {
     use crate::math::parry::query::PointQuery;
-    let local = Point::from(obstacle.local_point(point));
+    let local = Point::from(obstacle.frame.local_point(point));
     let inside = |t: Real| -> bool {
         let scaled = Point::from(local.coords / t);
         match &obstacle.shape {
-            Shape::Ball(s) => s.contains_local_point(&scaled),
-            Shape::Cuboid(s) => s.contains_local_point(&scaled),
-            Shape::Capsule(s) => s.contains_local_point(&scaled),
+            AnyShape::Ball(s) => s.contains_local_point(&scaled),
+            AnyShape::Cuboid(s) => s.contains_local_point(&scaled),
+            AnyShape::Capsule(s) => s.contains_local_point(&scaled),
             #[cfg(feature = "dim3")]
-            Shape::Cylinder(s) => s.contains_local_point(&scaled),
-            Shape::Polytope(s) => s.hull.contains_local_point(&scaled),
-            _ => unreachable!(),
+            AnyShape::Cylinder(s) => s.contains_local_point(&scaled),
+            AnyShape::ConvexPolytope(s) => s.hull.contains_local_point(&scaled),
+            _ => panic!("{:?} has no Minkowski gauge to bisect", obstacle.kind()),
         }
     };
     let (mut low, mut high) = (1e-6, 1e3);
@@ -218,7 +220,7 @@ fn inradius_ball_is_inside_and_support_is_on_the_surface() {
             let inner = obstacle.centre() + unit * (obstacle.inradius() * (1.0 - 1e-12));
             assert!(obstacle.contains(&inner), "{:?}", obstacle.kind());
             let support =
-                obstacle.pose() * obstacle.local_support_point(&obstacle.local_vector(&unit));
+                obstacle.pose() * obstacle.local_support_point(&obstacle.frame.local_vector(&unit));
             assert!(
                 (obstacle.gauge(&support) - 1.0).abs() < 1e-9,
                 "{:?}",
@@ -313,10 +315,10 @@ fn an_l_polygon_matches_its_two_boxes() {
             let distance = boxes
                 .iter()
                 .map(|b| {
-                    let q = b.local_point(&point);
+                    let q = b.frame.local_point(&point);
                     let h = match &b.shape {
-                        Shape::Cuboid(c) => c.half_extents,
-                        _ => unreachable!(),
+                        AnyShape::Cuboid(c) => c.half_extents,
+                        _ => panic!("a box is a cuboid"),
                     };
                     (q.abs() - h).map(|v| v.max(0.0)).norm()
                 })

@@ -1,18 +1,22 @@
 //! A closed, consistently oriented triangle mesh, taken as the solid it bounds (3D only).
 
-use super::boundary::{box_frame, half_thinnest_wall};
+use super::boundary::{
+    box_frame, distance_gauge, furthest_vertex, half_thinnest_wall, in_frame, in_world,
+};
 use super::checks::{check_point, invalid};
-use super::{Obstacle, Shape};
+use super::shape::{AnyShape, Frame, Shape};
+use super::{Obstacle, ObstacleKind};
 use crate::error::Error;
-use crate::math::parry::shape::{TriMesh, TriMeshFlags};
-use crate::math::{Isometry, Point, Real, Vector};
+use crate::math::parry::shape::{Shape as _, TriMesh, TriMeshFlags};
+use crate::math::{Aabb, Isometry, Point, Real, Vector};
 
 /// A closed triangle mesh as a solid, in the obstacle's frame (which is the world frame
 /// translated to the mesh's bounding-box centre).
-#[cfg(feature = "dim3")]
 #[derive(Clone, Debug)]
-pub(super) struct Mesh {
+pub(super) struct TriangleMesh {
     pub(super) mesh: TriMesh,
+    /// The stand-in gauge's length `s`: half the mesh's thinnest wall.
+    inradius: Real,
 }
 
 impl Obstacle {
@@ -107,28 +111,14 @@ impl Obstacle {
         let inradius = mesh_half_thickness(&mesh, scale);
         Ok(Self::from_shape(
             Isometry::from(centre.coords),
-            Shape::Mesh(Box::new(Mesh { mesh })),
+            AnyShape::TriangleMesh(Box::new(TriangleMesh { mesh, inradius })),
             inradius,
         ))
-    }
-
-    /// The mesh's stand-in gauge `1 + sd / s` (see [`Obstacle::distance_gauge`]), inside
-    /// and outside told by parry's pseudo-normals.
-    pub(super) fn mesh_gauge(&self, mesh: &Mesh, point: &Point) -> (Real, Vector) {
-        use crate::math::parry::query::PointQueryWithLocation;
-        let mesh = &mesh.mesh;
-        self.distance_gauge(
-            point,
-            &mesh.local_aabb(),
-            |local| mesh.project_local_point_and_get_location(&local, false),
-            |(triangle, _)| mesh.triangle(triangle).normal(),
-        )
     }
 }
 
 /// Half the thinnest wall of a mesh: ray casts inward from every facet centre (along its
 /// normal) and every vertex (along its pseudo-normal).
-#[cfg(feature = "dim3")]
 fn mesh_half_thickness(mesh: &TriMesh, scale: Real) -> Real {
     let facets = (0..mesh.indices().len() as u32).filter_map(|index| {
         let triangle = mesh.triangle(index);
@@ -146,4 +136,53 @@ fn mesh_half_thickness(mesh: &TriMesh, scale: Real) -> Real {
                 .zip(pseudo_normals.vertices_pseudo_normal.iter().copied())
         });
     half_thinnest_wall(mesh, facets.chain(vertices), scale)
+}
+
+impl TriangleMesh {
+    /// The stand-in gauge `1 + sd / s` at a point of the frame (`boundary::distance_gauge`),
+    /// inside and outside told by parry's pseudo-normals.
+    #[inline]
+    fn distance_gauge(&self, local: &Vector) -> (Real, Option<Vector>) {
+        use crate::math::parry::query::PointQueryWithLocation;
+        let mesh = &self.mesh;
+        distance_gauge(
+            Point::from(*local),
+            self.inradius,
+            &mesh.local_aabb(),
+            |local| mesh.project_local_point_and_get_location(&local, false),
+            |(triangle, _)| mesh.triangle(triangle).normal(),
+        )
+    }
+}
+
+impl Shape for TriangleMesh {
+    fn kind(&self) -> ObstacleKind {
+        ObstacleKind::TriangleMesh
+    }
+
+    fn is_convex(&self) -> bool {
+        false
+    }
+
+    fn aabb(&self, pose: &Isometry) -> Aabb {
+        self.mesh.compute_aabb(pose)
+    }
+
+    fn local_gauge(&self, local: &Vector) -> (Real, Vector) {
+        in_frame(self.distance_gauge(local), self.inradius)
+    }
+
+    fn gauge_and_gradient(&self, frame: &Frame, point: &Point) -> (Real, Vector) {
+        in_world(self.distance_gauge(&frame.local_point(point)), frame)
+    }
+
+    fn support_point(&self, direction: &Vector) -> Point {
+        furthest_vertex(self.mesh.vertices(), direction)
+    }
+
+    fn same_as(&self, other: &AnyShape) -> bool {
+        matches!(other, AnyShape::TriangleMesh(other)
+            if other.mesh.vertices() == self.mesh.vertices()
+                && other.mesh.indices() == self.mesh.indices())
+    }
 }
