@@ -121,7 +121,7 @@ fn shape_2d(
                     centre + Vector::new(a.cos(), a.sin()) * size
                 })
                 .collect();
-            Obstacle::convex_hull(&corners).unwrap()
+            Obstacle::convex_polytope(&corners).unwrap()
         }
     }
 }
@@ -227,7 +227,7 @@ fn shape_3d(
                     centre + rotation * Vector::new(sign(1), sign(2) * 0.7, sign(4) * 0.8) * size
                 })
                 .collect();
-            Obstacle::convex_hull(&corners).unwrap()
+            Obstacle::convex_polytope(&corners).unwrap()
         }
         _ => icosphere(centre, size, 3),
     }

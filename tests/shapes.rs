@@ -245,7 +245,7 @@ mod two {
                 // Interior points too: the hull must drop them.
                 let mut points = corners.clone();
                 points.push(Point::from((corners[0].coords + corners[2].coords) * 0.5));
-                Obstacle::convex_hull(&points)
+                Obstacle::convex_polytope(&points)
             }
             other => panic!("no 2D obstacle for {other:?} (polygons are built by l_polygon)"),
         }
@@ -413,7 +413,7 @@ mod three {
             Reference::Polygon { corners } => {
                 let mut points = corners.clone();
                 points.push(Point::from((corners[0].coords + corners[7].coords) * 0.5));
-                Obstacle::convex_hull(&points)
+                Obstacle::convex_polytope(&points)
             }
             Reference::Union { .. } => panic!("meshes are built with l_prism"),
         }
@@ -872,7 +872,7 @@ fn constructors_reject_hostile_input_by_field() {
                 Point::new(0.0, a, 0.0),
                 b,
             ));
-            tally(Obstacle::convex_hull(&[
+            tally(Obstacle::convex_polytope(&[
                 Point::origin(),
                 Point::new(a, 0.0, 0.0),
                 Point::new(0.0, b, 0.0),

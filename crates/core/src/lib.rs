@@ -57,7 +57,7 @@ mod head_path;
 mod joint_angles;
 mod link_step;
 pub mod math;
-mod obstacle;
+pub mod obstacle;
 mod paper_scenes;
 #[cfg(test)]
 mod random_geometry;

@@ -398,7 +398,7 @@ impl ObstacleSpec {
             .map_err(in_obstacle),
             "convex_hull" => {
                 let rows = self.points.as_ref().ok_or_else(|| missing("points"))?;
-                Obstacle::convex_hull(&points(&field("points"), rows)?).map_err(in_obstacle)
+                Obstacle::convex_polytope(&points(&field("points"), rows)?).map_err(in_obstacle)
             }
             #[cfg(feature = "dim3")]
             "triangle_mesh" => {

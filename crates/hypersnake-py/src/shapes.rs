@@ -98,7 +98,7 @@ macro_rules! build_common {
             }
             Spec::ConvexPolytope { points } => {
                 let points: Vec<hs::Point> = points.chunks_exact(hs::DIM).map(point).collect();
-                Some(hs::Obstacle::convex_hull(&points))
+                Some(hs::Obstacle::convex_polytope(&points))
             }
             _ => None,
         }

@@ -1,7 +1,23 @@
 //! What the shapes built about an axis (capsule, cylinder) share: their frame's y axis is the
 //! axis.
 
-use crate::math::{Real, Rotation, Vector};
+use crate::math::{Point, Real, Rotation, Vector};
+use serde::{Deserialize, Serialize};
+
+/// The parameters of a shape about an axis ([`ShapeSpec::Capsule`](super::ShapeSpec::Capsule),
+/// and the 3D `ShapeSpec::Cylinder`): the axis from `start` to `end`, and a radius.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxisSpec {
+    /// One end of the axis.
+    #[serde(with = "super::coordinates::point")]
+    pub start: Point,
+    /// The other end of the axis.
+    #[serde(with = "super::coordinates::point")]
+    pub end: Point,
+    /// The radius about the axis.
+    pub radius: Real,
+}
 
 /// The rotation that turns the local y axis (a capsule's or cylinder's axis) onto `axis`.
 pub(super) fn rotation_onto_y(axis: &Vector) -> Rotation {

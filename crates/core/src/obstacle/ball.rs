@@ -2,10 +2,22 @@
 
 use super::checks::{check_point, check_positive};
 use super::shape::{AnyShape, Shape};
-use super::{Obstacle, ObstacleKind};
+use super::{Obstacle, ObstacleKind, ShapeSpec};
 use crate::error::Error;
 use crate::math::parry::shape::{Ball, Shape as _, SupportMap};
 use crate::math::{Aabb, Isometry, Point, Real, Vector};
+use serde::{Deserialize, Serialize};
+
+/// A ball's parameters ([`ShapeSpec::Ball`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BallSpec {
+    /// The centre.
+    #[serde(with = "super::coordinates::point")]
+    pub centre: Point,
+    /// The radius.
+    pub radius: Real,
+}
 
 impl Obstacle {
     /// A disc (2D) or ball (3D) of `radius` about `centre`.
@@ -23,6 +35,7 @@ impl Obstacle {
             Isometry::from(centre.coords),
             AnyShape::Ball(Ball::new(radius)),
             radius,
+            ShapeSpec::Ball(BallSpec { centre, radius }),
         ))
     }
 }

@@ -1,9 +1,9 @@
 //! The points within a radius of a segment (a stadium in 2D).
 
-use super::axis::{radial, rotation_onto_y};
+use super::axis::{radial, rotation_onto_y, AxisSpec};
 use super::checks::{check_point, check_positive, invalid};
 use super::shape::{AnyShape, Shape};
-use super::{Obstacle, ObstacleKind};
+use super::{Obstacle, ObstacleKind, ShapeSpec};
 use crate::error::Error;
 use crate::math::parry::shape::{Capsule, Shape as _, SupportMap};
 use crate::math::{Aabb, Isometry, Point, Real, Vector};
@@ -35,6 +35,7 @@ impl Obstacle {
             pose,
             AnyShape::Capsule(Capsule::new_y(half_height, radius)),
             radius,
+            ShapeSpec::Capsule(AxisSpec { start, end, radius }),
         ))
     }
 }

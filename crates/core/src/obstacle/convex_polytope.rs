@@ -2,10 +2,20 @@
 
 use super::checks::{check_point, invalid};
 use super::shape::{AnyShape, Frame, Shape};
-use super::{Obstacle, ObstacleKind};
+use super::{Obstacle, ObstacleKind, ShapeSpec};
 use crate::error::Error;
 use crate::math::parry::shape::{Shape as _, SupportMap};
 use crate::math::{Aabb, Isometry, Point, Real, Vector, DIM};
+use serde::{Deserialize, Serialize};
+
+/// A convex polytope's parameters ([`ShapeSpec::ConvexPolytope`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ConvexPolytopeSpec {
+    /// The points whose convex hull it is (at least DIM + 1, not all on one line or plane).
+    #[serde(with = "super::coordinates::points")]
+    pub points: Vec<Point>,
+}
 
 #[cfg(feature = "dim2")]
 use crate::math::parry::shape::ConvexPolygon as ParryPolytope;
@@ -27,13 +37,13 @@ impl Obstacle {
     ///
     /// ```
     /// # use hypersnake2d::{Obstacle, Point};
-    /// let triangle = Obstacle::convex_hull(&[
+    /// let triangle = Obstacle::convex_polytope(&[
     ///     Point::new(0.0, 0.0), Point::new(3.0, 0.0), Point::new(0.0, 3.0), Point::new(0.5, 0.5),
     /// ]).unwrap();
     /// assert!(triangle.contains(&Point::new(1.0, 1.0)));
     /// assert!(!triangle.contains(&Point::new(2.0, 2.0)));
     /// ```
-    pub fn convex_hull(points: &[Point]) -> Result<Self, Error> {
+    pub fn convex_polytope(points: &[Point]) -> Result<Self, Error> {
         if points.len() <= DIM {
             return Err(invalid(
                 "points",
@@ -76,6 +86,9 @@ impl Obstacle {
                 scaled_normals,
             })),
             inradius,
+            ShapeSpec::ConvexPolytope(ConvexPolytopeSpec {
+                points: points.to_vec(),
+            }),
         ))
     }
 }

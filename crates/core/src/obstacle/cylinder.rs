@@ -1,9 +1,9 @@
 //! A solid circular cylinder (3D only).
 
-use super::axis::{radial, rotation_onto_y};
+use super::axis::{radial, rotation_onto_y, AxisSpec};
 use super::checks::{check_point, check_positive, invalid};
 use super::shape::{AnyShape, Shape};
-use super::{Obstacle, ObstacleKind};
+use super::{Obstacle, ObstacleKind, ShapeSpec};
 use crate::error::Error;
 use crate::math::parry::shape::{Cylinder, Shape as _, SupportMap};
 use crate::math::{Aabb, Isometry, Point, Real, Vector};
@@ -34,6 +34,7 @@ impl Obstacle {
             pose,
             AnyShape::Cylinder(Cylinder::new(half_height, radius)),
             half_height.min(radius),
+            ShapeSpec::Cylinder(AxisSpec { start, end, radius }),
         ))
     }
 }

@@ -25,68 +25,33 @@ mod boundary;
 mod capsule;
 mod checks;
 mod convex_polytope;
+mod coordinates;
 mod cuboid;
 #[cfg(feature = "dim3")]
 mod cylinder;
+mod kind;
 #[cfg(feature = "dim2")]
 mod polygon;
+mod rotation;
 mod shape;
+mod spec;
 mod superquadric;
 #[cfg(feature = "dim3")]
 mod triangle_mesh;
+
+pub use kind::ObstacleKind;
+pub use spec::*;
 
 use crate::math::parry::shape::SupportMap;
 use crate::math::{Aabb, Isometry, Point, Real, Vector};
 use crate::superquadric::Superquadric;
 use shape::{dispatch, AnyShape, Frame, Shape};
+use std::sync::Arc;
 
 #[cfg(feature = "dim2")]
 use crate::math::parry::shape::Polyline;
 #[cfg(feature = "dim3")]
 use crate::math::parry::shape::TriMesh;
-
-/// Which kind of shape an [`Obstacle`] is.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-#[non_exhaustive]
-pub enum ObstacleKind {
-    /// A superellipse (2D) or superellipsoid (3D), the paper's obstacles.
-    Superquadric,
-    /// A disc (2D) or ball (3D).
-    Ball,
-    /// A rectangle (2D) or box (3D).
-    Cuboid,
-    /// The points within a radius of a segment (a stadium in 2D).
-    Capsule,
-    /// A solid circular cylinder (3D only).
-    Cylinder,
-    /// The convex hull of a set of points: a convex polygon (2D) or polyhedron (3D).
-    ConvexPolytope,
-    /// A closed, consistently oriented triangle mesh, taken as the solid it bounds (3D only).
-    TriangleMesh,
-    /// A simple polygon, not necessarily convex, taken as the area it bounds (2D only).
-    Polygon,
-}
-
-impl ObstacleKind {
-    /// The kind's name as the scene files and the Python package spell it.
-    ///
-    /// ```
-    /// # use hypersnake2d::ObstacleKind;
-    /// assert_eq!(ObstacleKind::ConvexPolytope.name(), "convex_polytope");
-    /// ```
-    pub fn name(&self) -> &'static str {
-        match self {
-            ObstacleKind::Superquadric => "superquadric",
-            ObstacleKind::Ball => "ball",
-            ObstacleKind::Cuboid => "cuboid",
-            ObstacleKind::Capsule => "capsule",
-            ObstacleKind::Cylinder => "cylinder",
-            ObstacleKind::ConvexPolytope => "convex_polytope",
-            ObstacleKind::TriangleMesh => "triangle_mesh",
-            ObstacleKind::Polygon => "polygon",
-        }
-    }
-}
 
 /// An obstacle: any of the shapes of [`ObstacleKind`] with a pose. What a [`Scene`](crate::Scene)
 /// holds; a [`Superquadric`] converts into one with `into()`.
@@ -103,17 +68,8 @@ pub struct Obstacle {
     frame: Frame,
     shape: AnyShape,
     aabb: Aabb,
-}
-
-impl From<Superquadric> for Obstacle {
-    fn from(superquadric: Superquadric) -> Self {
-        let inradius = superquadric.inradius();
-        Self::from_shape(
-            *superquadric.pose(),
-            AnyShape::Superquadric(superquadric),
-            inradius,
-        )
-    }
+    /// What it was made from.
+    spec: Arc<ShapeSpec>,
 }
 
 impl PartialEq for Obstacle {
@@ -123,13 +79,33 @@ impl PartialEq for Obstacle {
 }
 
 impl Obstacle {
-    fn from_shape(pose: Isometry, shape: AnyShape, inradius: Real) -> Self {
+    fn from_shape(pose: Isometry, shape: AnyShape, inradius: Real, spec: ShapeSpec) -> Self {
         let aabb = dispatch!(&shape, s => Shape::aabb(s, &pose));
         Obstacle {
             frame: Frame::new(pose, inradius),
             shape,
             aabb,
+            spec: Arc::new(spec),
         }
+    }
+
+    /// The same obstacle, recorded as made from `spec` (which must describe it).
+    fn with_spec(mut self, spec: ShapeSpec) -> Self {
+        self.spec = Arc::new(spec);
+        self
+    }
+
+    /// What the obstacle was made from: its kind and parameters as given, which
+    /// [`ShapeSpec::build`] makes into this obstacle again, bit for bit. An obstacle made from a
+    /// pose or a [`Superquadric`] keeps its rotation exactly (as `unit_complex` / `unit_quaternion`).
+    ///
+    /// ```
+    /// # use hypersnake2d::{Obstacle, Point};
+    /// let post = Obstacle::ball(Point::new(2.0, 0.0), 0.5).unwrap();
+    /// assert_eq!(post.spec().build().unwrap(), post);
+    /// ```
+    pub fn spec(&self) -> &ShapeSpec {
+        &self.spec
     }
 
     /// Which shape this is.

@@ -5,10 +5,20 @@ use super::boundary::{
 };
 use super::checks::{check_point, invalid};
 use super::shape::{AnyShape, Frame, Shape};
-use super::{Obstacle, ObstacleKind};
+use super::{Obstacle, ObstacleKind, ShapeSpec};
 use crate::error::Error;
 use crate::math::parry::shape::Polyline;
 use crate::math::{Aabb, Isometry, Point, Real, Vector};
+use serde::{Deserialize, Serialize};
+
+/// A polygon's parameters ([`ShapeSpec::Polygon`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PolygonSpec {
+    /// The vertices in order, either way round (the closing edge implied).
+    #[serde(with = "super::coordinates::points")]
+    pub vertices: Vec<Point>,
+}
 
 /// A simple polygon as an area, in the obstacle's frame (the world frame translated to the
 /// polygon's bounding-box centre): its boundary as a closed, counter-clockwise polyline.
@@ -85,6 +95,7 @@ impl Obstacle {
             Isometry::from(centre.coords),
             AnyShape::Polygon(Box::new(Polygon { boundary, inradius })),
             inradius,
+            ShapeSpec::Polygon(PolygonSpec { vertices }),
         ))
     }
 }

@@ -22,7 +22,7 @@ fn shapes() -> Vec<Obstacle> {
         Obstacle::ball(Point::new(0.3, -0.2), 0.8).unwrap(),
         Obstacle::cuboid(pose, Vector::new(1.2, 0.4)).unwrap(),
         Obstacle::capsule(Point::new(-0.5, 0.1), Point::new(0.9, 0.6), 0.3).unwrap(),
-        Obstacle::convex_hull(&[
+        Obstacle::convex_polytope(&[
             Point::new(-1.0, -0.5),
             Point::new(1.5, -0.4),
             Point::new(0.8, 1.1),
@@ -58,7 +58,7 @@ fn shapes() -> Vec<Obstacle> {
         Obstacle::cuboid(pose, Vector::new(1.2, 0.4, 0.7)).unwrap(),
         Obstacle::capsule(Point::new(-0.5, 0.1, 0.2), Point::new(0.9, 0.6, -0.3), 0.3).unwrap(),
         Obstacle::cylinder(Point::new(-0.5, 0.1, 0.2), Point::new(0.9, 0.6, -0.3), 0.3).unwrap(),
-        Obstacle::convex_hull(&hull_points).unwrap(),
+        Obstacle::convex_polytope(&hull_points).unwrap(),
     ]
 }
 
@@ -272,8 +272,8 @@ fn bad_shapes_name_their_field() {
             p
         })
         .collect();
-    assert_eq!(field(Obstacle::convex_hull(&flat)), "points");
-    assert_eq!(field(Obstacle::convex_hull(&flat[..2])), "points");
+    assert_eq!(field(Obstacle::convex_polytope(&flat)), "points");
+    assert_eq!(field(Obstacle::convex_polytope(&flat[..2])), "points");
 }
 
 /// An L: the union of the boxes [0, 2] x [0, 1] and [0, 1] x [0, 2], counter-clockwise.
@@ -420,4 +420,136 @@ fn a_cube_mesh_matches_the_cuboid() {
             ..
         })
     ));
+}
+
+/// Every shape, the non-convex one of the dimension and a superquadric included, each made
+/// from a rotation that its spec must keep exactly.
+fn every_shape() -> Vec<Obstacle> {
+    let mut all = shapes();
+    #[cfg(feature = "dim2")]
+    {
+        all.push(
+            Obstacle::polygon(L_OUTLINE.iter().map(|&(x, y)| Point::new(x, y)).collect()).unwrap(),
+        );
+        all.push(
+            Superquadric::superellipse(Point::new(0.1, 0.2), 0.7, [1.0, 0.4], 0.3)
+                .unwrap()
+                .into(),
+        );
+    }
+    #[cfg(feature = "dim3")]
+    {
+        let (vertices, triangles) = cube_mesh(0.5);
+        all.push(Obstacle::triangle_mesh(vertices, triangles).unwrap());
+        all.push(
+            Superquadric::superellipsoid(
+                Point::new(0.1, 0.2, 0.3),
+                Rotation::from_euler_angles(0.3, -0.5, 0.9),
+                [1.0, 0.4, 0.6],
+                [0.3, 0.8],
+            )
+            .unwrap()
+            .into(),
+        );
+    }
+    all
+}
+
+#[test]
+fn every_spec_rebuilds_its_obstacle_bit_for_bit_and_round_trips_through_json() {
+    for obstacle in every_shape() {
+        let spec = obstacle.spec();
+        assert_eq!(spec.kind(), obstacle.kind());
+        let rebuilt = spec.build().unwrap();
+        assert_eq!(rebuilt, obstacle, "{:?}", obstacle.kind());
+        assert_eq!(rebuilt.aabb(), obstacle.aabb());
+        assert_eq!(rebuilt.inradius().to_bits(), obstacle.inradius().to_bits());
+        for point in sample_points() {
+            let (a, b) = (
+                obstacle.gauge_and_gradient(&point),
+                rebuilt.gauge_and_gradient(&point),
+            );
+            assert_eq!(a.0.to_bits(), b.0.to_bits());
+            assert_eq!(a.1, b.1);
+        }
+        let text = serde_json::to_string(spec).unwrap();
+        // The tag is the kind's one name, first.
+        let name = format!(r#"{{"shape":"{}""#, obstacle.kind().name());
+        assert!(text.starts_with(&name), "{text}");
+        let again: ShapeSpec = serde_json::from_str(&text).unwrap();
+        assert_eq!(&again, spec);
+        assert_eq!(again.build().unwrap(), obstacle);
+    }
+}
+
+#[test]
+fn specs_name_what_is_wrong() {
+    let message = |text: &str| {
+        serde_json::from_str::<ShapeSpec>(text)
+            .unwrap_err()
+            .to_string()
+    };
+    #[cfg(feature = "dim2")]
+    let (point, other_dim) = ("[0, 0]", r#"{"shape": "cylinder"}"#);
+    #[cfg(feature = "dim3")]
+    let (point, other_dim) = ("[0, 0, 0]", r#"{"shape": "polygon"}"#);
+    let cases = [
+        (
+            format!(r#"{{"shape": "blob", "centre": {point}}}"#),
+            "unknown shape \"blob\"",
+        ),
+        (
+            format!(r#"{{"shape": "ball", "centre": {point}, "radius": 1, "semi_axes": {point}}}"#),
+            "unknown field `semi_axes`",
+        ),
+        (
+            format!(r#"{{"shape": "ball", "centre": {point}}}"#),
+            "missing field `radius`",
+        ),
+        (
+            r#"{"shape": "ball", "centre": [0], "radius": 1}"#.to_string(),
+            "`centre`: expected",
+        ),
+        (
+            format!(r#"{{"shape": 3, "centre": {point}}}"#),
+            "`shape`: expected a shape's name",
+        ),
+        (
+            format!(r#"{{"semi_axis": {point}, "centre": {point}}}"#),
+            "unknown field `semi_axis`",
+        ),
+        (other_dim.to_string(), "exists only in"),
+    ];
+    for (text, needle) in cases {
+        let got = message(&text);
+        assert!(
+            got.contains(needle),
+            "{text}: {got:?} should contain {needle:?}"
+        );
+    }
+    // The older name of a convex polytope still reads.
+    #[cfg(feature = "dim2")]
+    let hull = r#"{"shape": "convex_hull", "points": [[0, 0], [1, 0], [0, 1]]}"#;
+    #[cfg(feature = "dim3")]
+    let hull =
+        r#"{"shape": "convex_hull", "points": [[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]]}"#;
+    let spec: ShapeSpec = serde_json::from_str(hull).unwrap();
+    assert_eq!(spec.kind(), ObstacleKind::ConvexPolytope);
+    // A unit rotation must be one; two rotations are one too many.
+    #[cfg(feature = "dim2")]
+    let (not_unit, two) = (
+        r#"{"centre": [0, 0], "semi_axes": [1, 1], "exponents": [1], "unit_complex": [2, 0]}"#,
+        r#"{"centre": [0, 0], "semi_axes": [1, 1], "exponents": [1], "unit_complex": [1, 0], "angle": 0.5}"#,
+    );
+    #[cfg(feature = "dim3")]
+    let (not_unit, two) = (
+        r#"{"centre": [0, 0, 0], "semi_axes": [1, 1, 1], "exponents": [1, 1], "unit_quaternion": [2, 0, 0, 0]}"#,
+        r#"{"centre": [0, 0, 0], "semi_axes": [1, 1, 1], "exponents": [1, 1], "euler": [0, 0, 0], "quaternion": [1, 0, 0, 0]}"#,
+    );
+    let field = |text: &str| match serde_json::from_str::<ShapeSpec>(text).unwrap().build() {
+        Err(Error::InvalidObstacle { field, .. }) | Err(Error::InvalidSize { field, .. }) => field,
+        other => panic!("{other:?}"),
+    };
+    assert!(field(not_unit).starts_with("unit_"));
+    assert_eq!(field(two), "rotation");
 }

@@ -5,10 +5,22 @@ use super::boundary::{
 };
 use super::checks::{check_point, invalid};
 use super::shape::{AnyShape, Frame, Shape};
-use super::{Obstacle, ObstacleKind};
+use super::{Obstacle, ObstacleKind, ShapeSpec};
 use crate::error::Error;
 use crate::math::parry::shape::{Shape as _, TriMesh, TriMeshFlags};
 use crate::math::{Aabb, Isometry, Point, Real, Vector};
+use serde::{Deserialize, Serialize};
+
+/// A triangle mesh's parameters ([`ShapeSpec::TriangleMesh`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TriangleMeshSpec {
+    /// The vertices.
+    #[serde(with = "super::coordinates::points")]
+    pub vertices: Vec<Point>,
+    /// Three vertex indices per triangle, as given (before any turning outward).
+    pub triangles: Vec<[u32; 3]>,
+}
 
 /// A closed triangle mesh as a solid, in the obstacle's frame (which is the world frame
 /// translated to the mesh's bounding-box centre).
@@ -48,6 +60,10 @@ impl Obstacle {
         for vertex in &vertices {
             check_point(vertex, "vertices")?;
         }
+        let spec = TriangleMeshSpec {
+            vertices: vertices.clone(),
+            triangles: triangles.clone(),
+        };
         let mut triangles = triangles;
         let count = vertices.len() as u32;
         for triangle in &triangles {
@@ -113,6 +129,7 @@ impl Obstacle {
             Isometry::from(centre.coords),
             AnyShape::TriangleMesh(Box::new(TriangleMesh { mesh, inradius })),
             inradius,
+            ShapeSpec::TriangleMesh(spec),
         ))
     }
 }
