@@ -19,28 +19,32 @@
 //!
 //! - `dim`: 2 or 3; it must match the crate that reads the file ([`scene_file_dim`] tells
 //!   which crate to use).
-//! - `obstacles[k]`: a `shape` and its fields (any other field is an error):
+//! - `obstacles[k]`: a `shape` and its fields (any other field is an error), as
+//!   [`ShapeSpec`] reads them:
 //!   - `"superquadric"` (or no `shape`): `centre` (DIM numbers), `semi_axes` (DIM positive
 //!     numbers), `exponents` (`[eps]` in 2D, `[eps1, eps2]` in 3D, each in (0, 1]) and a
 //!     rotation;
 //!   - `"ball"`: `centre`, `radius`; `"cuboid"`: `centre`, `half_extents`, a rotation;
 //!   - `"capsule"`, `"cylinder"` (3D): `start`, `end` (the axis), `radius`;
-//!   - `"convex_hull"`: `points`; `"triangle_mesh"` (3D, closed): `vertices`, `triangles`
-//!     (three vertex indices each); `"polygon"` (2D, simple, not necessarily convex):
-//!     `vertices` in order.
+//!   - `"convex_polytope"` (`"convex_hull"` is read as this name too): `points`;
+//!     `"triangle_mesh"` (3D, closed): `vertices`, `triangles` (three vertex indices each);
+//!     `"polygon"` (2D, simple, not necessarily convex): `vertices` in order.
 //!
-//!   A rotation is `angle` (radians, 2D), or `quaternion` (`[w, x, y, z]`, normalised on
-//!   reading) or `euler` (`[roll, pitch, yaw]` radians, nalgebra's convention) in 3D; none
-//!   means no rotation.
+//!   A rotation is `angle` (radians, 2D), or `quaternion` (`[w, x, y, z]`,
+//!   normalised on reading) or `euler` (`[roll, pitch, yaw]` radians, nalgebra's convention)
+//!   in 3D, or an exact unit rotation (`unit_complex` `[cos, sin]` in 2D, `unit_quaternion`
+//!   `[w, x, y, z]` in 3D, taken as it is); none means no rotation.
 //! - `chain`: `{"straight": {"head", "direction", "length", "links"}}` or `{"points": [[..],
 //!   ..]}` (head first).
 //! - `path`: `{"points": [[..], ..]}` (one head position per step) or `{"rounded_polyline":
 //!   {"corners", "radius", "spacing", "steps"}}` (see [`rounded_polyline`]).
-//! - `settings` (optional, every field optional): the fields of [`LinkStepSettings`].
+//! - `settings` (optional, every field optional): the fields of [`LinkStepSettings`], by
+//!   serde (`"clearance"`: `"body"` or `"joints"`).
 //!
 //! Unknown fields are rejected, so that a misspelt name does not pass silently. Every error
-//! is an [`Error::SceneFile`] naming the field and what was expected (with serde_json's line
-//! and column for syntax and type errors).
+//! is an [`Error::SceneFile`] naming the field and what was expected (an obstacle's field by
+//! its path, `obstacles[2].semi_axes`; with serde_json's line and column for syntax and type
+//! errors).
 //!
 //! ```
 //! # #[cfg(feature = "dim2")] {
@@ -62,62 +66,10 @@ use serde::{Deserialize, Serialize};
 use crate::chain::Chain;
 use crate::error::Error;
 use crate::head_path::rounded_polyline;
-use crate::link_step::{Clearance, LinkStepSettings};
-use crate::math::{Exponents, Isometry, Point, Real, DIM};
-use crate::obstacle::Obstacle;
+use crate::link_step::LinkStepSettings;
+use crate::math::{Point, Real, DIM};
+use crate::obstacle::ShapeSpec;
 use crate::scene::Scene;
-use crate::superquadric::Superquadric;
-
-/// One obstacle of a scene file: its `shape` (a superquadric when absent) and the fields of
-/// that shape; a field that the shape does not take is an error.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct ObstacleSpec {
-    /// `"superquadric"` (the default), `"ball"`, `"cuboid"`, `"capsule"`, `"cylinder"` (3D),
-    /// `"convex_hull"`, `"triangle_mesh"` (3D) or `"polygon"` (2D).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub shape: Option<String>,
-    /// Superquadric, ball, cuboid: the centre (DIM numbers).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub centre: Option<Vec<Real>>,
-    /// Superquadric: the semi-axes (DIM positive numbers).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub semi_axes: Option<Vec<Real>>,
-    /// Superquadric: `[eps]` in 2D, `[eps1, eps2]` in 3D.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub exponents: Option<Vec<Real>>,
-    /// Superquadric, cuboid, 2D: rotation angle in radians.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub angle: Option<Real>,
-    /// Superquadric, cuboid, 3D: rotation as a quaternion `[w, x, y, z]` (normalised on
-    /// reading).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub quaternion: Option<[Real; 4]>,
-    /// Superquadric, cuboid, 3D: rotation as Euler angles `[roll, pitch, yaw]` in radians.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub euler: Option<[Real; 3]>,
-    /// Ball, capsule, cylinder: the radius.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub radius: Option<Real>,
-    /// Cuboid: the half-extents along its own axes (DIM positive numbers).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub half_extents: Option<Vec<Real>>,
-    /// Capsule, cylinder: one end of the axis.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub start: Option<Vec<Real>>,
-    /// Capsule, cylinder: the other end of the axis.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub end: Option<Vec<Real>>,
-    /// Convex hull: the points (at least DIM + 1).
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub points: Option<Vec<Vec<Real>>>,
-    /// Triangle mesh, polygon: the vertices.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub vertices: Option<Vec<Vec<Real>>>,
-    /// Triangle mesh: three vertex indices per triangle.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub triangles: Option<Vec<[u32; 3]>>,
-}
 
 /// The parameters of a straight chain.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -167,43 +119,6 @@ pub enum PathSpec {
     RoundedPolyline(RoundedPolylineSpec),
 }
 
-/// Link-step settings of a scene file; a missing field takes its default.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct SettingsSpec {
-    /// See [`LinkStepSettings::angle_tolerance`].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub angle_tolerance: Option<Real>,
-    /// See [`LinkStepSettings::max_iterations`].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub max_iterations: Option<u32>,
-    /// See [`LinkStepSettings::search_directions`].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub search_directions: Option<u32>,
-    /// See [`LinkStepSettings::contact_tolerance`].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub contact_tolerance: Option<Real>,
-    /// See [`LinkStepSettings::fallback`].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub fallback: Option<bool>,
-    /// See [`LinkStepSettings::clearance`]: `"body"` (the default) or `"joints"`.
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub clearance: Option<ClearanceSpec>,
-    /// See [`LinkStepSettings::body_radius`].
-    #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub body_radius: Option<Real>,
-}
-
-/// The clearance rule of a scene file.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum ClearanceSpec {
-    /// [`Clearance::Body`].
-    Body,
-    /// [`Clearance::Joints`].
-    Joints,
-}
-
 /// A whole scene file, as written.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -214,15 +129,15 @@ pub struct SceneFile {
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub name: Option<String>,
     /// The obstacles.
-    #[serde(default)]
-    pub obstacles: Vec<ObstacleSpec>,
+    #[serde(default, deserialize_with = "obstacle_specs")]
+    pub obstacles: Vec<ShapeSpec>,
     /// The initial chain.
     pub chain: ChainSpec,
     /// The head path.
     pub path: PathSpec,
-    /// Link-step settings.
+    /// Link-step settings (a field the file leaves out takes its default).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub settings: Option<SettingsSpec>,
+    pub settings: Option<LinkStepSettings>,
 }
 
 /// A scene file made ready to simulate.
@@ -275,228 +190,29 @@ fn in_field(field: &str, error: Error) -> Error {
     file_error(format!("`{field}`: {error}"))
 }
 
-/// The fields each shape takes (beside `shape`).
-const SHAPE_FIELDS: [(&str, &[&str]); 8] = [
-    (
-        "superquadric",
-        &[
-            "centre",
-            "semi_axes",
-            "exponents",
-            "angle",
-            "quaternion",
-            "euler",
-        ],
-    ),
-    ("ball", &["centre", "radius"]),
-    (
-        "cuboid",
-        &["centre", "half_extents", "angle", "quaternion", "euler"],
-    ),
-    ("capsule", &["start", "end", "radius"]),
-    ("cylinder", &["start", "end", "radius"]),
-    ("convex_hull", &["points"]),
-    ("triangle_mesh", &["vertices", "triangles"]),
-    ("polygon", &["vertices"]),
-];
-
-impl ObstacleSpec {
-    /// The fields given, by name.
-    fn given(&self) -> [(&'static str, bool); 13] {
-        [
-            ("centre", self.centre.is_some()),
-            ("semi_axes", self.semi_axes.is_some()),
-            ("exponents", self.exponents.is_some()),
-            ("angle", self.angle.is_some()),
-            ("quaternion", self.quaternion.is_some()),
-            ("euler", self.euler.is_some()),
-            ("radius", self.radius.is_some()),
-            ("half_extents", self.half_extents.is_some()),
-            ("start", self.start.is_some()),
-            ("end", self.end.is_some()),
-            ("points", self.points.is_some()),
-            ("vertices", self.vertices.is_some()),
-            ("triangles", self.triangles.is_some()),
-        ]
-    }
-
-    /// The obstacle this entry describes; `index` is its place in the file (for messages).
-    pub fn to_obstacle(&self, index: usize) -> Result<Obstacle, Error> {
-        let field = |name: &str| format!("obstacles[{index}].{name}");
-        let shape = self.shape.as_deref().unwrap_or("superquadric");
-        let Some((_, allowed)) = SHAPE_FIELDS.iter().find(|(name, _)| *name == shape) else {
-            let names: Vec<&str> = SHAPE_FIELDS.iter().map(|(name, _)| *name).collect();
-            return Err(file_error(format!(
-                "`{}`: unknown shape {shape:?}, expected one of {}",
-                field("shape"),
-                names.join(", ")
-            )));
-        };
-        if let Some((name, _)) = self
-            .given()
-            .iter()
-            .find(|(name, given)| *given && !allowed.contains(name))
-        {
-            return Err(file_error(format!(
-                "`{}`: a {shape} takes no `{name}` (it takes {})",
-                field(name),
-                allowed.join(", ")
-            )));
-        }
-        let missing =
-            |name: &str| file_error(format!("`{}`: missing, a {shape} needs it", field(name)));
-        let required_point = |name: &str, value: &Option<Vec<Real>>| match value {
-            Some(values) => point(&field(name), values),
-            None => Err(missing(name)),
-        };
-        let radius = || self.radius.ok_or_else(|| missing("radius"));
-        let in_obstacle = |e| in_field(&format!("obstacles[{index}]"), e);
-        match shape {
-            "superquadric" => {
-                let centre = required_point("centre", &self.centre)?;
-                let semi_axes = required_point("semi_axes", &self.semi_axes)?.coords;
-                let exponents = self
-                    .exponents
-                    .as_ref()
-                    .ok_or_else(|| missing("exponents"))?;
-                if exponents.len() != DIM - 1 {
-                    return Err(file_error(format!(
-                        "`{}`: expected {} number(s) ({}), got {}",
-                        field("exponents"),
-                        DIM - 1,
-                        if DIM == 2 { "[eps]" } else { "[eps1, eps2]" },
-                        exponents.len()
-                    )));
-                }
-                let mut fixed: Exponents = Default::default();
-                fixed.copy_from_slice(exponents);
-                let pose = Isometry::from_parts(centre.coords.into(), self.rotation(index)?);
-                Superquadric::new(pose, semi_axes, fixed)
-                    .map(Obstacle::from)
-                    .map_err(in_obstacle)
-            }
-            "ball" => Obstacle::ball(required_point("centre", &self.centre)?, radius()?)
-                .map_err(in_obstacle),
-            "cuboid" => {
-                let centre = required_point("centre", &self.centre)?;
-                let half_extents = required_point("half_extents", &self.half_extents)?.coords;
-                let pose = Isometry::from_parts(centre.coords.into(), self.rotation(index)?);
-                Obstacle::cuboid(pose, half_extents).map_err(in_obstacle)
-            }
-            "capsule" => Obstacle::capsule(
-                required_point("start", &self.start)?,
-                required_point("end", &self.end)?,
-                radius()?,
-            )
-            .map_err(in_obstacle),
-            #[cfg(feature = "dim3")]
-            "cylinder" => Obstacle::cylinder(
-                required_point("start", &self.start)?,
-                required_point("end", &self.end)?,
-                radius()?,
-            )
-            .map_err(in_obstacle),
-            "convex_hull" => {
-                let rows = self.points.as_ref().ok_or_else(|| missing("points"))?;
-                Obstacle::convex_polytope(&points(&field("points"), rows)?).map_err(in_obstacle)
-            }
-            #[cfg(feature = "dim3")]
-            "triangle_mesh" => {
-                let rows = self.vertices.as_ref().ok_or_else(|| missing("vertices"))?;
-                let vertices = points(&field("vertices"), rows)?;
-                let triangles = self.triangles.clone().ok_or_else(|| missing("triangles"))?;
-                Obstacle::triangle_mesh(vertices, triangles).map_err(in_obstacle)
-            }
-            #[cfg(feature = "dim2")]
-            "polygon" => {
-                let rows = self.vertices.as_ref().ok_or_else(|| missing("vertices"))?;
-                Obstacle::polygon(points(&field("vertices"), rows)?).map_err(in_obstacle)
-            }
-            _ => Err(file_error(format!(
-                "`{}`: a {shape} exists only in {} scenes",
-                field("shape"),
-                if DIM == 2 { "3D" } else { "2D" }
-            ))),
-        }
-    }
-
-    #[cfg(feature = "dim2")]
-    fn rotation(&self, index: usize) -> Result<crate::math::Rotation, Error> {
-        for (name, given) in [
-            ("quaternion", self.quaternion.is_some()),
-            ("euler", self.euler.is_some()),
-        ] {
-            if given {
-                return Err(file_error(format!(
-                    "`obstacles[{index}].{name}`: a 3D rotation in a 2D scene; use `angle` (radians)"
-                )));
-            }
-        }
-        let angle = self.angle.unwrap_or(0.0);
-        if !angle.is_finite() {
-            return Err(file_error(format!(
-                "`obstacles[{index}].angle`: {angle} is not a finite number"
-            )));
-        }
-        Ok(crate::math::Rotation::new(angle))
-    }
-
-    #[cfg(feature = "dim3")]
-    fn rotation(&self, index: usize) -> Result<crate::math::Rotation, Error> {
-        use crate::math::Rotation;
-        if self.angle.is_some() {
-            return Err(file_error(format!(
-                "`obstacles[{index}].angle`: a 2D rotation in a 3D scene; use `quaternion` [w, x, y, z] or `euler` [roll, pitch, yaw]"
-            )));
-        }
-        Ok(match (self.quaternion, self.euler) {
-            (Some(_), Some(_)) => {
-                return Err(file_error(format!(
-                    "`obstacles[{index}]`: give `quaternion` or `euler`, not both"
-                )))
-            }
-            (Some([w, x, y, z]), None) => {
-                let q = nalgebra::Quaternion::new(w, x, y, z);
-                let norm = q.norm();
-                if !(norm.is_finite() && norm > 1e-12) {
-                    return Err(file_error(format!(
-                        "`obstacles[{index}].quaternion`: expected a finite non-zero quaternion [w, x, y, z], got norm {norm}"
-                    )));
-                }
-                Rotation::from_quaternion(q)
-            }
-            (None, Some([roll, pitch, yaw])) => {
-                if ![roll, pitch, yaw].iter().all(|v| v.is_finite()) {
-                    return Err(file_error(format!(
-                        "`obstacles[{index}].euler`: expected three finite angles"
-                    )));
-                }
-                Rotation::from_euler_angles(roll, pitch, yaw)
-            }
-            (None, None) => Rotation::identity(),
+/// The obstacles of a file, each read as a [`ShapeSpec`]; an error names the obstacle and the
+/// path of its field (`obstacles[2].semi_axes`).
+fn obstacle_specs<'de, D: serde::Deserializer<'de>>(
+    deserializer: D,
+) -> Result<Vec<ShapeSpec>, D::Error> {
+    use serde::de::Error as _;
+    Vec::<serde_json::Value>::deserialize(deserializer)?
+        .into_iter()
+        .enumerate()
+        .map(|(k, entry)| {
+            ShapeSpec::from_value(entry).map_err(|error| {
+                let dot = if error.path.is_empty() || error.path.starts_with('[') {
+                    ""
+                } else {
+                    "."
+                };
+                D::Error::custom(format!(
+                    "`obstacles[{k}]{dot}{}`: {}",
+                    error.path, error.message
+                ))
+            })
         })
-    }
-}
-
-impl SettingsSpec {
-    /// The settings, defaults filled in, after checking them.
-    pub fn to_settings(&self) -> Result<LinkStepSettings, Error> {
-        let defaults = LinkStepSettings::default();
-        let settings = LinkStepSettings {
-            angle_tolerance: self.angle_tolerance.unwrap_or(defaults.angle_tolerance),
-            max_iterations: self.max_iterations.unwrap_or(defaults.max_iterations),
-            search_directions: self.search_directions.unwrap_or(defaults.search_directions),
-            contact_tolerance: self.contact_tolerance.unwrap_or(defaults.contact_tolerance),
-            fallback: self.fallback.unwrap_or(defaults.fallback),
-            clearance: match self.clearance {
-                Some(ClearanceSpec::Joints) => Clearance::Joints,
-                Some(ClearanceSpec::Body) | None => Clearance::Body,
-            },
-            body_radius: self.body_radius.unwrap_or(defaults.body_radius),
-        };
-        settings.validate().map_err(|e| in_field("settings", e))?;
-        Ok(settings)
-    }
+        .collect()
 }
 
 impl SceneFile {
@@ -522,9 +238,13 @@ impl SceneFile {
             .obstacles
             .iter()
             .enumerate()
-            .map(|(k, spec)| spec.to_obstacle(k))
+            .map(|(k, spec)| {
+                spec.build()
+                    .map_err(|e| in_field(&format!("obstacles[{k}]"), e))
+            })
             .collect::<Result<Vec<_>, _>>()?;
-        let settings = self.settings.clone().unwrap_or_default().to_settings()?;
+        let settings = self.settings.unwrap_or_default();
+        settings.validate().map_err(|e| in_field("settings", e))?;
         let chain = match &self.chain {
             ChainSpec::Straight(spec) if spec.links > MAX_LINKS => {
                 return Err(file_error(format!(

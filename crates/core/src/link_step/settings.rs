@@ -2,6 +2,7 @@
 
 use crate::error::Error;
 use crate::math::Real;
+use serde::{Deserialize, Serialize};
 
 /// Which part of the body must keep clear of the obstacles.
 ///
@@ -10,7 +11,8 @@ use crate::math::Real;
 /// assert_eq!(LinkStepSettings::default().clearance, Clearance::Body);
 /// assert_eq!(LinkStepSettings::paper().clearance, Clearance::Joints);
 /// ```
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Clearance {
     /// Every link, as a capsule of radius `body_radius` about its segment, keeps out of every
     /// obstacle: the Euclidean distance from each segment to each obstacle is at least the
@@ -23,7 +25,8 @@ pub enum Clearance {
 }
 
 /// Settings of the link-step solver: one flat struct, checked by [`LinkStepSettings::validate`]
-/// when a solver is made from it.
+/// when a solver is made from it. serde reads it with every field optional (a missing one takes
+/// its default) and no other field allowed, as a scene file's `settings` are.
 ///
 /// ```
 /// # use hypersnake2d::{Clearance, LinkStepSettings};
@@ -33,7 +36,8 @@ pub enum Clearance {
 /// // A radius means nothing when only the joints are checked.
 /// assert!(LinkStepSettings { clearance: Clearance::Joints, ..settings }.validate().is_err());
 /// ```
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
 pub struct LinkStepSettings {
     /// Width (radians) below which an arc's exit bracket counts as converged. Default 1e-12.
     pub angle_tolerance: Real,
