@@ -608,18 +608,15 @@ fn experiment_objects(
     )
 }
 
-/// The Python scene of a core scene, its obstacles' parameters read by `specs` (given the
-/// core obstacles).
-fn scene_object(
-    scene: SceneKind,
-    specs: impl FnOnce(&[crate::shapes::CoreObstacle]) -> PyResult<Vec<Arc<crate::shapes::Spec>>>,
-) -> PyResult<Scene> {
+/// The Python scene of a core scene, its obstacles' parameters read from the specs the core
+/// keeps.
+fn scene_object(scene: SceneKind) -> Scene {
     let bare = Scene::from_parts(scene, Vec::new());
-    let specs = specs(&bare.core_obstacles())?;
-    Ok(Scene {
+    let specs = crate::shapes::core_specs(&bare.core_obstacles());
+    Scene {
         inner: bare.inner,
         specs: Arc::new(specs),
-    })
+    }
 }
 
 macro_rules! paper {
@@ -632,9 +629,7 @@ macro_rules! paper {
             .collect();
         experiment_objects(
             $py,
-            scene_object(SceneKind::from_core(experiment.scene), |o| {
-                crate::shapes::core_specs($py, o)
-            })?,
+            scene_object(SceneKind::from_core(experiment.scene)),
             ChainKind::from_core(experiment.chain),
             path,
             hs::DIM,
@@ -680,9 +675,7 @@ macro_rules! loaded {
             .collect();
         experiment_objects(
             $py,
-            scene_object(SceneKind::from_core(loaded.scene), |o| {
-                crate::shapes::file_specs($py, $text, o)
-            })?,
+            scene_object(SceneKind::from_core(loaded.scene)),
             ChainKind::from_core(loaded.chain),
             path,
             hs::DIM,

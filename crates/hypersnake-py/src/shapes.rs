@@ -61,18 +61,70 @@ pub enum Spec {
     },
 }
 
+/// The common arms of [`Spec::of_core`]: a core spec of either dimension (`hs` in scope) as
+/// the Python one, the dimension's own arms after the common ones.
+macro_rules! of_core_spec {
+    ($obstacle:expr, $($own:pat => $value:expr),* $(,)?) => {{
+        match $obstacle.spec() {
+            S::Superquadric(_) => Spec::Superquadric,
+            S::Ball(ball) => Spec::Ball {
+                centre: ball.centre.coords.iter().copied().collect(),
+                radius: ball.radius,
+            },
+            S::Cuboid(cuboid) => Spec::Cuboid {
+                centre: cuboid.centre.coords.iter().copied().collect(),
+                half_extents: cuboid.half_extents.iter().copied().collect(),
+                rotation: $obstacle.pose().rotation.raw(),
+            },
+            S::Capsule(axis) => Spec::Capsule {
+                start: axis.start.coords.iter().copied().collect(),
+                end: axis.end.coords.iter().copied().collect(),
+                radius: axis.radius,
+            },
+            S::ConvexPolytope(polytope) => Spec::ConvexPolytope {
+                points: flat_points(&polytope.points),
+            },
+            $($own => $value,)*
+        }
+    }};
+}
+
+/// Points as one row-major list of numbers.
+fn flat_points<const D: usize>(points: &[nalgebra::Point<f64, D>]) -> Vec<f64> {
+    points
+        .iter()
+        .flat_map(|p| p.coords.iter().copied())
+        .collect()
+}
+
 impl Spec {
-    /// The spec of a core obstacle that keeps all its parameters itself (superquadrics and
-    /// balls), else `None`.
-    pub fn of_core(obstacle: &CoreObstacle) -> Option<Spec> {
-        dim!(obstacle, o => match o.kind() {
-            hs::ObstacleKind::Superquadric => Some(Spec::Superquadric),
-            hs::ObstacleKind::Ball => Some(Spec::Ball {
-                centre: o.centre().coords.iter().copied().collect(),
-                radius: o.inradius(),
-            }),
-            _ => None,
-        })
+    /// The parameters of a core obstacle, read from the spec the core keeps (a cuboid's
+    /// rotation from its pose, as [`RawRotation`] stores it).
+    pub fn of_core(obstacle: &CoreObstacle) -> Spec {
+        match obstacle {
+            Dim::D2(o) => {
+                use hs::obstacle::ShapeSpec as S;
+                use hypersnake2d as hs;
+                of_core_spec!(o, S::Polygon(polygon) => Spec::Polygon {
+                    vertices: flat_points(&polygon.vertices),
+                })
+            }
+            Dim::D3(o) => {
+                use hs::obstacle::ShapeSpec as S;
+                use hypersnake3d as hs;
+                of_core_spec!(o,
+                    S::Cylinder(axis) => Spec::Cylinder {
+                        start: axis.start.coords.iter().copied().collect(),
+                        end: axis.end.coords.iter().copied().collect(),
+                        radius: axis.radius,
+                    },
+                    S::TriangleMesh(mesh) => Spec::TriangleMesh {
+                        vertices: flat_points(&mesh.vertices),
+                        triangles: mesh.triangles.iter().flatten().copied().collect(),
+                    },
+                )
+            }
+        }
     }
 }
 
@@ -296,8 +348,7 @@ impl Obstacle {
 
     /// The shape's name: ``"superquadric"``, ``"ball"``, ``"cuboid"``, ``"capsule"``,
     /// ``"cylinder"``, ``"convex_polytope"``, ``"triangle_mesh"`` or ``"polygon"`` (as scene
-    /// files spell it,
-    /// but for ``"convex_hull"``, the file's name of the constructor).
+    /// files spell it).
     ///
     /// >>> import hypersnake as hs
     /// >>> hs.Capsule([0, 0], [1, 0], 0.2).kind
@@ -1081,100 +1132,11 @@ impl Polygon {
     }
 }
 
-// ---------------------------------------------------------------------------------------
-// Scene files
-
-/// The specs of a scene file's obstacles, which the core has built into `obstacles`: what the
-/// core keeps from its own obstacles, the rest read from the file's entries (already checked
-/// by the core).
-pub fn file_specs(
-    py: Python<'_>,
-    text: &str,
-    obstacles: &[CoreObstacle],
-) -> PyResult<Vec<Arc<Spec>>> {
-    let json = py.import("json")?.call_method1("loads", (text,))?;
-    let entries = json.get_item("obstacles").ok();
-    let mut specs = Vec::with_capacity(obstacles.len());
-    for (k, core) in obstacles.iter().enumerate() {
-        if let Some(spec) = Spec::of_core(core) {
-            specs.push(Arc::new(spec));
-            continue;
-        }
-        let bad = |name: &str| invalid(py, format!("obstacles[{k}].{name}: not readable"));
-        let entry = entries
-            .as_ref()
-            .and_then(|e| e.get_item(k).ok())
-            .ok_or_else(|| bad("shape"))?;
-        let numbers = |name: &str| -> PyResult<Vec<f64>> {
-            entry
-                .get_item(name)
-                .and_then(|v| v.extract::<Vec<f64>>())
-                .map_err(|_| bad(name))
-        };
-        let table = |name: &str| -> PyResult<Vec<f64>> {
-            entry
-                .get_item(name)
-                .and_then(|v| v.extract::<Vec<Vec<f64>>>())
-                .map(|rows| rows.concat())
-                .map_err(|_| bad(name))
-        };
-        let number = |name: &str| -> PyResult<f64> {
-            entry
-                .get_item(name)
-                .and_then(|v| v.extract::<f64>())
-                .map_err(|_| bad(name))
-        };
-        let kind = dim!(core, o => o.kind().name());
-        let spec = match kind {
-            "cuboid" => Spec::Cuboid {
-                centre: dim!(core, o => o.centre().coords.iter().copied().collect()),
-                half_extents: numbers("half_extents")?,
-                rotation: dim!(core, o => o.pose().rotation.raw()),
-            },
-            "capsule" => Spec::Capsule {
-                start: numbers("start")?,
-                end: numbers("end")?,
-                radius: number("radius")?,
-            },
-            "cylinder" => Spec::Cylinder {
-                start: numbers("start")?,
-                end: numbers("end")?,
-                radius: number("radius")?,
-            },
-            "convex_polytope" => Spec::ConvexPolytope {
-                points: table("points")?,
-            },
-            "triangle_mesh" => Spec::TriangleMesh {
-                vertices: table("vertices")?,
-                triangles: entry
-                    .get_item("triangles")
-                    .and_then(|v| v.extract::<Vec<Vec<u32>>>())
-                    .map(|rows| rows.concat())
-                    .map_err(|_| bad("triangles"))?,
-            },
-            "polygon" => Spec::Polygon {
-                vertices: table("vertices")?,
-            },
-            other => return Err(bad(other)),
-        };
-        // The spec rebuilds the very obstacle the core read (the tests check it) as long as
-        // Python's `json` and serde_json read the file's numbers alike, which both do to the
-        // correctly rounded double for every number a person or `json.dumps` writes.
-        specs.push(Arc::new(spec));
-    }
-    Ok(specs)
-}
-
-/// The specs of the obstacles of a core scene made without a file (the paper's scenes):
-/// shapes that keep all their parameters.
-pub fn core_specs(py: Python<'_>, obstacles: &[CoreObstacle]) -> PyResult<Vec<Arc<Spec>>> {
+/// The Python parameters of core obstacles (a scene file's, the paper's).
+pub fn core_specs(obstacles: &[CoreObstacle]) -> Vec<Arc<Spec>> {
     obstacles
         .iter()
-        .map(|o| {
-            Spec::of_core(o)
-                .map(Arc::new)
-                .ok_or_else(|| invalid(py, "an obstacle without its parameters"))
-        })
+        .map(|o| Arc::new(Spec::of_core(o)))
         .collect()
 }
 
