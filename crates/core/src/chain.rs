@@ -8,6 +8,7 @@ use crate::tractrix::{tractrix_end_unchecked, Follow};
 
 /// What one chain step did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct StepReport {
     /// Links that touch an obstacle after the step (whole body: the segment; paper's rule: the
     /// follower point).
@@ -15,6 +16,10 @@ pub struct StepReport {
     /// The smallest clearance of any link over the obstacles near it (infinity when no obstacle
     /// is near the body): in whole-body mode a segment's distance minus the body radius, with
     /// the paper's rule `g - 1` of a follower joint.
+    #[cfg_attr(
+        feature = "serde",
+        serde(with = "crate::serde_impls::infinity_as_null")
+    )]
     pub min_clearance: Real,
     /// Newton and bracketing iterations over all links.
     pub iterations: u32,

@@ -64,6 +64,8 @@ mod random_geometry;
 mod scene;
 mod scene_file;
 mod segment_distance;
+#[cfg(feature = "serde")]
+mod serde_impls;
 mod superquadric;
 mod tractrix;
 mod trajectory;

@@ -95,6 +95,22 @@ impl Trajectory {
         worst
     }
 
+    /// A trajectory of parts that fit together (the `serde` feature's reader checks them).
+    #[cfg(feature = "serde")]
+    pub(crate) fn from_parts(
+        links: usize,
+        positions: Vec<Real>,
+        reports: Vec<StepReport>,
+        link_contacts: Vec<u8>,
+    ) -> Self {
+        Self {
+            links,
+            positions,
+            reports,
+            link_contacts,
+        }
+    }
+
     /// Splits into the flat positions, the reports and the contact counts.
     pub fn into_parts(self) -> (Vec<Real>, Vec<StepReport>, Vec<u8>) {
         (self.positions, self.reports, self.link_contacts)
