@@ -6,7 +6,7 @@
 
 use hypersnake_tests::{dim2 as support2, dim3 as support3};
 
-mod plane {
+mod dim2 {
     use super::support2;
     use hypersnake2d::{
         simulate, Chain, Error, LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Scene,
@@ -342,7 +342,7 @@ mod plane {
     }
 }
 
-mod space {
+mod dim3 {
     use super::support3;
     use hypersnake3d::{
         simulate, Chain, Error, LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Rotation,

@@ -96,5 +96,5 @@ macro_rules! paper_scene_tests {
     };
 }
 
-paper_scene_tests!(two_dimensional, hypersnake2d);
-paper_scene_tests!(three_dimensional, hypersnake3d);
+paper_scene_tests!(dim2, hypersnake2d);
+paper_scene_tests!(dim3, hypersnake3d);

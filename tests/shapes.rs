@@ -212,7 +212,7 @@ macro_rules! references {
     };
 }
 
-mod two {
+mod dim2 {
     use super::golden;
     references!(hypersnake2d);
 
@@ -316,7 +316,7 @@ mod two {
     }
 }
 
-mod three {
+mod dim3 {
     use super::golden;
     references!(hypersnake3d);
     use hypersnake3d::Rotation;
@@ -460,11 +460,11 @@ mod three {
 /// 2D link steps around one or two random shapes, both rules, against the scan of every angle.
 #[test]
 fn two_dimensional_link_steps_around_every_shape_match_the_scan() {
+    use dim2::*;
     use hypersnake2d::{
         Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Scene, Vector,
     };
     use std::f64::consts::PI;
-    use two::*;
     let mut g = rng(71);
     let (mut solved, mut worst_excess, mut worst_gap) = (0, 0.0f64, f64::INFINITY);
     let (mut polygon_body, mut polygon_misses) = (0, 0);
@@ -586,10 +586,10 @@ fn two_dimensional_link_steps_around_every_shape_match_the_scan() {
 /// clear, up to a small miss rate (the 3D search samples directions).
 #[test]
 fn three_dimensional_link_steps_around_every_shape_are_clear_and_nearest() {
+    use dim3::*;
     use hypersnake3d::{
         Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus, Obstacle, Point, Scene, Vector,
     };
-    use three::*;
     let mut g = rng(73);
     let directions: Vec<Vector> = (0..3000)
         .map(|k| {
@@ -708,8 +708,8 @@ fn three_dimensional_link_steps_around_every_shape_are_clear_and_nearest() {
 fn chains_through_fields_of_every_shape_keep_clear() {
     // 2D: a row of shapes above and below a straight head path with a bend.
     {
+        use dim2::*;
         use hypersnake2d::{rounded_polyline, Point, Vector};
-        use two::*;
         let mut g = rng(75);
         let mut shapes = Vec::new();
         for _ in 0..80 {
@@ -765,8 +765,8 @@ fn chains_through_fields_of_every_shape_keep_clear() {
     }
     // 3D: shapes of every kind, the L-shaped mesh among them, around a bent head path.
     {
+        use dim3::*;
         use hypersnake3d::{rounded_polyline, Point};
-        use three::*;
         let mut g = rng(77);
         let mut shapes = Vec::new();
         let mut obstacles_3d = Vec::new();

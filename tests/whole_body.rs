@@ -73,7 +73,7 @@ macro_rules! reference_distance {
     };
 }
 
-mod two {
+mod dim2 {
     use super::*;
     use hypersnake2d::{Point, Superquadric, Vector};
     reference_distance!(hypersnake2d);
@@ -162,7 +162,7 @@ mod two {
     }
 }
 
-mod three {
+mod dim3 {
     use super::*;
     use hypersnake3d::{Point, Superquadric, Vector};
     reference_distance!(hypersnake3d);
@@ -257,7 +257,7 @@ fn two_dimensional_body_steps_match_the_reference() {
         };
         if obstacles
             .iter()
-            .any(|o| two::distance(o, &anchor, &anchor) < radius)
+            .any(|o| dim2::distance(o, &anchor, &anchor) < radius)
         {
             continue; // the anchor itself is too close: not a valid whole-body problem
         }
@@ -270,7 +270,7 @@ fn two_dimensional_body_steps_match_the_reference() {
         let outcome = solver
             .solve(&scene, &anchor, &old, length, &Vector::x())
             .unwrap();
-        let reference = two::brute_force(&obstacles, &anchor, &old, length, radius);
+        let reference = dim2::brute_force(&obstacles, &anchor, &old, length, radius);
         match (outcome.status, reference) {
             (LinkStepStatus::Infeasible, None) => continue,
             (status, reference) => {
@@ -284,7 +284,7 @@ fn two_dimensional_body_steps_match_the_reference() {
                 let x = outcome.position;
                 assert!(((x - anchor).norm() - length).abs() <= 1e-12 * length);
                 for (j, o) in obstacles.iter().enumerate() {
-                    let gap = two::distance(o, &anchor, &x) - radius;
+                    let gap = dim2::distance(o, &anchor, &x) - radius;
                     worst_gap = worst_gap.min(gap);
                     assert!(
                         gap >= -1e-9,
@@ -327,7 +327,7 @@ fn three_dimensional_body_steps_keep_clear_and_are_locally_nearest() {
         };
         if obstacles
             .iter()
-            .any(|o| three::distance(o, &anchor, &anchor) < radius)
+            .any(|o| dim3::distance(o, &anchor, &anchor) < radius)
         {
             continue; // the anchor itself is too close: not a valid whole-body problem
         }
@@ -354,7 +354,7 @@ fn three_dimensional_body_steps_keep_clear_and_are_locally_nearest() {
         let x = outcome.position;
         assert!(((x - anchor).norm() - length).abs() <= 1e-12 * length);
         for (j, o) in obstacles.iter().enumerate() {
-            let gap = three::distance(o, &anchor, &x) - radius;
+            let gap = dim3::distance(o, &anchor, &x) - radius;
             worst_gap = worst_gap.min(gap);
             assert!(
                 gap >= -1e-9,
@@ -380,7 +380,7 @@ fn three_dimensional_body_steps_keep_clear_and_are_locally_nearest() {
             let end = anchor + v * length;
             if obstacles
                 .iter()
-                .all(|o| three::smallest_gauge(o, &anchor, &end) >= 1.0)
+                .all(|o| dim3::smallest_gauge(o, &anchor, &end) >= 1.0)
             {
                 nearest_clear = nearest_clear.min(d.dot(&v).clamp(-1.0, 1.0).acos());
             }
@@ -474,13 +474,13 @@ macro_rules! paper_scene_whole_body {
 paper_scene_whole_body!(
     paper_2d_scene_keeps_the_whole_body_clear,
     hypersnake2d,
-    two,
+    dim2,
     0.02
 );
 paper_scene_whole_body!(
     paper_3d_scene_keeps_the_whole_body_clear,
     hypersnake3d,
-    three,
+    dim3,
     0.1
 );
 
@@ -535,7 +535,7 @@ fn an_anchor_at_the_body_radius_to_rounding_is_not_infeasible() {
         .solve(&scene, &anchor, &old, 0.08, &Vector::x())
         .unwrap();
     let x = outcome.position;
-    let gap = two::distance(&circle, &anchor, &x) - 0.05;
+    let gap = dim2::distance(&circle, &anchor, &x) - 0.05;
     println!(
         "status {:?}, gap {gap:e}, |x - q| {}",
         outcome.status,
@@ -552,7 +552,7 @@ fn an_anchor_at_the_body_radius_to_rounding_is_not_infeasible() {
         outcome.clearance
     );
     assert!(((x - anchor).norm() - 0.08).abs() < 1e-12);
-    let reference = two::brute_force(&[circle], &anchor, &old, 0.08, 0.05).unwrap();
+    let reference = dim2::brute_force(&[circle], &anchor, &old, 0.08, 0.05).unwrap();
     let excess = ((x - old).norm() - reference) / 0.08;
     assert!(excess <= 1e-6, "{excess:e} l worse than the scan");
 }
