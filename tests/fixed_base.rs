@@ -264,12 +264,7 @@ mod dim3 {
         let chain = Chain::straight(Point::new(0.0, 0.0, 3.0), -Vector::z(), 3.0, 6).unwrap();
         let mut arm = FixedBaseChain::new(&chain).unwrap();
         for _ in 0..50 {
-            let direction = loop {
-                let v = Vector::from_fn(|_, _| rng.random_range(-1.0..1.0));
-                if v.norm() > 0.1 && v.norm() < 1.0 {
-                    break v.normalize();
-                }
-            };
+            let direction: Vector = hypersnake_tests::random::random_unit(&mut rng);
             let target = Point::from(direction * rng.random_range(0.3..2.8));
             let report = arm.reach(&Scene::default(), &target).unwrap();
             assert_eq!(report.status, ReachStatus::Reached, "{report:?}");

@@ -131,18 +131,10 @@ mod dim3 {
     use super::*;
     use hypersnake3d::{Chain, JointAngles, Point, Rotation, Vector};
 
-    fn random_unit(rng: &mut rand_chacha::ChaCha8Rng) -> Vector {
-        loop {
-            let v = Vector::from_fn(|_, _| rng.random_range(-1.0..1.0));
-            let n = v.norm();
-            if n > 0.1 && n <= 1.0 {
-                return v / n;
-            }
-        }
-    }
+    use hypersnake_tests::random::{random_rotation3, random_unit};
 
     fn random_rotation(rng: &mut rand_chacha::ChaCha8Rng) -> Rotation {
-        Rotation::from_scaled_axis(random_unit(rng) * rng.random_range(0.0..PI))
+        random_rotation3(rng, PI)
     }
 
     /// Rodrigues' formula: `v` rotated by `angle` about the unit `axis`.

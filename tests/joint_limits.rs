@@ -7,10 +7,12 @@ use hypersnake2d::{
     Vector,
 };
 use hypersnake_tests::rng;
+use hypersnake_tests::scan::{displacement, first_clear_angle};
 use rand::Rng;
 
-/// Nearest direction to `d` (by a 1e-3 rad scan on both sides, then bisection to 1e-12) whose
-/// point is outside every obstacle and within `max_bend` of `axis`; its displacement `|x - q|`.
+/// Nearest direction to `d` (a 1e-3 rad scan on both sides, bisected:
+/// [`first_clear_angle`]) whose point is outside every obstacle and within `max_bend` of
+/// `axis`; its displacement `|x - q|`.
 fn reference(
     obstacles: &[Superquadric],
     anchor: &Point,
@@ -20,41 +22,13 @@ fn reference(
     max_bend: f64,
 ) -> Option<f64> {
     let d = (old - anchor).normalize();
-    let ok = |t: f64, side: f64| {
+    let angle = first_clear_angle(1e-3, |t, side| {
         let (sin, cos) = (side * t).sin_cos();
         let u = Vector::new(cos * d.x - sin * d.y, sin * d.x + cos * d.y);
         let x = anchor + u * length;
         u.dot(axis) >= max_bend.cos() && obstacles.iter().all(|o| o.gauge(&x) >= 1.0)
-    };
-    let mut best: Option<f64> = None;
-    for side in [1.0, -1.0] {
-        if ok(0.0, side) {
-            best = Some(0.0);
-            break;
-        }
-        for k in 1..=3142 {
-            let t = k as f64 * 1e-3;
-            if ok(t, side) {
-                let (mut low, mut high) = (t - 1e-3, t);
-                while high - low > 1e-12 {
-                    let mid = 0.5 * (low + high);
-                    if ok(mid, side) {
-                        high = mid;
-                    } else {
-                        low = mid;
-                    }
-                }
-                best = Some(best.map_or(high, |b: f64| b.min(high)));
-                break;
-            }
-        }
-    }
-    let q = (old - anchor).norm();
-    best.map(|t| {
-        (length * length + q * q - 2.0 * length * q * t.cos())
-            .max(0.0)
-            .sqrt()
-    })
+    })?;
+    Some(displacement(length, (old - anchor).norm(), angle))
 }
 
 #[test]

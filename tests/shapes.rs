@@ -10,6 +10,7 @@
 //! through fields of every shape, every joint and (whole body) every link kept clear.
 
 use hypersnake_tests::rng;
+use hypersnake_tests::scan::first_clear_angle;
 use rand::Rng;
 
 /// Golden-section minimum of a unimodal function on [0, 1].
@@ -521,27 +522,10 @@ fn two_dimensional_link_steps_around_every_shape_match_the_scan() {
         // Reference: scan both ways from the free direction, bisect the first clear angle.
         let phi = (old - anchor).y.atan2((old - anchor).x);
         let at = |theta: f64| anchor + Vector::new(theta.cos(), theta.sin()) * length;
-        let samples = 20_000;
-        let spacing = PI / samples as f64;
-        let mut reference: Option<f64> = None;
-        for sign in [1.0, -1.0] {
-            if let Some(k) = (0..=samples)
-                .find(|&k| clear(&shapes, &anchor, &at(phi + sign * spacing * k as f64), body))
-            {
-                let (mut blocked, mut free) =
-                    ((k as f64 - 1.0).max(0.0) * spacing, k as f64 * spacing);
-                for _ in 0..50 {
-                    let mid = 0.5 * (blocked + free);
-                    if clear(&shapes, &anchor, &at(phi + sign * mid), body) {
-                        free = mid
-                    } else {
-                        blocked = mid
-                    }
-                }
-                let distance = (at(phi + sign * free) - old).norm();
-                reference = Some(reference.map_or(distance, |r: f64| r.min(distance)));
-            }
-        }
+        let reference = first_clear_angle(PI / 20_000.0, |t, side| {
+            clear(&shapes, &anchor, &at(phi + side * t), body)
+        })
+        .map(|angle| (at(phi + angle) - old).norm());
         let Some(reference) = reference else {
             assert_eq!(outcome.status, LinkStepStatus::Infeasible, "case {case}");
             continue;

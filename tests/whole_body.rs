@@ -9,6 +9,7 @@
 //! search (3D).
 
 use hypersnake_tests::rng;
+use hypersnake_tests::scan::{displacement, first_clear_angle};
 use rand::Rng;
 
 /// Golden-section minimum of a unimodal function on [low, high].
@@ -107,8 +108,9 @@ mod dim2 {
     }
 
     /// The reference whole-body link step: scan both arcs from the free direction for the first
-    /// clear angle (steps of 2e-3 rad), bisect it to 1e-11 with the reference distance.
-    /// Returns the displacement `|x - q|` of the nearest clear end point, or None.
+    /// clear angle (steps of 2e-3 rad), bisect it with the reference distance
+    /// ([`first_clear_angle`]). Returns the displacement `|x - q|` of the nearest clear end
+    /// point, or None.
     pub fn brute_force(
         obstacles: &[Superquadric],
         anchor: &Point,
@@ -117,7 +119,7 @@ mod dim2 {
         radius: f64,
     ) -> Option<f64> {
         let d = (old - anchor).normalize();
-        let clear = |t: f64, side: f64| {
+        let angle = first_clear_angle(2e-3, |t, side| {
             let (sin, cos) = (side * t).sin_cos();
             let u = Vector::new(cos * d.x - sin * d.y, sin * d.x + cos * d.y);
             let x = anchor + u * length;
@@ -129,36 +131,8 @@ mod dim2 {
                     distance(o, anchor, &x) >= radius
                 }
             })
-        };
-        let mut best: Option<f64> = None;
-        for side in [1.0, -1.0] {
-            let steps = (std::f64::consts::PI / 2e-3) as usize;
-            for k in 1..=steps {
-                let t = k as f64 * 2e-3;
-                if best.is_some_and(|b| t > b + 2e-3) {
-                    break;
-                }
-                if clear(t, side) {
-                    let (mut low, mut high) = (t - 2e-3, t);
-                    while high - low > 1e-11 {
-                        let mid = 0.5 * (low + high);
-                        if clear(mid, side) {
-                            high = mid;
-                        } else {
-                            low = mid;
-                        }
-                    }
-                    best = Some(best.map_or(high, |b: f64| b.min(high)));
-                    break;
-                }
-            }
-        }
-        let q = (old - anchor).norm();
-        best.map(|t| {
-            (length * length + q * q - 2.0 * length * q * t.cos())
-                .max(0.0)
-                .sqrt()
-        })
+        })?;
+        Some(displacement(length, (old - anchor).norm(), angle))
     }
 }
 

@@ -24,13 +24,9 @@
 //! - Broad phase ([`dim2::distant_obstacles`]): obstacles spread uniformly over the box
 //!   [-1000, 1000]^dim outside the paper experiment's region (plus a margin of 10).
 
-use rand::{Rng, SeedableRng};
+pub use hypersnake_tests::rng;
+use rand::Rng;
 pub use rand_chacha::ChaCha8Rng;
-
-/// A seeded generator.
-pub fn rng(seed: u64) -> ChaCha8Rng {
-    ChaCha8Rng::seed_from_u64(seed)
-}
 
 /// How many problems each link-step bench cycles through.
 pub const PROBLEMS: usize = 256;
@@ -519,13 +515,12 @@ macro_rules! shared {
 /// The 2D workloads (`hypersnake2d`).
 pub mod dim2 {
     use hypersnake2d as hs;
-    use std::f64::consts::{PI, TAU};
+    use std::f64::consts::PI;
 
     shared!();
 
     fn random_unit(rng: &mut ChaCha8Rng) -> Vector {
-        let angle: f64 = rng.random_range(0.0..TAU);
-        Vector::new(angle.cos(), angle.sin())
+        hypersnake_tests::random::unit_at_random_angle(rng)
     }
 
     /// Semi-axes `size` x [0.1, 1.5), eps in [0.1, 1], any angle.
@@ -556,17 +551,7 @@ pub mod dim3 {
     shared!();
 
     fn random_unit(rng: &mut ChaCha8Rng) -> Vector {
-        loop {
-            let v = Vector::new(
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-            );
-            let n = v.norm();
-            if n > 0.1 && n <= 1.0 {
-                return v / n;
-            }
-        }
+        hypersnake_tests::random::random_unit(rng)
     }
 
     /// Semi-axes `size` x [0.1, 1.5), eps1 and eps2 in [0.1, 1], any rotation.
@@ -577,8 +562,7 @@ pub mod dim3 {
             size * rng.random_range(0.1..1.5),
         ];
         let eps = [rng.random_range(0.1..=1.0), rng.random_range(0.1..=1.0)];
-        let rotation =
-            hs::Rotation::from_scaled_axis(random_unit(rng) * rng.random_range(0.0..3.1));
+        let rotation = hypersnake_tests::random::random_rotation3(rng, 3.1);
         Superquadric::superellipsoid(centre, rotation, axes, eps).expect("a valid obstacle")
     }
 

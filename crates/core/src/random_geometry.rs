@@ -1,28 +1,22 @@
-//! Seeded random directions and rotations for the unit tests of several modules.
+//! The unit tests' seeded random directions and rotations: those of `tests/support`
+//! (`hypersnake_tests::random`), which the integration tests and the benches draw too.
 
-use crate::math::{Real, Rotation, Vector};
-use rand::Rng;
+use crate::math::{Rotation, Vector};
 use rand_chacha::ChaCha8Rng;
 
 /// A random unit vector (rejection from the unit ball, away from its centre).
 pub(crate) fn random_unit(rng: &mut ChaCha8Rng) -> Vector {
-    loop {
-        let v = Vector::from_fn(|_, _| rng.random_range(-1.0..1.0));
-        let norm: Real = v.norm();
-        if norm > 0.1 && norm <= 1.0 {
-            return v / norm;
-        }
-    }
+    hypersnake_tests::random::random_unit(rng)
 }
 
-/// A random rotation.
+/// A random rotation: by a uniform angle (2D), about a random axis by up to 3 radians (3D).
 pub(crate) fn random_rotation(rng: &mut ChaCha8Rng) -> Rotation {
     #[cfg(feature = "dim2")]
     {
-        Rotation::new(rng.random_range(0.0..std::f64::consts::TAU))
+        hypersnake_tests::random::random_rotation2(rng)
     }
     #[cfg(feature = "dim3")]
     {
-        Rotation::from_scaled_axis(random_unit(rng) * rng.random_range(0.0..3.0))
+        hypersnake_tests::random::random_rotation3(rng, 3.0)
     }
 }
