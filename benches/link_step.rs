@@ -53,7 +53,7 @@ macro_rules! link_step_group {
             ("solver", hs::LinkStepSettings::paper()),
             ("body", hs::LinkStepSettings::default()),
         ] {
-            let mut solver = hs::LinkStepSolver::new(settings).expect("valid settings");
+            let mut solver = hs::link_step::LinkStepSolver::new(settings).expect("valid settings");
             for (name, problems) in [
                 ("free_far", &free_far),
                 ("free_near", &free_near),
@@ -95,7 +95,7 @@ macro_rules! link_step_group {
                             .scene
                             .obstacles_near(&problem.anchor, problem.length, &mut near);
                         let start = (problem.old - problem.anchor).normalize();
-                        black_box(hs::solve_link_step_socp(
+                        black_box(hs::reference::solve_link_step_socp(
                             problem.scene.obstacles(),
                             &near,
                             &problem.anchor,

@@ -19,14 +19,14 @@ use std::hint::black_box;
 macro_rules! paper_bench {
     ($criterion:expr, $crate_name:ident, $name:literal) => {{
         use $crate_name as hs;
-        let experiment = hs::paper_experiment();
+        let experiment = hs::paper_scenes::paper_experiment();
         let link_steps = (experiment.chain.links() * experiment.path.len()) as u64;
         let mut group = $criterion.benchmark_group("paper");
         group.sampling_mode(SamplingMode::Flat);
         group.throughput(Throughput::Elements(link_steps));
         group.bench_function($name, |b| {
             b.iter(|| {
-                let mut experiment = hs::paper_experiment();
+                let mut experiment = hs::paper_scenes::paper_experiment();
                 let trajectory =
                     hs::simulate(&experiment.scene, &mut experiment.chain, &experiment.path)
                         .expect("the paper experiment runs");

@@ -33,7 +33,7 @@ const SET: usize = 64;
 
 macro_rules! shapes_group {
     ($criterion:expr, $crate_name:ident, $group:literal, $shape:expr, $kinds:expr) => {{
-        use hs::{Clearance, LinkStepSettings, LinkStepSolver, Point, Scene, Vector};
+        use hs::{link_step::LinkStepSolver, Clearance, LinkStepSettings, Point, Scene, Vector};
         use $crate_name as hs;
         let mut group = $criterion.benchmark_group($group);
         group.throughput(Throughput::Elements(SET as u64));
@@ -75,7 +75,7 @@ macro_rules! shapes_group {
                     .iter()
                     .filter(|(scene, old)| {
                         let outcome = solver.solve(scene, &anchor, old, 1.0, &Vector::x());
-                        outcome.is_ok_and(|o| o.status == hs::LinkStepStatus::Contact)
+                        outcome.is_ok_and(|o| o.status == hs::link_step::LinkStepStatus::Contact)
                     })
                     .count();
                 eprintln!("{} {rule}/{kind}: {contacts} of {SET} in contact", $group);

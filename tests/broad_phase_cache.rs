@@ -15,7 +15,9 @@ use rand::Rng;
 /// link steps saw an obstacle near, and how many of those saw the added ball.
 macro_rules! cached_chain_matches_uncached {
     ($crate_name:ident, $settings:expr, $seed:expr) => {{
-        use $crate_name::{Aabb, Chain, LinkStepSolver, Obstacle, Point, Real, Scene, Vector};
+        use $crate_name::{
+            link_step::LinkStepSolver, math::Aabb, Chain, Obstacle, Point, Real, Scene, Vector,
+        };
         let settings = $settings;
         let reach_margin = settings.body_radius;
         let mut rng = rng($seed);

@@ -13,7 +13,10 @@ const CASES: usize = 2_000;
 macro_rules! excess_over_brute_force {
     ($crate_name:ident, $support:ident, $seed:expr) => {{
         use hypersnake_tests::$support::{brute_force, random_problem};
-        use $crate_name::{LinkStepSettings, LinkStepSolver, LinkStepStatus, Scene, Vector};
+        use $crate_name::{
+            link_step::{LinkStepSolver, LinkStepStatus},
+            LinkStepSettings, Scene, Vector,
+        };
         let mut rng = rng($seed);
         let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
         let mut statuses = std::collections::BTreeMap::new();

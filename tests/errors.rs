@@ -1,7 +1,8 @@
 //! Every error variant, provoked, with its message and context checked.
 
 use hypersnake2d::{
-    simulate, Chain, Error, LinkStepSettings, LinkStepSolver, Point, Scene, Superquadric, Vector,
+    link_step::LinkStepSolver, simulate, Chain, Error, LinkStepSettings, Point, Scene,
+    Superquadric, Vector,
 };
 
 fn disc(x: f64, y: f64, radius: f64) -> Superquadric {
@@ -205,7 +206,10 @@ fn a_pocket_smaller_than_the_link_is_infeasible() {
             &-Vector::x(),
         )
         .unwrap();
-    assert_eq!(outcome.status, hypersnake2d::LinkStepStatus::Infeasible);
+    assert_eq!(
+        outcome.status,
+        hypersnake2d::link_step::LinkStepStatus::Infeasible
+    );
     // A shorter link in the same room is fine.
     let mut short = Chain::from_points(vec![Point::new(0.0, 0.0), Point::new(-0.3, 0.0)]).unwrap();
     assert!(short.step(&scene, &Point::new(0.01, 0.0)).is_ok());
@@ -260,14 +264,14 @@ fn a_solver_that_cannot_converge_says_so() {
 fn a_bad_scene_file_names_the_field() {
     let text = r#"{"dim": 2, "obstacles": [{"centre": [0, 0], "semiaxes": [1, 1], "exponents": [1]}],
         "chain": {"points": [[0, 0], [-1, 0]]}, "path": {"points": [[0.1, 0]]}}"#;
-    let Err(err) = hypersnake2d::parse_scene_file(text) else {
+    let Err(err) = hypersnake2d::scene_file::parse_scene_file(text) else {
         panic!("an unknown field is rejected");
     };
     assert!(matches!(err, Error::SceneFile(_)), "{err}");
     assert!(err.to_string().contains("semiaxes"), "{err}");
     let text = r#"{"dim": 2, "obstacles": [{"centre": [0, 0], "semi_axes": [1, 1], "exponents": [1.7]}],
         "chain": {"points": [[3, 0], [2, 0]]}, "path": {"points": [[3.1, 0]]}}"#;
-    let Err(err) = hypersnake2d::parse_scene_file(text) else {
+    let Err(err) = hypersnake2d::scene_file::parse_scene_file(text) else {
         panic!("an out-of-range exponent is rejected");
     };
     assert!(

@@ -3,7 +3,10 @@
 //! of a straight head path.
 
 mod dim2 {
-    use hypersnake2d::{simulate, tractrix_end, Chain, Follow, Point, Scene, Superquadric, Vector};
+    use hypersnake2d::{
+        kinematics::{tractrix_end, Follow},
+        simulate, Chain, Point, Scene, Superquadric, Vector,
+    };
 
     /// The classical tractrix: link of 1, follower at (0, 1), anchor dragged from the origin
     /// along +x; after a distance s the follower is at (s - tanh s, sech s).
@@ -137,7 +140,10 @@ mod dim2 {
 }
 
 mod dim3 {
-    use hypersnake3d::{tractrix_end, Chain, Follow, Point, Scene, Vector};
+    use hypersnake3d::{
+        kinematics::{tractrix_end, Follow},
+        Chain, Point, Scene, Vector,
+    };
     use hypersnake_tests::rng;
     use rand::Rng;
 

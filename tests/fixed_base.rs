@@ -10,8 +10,8 @@ use rand::Rng;
 mod dim2 {
     use super::*;
     use hypersnake2d::{
-        Chain, Error, FixedBaseChain, LinkStepSettings, Point, ReachSettings, ReachStatus, Scene,
-        Superquadric, Vector,
+        kinematics::{FixedBaseChain, ReachSettings, ReachStatus},
+        Chain, Error, LinkStepSettings, Point, Scene, Superquadric, Vector,
     };
     use std::f64::consts::PI;
 
@@ -255,7 +255,8 @@ mod dim2 {
 mod dim3 {
     use super::*;
     use hypersnake3d::{
-        Chain, FixedBaseChain, Point, ReachStatus, Rotation, Scene, Superquadric, Vector,
+        kinematics::{FixedBaseChain, ReachStatus},
+        Chain, Point, Rotation, Scene, Superquadric, Vector,
     };
 
     #[test]

@@ -176,10 +176,7 @@ macro_rules! fuzz_dimension {
     ($module:ident, $krate:ident, $dim:expr, $make:ident) => {
         mod $module {
             use super::*;
-            use $krate::{
-                segment_meets, simulate, Chain, Clearance, Error, LinkStepSettings, LinkStepSolver,
-                LinkStepStatus, Point, Scene, Superquadric, Vector,
-            };
+            use $krate::{simulate, Chain, Clearance, Error, LinkStepSettings, Point, Scene, Superquadric, Vector, link_step::{LinkStepSolver, LinkStepStatus}, query::segment_meets};
 
             const DIM: usize = $dim;
 
@@ -765,7 +762,7 @@ mod scene_files {
 
     macro_rules! check_loaded {
         ($krate:ident, $text:expr) => {{
-            match $krate::parse_scene_file($text) {
+            match $krate::scene_file::parse_scene_file($text) {
                 Err(error) => {
                     prop_assert!(matches!(error, $krate::Error::SceneFile(_)), "{error:?}");
                     prop_assert!(!error.to_string().is_empty());
@@ -872,7 +869,7 @@ mod scene_files {
         fn arbitrary_text(text in prop_oneof![any::<String>(), "[ -~]{0,80}", mutated()]) {
             let _ = check_loaded!(hypersnake2d, &text);
             let _ = check_loaded!(hypersnake3d, &text);
-            match hypersnake2d::scene_file_dim(&text) {
+            match hypersnake2d::scene_file::scene_file_dim(&text) {
                 Ok(dim) => prop_assert!(dim == 2 || dim == 3),
                 Err(error) => prop_assert!(matches!(error, hypersnake2d::Error::SceneFile(_))),
             }

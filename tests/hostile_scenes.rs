@@ -9,8 +9,8 @@ use hypersnake_tests::{dim2 as support2, dim3 as support3};
 mod dim2 {
     use super::support2;
     use hypersnake2d::{
-        simulate, Chain, Error, LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Scene,
-        Superquadric, Vector,
+        link_step::{LinkStepSolver, LinkStepStatus},
+        simulate, Chain, Error, LinkStepSettings, Point, Scene, Superquadric, Vector,
     };
 
     fn block(x: f64, y: f64, a1: f64, a2: f64, eps: f64) -> Superquadric {
@@ -345,8 +345,8 @@ mod dim2 {
 mod dim3 {
     use super::support3;
     use hypersnake3d::{
-        simulate, Chain, Error, LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Rotation,
-        Scene, Superquadric, Vector,
+        link_step::{LinkStepSolver, LinkStepStatus},
+        simulate, Chain, Error, LinkStepSettings, Point, Rotation, Scene, Superquadric, Vector,
     };
 
     /// A closed box room smaller than the link: every direction is blocked, in both modes; the

@@ -16,7 +16,7 @@ fn max_distance<P: Copy>(a: &[P], b: &[P], distance: impl Fn(P, P) -> f64) -> f6
 
 mod dim2 {
     use super::*;
-    use hypersnake2d::{Chain, Error, JointAngles, Point, Rotation, Vector};
+    use hypersnake2d::{kinematics::JointAngles, Chain, Error, Point, Rotation, Vector};
 
     fn random_chain(rng: &mut rand_chacha::ChaCha8Rng, links: usize) -> Vec<Point> {
         let mut p = Point::new(rng.random_range(-5.0..5.0), rng.random_range(-5.0..5.0));
@@ -129,7 +129,7 @@ mod dim2 {
 
 mod dim3 {
     use super::*;
-    use hypersnake3d::{Chain, JointAngles, Point, Rotation, Vector};
+    use hypersnake3d::{kinematics::JointAngles, Chain, Point, Rotation, Vector};
 
     use hypersnake_tests::random::{random_rotation3, random_unit};
 

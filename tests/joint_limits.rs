@@ -3,8 +3,8 @@
 //! limit, and the bend angles of every chain state measured from the joints.
 
 use hypersnake2d::{
-    Chain, Error, LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Scene, Superquadric,
-    Vector,
+    link_step::{LinkStepSolver, LinkStepStatus},
+    Chain, Error, LinkStepSettings, Point, Scene, Superquadric, Vector,
 };
 use hypersnake_tests::rng;
 use hypersnake_tests::scan::{displacement, first_clear_angle};

@@ -3,7 +3,7 @@
 macro_rules! paper_scene_tests {
     ($module:ident, $crate_name:ident) => {
         mod $module {
-            use $crate_name::{paper_experiment, simulate, Scene, Trajectory, DIM};
+            use $crate_name::{simulate, Scene, Trajectory, DIM, paper_scenes::paper_experiment};
 
             fn joints_inside(scene: &Scene, trajectory: &Trajectory, step: usize) -> usize {
                 (0..=trajectory.links())

@@ -60,10 +60,10 @@ fn planar_against_section(
     solid_settings: hypersnake3d::LinkStepSettings,
     brute_force: bool,
 ) -> Tally {
-    use hypersnake2d::{LinkStepSolver, LinkStepStatus};
+    use hypersnake2d::link_step::{LinkStepSolver, LinkStepStatus};
     let mut rng = rng(seed);
     let mut flat_solver = LinkStepSolver::new(flat_settings).unwrap();
-    let mut solid_solver = hypersnake3d::LinkStepSolver::new(solid_settings).unwrap();
+    let mut solid_solver = hypersnake3d::link_step::LinkStepSolver::new(solid_settings).unwrap();
     let mut tally = Tally::default();
     let mut worst = 0.0_f64;
     for case in 0..CASES {
@@ -105,7 +105,7 @@ fn planar_against_section(
             .unwrap();
         assert_ne!(
             solid.status,
-            hypersnake3d::LinkStepStatus::Infeasible,
+            hypersnake3d::link_step::LinkStepStatus::Infeasible,
             "case {case}: 3D infeasible where the plane has a clear direction"
         );
         let x = solid.position;

@@ -4,7 +4,7 @@
 macro_rules! serde_tests {
     ($module:ident, $hs:ident) => {
         mod $module {
-            use $hs::{paper_experiment, simulate, Obstacle, Scene, Trajectory};
+            use $hs::{paper_scenes::paper_experiment, simulate, Obstacle, Scene, Trajectory};
 
             /// The paper's obstacles and one of every other shape of the dimension, each made
             /// through the Rust constructors (rotations from poses: kept exactly).

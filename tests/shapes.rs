@@ -463,7 +463,8 @@ mod dim3 {
 fn two_dimensional_link_steps_around_every_shape_match_the_scan() {
     use dim2::*;
     use hypersnake2d::{
-        Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Scene, Vector,
+        link_step::{LinkStepSolver, LinkStepStatus},
+        Clearance, LinkStepSettings, Point, Scene, Vector,
     };
     use std::f64::consts::PI;
     let mut g = rng(71);
@@ -572,7 +573,8 @@ fn two_dimensional_link_steps_around_every_shape_match_the_scan() {
 fn three_dimensional_link_steps_around_every_shape_are_clear_and_nearest() {
     use dim3::*;
     use hypersnake3d::{
-        Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus, Obstacle, Point, Scene, Vector,
+        link_step::{LinkStepSolver, LinkStepStatus},
+        Clearance, LinkStepSettings, Obstacle, Point, Scene, Vector,
     };
     let mut g = rng(73);
     let directions: Vec<Vector> = (0..3000)

@@ -215,7 +215,10 @@ mod dim3 {
 /// the reference distance >= r and is as near the old position as the reference's.
 #[test]
 fn two_dimensional_body_steps_match_the_reference() {
-    use hypersnake2d::{LinkStepSettings, LinkStepSolver, LinkStepStatus, Scene, Vector};
+    use hypersnake2d::{
+        link_step::{LinkStepSolver, LinkStepStatus},
+        LinkStepSettings, Scene, Vector,
+    };
     use hypersnake_tests::dim2::random_problem;
     let mut generator = rng(21);
     let mut worst_excess: f64 = 0.0;
@@ -288,7 +291,10 @@ fn two_dimensional_body_steps_match_the_reference() {
 /// allows too).
 #[test]
 fn three_dimensional_body_steps_keep_clear_and_are_locally_nearest() {
-    use hypersnake3d::{LinkStepSettings, LinkStepSolver, LinkStepStatus, Scene, Vector};
+    use hypersnake3d::{
+        link_step::{LinkStepSolver, LinkStepStatus},
+        LinkStepSettings, Scene, Vector,
+    };
     use hypersnake_tests::dim3::random_problem;
     let mut generator = rng(31);
     let (mut solved, mut misses, mut worst_gap) = (0, 0, f64::INFINITY);
@@ -383,7 +389,7 @@ macro_rules! paper_scene_whole_body {
     ($name:ident, $hs:ident, $reference:ident, $radius:expr) => {
         #[test]
         fn $name() {
-            use $hs::{paper_experiment, segment_distance, simulate, LinkStepSettings, Trajectory};
+            use $hs::{simulate, LinkStepSettings, Trajectory, paper_scenes::paper_experiment, query::segment_distance};
             let experiment = paper_experiment();
             let scene = &experiment.scene;
             let radius: f64 = $radius;
@@ -461,7 +467,7 @@ paper_scene_whole_body!(
 /// Scene files choose the clearance rule and the body radius; bad values name the field.
 #[test]
 fn scene_files_carry_the_clearance_rule_and_radius() {
-    use hypersnake2d::{parse_scene_file, Clearance};
+    use hypersnake2d::{scene_file::parse_scene_file, Clearance};
     let file = |settings: &str| {
         format!(
             r#"{{"dim": 2, "obstacles": [], "chain": {{"points": [[0, 0], [-1, 0]]}},
@@ -494,7 +500,8 @@ fn scene_files_carry_the_clearance_rule_and_radius() {
 #[test]
 fn an_anchor_at_the_body_radius_to_rounding_is_not_infeasible() {
     use hypersnake2d::{
-        LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Scene, Superquadric, Vector,
+        link_step::{LinkStepSolver, LinkStepStatus},
+        LinkStepSettings, Point, Scene, Superquadric, Vector,
     };
     let circle = Superquadric::superellipse(Point::new(1.0, 0.0), 0.0, [0.3, 0.3], 1.0).unwrap();
     let scene = Scene::new(vec![circle]);

@@ -11,7 +11,7 @@ use std::time::Instant;
 
 macro_rules! run {
     ($crate_name:ident, $radius:expr, $runs:expr) => {{
-        use $crate_name::{paper_experiment, simulate, LinkStepSettings};
+        use $crate_name::{simulate, LinkStepSettings, paper_scenes::paper_experiment};
         let experiment = paper_experiment();
         let settings = LinkStepSettings {
             body_radius: $radius,

@@ -16,7 +16,7 @@ use std::time::Instant;
 macro_rules! run {
     ($dim:ident, $crate_name:ident, $set:expr, $rule:expr, $passes:expr) => {{
         use hypersnake_benches::$dim as workload;
-        use $crate_name::{LinkStepSettings, LinkStepSolver};
+        use $crate_name::{link_step::LinkStepSolver, LinkStepSettings};
         let problems = match $set {
             "free_far" => workload::free_far_problems(PROBLEMS, 11),
             "free_near" => workload::free_near_problems(PROBLEMS, 12),

@@ -46,8 +46,8 @@ macro_rules! shared {
     () => {
         use super::{rng, ChaCha8Rng, Rng};
         use hs::{
-            Chain, LinkStepOutcome, LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Scene,
-            Superquadric, Vector,
+            link_step::{LinkStepOutcome, LinkStepSolver, LinkStepStatus},
+            Chain, LinkStepSettings, Point, Scene, Superquadric, Vector,
         };
 
         /// One link step: its scene, anchor, old position and link length.
@@ -426,7 +426,7 @@ macro_rules! shared {
         /// The paper experiment's chain before every `every`-th step, with that step's head
         /// position, and the experiment's scene.
         pub fn paper_snapshots(every: usize) -> Snapshots {
-            let experiment = hs::paper_experiment();
+            let experiment = hs::paper_scenes::paper_experiment();
             let mut chain = experiment.chain.clone();
             let mut snapshots = Snapshots {
                 scene: experiment.scene.clone(),
@@ -454,7 +454,7 @@ macro_rules! shared {
 
         /// The box around every joint of the paper experiment's run.
         pub fn paper_region() -> (Point, Point) {
-            let experiment = hs::paper_experiment();
+            let experiment = hs::paper_scenes::paper_experiment();
             let mut chain = experiment.chain.clone();
             let trajectory = hs::simulate(&experiment.scene, &mut chain, &experiment.path)
                 .expect("the paper run");

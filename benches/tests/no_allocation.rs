@@ -78,7 +78,10 @@ fn the_counter_sees_an_allocation() {
 macro_rules! link_steps_allocate_nothing {
     ($dim:ident, $crate_name:ident) => {{
         use hypersnake_benches::$dim as workload;
-        use $crate_name::{LinkStepSettings, LinkStepSolver, LinkStepStatus};
+        use $crate_name::{
+            link_step::{LinkStepSolver, LinkStepStatus},
+            LinkStepSettings,
+        };
         let sets = [
             ("free, none near", workload::free_far_problems(PROBLEMS, 31)),
             ("free, one near", workload::free_near_problems(PROBLEMS, 32)),
@@ -201,7 +204,7 @@ macro_rules! chain_steps_allocate_nothing {
         use hypersnake_benches::$dim as workload;
         use $crate_name::LinkStepSettings;
         // The paper experiment, whole.
-        let mut experiment = $crate_name::paper_experiment();
+        let mut experiment = $crate_name::paper_scenes::paper_experiment();
         let steps = experiment.path.len();
         let (clean, allocated, with_fallback) = count_chain_steps!(
             &experiment.scene,

@@ -214,7 +214,7 @@ impl Chain {
     /// by default).
     ///
     /// ```
-    /// # use hypersnake2d::{Chain, Follow, Point, Scene};
+    /// # use hypersnake2d::{Chain, Point, Scene, kinematics::Follow};
     /// // One link dragged 2 along +x in a single step: the exact tractrix lands on the
     /// // analytic curve (s - tanh s, sech s), the projection does not.
     /// let start = vec![Point::origin(), Point::new(0.0, 1.0)];

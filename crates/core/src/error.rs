@@ -5,7 +5,7 @@ use crate::trajectory::Trajectory;
 /// Everything that can be wrong with an input, or impossible about a prescribed motion.
 ///
 /// "Did not converge" is not an error: a link step that needed the fallback solver says so in
-/// its [`LinkStepStatus`](crate::LinkStepStatus). `Err` is for invalid input and for motions
+/// its [`LinkStepStatus`](crate::link_step::LinkStepStatus). `Err` is for invalid input and for motions
 /// that no body can perform.
 ///
 /// ```

@@ -19,7 +19,7 @@ use crate::scene::Scene;
 /// Settings of [`FixedBaseChain::reach`].
 ///
 /// ```
-/// # use hypersnake2d::ReachSettings;
+/// # use hypersnake2d::kinematics::ReachSettings;
 /// let settings = ReachSettings { tolerance: 1e-6, ..ReachSettings::default() };
 /// assert!(settings.validate().is_ok());
 /// assert!(ReachSettings { max_passes: 0, ..settings }.validate().is_err());
@@ -99,7 +99,7 @@ pub struct ReachReport {
 /// targets (see the notes at the top of `fixed_base.rs`).
 ///
 /// ```
-/// # use hypersnake2d::{Chain, FixedBaseChain, Point, ReachStatus, Scene, Vector};
+/// # use hypersnake2d::{Chain, Point, Scene, Vector, kinematics::{FixedBaseChain, ReachStatus}};
 /// // Three links of 1 from the base at the origin, head at (3, 0).
 /// let chain = Chain::straight(Point::new(3.0, 0.0), -Vector::x(), 3.0, 3).unwrap();
 /// let mut arm = FixedBaseChain::new(&chain).unwrap();
@@ -366,7 +366,7 @@ impl FixedBaseChain {
     /// this pass.
     ///
     /// ```
-    /// # use hypersnake2d::{Chain, FixedBaseChain, Point, Scene, Vector};
+    /// # use hypersnake2d::{Chain, Point, Scene, Vector, kinematics::FixedBaseChain};
     /// let chain = Chain::straight(Point::new(2.0, 0.0), -Vector::x(), 2.0, 2).unwrap();
     /// let mut arm = FixedBaseChain::new(&chain).unwrap();
     /// let first = arm.pass(&Scene::default(), &Point::new(0.0, 1.5)).unwrap();

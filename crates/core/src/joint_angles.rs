@@ -25,7 +25,7 @@ use std::f64::consts::PI;
 /// How many angles each link has relative to the frame in front of it: `DIM - 1`.
 ///
 /// ```
-/// # use hypersnake2d::ANGLES_PER_LINK;
+/// # use hypersnake2d::kinematics::ANGLES_PER_LINK;
 /// assert_eq!(ANGLES_PER_LINK, 1);
 /// ```
 pub const ANGLES_PER_LINK: usize = DIM - 1;
@@ -34,7 +34,7 @@ pub const ANGLES_PER_LINK: usize = DIM - 1;
 /// [`ANGLES_PER_LINK`] angles per link (the convention is stated at the top of `joint_angles.rs`).
 ///
 /// ```
-/// # use hypersnake2d::{JointAngles, Point, Rotation};
+/// # use hypersnake2d::{Point, Rotation, kinematics::JointAngles};
 /// let joints = vec![Point::new(0.0, 0.0), Point::new(-1.0, 0.0), Point::new(-1.0, -2.0)];
 /// let angles = JointAngles::from_positions(&joints, &Rotation::identity()).unwrap();
 /// // Link 1 heads along -x (angle pi); link 2 turns a quarter turn counter-clockwise from it.
@@ -115,7 +115,7 @@ impl JointAngles {
     /// convention).
     ///
     /// ```
-    /// # use hypersnake2d::{JointAngles, Point, Rotation};
+    /// # use hypersnake2d::{Point, Rotation, kinematics::JointAngles};
     /// let arm = JointAngles::new(Point::origin(), Rotation::identity(), vec![1.0, 1.0], vec![0.0, 0.5]).unwrap();
     /// assert_eq!(arm.positions()[1], Point::new(1.0, 0.0));
     /// assert!(JointAngles::new(Point::origin(), Rotation::identity(), vec![1.0], vec![]).is_err());
@@ -156,7 +156,7 @@ impl JointAngles {
     /// `base`; the lengths are the joints' distances, which must be positive.
     ///
     /// ```
-    /// # use hypersnake2d::{JointAngles, Point, Rotation};
+    /// # use hypersnake2d::{Point, Rotation, kinematics::JointAngles};
     /// let err = JointAngles::from_positions(&[Point::origin(), Point::origin()], &Rotation::identity());
     /// assert!(err.is_err());
     /// ```
@@ -183,7 +183,7 @@ impl JointAngles {
     /// The joint angles of a chain, keeping its exact link lengths.
     ///
     /// ```
-    /// # use hypersnake2d::{Chain, JointAngles, Point, Rotation, Vector};
+    /// # use hypersnake2d::{Chain, Point, Rotation, Vector, kinematics::JointAngles};
     /// let chain = Chain::straight(Point::origin(), Vector::y(), 3.0, 3).unwrap();
     /// let angles = JointAngles::from_chain(&chain, &Rotation::identity()).unwrap();
     /// assert!((angles.angles()[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-15);
@@ -237,7 +237,7 @@ impl JointAngles {
     /// The frames `F_1 ... F_n` of the links: the first axis of `F_i` is link `i`'s direction.
     ///
     /// ```
-    /// # use hypersnake2d::{JointAngles, Point, Rotation, Vector};
+    /// # use hypersnake2d::{Point, Rotation, Vector, kinematics::JointAngles};
     /// let arm = JointAngles::new(Point::origin(), Rotation::identity(), vec![1.0], vec![0.25]).unwrap();
     /// assert!((arm.frames()[0].angle() - 0.25).abs() < 1e-15);
     /// ```
@@ -255,7 +255,7 @@ impl JointAngles {
     /// Forward kinematics: the joints, head first.
     ///
     /// ```
-    /// # use hypersnake2d::{JointAngles, Point, Rotation};
+    /// # use hypersnake2d::{Point, Rotation, kinematics::JointAngles};
     /// let arm = JointAngles::new(Point::origin(), Rotation::identity(), vec![1.0, 1.0], vec![0.0, std::f64::consts::FRAC_PI_2]).unwrap();
     /// assert!((arm.positions()[2] - Point::new(1.0, 1.0)).norm() < 1e-15);
     /// ```
@@ -273,7 +273,7 @@ impl JointAngles {
     /// The chain with these joints and exactly these lengths.
     ///
     /// ```
-    /// # use hypersnake2d::{JointAngles, Point, Rotation};
+    /// # use hypersnake2d::{Point, Rotation, kinematics::JointAngles};
     /// let arm = JointAngles::new(Point::origin(), Rotation::identity(), vec![0.5; 4], vec![0.1; 4]).unwrap();
     /// assert_eq!(arm.to_chain().unwrap().lengths(), &[0.5; 4]);
     /// ```

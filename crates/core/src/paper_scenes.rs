@@ -29,7 +29,7 @@ pub struct Experiment {
 /// superellipses on the insides of a meander's turns.
 ///
 /// ```
-/// let experiment = hypersnake2d::paper_experiment();
+/// let experiment = hypersnake2d::paper_scenes::paper_experiment();
 /// assert_eq!((experiment.chain.links(), experiment.path.len()), (30, 540));
 /// ```
 #[cfg(feature = "dim2")]
@@ -75,7 +75,7 @@ pub fn paper_experiment() -> Experiment {
 /// superellipsoids (sphere, ellipsoid, rounded cube, cylinder, pillow, bar, disc).
 ///
 /// ```
-/// let experiment = hypersnake3d::paper_experiment();
+/// let experiment = hypersnake3d::paper_scenes::paper_experiment();
 /// assert_eq!((experiment.chain.links(), experiment.path.len()), (40, 400));
 /// assert_eq!(experiment.scene.obstacles().len(), 7);
 /// ```

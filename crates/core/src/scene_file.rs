@@ -52,9 +52,9 @@
 //!   "obstacles": [{"centre": [1.5, 1.0], "semi_axes": [0.6, 0.6], "exponents": [0.3]}],
 //!   "chain": {"straight": {"head": [0, 0], "direction": [-1, 0], "length": 3.0, "links": 20}},
 //!   "path": {"points": [[0.1, 0], [0.2, 0]]}}"#;
-//! let loaded = hypersnake2d::parse_scene_file(text).unwrap();
+//! let loaded = hypersnake2d::scene_file::parse_scene_file(text).unwrap();
 //! assert_eq!((loaded.chain.links(), loaded.path.len()), (20, 2));
-//! let bad = hypersnake2d::parse_scene_file(&text.replace("semi_axes", "semiaxes")).unwrap_err();
+//! let bad = hypersnake2d::scene_file::parse_scene_file(&text.replace("semi_axes", "semiaxes")).unwrap_err();
 //! assert!(bad.to_string().contains("semiaxes"));
 //! # }
 //! ```
@@ -309,8 +309,8 @@ impl SceneFile {
 /// ```
 /// # #[cfg(feature = "dim2")] use hypersnake2d as hs;
 /// # #[cfg(feature = "dim3")] use hypersnake3d as hs;
-/// assert_eq!(hs::scene_file_dim(r#"{"dim": 3, "chain": 0}"#).unwrap(), 3);
-/// assert!(hs::scene_file_dim("{}").is_err());
+/// assert_eq!(hs::scene_file::scene_file_dim(r#"{"dim": 3, "chain": 0}"#).unwrap(), 3);
+/// assert!(hs::scene_file::scene_file_dim("{}").is_err());
 /// ```
 pub fn scene_file_dim(text: &str) -> Result<usize, Error> {
     #[derive(Deserialize)]

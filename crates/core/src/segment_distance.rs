@@ -46,7 +46,7 @@ impl SegmentDistance {
     /// intersecting).
     ///
     /// ```
-    /// # use hypersnake2d::{segment_distance, Obstacle, Point, SegmentDistance};
+    /// # use hypersnake2d::{Obstacle, Point, query::{segment_distance, SegmentDistance}};
     /// let disc = Obstacle::ball(Point::origin(), 1.0).unwrap();
     /// let far = segment_distance(&disc, &Point::new(5.0, -1.0), &Point::new(5.0, 1.0), 1.0);
     /// assert_eq!(far, SegmentDistance::Beyond);
@@ -66,7 +66,7 @@ impl SegmentDistance {
 /// get it). A segment of zero length is a point.
 ///
 /// ```
-/// # use hypersnake2d::{segment_distance, Obstacle, Point, SegmentDistance, Superquadric};
+/// # use hypersnake2d::{Obstacle, Point, Superquadric, query::{segment_distance, SegmentDistance}};
 /// let disc: Obstacle = Superquadric::superellipse(Point::origin(), 0.0, [1.0, 1.0], 1.0).unwrap().into();
 /// // A segment passing 2 above the centre of the unit disc: distance 1, closest at its middle.
 /// let found = segment_distance(&disc, &Point::new(-3.0, 2.0), &Point::new(3.0, 2.0), f64::INFINITY);
@@ -517,7 +517,7 @@ fn gjk_segment_distance<S: SupportMap>(
 /// intersecting.
 ///
 /// ```
-/// # use hypersnake2d::{segment_meets, Obstacle, Point};
+/// # use hypersnake2d::{Obstacle, Point, query::segment_meets};
 /// let disc = Obstacle::ball(Point::origin(), 1.0).unwrap();
 /// assert!(segment_meets(&disc, &Point::new(-2.0, 0.999), &Point::new(2.0, 0.999)));
 /// assert!(!segment_meets(&disc, &Point::new(-2.0, 1.0 + 1e-9), &Point::new(2.0, 1.0 + 1e-9)));

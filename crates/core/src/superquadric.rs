@@ -127,7 +127,7 @@ impl Superquadric {
     /// convex), the pose finite; otherwise [`Error::InvalidObstacle`] names the field.
     ///
     /// ```
-    /// # use hypersnake2d::{Exponents, Isometry, Superquadric, Vector};
+    /// # use hypersnake2d::{Isometry, Superquadric, Vector, math::Exponents};
     /// let ellipse = Superquadric::new(Isometry::translation(1.0, 2.0), Vector::new(2.0, 1.0), [1.0]);
     /// assert!(ellipse.is_ok());
     /// ```

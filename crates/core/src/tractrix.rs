@@ -19,7 +19,7 @@ use crate::math::Point;
 /// How each follower point moves in a chain step (see [`Chain::with_follow`](crate::Chain::with_follow)).
 ///
 /// ```
-/// # use hypersnake2d::{Chain, Follow, Point, Vector};
+/// # use hypersnake2d::{Chain, Point, Vector, kinematics::Follow};
 /// let chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 4).unwrap();
 /// assert_eq!(chain.follow(), Follow::Projection);
 /// assert_eq!(chain.with_follow(Follow::ExactTractrix).follow(), Follow::ExactTractrix);
@@ -46,7 +46,7 @@ pub enum Follow {
 /// [`Error::InvalidLinkLength`] when the follower coincides with the anchor.
 ///
 /// ```
-/// # use hypersnake2d::{tractrix_end, Point};
+/// # use hypersnake2d::{Point, kinematics::tractrix_end};
 /// // The classical tractrix: anchor dragged along +x from the origin, follower at (0, 1).
 /// let s: f64 = 2.0;
 /// let end = tractrix_end(&Point::origin(), &Point::new(s, 0.0), &Point::new(0.0, 1.0)).unwrap();

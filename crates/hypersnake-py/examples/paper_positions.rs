@@ -13,7 +13,7 @@ use std::path::PathBuf;
 macro_rules! write_experiment {
     ($crate_name:ident, $dir:expr) => {{
         use $crate_name as hs;
-        let mut experiment = hs::paper_experiment();
+        let mut experiment = hs::paper_scenes::paper_experiment();
         let trajectory = hs::simulate(&experiment.scene, &mut experiment.chain, &experiment.path)
             .expect("the paper experiment runs");
         let path = $dir.join(format!("{}.f64", experiment.name));

@@ -68,7 +68,7 @@ fn tractrix_end<'py>(
     let q = input::vector(follower, "follower", a0.len())?;
     let end: Vec<f64> = if a0.len() == 2 {
         use hypersnake2d as hs;
-        hs::tractrix_end(
+        hs::kinematics::tractrix_end(
             &hs::Point::from_slice(&a0),
             &hs::Point::from_slice(&a1),
             &hs::Point::from_slice(&q),
@@ -79,7 +79,7 @@ fn tractrix_end<'py>(
         .to_vec()
     } else {
         use hypersnake3d as hs;
-        hs::tractrix_end(
+        hs::kinematics::tractrix_end(
             &hs::Point::from_slice(&a0),
             &hs::Point::from_slice(&a1),
             &hs::Point::from_slice(&q),
@@ -95,7 +95,7 @@ fn tractrix_end<'py>(
 // ---------------------------------------------------------------------------------------
 // Joint angles
 
-type AnglesKind = Dim<hypersnake2d::JointAngles, hypersnake3d::JointAngles>;
+type AnglesKind = Dim<hypersnake2d::kinematics::JointAngles, hypersnake3d::kinematics::JointAngles>;
 
 /// A 2D base frame: an angle in radians (``None``: 0).
 fn base_2d(base: Option<&Bound<'_, PyAny>>) -> PyResult<hypersnake2d::Rotation> {
@@ -172,7 +172,7 @@ impl JointAngles {
             use hypersnake2d as hs;
             let angles = array_1d(angles, "angles")?;
             AnglesKind::D2(
-                hs::JointAngles::new(
+                hs::kinematics::JointAngles::new(
                     hs::Point::from_slice(&head),
                     base_2d(base)?,
                     lengths,
@@ -184,7 +184,7 @@ impl JointAngles {
             use hypersnake3d as hs;
             let (angles, _) = input::matrix(angles, "angles", Some(lengths.len()), Some(2))?;
             AnglesKind::D3(
-                hs::JointAngles::new(
+                hs::kinematics::JointAngles::new(
                     hs::Point::from_slice(&head),
                     base_3d(base)?,
                     lengths,
@@ -208,13 +208,19 @@ impl JointAngles {
         let (values, dim) = input::matrix(points, "points", None, None)?;
         let inner = if dim == 2 {
             AnglesKind::D2(
-                hypersnake2d::JointAngles::from_positions(&joints_2d(&values), &base_2d(base)?)
-                    .map_err(|e| core_err(py, &e))?,
+                hypersnake2d::kinematics::JointAngles::from_positions(
+                    &joints_2d(&values),
+                    &base_2d(base)?,
+                )
+                .map_err(|e| core_err(py, &e))?,
             )
         } else {
             AnglesKind::D3(
-                hypersnake3d::JointAngles::from_positions(&joints_3d(&values), &base_3d(base)?)
-                    .map_err(|e| core_err(py, &e))?,
+                hypersnake3d::kinematics::JointAngles::from_positions(
+                    &joints_3d(&values),
+                    &base_3d(base)?,
+                )
+                .map_err(|e| core_err(py, &e))?,
             )
         };
         Ok(Self { inner })
@@ -234,11 +240,11 @@ impl JointAngles {
             .map_err(|_| invalid(py, "chain: is being stepped by another thread"))?;
         let inner = match &chain.inner {
             Dim::D2(c) => AnglesKind::D2(
-                hypersnake2d::JointAngles::from_chain(c, &base_2d(base)?)
+                hypersnake2d::kinematics::JointAngles::from_chain(c, &base_2d(base)?)
                     .map_err(|e| core_err(py, &e))?,
             ),
             Dim::D3(c) => AnglesKind::D3(
-                hypersnake3d::JointAngles::from_chain(c, &base_3d(base)?)
+                hypersnake3d::kinematics::JointAngles::from_chain(c, &base_3d(base)?)
                     .map_err(|e| core_err(py, &e))?,
             ),
         };
@@ -386,7 +392,8 @@ impl JointAngles {
 // ---------------------------------------------------------------------------------------
 // Fixed base
 
-type ArmKind = Dim<hypersnake2d::FixedBaseChain, hypersnake3d::FixedBaseChain>;
+type ArmKind =
+    Dim<hypersnake2d::kinematics::FixedBaseChain, hypersnake3d::kinematics::FixedBaseChain>;
 
 const STATUS_NAMES: [&str; 3] = ["reached", "out_of_reach", "not_converged"];
 
@@ -432,9 +439,9 @@ macro_rules! py_reach_report {
     ($r:expr) => {
         ReachReport {
             status: STATUS_NAMES[match $r.status {
-                hs::ReachStatus::Reached => 0,
-                hs::ReachStatus::OutOfReach => 1,
-                hs::ReachStatus::NotConverged => 2,
+                hs::kinematics::ReachStatus::Reached => 0,
+                hs::kinematics::ReachStatus::OutOfReach => 1,
+                hs::kinematics::ReachStatus::NotConverged => 2,
             }],
             head_error: $r.head_error,
             passes: $r.passes,
@@ -536,9 +543,9 @@ impl FixedBaseChain {
         max_passes: u32,
     ) -> PyResult<ArmKind> {
         Ok(dim!(chain, c => {
-            let settings = hs::ReachSettings { tolerance, max_passes };
+            let settings = hs::kinematics::ReachSettings { tolerance, max_passes };
             ArmKind::from(
-                hs::FixedBaseChain::new(c)
+                hs::kinematics::FixedBaseChain::new(c)
                     .and_then(|arm| arm.with_reach_settings(settings))
                     .map_err(|e| core_err(py, &e))?,
             )
@@ -563,14 +570,14 @@ impl FixedBaseChain {
     }
 }
 
-impl From<hypersnake2d::FixedBaseChain> for ArmKind {
-    fn from(value: hypersnake2d::FixedBaseChain) -> Self {
+impl From<hypersnake2d::kinematics::FixedBaseChain> for ArmKind {
+    fn from(value: hypersnake2d::kinematics::FixedBaseChain) -> Self {
         Dim::D2(value)
     }
 }
 
-impl From<hypersnake3d::FixedBaseChain> for ArmKind {
-    fn from(value: hypersnake3d::FixedBaseChain) -> Self {
+impl From<hypersnake3d::kinematics::FixedBaseChain> for ArmKind {
+    fn from(value: hypersnake3d::kinematics::FixedBaseChain) -> Self {
         Dim::D3(value)
     }
 }
@@ -866,7 +873,7 @@ fn restore_joint_angles_2d(
         ));
     }
     let head = input::vector(head, "head", 2)?;
-    let inner = hs::JointAngles::new(
+    let inner = hs::kinematics::JointAngles::new(
         hs::Point::from_slice(&head),
         hs::Rotation::new_unchecked(nalgebra::Complex::new(re, im)),
         array_1d(lengths, "lengths")?,

@@ -18,11 +18,11 @@ use crate::{input, Dim};
 macro_rules! status_name {
     ($status:expr) => {
         match $status {
-            hs::LinkStepStatus::Free => "free",
-            hs::LinkStepStatus::Contact => "contact",
-            hs::LinkStepStatus::Fallback => "fallback",
-            hs::LinkStepStatus::Infeasible => "infeasible",
-            hs::LinkStepStatus::Unconverged => "unconverged",
+            hs::link_step::LinkStepStatus::Free => "free",
+            hs::link_step::LinkStepStatus::Contact => "contact",
+            hs::link_step::LinkStepStatus::Fallback => "fallback",
+            hs::link_step::LinkStepStatus::Infeasible => "infeasible",
+            hs::link_step::LinkStepStatus::Unconverged => "unconverged",
         }
     };
 }
@@ -79,8 +79,8 @@ fn solve_link_step<'py>(
     let settings = settings_or_default(settings);
     macro_rules! solve {
         ($scene:expr) => {{
-            let mut solver =
-                hs::LinkStepSolver::new(core_settings!(settings)).map_err(|e| core_err(py, &e))?;
+            let mut solver = hs::link_step::LinkStepSolver::new(core_settings!(settings))
+                .map_err(|e| core_err(py, &e))?;
             let outcome = solver
                 .solve(
                     $scene,
@@ -196,8 +196,8 @@ fn time_link_steps<'py>(
                     }
                 })
                 .collect();
-            let mut solver =
-                hs::LinkStepSolver::new(core_settings!(settings)).map_err(|e| core_err(py, &e))?;
+            let mut solver = hs::link_step::LinkStepSolver::new(core_settings!(settings))
+                .map_err(|e| core_err(py, &e))?;
             let result: Result<_, hs::Error> = py.detach(|| {
                 let mut positions = vec![hs::Point::origin(); n];
                 let mut statuses = vec![""; n];
@@ -223,7 +223,7 @@ fn time_link_steps<'py>(
                             for k in 0..n {
                                 scenes[k].obstacles_near(&anchors[k], lengths[k], &mut near);
                                 let free = previous[k].normalize();
-                                let solved = hs::solve_link_step_socp(
+                                let solved = hs::reference::solve_link_step_socp(
                                     scenes[k].obstacles(),
                                     &near,
                                     &anchors[k],

@@ -922,9 +922,9 @@ fn with_follow(py: Python<'_>, chain: ChainKind, follow: &str) -> PyResult<Chain
     };
     Ok(
         dim!(chain, c => ChainKind::from_core(c.with_follow(if exact {
-            hs::Follow::ExactTractrix
+            hs::kinematics::Follow::ExactTractrix
         } else {
-            hs::Follow::Projection
+            hs::kinematics::Follow::Projection
         }))),
     )
 }
@@ -1125,7 +1125,7 @@ impl Chain {
     /// 'exact_tractrix'
     #[getter]
     fn follow(&self) -> &'static str {
-        let exact = dim!(&self.inner, c => c.follow() == hs::Follow::ExactTractrix);
+        let exact = dim!(&self.inner, c => c.follow() == hs::kinematics::Follow::ExactTractrix);
         FOLLOW_NAMES[usize::from(exact)]
     }
 

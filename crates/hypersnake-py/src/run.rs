@@ -621,7 +621,7 @@ fn scene_object(scene: SceneKind) -> Scene {
 
 macro_rules! paper {
     ($py:expr) => {{
-        let experiment = hs::paper_experiment();
+        let experiment = hs::paper_scenes::paper_experiment();
         let path: Vec<f64> = experiment
             .path
             .iter()
@@ -639,7 +639,7 @@ macro_rules! paper {
 
 /// The paper's 2D experiment (Menon & Ghosal, Fig. 3-4) as ``(scene, chain, path)``: a body of
 /// length 5 with 30 links, 540 head steps of 0.05 through superellipses (the Rust
-/// ``hypersnake2d::paper_experiment()``).
+/// ``hypersnake2d::paper_scenes::paper_experiment()``).
 ///
 /// >>> import hypersnake as hs
 /// >>> scene, chain, path = hs.paper_experiment_2d()
@@ -653,7 +653,7 @@ fn paper_experiment_2d(py: Python<'_>) -> PyResult<Experiment> {
 
 /// The paper's 3D experiment (Fig. 5-6) as ``(scene, chain, path)``: a body of length 30 with
 /// 40 links, 400 head steps of 0.2 through superellipsoids of mixed shapes (the Rust
-/// ``hypersnake3d::paper_experiment()``).
+/// ``hypersnake3d::paper_scenes::paper_experiment()``).
 ///
 /// >>> import hypersnake as hs
 /// >>> scene, chain, path = hs.paper_experiment_3d()
@@ -667,7 +667,7 @@ fn paper_experiment_3d(py: Python<'_>) -> PyResult<Experiment> {
 
 macro_rules! loaded {
     ($py:expr, $text:expr) => {{
-        let loaded = hs::parse_scene_file($text).map_err(|e| core_err($py, &e))?;
+        let loaded = hs::scene_file::parse_scene_file($text).map_err(|e| core_err($py, &e))?;
         let path: Vec<f64> = loaded
             .path
             .iter()
@@ -695,7 +695,7 @@ macro_rules! loaded {
 /// (2, 4, (2, 2))
 #[pyfunction]
 fn parse_scene_file(py: Python<'_>, text: &str) -> PyResult<Experiment> {
-    let dim = hypersnake2d::scene_file_dim(text).map_err(|e| core_err(py, &e))?;
+    let dim = hypersnake2d::scene_file::scene_file_dim(text).map_err(|e| core_err(py, &e))?;
     Ok(if dim == 2 {
         use hypersnake2d as hs;
         loaded!(py, text)
@@ -706,7 +706,7 @@ fn parse_scene_file(py: Python<'_>, text: &str) -> PyResult<Experiment> {
 }
 
 /// Reads a scene file (JSON; the same file loads in Rust with
-/// ``hypersnake2d::load_scene_file`` / ``hypersnake3d::load_scene_file``) into
+/// ``hypersnake2d::scene_file::load_scene_file`` / ``hypersnake3d::scene_file::load_scene_file``) into
 /// ``(scene, chain, path)``. A bad file raises :class:`InvalidInputError` naming the field
 /// and what was expected.
 ///
@@ -810,7 +810,7 @@ fn polyline_sample_bound(values: &[f64], dim: usize, spacing: f64) -> usize {
 fn rust_simulate_seconds(py: Python<'_>, dim: usize, repeats: usize) -> PyResult<Vec<f64>> {
     macro_rules! time_it {
         () => {{
-            let experiment = hs::paper_experiment();
+            let experiment = hs::paper_scenes::paper_experiment();
             let mut times = Vec::with_capacity(repeats);
             for _ in 0..repeats {
                 let mut chain = experiment.chain.clone();
@@ -842,7 +842,7 @@ fn rust_simulate_seconds(py: Python<'_>, dim: usize, repeats: usize) -> PyResult
 fn rust_paper_positions(py: Python<'_>, dim: usize) -> PyResult<Bound<'_, PyArray3<f64>>> {
     macro_rules! run_it {
         () => {{
-            let mut experiment = hs::paper_experiment();
+            let mut experiment = hs::paper_scenes::paper_experiment();
             let lengths = experiment.chain.lengths().to_vec();
             let trajectory =
                 hs::simulate(&experiment.scene, &mut experiment.chain, &experiment.path)

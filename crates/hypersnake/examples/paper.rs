@@ -6,7 +6,7 @@ use std::time::Instant;
 
 macro_rules! run_experiment {
     ($dim:ident) => {{
-        use hypersnake::$dim::{paper_experiment, simulate, Scene};
+        use hypersnake::$dim::{paper_scenes::paper_experiment, simulate, Scene};
         let experiment = paper_experiment();
         let mut chain = experiment.chain.clone();
         let trajectory = simulate(&experiment.scene, &mut chain, &experiment.path)

@@ -68,7 +68,7 @@ use walk::most_violated;
 /// nothing once the storage has grown.
 ///
 /// ```
-/// # use hypersnake2d::{LinkStepSolver, LinkStepSettings, LinkStepStatus, Point, Scene, Superquadric, Vector};
+/// # use hypersnake2d::{LinkStepSettings, Point, Scene, Superquadric, Vector, link_step::{LinkStepSolver, LinkStepStatus}};
 /// let scene = Scene::new(vec![Superquadric::superellipse(Point::new(0.0, -1.0), 0.0, [0.5, 0.5], 1.0).unwrap()]);
 /// let mut solver = LinkStepSolver::new(LinkStepSettings::default()).unwrap();
 /// // The anchor is at the origin, the follower was straight below it: the free point (0, -1)
@@ -198,7 +198,7 @@ impl LinkStepSolver {
     /// clarabel fallback is not used.
     ///
     /// ```
-    /// # use hypersnake2d::{LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Scene, Vector};
+    /// # use hypersnake2d::{LinkStepSettings, Point, Scene, Vector, link_step::{LinkStepSolver, LinkStepStatus}};
     /// let mut solver = LinkStepSolver::new(LinkStepSettings::default()).unwrap();
     /// // The link in front points along +x; this link's free direction is straight up (a 90
     /// // degree bend), but the joint allows 30 degrees.

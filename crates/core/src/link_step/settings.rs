@@ -51,7 +51,7 @@ pub struct LinkStepSettings {
     /// Default 1e-9.
     pub contact_tolerance: Real,
     /// Whether a walk that does not converge is handed to the clarabel fallback (otherwise the
-    /// step reports [`LinkStepStatus::Unconverged`]). Default true. Joints mode only: the
+    /// step reports [`LinkStepStatus::Unconverged`](super::LinkStepStatus::Unconverged)). Default true. Joints mode only: the
     /// fallback's cone program has no segment distance.
     pub fallback: bool,
     /// What must keep clear: every link ([`Clearance::Body`], the default) or only the joints

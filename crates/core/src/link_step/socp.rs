@@ -24,7 +24,7 @@ use clarabel::solver::{
 /// produced a clear point.
 ///
 /// ```
-/// # use hypersnake2d::{solve_link_step_socp, Obstacle, Point, Superquadric, Vector};
+/// # use hypersnake2d::{Obstacle, Point, Superquadric, Vector, reference::solve_link_step_socp};
 /// let disc: Obstacle = Superquadric::superellipse(Point::new(0.0, -1.0), 0.0, [0.5, 0.5], 1.0).unwrap().into();
 /// let start = Vector::new(0.3, -1.0).normalize();
 /// let x = solve_link_step_socp(&[disc.clone()], &[0], &Point::origin(), 1.0, &start, &start).unwrap();

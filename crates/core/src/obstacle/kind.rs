@@ -26,7 +26,7 @@ impl ObstacleKind {
     /// The kind's name as the scene files and the Python package spell it.
     ///
     /// ```
-    /// # use hypersnake2d::ObstacleKind;
+    /// # use hypersnake2d::obstacle::ObstacleKind;
     /// assert_eq!(ObstacleKind::ConvexPolytope.name(), "convex_polytope");
     /// ```
     pub fn name(&self) -> &'static str {

@@ -39,12 +39,12 @@ mod superquadric;
 #[cfg(feature = "dim3")]
 mod triangle_mesh;
 
+pub use crate::superquadric::Superquadric;
 pub use kind::ObstacleKind;
 pub use spec::*;
 
 use crate::math::parry::shape::SupportMap;
 use crate::math::{Aabb, Isometry, Point, Real, Vector};
-use crate::superquadric::Superquadric;
 use shape::{dispatch, AnyShape, Frame, Shape};
 use std::sync::Arc;
 
@@ -111,7 +111,7 @@ impl Obstacle {
     /// Which shape this is.
     ///
     /// ```
-    /// # use hypersnake2d::{Obstacle, ObstacleKind, Point};
+    /// # use hypersnake2d::{Obstacle, Point, obstacle::ObstacleKind};
     /// let rod = Obstacle::capsule(Point::origin(), Point::new(1.0, 0.0), 0.1).unwrap();
     /// assert_eq!(rod.kind(), ObstacleKind::Capsule);
     /// assert!(rod.is_convex());
