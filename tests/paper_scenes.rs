@@ -3,7 +3,9 @@
 macro_rules! paper_scene_tests {
     ($module:ident, $crate_name:ident) => {
         mod $module {
-            use $crate_name::{simulate, Scene, Trajectory, DIM, paper_scenes::paper_experiment};
+            use $crate_name::{
+                paper_scenes::paper_experiment, simulate, simulate_continued, Scene, Trajectory, DIM,
+            };
 
             fn joints_inside(scene: &Scene, trajectory: &Trajectory, step: usize) -> usize {
                 (0..=trajectory.links())
@@ -91,6 +93,46 @@ macro_rules! paper_scene_tests {
                     .all(|(a, b)| a.to_bits() == b.to_bits());
                 assert!(same);
                 assert_eq!(first.reports(), second.reports());
+            }
+
+            /// The run made one step a piece (as `simulate(..., callback=...)` does in Python,
+            /// in chunks): each piece starts from the body the last one left, joints in
+            /// contact within the solver's tolerance of a surface (which the initial chain's
+            /// check would refuse), and the pieces join into the one run, bit for bit.
+            #[test]
+            fn a_run_made_in_pieces_is_the_same_run() {
+                let experiment = paper_experiment();
+                let whole = simulate(&experiment.scene, &mut experiment.chain.clone(), &experiment.path)
+                    .unwrap();
+                let mut chain = experiment.chain.clone();
+                let mut positions = chain
+                    .positions()
+                    .iter()
+                    .flat_map(|p| p.coords.iter().copied())
+                    .collect::<Vec<f64>>();
+                let mut reports = Vec::new();
+                let mut refused_as_initial = 0;
+                for (done, head) in experiment.path.iter().enumerate() {
+                    refused_as_initial += usize::from(chain.check_clear(&experiment.scene).is_err());
+                    let piece = simulate_continued(
+                        &experiment.scene,
+                        &mut chain,
+                        std::slice::from_ref(head),
+                        done,
+                        &mut |_| false,
+                    )
+                    .unwrap();
+                    positions.extend_from_slice(&piece.positions()[(piece.links() + 1) * DIM..]);
+                    reports.extend_from_slice(piece.reports());
+                }
+                assert!(refused_as_initial > 0, "no piece started from a body in contact");
+                let same = positions.len() == whole.positions().len()
+                    && positions
+                        .iter()
+                        .zip(whole.positions())
+                        .all(|(a, b)| a.to_bits() == b.to_bits());
+                assert!(same);
+                assert_eq!(reports, whole.reports());
             }
         }
     };

@@ -8,6 +8,8 @@ simple polygons and closed triangle meshes), after Menon & Ghosal, *Obstacle avo
 snake robots and one dimensional flexible bodies using optimization*. The work is done in
 Rust (``hypersnake._core``); this package re-exports it and adds pictures and a command line.
 
+Examples
+--------
 >>> import hypersnake as hs
 >>> scene = hs.Scene([hs.Superellipse(centre=[1.5, 1.0], semi_axes=[0.6, 0.6], exponent=0.3)])
 >>> chain = hs.Chain.straight(head=[0, 0], direction=[-1, 0], length=3.0, links=20)
@@ -16,6 +18,9 @@ Rust (``hypersnake._core``); this package re-exports it and adds pictures and a 
 >>> result.positions.shape, bool(result.min_clearance.min() >= -1e-9)
 ((40, 21, 2), True)
 """
+
+import importlib
+from typing import TYPE_CHECKING, Any, List
 
 from ._core import (
     Ball,
@@ -28,6 +33,7 @@ from ._core import (
     HeadInsideObstacleError,
     HypersnakeError,
     InfeasibleLinkStepError,
+    Interrupted,
     InvalidInputError,
     JointAngles,
     LinkStepSettings,
@@ -39,13 +45,12 @@ from ._core import (
     StepReport,
     Superellipse,
     Superellipsoid,
+    TooLargeError,
     Trajectory,
     TriangleMesh,
     __version__,
-    load_scene_file,
     paper_experiment_2d,
     paper_experiment_3d,
-    parse_scene_file,
     rounded_polyline,
     simulate,
     simulate_batch,
@@ -53,7 +58,27 @@ from ._core import (
     tractrix_end,
 )
 from .metrics import FiguresOfMerit, figures_of_merit, segment_clipping
-from .plotting import animate, plot_reach, plot_snapshots
+from .scene_files import load_scene_file, parse_scene_file, save_scene_file
+
+if TYPE_CHECKING:
+    from .plotting import animate, plot_reach, plot_snapshots
+
+# The pictures need matplotlib, which takes longer to import than everything else together:
+# it is imported on first use of a plotting function, not with the package.
+_LAZY = {"animate": "plotting", "plot_reach": "plotting", "plot_snapshots": "plotting"}
+
+
+def __getattr__(name: str) -> Any:
+    if name in _LAZY:
+        module = importlib.import_module(f".{_LAZY[name]}", __name__)
+        value = getattr(module, name)
+        globals()[name] = value
+        return value
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+
+
+def __dir__() -> List[str]:
+    return sorted(set(globals()) | set(__all__))
 
 __all__ = [
     "Ball",
@@ -67,6 +92,7 @@ __all__ = [
     "HeadInsideObstacleError",
     "HypersnakeError",
     "InfeasibleLinkStepError",
+    "Interrupted",
     "InvalidInputError",
     "JointAngles",
     "LinkStepSettings",
@@ -78,6 +104,7 @@ __all__ = [
     "StepReport",
     "Superellipse",
     "Superellipsoid",
+    "TooLargeError",
     "Trajectory",
     "TriangleMesh",
     "__version__",
@@ -91,6 +118,7 @@ __all__ = [
     "plot_reach",
     "plot_snapshots",
     "rounded_polyline",
+    "save_scene_file",
     "simulate",
     "simulate_batch",
     "solve_link_step",

@@ -36,7 +36,7 @@
 //!
 //! The crate root holds what a simulation needs: the [`math`] names, [`Obstacle`] and
 //! [`Superquadric`], [`Scene`], [`Chain`], [`LinkStepSettings`] and [`Clearance`],
-//! [`simulate`] and its [`Trajectory`], [`rounded_polyline`] for a head path, and the
+//! [`simulate`] (and [`simulate_continued`], [`simulate_interruptible`]) and its [`Trajectory`], [`rounded_polyline`] for a head path, and the
 //! [`Error`]s. The modules hold the rest:
 //!
 //! - [`obstacle`]: every shape, its [`ShapeSpec`](obstacle::ShapeSpec) (what scene files and
@@ -142,7 +142,7 @@ pub use link_step::{Clearance, LinkStepSettings};
 pub use math::{Isometry, Point, Real, Rotation, Vector, DIM};
 pub use obstacle::{Obstacle, Superquadric};
 pub use scene::Scene;
-pub use trajectory::{simulate, Trajectory};
+pub use trajectory::{simulate, simulate_continued, simulate_interruptible, Trajectory};
 
 /// The superquadric of this dimension under its usual name.
 #[cfg(feature = "dim2")]

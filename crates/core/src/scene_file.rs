@@ -39,12 +39,14 @@
 //! - `path`: `{"points": [[..], ..]}` (one head position per step) or `{"rounded_polyline":
 //!   {"corners", "radius", "spacing", "steps"}}` (see [`rounded_polyline`]).
 //! - `settings` (optional, every field optional): the fields of [`LinkStepSettings`], by
-//!   serde (`"clearance"`: `"body"` or `"joints"`).
+//!   serde (`"clearance"`: `"body"` or `"joints"`), and the chain's `follow` rule
+//!   (`"projection"` or `"exact_tractrix"`), joint limits `max_bend` (radians: one for every
+//!   joint, or one per joint) and `max_substeps` ([`SettingsSpec`]).
 //!
 //! Unknown fields are rejected, so that a misspelt name does not pass silently. Every error
-//! is an [`Error::SceneFile`] naming the field and what was expected (an obstacle's field by
-//! its path, `obstacles[2].semi_axes`; with serde_json's line and column for syntax and type
-//! errors).
+//! is an [`Error::SceneFile`] naming the field (as a path: `obstacles[2].semi_axes`) and what
+//! was expected, with serde_json's line and column for syntax and type errors. A file larger
+//! than [`MAX_SCENE_FILE_BYTES`] is refused before it is read whole.
 //!
 //! ```
 //! # #[cfg(feature = "dim2")] {
@@ -70,6 +72,7 @@ use crate::link_step::LinkStepSettings;
 use crate::math::{Point, Real, DIM};
 use crate::obstacle::ShapeSpec;
 use crate::scene::Scene;
+use crate::tractrix::Follow;
 
 /// The parameters of a straight chain.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -119,6 +122,62 @@ pub enum PathSpec {
     RoundedPolyline(RoundedPolylineSpec),
 }
 
+/// The settings of a scene file: the link step's ([`LinkStepSettings`], by serde) and the
+/// chain's; a missing field takes its default.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SettingsSpec {
+    /// The link-step settings.
+    #[serde(flatten)]
+    pub link_step: LinkStepSettings,
+    /// How the followers move ([`Chain::with_follow`]): `"projection"` (the default) or
+    /// `"exact_tractrix"`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub follow: Option<FollowSpec>,
+    /// Joint limits ([`Chain::with_max_bend`]): one angle in radians for every joint, or one
+    /// per joint between two links; none by default.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_bend: Option<Vec<Real>>,
+    /// The bound on sub-steps per step ([`Chain::with_max_substeps`]; default 1024).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub max_substeps: Option<u32>,
+}
+
+/// The follow rule of a scene file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FollowSpec {
+    /// [`Follow::Projection`].
+    Projection,
+    /// [`Follow::ExactTractrix`].
+    ExactTractrix,
+}
+
+impl SettingsSpec {
+    /// The chain with these settings and the chain-level ones (follow rule, joint limits,
+    /// sub-step bound) applied.
+    fn apply(&self, chain: Chain) -> Result<Chain, Error> {
+        let mut chain = chain
+            .with_settings(self.link_step)
+            .map_err(|e| in_field("settings", e))?
+            .with_follow(match self.follow {
+                Some(FollowSpec::ExactTractrix) => Follow::ExactTractrix,
+                Some(FollowSpec::Projection) | None => Follow::Projection,
+            });
+        if let Some(max_bend) = &self.max_bend {
+            chain = chain
+                .with_max_bend(max_bend)
+                .map_err(|e| in_field("settings.max_bend", e))?;
+        }
+        if let Some(max_substeps) = self.max_substeps {
+            chain = chain
+                .with_max_substeps(max_substeps)
+                .map_err(|e| in_field("settings.max_substeps", e))?;
+        }
+        Ok(chain)
+    }
+}
+
 /// A whole scene file, as written.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -135,9 +194,9 @@ pub struct SceneFile {
     pub chain: ChainSpec,
     /// The head path.
     pub path: PathSpec,
-    /// Link-step settings (a field the file leaves out takes its default).
+    /// Link-step and chain settings (a field the file leaves out takes its default).
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub settings: Option<LinkStepSettings>,
+    pub settings: Option<SettingsSpec>,
 }
 
 /// A scene file made ready to simulate.
@@ -154,6 +213,10 @@ pub struct LoadedScene {
     /// The link-step settings (defaults for fields the file leaves out).
     pub settings: LinkStepSettings,
 }
+
+/// The most bytes a scene file may hold (256 MiB): [`load_scene_file`] stops reading there, so
+/// that a huge file (or `/dev/zero`) is an error and not a process that runs out of memory.
+pub const MAX_SCENE_FILE_BYTES: usize = 256 << 20;
 
 /// The most links a scene file's straight chain may have.
 const MAX_LINKS: usize = 10_000_000;
@@ -216,9 +279,17 @@ fn obstacle_specs<'de, D: serde::Deserializer<'de>>(
 }
 
 impl SceneFile {
-    /// Parses the JSON text (no checks beyond its structure).
+    /// Parses the JSON text (no checks beyond its structure); an error names the field's path.
+    ///
+    /// ```
+    /// # use hypersnake2d::scene_file::SceneFile;
+    /// let text = r#"{"dim": 2, "obstacles": [{"centre": [0, 0], "semi_axes": [1, 1], "exponents": [1]}],
+    ///   "chain": {"points": [[0, 0], [1, 0]]}, "path": {"points": "wide"}}"#;
+    /// let err = SceneFile::from_json(text).unwrap_err().to_string();
+    /// assert!(err.contains("`path.points`") && err.contains("line 2"), "{err}");
+    /// ```
     pub fn from_json(text: &str) -> Result<Self, Error> {
-        serde_json::from_str(text).map_err(|e| file_error(e.to_string()))
+        parse_json(text)
     }
 
     /// The JSON text of this file, pretty-printed.
@@ -243,7 +314,8 @@ impl SceneFile {
                     .map_err(|e| in_field(&format!("obstacles[{k}]"), e))
             })
             .collect::<Result<Vec<_>, _>>()?;
-        let settings = self.settings.unwrap_or_default();
+        let settings_spec = self.settings.clone().unwrap_or_default();
+        let settings = settings_spec.link_step;
         settings.validate().map_err(|e| in_field("settings", e))?;
         let chain = match &self.chain {
             ChainSpec::Straight(spec) if spec.links > MAX_LINKS => {
@@ -262,9 +334,7 @@ impl SceneFile {
             ChainSpec::Points(rows) => Chain::from_points(points("chain.points", rows)?)
                 .map_err(|e| in_field("chain.points", e))?,
         };
-        let chain = chain
-            .with_settings(settings)
-            .map_err(|e| in_field("settings", e))?;
+        let chain = settings_spec.apply(chain)?;
         let path = match &self.path {
             PathSpec::Points(rows) => points("path.points", rows)?,
             PathSpec::RoundedPolyline(spec) => {
@@ -317,12 +387,75 @@ pub fn scene_file_dim(text: &str) -> Result<usize, Error> {
     struct Dim {
         dim: usize,
     }
-    let Dim { dim } = serde_json::from_str(text).map_err(|e| file_error(e.to_string()))?;
+    let Dim { dim } = parse_json(text)?;
     if dim == 2 || dim == 3 {
         Ok(dim)
     } else {
         Err(file_error(format!("`dim`: expected 2 or 3, got {dim}")))
     }
+}
+
+/// Parses JSON text into `T`; an error names the path of the field where it arose (and
+/// serde_json's line and column). An obstacle's error names its own path already
+/// (`obstacles[2].semi_axes`, see [`ShapeSpec`]) and is kept as it is.
+fn parse_json<T: serde::de::DeserializeOwned>(text: &str) -> Result<T, Error> {
+    let mut deserializer = serde_json::Deserializer::from_str(text);
+    let value = serde_path_to_error::deserialize(&mut deserializer).map_err(|error| {
+        let path = error.path().to_string();
+        let inner = error.into_inner();
+        let message = inner.to_string();
+        if path == "." || inner.is_syntax() || inner.is_eof() || message.starts_with('`') {
+            file_error(message)
+        } else {
+            file_error(format!("`{path}`: {message}"))
+        }
+    })?;
+    deserializer
+        .end()
+        .map_err(|error| file_error(error.to_string()))?;
+    Ok(value)
+}
+
+/// The name a scene file gives (`None` if it gives none), read without checking the rest.
+///
+/// ```
+/// # use hypersnake2d::scene_file::scene_file_name;
+/// assert_eq!(scene_file_name(r#"{"dim": 2, "name": "maze"}"#).unwrap().as_deref(), Some("maze"));
+/// assert_eq!(scene_file_name(r#"{"dim": 2}"#).unwrap(), None);
+/// ```
+pub fn scene_file_name(text: &str) -> Result<Option<String>, Error> {
+    #[derive(Deserialize)]
+    struct Name {
+        #[serde(default)]
+        name: Option<String>,
+    }
+    Ok(parse_json::<Name>(text)?.name)
+}
+
+/// Reads a scene file's text: at most [`MAX_SCENE_FILE_BYTES`] (a larger file is an error
+/// before it is read whole), read once (a pipe or `/dev/stdin` works), as UTF-8.
+pub fn read_scene_file(path: impl AsRef<Path>) -> Result<String, Error> {
+    use std::io::Read;
+    let path = path.as_ref();
+    let cannot = |e: std::io::Error| file_error(format!("cannot read {}: {e}", path.display()));
+    let file = std::fs::File::open(path).map_err(cannot)?;
+    let mut bytes = Vec::new();
+    file.take(MAX_SCENE_FILE_BYTES as u64 + 1)
+        .read_to_end(&mut bytes)
+        .map_err(cannot)?;
+    if bytes.len() > MAX_SCENE_FILE_BYTES {
+        return Err(file_error(format!(
+            "{} is larger than {MAX_SCENE_FILE_BYTES} bytes, the most a scene file may hold",
+            path.display()
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        file_error(format!(
+            "{} is not UTF-8 text (invalid byte at offset {})",
+            path.display(),
+            e.utf8_error().valid_up_to()
+        ))
+    })
 }
 
 /// Parses and checks a scene file's JSON text.
@@ -332,10 +465,7 @@ pub fn parse_scene_file(text: &str) -> Result<LoadedScene, Error> {
 
 /// Reads, parses and checks a scene file.
 pub fn load_scene_file(path: impl AsRef<Path>) -> Result<LoadedScene, Error> {
-    let path = path.as_ref();
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| file_error(format!("cannot read {}: {e}", path.display())))?;
-    parse_scene_file(&text)
+    parse_scene_file(&read_scene_file(path)?)
 }
 
 #[cfg(test)]
@@ -347,7 +477,7 @@ mod tests {
       "obstacles": [{"centre": [1.5, 1.0], "semi_axes": [0.6, 0.6], "exponents": [0.3], "angle": 0.5}],
       "chain": {"straight": {"head": [0, 0], "direction": [-1, 0], "length": 3.0, "links": 20}},
       "path": {"rounded_polyline": {"corners": [[0, 0], [2.1, 0], [2.1, 2]], "radius": 0.3, "spacing": 0.1, "steps": 40}},
-      "settings": {"max_iterations": 50}}"#;
+      "settings": {"max_iterations": 50, "follow": "exact_tractrix", "max_bend": [0.5], "max_substeps": 16}}"#;
     #[cfg(feature = "dim3")]
     const GOOD: &str = r#"{"dim": 3, "name": "t",
       "obstacles": [{"centre": [1.5, 1.0, 0], "semi_axes": [0.6, 0.6, 0.6], "exponents": [0.3, 1], "euler": [0.1, 0.2, 0.3]},
@@ -363,6 +493,17 @@ mod tests {
         assert_eq!(loaded.name, "t");
         assert_eq!(loaded.settings.max_iterations, 50);
         assert_eq!(loaded.chain.settings().max_iterations, 50);
+        #[cfg(feature = "dim2")]
+        {
+            assert_eq!(loaded.chain.follow(), Follow::ExactTractrix);
+            assert_eq!(loaded.chain.max_bend(), vec![0.5]);
+            assert_eq!(loaded.chain.max_substeps(), 16);
+        }
+        #[cfg(feature = "dim3")]
+        assert_eq!(
+            (loaded.chain.follow(), loaded.chain.max_substeps()),
+            (Follow::Projection, 1024)
+        );
         assert!(!loaded.path.is_empty());
         let again = SceneFile::from_json(&file.to_json()).unwrap();
         assert_eq!(again, file);
@@ -476,6 +617,22 @@ mod tests {
                 "max_iterations",
             ),
             (GOOD.replace("\"dim\": ", "\"dim\": 1"), "dim"),
+            (
+                GOOD.replace("\"max_iterations\": 50", "\"max_bend\": [4.0]"),
+                "max_bend",
+            ),
+            (
+                GOOD.replace("\"max_iterations\": 50", "\"max_substeps\": 0"),
+                "max_substeps",
+            ),
+            (
+                GOOD.replace("\"max_iterations\": 50", "\"follow\": \"exact\""),
+                "exact",
+            ),
+            (
+                GOOD.replace("\"max_iterations\": 50", "\"max_iteration\": 50"),
+                "max_iteration",
+            ),
             (
                 GOOD.replace("\"centre\": [1.5, 1.0", "\"centre\": [1.5"),
                 "centre",

@@ -7,11 +7,13 @@ use numpy::{IntoPyArray, PyArray1, PyArray2, PyArray3, PyArrayMethods, PyUntyped
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::errors::{invalid, to_py_err, Failure};
+use crate::errors::{invalid, run_err, Failure};
 use crate::objects::{
     array2, core_err, core_settings, flat, py_settings, rotation3, Chain, ChainKind, FromCore,
     LinkStepSettings, Scene,
 };
+use crate::shared::Shared;
+use crate::signals::Signals;
 use crate::{dim, dims, input, Dim};
 
 fn points<P: AsRef<[f64]>>(points: impl Iterator<Item = P>) -> Vec<f64> {
@@ -47,11 +49,24 @@ fn array_1d(value: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
 // ---------------------------------------------------------------------------------------
 // Exact tractrix
 
-/// Where a follower ends when its anchor moves in a straight line from ``anchor_from`` to
-/// ``anchor_to`` and it started at ``follower`` (link length ``|follower - anchor_from|``):
-/// the end point of the analytic tractrix, ``tan(theta_1/2) = tan(theta_0/2) exp(-s/l)`` with
-/// ``theta`` the angle between the motion and the link. All three of shape (2,) or (3,).
+/// Where a follower ends when its anchor moves in a straight line: the end point of the
+/// analytic tractrix, ``tan(theta_1/2) = tan(theta_0/2) exp(-s/l)`` with ``theta`` the angle
+/// between the motion and the link (the step of ``follow="exact_tractrix"`` in free space).
 ///
+/// Parameters
+/// ----------
+/// anchor_from, anchor_to : array_like
+///     Shape (2,) or (3,) each: the anchor's start and end.
+/// follower : array_like
+///     The follower's start; the link length is ``|follower - anchor_from|``.
+///
+/// Returns
+/// -------
+/// numpy.ndarray
+///     float64, shape (dim,).
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs, numpy as np
 /// >>> end = hs.tractrix_end([0, 0], [2, 0], [0, 1])
 /// >>> bool(np.allclose(end, [2 - np.tanh(2), 1 / np.cosh(2)], atol=1e-12))
@@ -102,12 +117,7 @@ fn base_2d(base: Option<&Bound<'_, PyAny>>) -> PyResult<hypersnake2d::Rotation> 
     let Some(base) = base else {
         return Ok(hypersnake2d::Rotation::identity());
     };
-    let angle: f64 = base.extract().map_err(|_| {
-        invalid(
-            base.py(),
-            "base: expected an angle in radians for a 2D chain",
-        )
-    })?;
+    let angle = input::real(base, "base")?;
     if !angle.is_finite() {
         return Err(invalid(
             base.py(),
@@ -125,23 +135,36 @@ fn base_3d(base: Option<&Bound<'_, PyAny>>) -> PyResult<hypersnake3d::Rotation> 
     }
 }
 
-/// A chain as joint angles: the head position, a base frame, the link lengths and the angles
-/// of each link relative to the frame in front of it.
+/// A chain as joint angles: the head position, a base frame, the link lengths and the angles of
+/// each link relative to the frame in front of it.
 ///
 /// Link ``i`` points from joint ``i - 1`` to joint ``i``; its frame has that direction as first
 /// axis, and the base frame stands in front of link 1.
 ///
 /// - 2D: one angle per link, in (-pi, pi]: ``angles[0]`` is link 1's heading relative to the
 ///   base angle (with ``base=None``, its absolute heading), ``angles[i]`` the angle of link
-///   ``i + 1`` relative to link ``i``, counter-clockwise positive. ``base`` is an angle.
+///   ``i + 1`` relative to link ``i``, counter-clockwise positive.
 /// - 3D: two angles per link, ``angles[i] = [bend, plane]``: in the frame in front, the link
 ///   direction is ``(cos bend, sin bend cos plane, sin bend sin plane)``, bend in [0, pi],
 ///   plane in (-pi, pi]; frames are carried by the minimal rotation between consecutive links
-///   (parallel transport, no twist). ``base`` is a quaternion ``[w, x, y, z]`` or a rotation
-///   matrix.
+///   (parallel transport, no twist).
 ///
 /// :meth:`positions` is the forward kinematics; the round trip holds to rounding (1e-12).
 ///
+/// Parameters
+/// ----------
+/// head : array_like
+///     Shape (2,) or (3,): joint 0; its length sets the dimension.
+/// lengths : array_like
+///     Shape (n,): the link lengths, positive.
+/// angles : array_like
+///     Shape (n,) in 2D, (n, 2) in 3D.
+/// base : float or array_like, optional
+///     2D: an angle in radians; 3D: a quaternion ``[w, x, y, z]`` or a rotation matrix
+///     (``None``: no rotation).
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs, numpy as np
 /// >>> ja = hs.JointAngles.from_positions([[0, 0], [1, 0], [1, 1]])
 /// >>> np.round(ja.angles, 12).tolist()
@@ -196,8 +219,19 @@ impl JointAngles {
         Ok(Self { inner })
     }
 
-    /// The joint angles of joints ``points`` (shape (n + 1, 2) or (n + 1, 3), head first);
-    /// the lengths are the joints' distances, which must be positive.
+    /// The joint angles of a chain's joints.
+    ///
+    /// Parameters
+    /// ----------
+    /// points : array_like
+    ///     Shape (n + 1, 2) or (n + 1, 3), head first; the lengths are the joints' distances,
+    ///     which must be positive.
+    /// base : float or array_like, optional
+    ///     The base frame, as for the constructor.
+    ///
+    /// Returns
+    /// -------
+    /// JointAngles
     #[staticmethod]
     #[pyo3(signature = (points, base = None))]
     fn from_positions(
@@ -228,6 +262,18 @@ impl JointAngles {
 
     /// The joint angles of ``chain``, keeping its exact link lengths.
     ///
+    /// Parameters
+    /// ----------
+    /// chain : Chain
+    /// base : float or array_like, optional
+    ///     The base frame, as for the constructor.
+    ///
+    /// Returns
+    /// -------
+    /// JointAngles
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.JointAngles.from_chain(hs.Chain.straight([0, 0, 0], [0, 0, -1], 2.0, 2)).angles.shape
     /// (2, 2)
@@ -235,9 +281,7 @@ impl JointAngles {
     #[pyo3(signature = (chain, base = None))]
     fn from_chain(chain: &Bound<'_, Chain>, base: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
         let py = chain.py();
-        let chain = chain
-            .try_borrow()
-            .map_err(|_| invalid(py, "chain: is being stepped by another thread"))?;
+        let chain = chain.get().snapshot(py)?;
         let inner = match &chain.inner {
             Dim::D2(c) => AnglesKind::D2(
                 hypersnake2d::kinematics::JointAngles::from_chain(c, &base_2d(base)?)
@@ -308,6 +352,8 @@ impl JointAngles {
     /// The link frames as rotation matrices, shape (n, dim, dim): the first column of
     /// ``frames()[i]`` is link ``i + 1``'s direction.
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.JointAngles([0, 0], [1.0], [0.0]).frames().tolist()
     /// [[[1.0, -0.0], [0.0, 1.0]]]
@@ -330,6 +376,8 @@ impl JointAngles {
 
     /// The chain with these joints and exactly these lengths.
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.JointAngles([0, 0], [1.0, 2.0], [0.0, 0.0]).to_chain().positions[-1].tolist()
     /// [3.0, 0.0]
@@ -347,7 +395,7 @@ impl JointAngles {
             }
             <ChainKind as FromCore<hs::Chain>>::from_core(chain)
         });
-        Ok(Chain { inner, offset: 0 })
+        Ok(Chain::new(inner, 0))
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
@@ -409,6 +457,8 @@ const STATUS_NAMES: [&str; 3] = ["reached", "out_of_reach", "not_converged"];
 ///   pass (inf if none);
 /// - ``iterations``, ``fallbacks``: link-step solver work over all passes.
 ///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> hs.ReachReport("reached", 0.0, 3).reached
 /// True
@@ -458,14 +508,14 @@ impl ReachReport {
     #[pyo3(signature = (status, head_error, passes, min_clearance = f64::INFINITY, iterations = 0, fallbacks = 0))]
     fn new(
         py: Python<'_>,
-        status: &str,
-        head_error: f64,
+        #[pyo3(from_py_with = input::status)] status: String,
+        #[pyo3(from_py_with = input::head_error)] head_error: f64,
         #[pyo3(from_py_with = input::passes)] passes: u32,
-        min_clearance: f64,
+        #[pyo3(from_py_with = input::min_clearance)] min_clearance: f64,
         #[pyo3(from_py_with = input::iterations)] iterations: u32,
         #[pyo3(from_py_with = input::fallbacks)] fallbacks: u32,
     ) -> PyResult<Self> {
-        let Some(status) = STATUS_NAMES.iter().find(|name| **name == status) else {
+        let Some(status) = STATUS_NAMES.iter().find(|name| **name == status.as_str()) else {
             return Err(invalid(
                 py,
                 format!("status: is {status:?}, expected one of {STATUS_NAMES:?}"),
@@ -510,17 +560,27 @@ impl ReachReport {
     }
 }
 
-/// A chain whose tail joint is anchored at a base (a manipulator): the head reaches for
-/// targets by forward and backward passes, as FABRIK does, each link solved by the link step
-/// so that obstacles hold in both passes.
+/// A chain whose tail joint is anchored at a base (a manipulator): the head reaches for targets
+/// by forward and backward passes, as FABRIK does, each link solved by the link step so that
+/// obstacles hold in both passes.
 ///
-/// A pass puts the head on the target and lets every link follow from the head (the tail
-/// leaves the base), then puts the tail back on the base and lets every link follow from the
-/// tail. After every pass the tail is on the base, the lengths are exact and every joint is
-/// clear. :meth:`reach` repeats passes until the head is within ``tolerance`` of the target,
-/// the passes stall, or ``max_passes`` are spent, and says which in its :class:`ReachReport`.
-/// Made from a :class:`Chain` (its joints, lengths and settings; the base is its tail).
+/// A pass puts the head on the target and lets every link follow from the head (the tail leaves
+/// the base), then puts the tail back on the base and lets every link follow from the tail.
+/// After every pass the tail is on the base, the lengths are exact and every joint is clear.
+/// :meth:`reach` repeats passes until the head is within ``tolerance`` of the target, the passes
+/// stall, or ``max_passes`` are spent, and says which in its :class:`ReachReport`.
 ///
+/// Parameters
+/// ----------
+/// chain : Chain
+///     Its joints, lengths, settings and joint limits; the base is its tail.
+/// tolerance : float
+///     Distance from the target at which the head counts as there.
+/// max_passes : int
+///     Passes allowed per target.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> arm = hs.FixedBaseChain(hs.Chain.straight([3, 0], [-1, 0], 3.0, 3))
 /// >>> report = arm.reach(hs.Scene([], dim=2), [1.0, 2.0])
@@ -528,14 +588,37 @@ impl ReachReport {
 /// ('reached', True, [0.0, 0.0])
 /// >>> arm.reach(hs.Scene([], dim=2), [5.0, 0.0]).status
 /// 'out_of_reach'
-#[pyclass(module = "hypersnake._core")]
+#[pyclass(frozen, module = "hypersnake._core")]
 pub struct FixedBaseChain {
+    /// Shared by the Python threads that use the arm (see `shared.rs`).
+    state: Shared<ArmState>,
+}
+
+#[derive(Clone)]
+struct ArmState {
     inner: ArmKind,
     /// Targets reached for before this object was restored from a pickle.
     offset: usize,
 }
 
+impl ArmState {
+    fn steps_total(&self) -> usize {
+        self.offset
+            .saturating_add(dim!(&self.inner, a => a.steps_taken()))
+    }
+}
+
 impl FixedBaseChain {
+    fn new_arm(inner: ArmKind, offset: usize) -> Self {
+        Self {
+            state: Shared::new(ArmState { inner, offset }),
+        }
+    }
+
+    fn read<R>(&self, py: Python<'_>, read: impl FnOnce(&ArmState) -> R) -> PyResult<R> {
+        self.state.read(py, "arm", read)
+    }
+
     fn make(
         py: Python<'_>,
         chain: &ChainKind,
@@ -559,7 +642,7 @@ impl FixedBaseChain {
         target: &Bound<'_, PyAny>,
     ) -> PyResult<(Arc<crate::objects::SceneKind>, Vec<f64>)> {
         let scene = Arc::clone(&scene.get().inner);
-        let dim = self.inner.dim();
+        let dim = self.dim(py)?;
         if scene.dim() != dim {
             return Err(invalid(
                 py,
@@ -587,159 +670,221 @@ impl FixedBaseChain {
     #[new]
     #[pyo3(signature = (chain, tolerance = 1e-9, max_passes = 1000))]
     fn new(
-        chain: &Bound<'_, Chain>,
-        tolerance: f64,
+        #[pyo3(from_py_with = input::chain)] chain: Bound<'_, Chain>,
+        #[pyo3(from_py_with = input::tolerance)] tolerance: f64,
         #[pyo3(from_py_with = input::max_passes)] max_passes: u32,
     ) -> PyResult<Self> {
         let py = chain.py();
-        let chain = chain
-            .try_borrow()
-            .map_err(|_| invalid(py, "chain: is being stepped by another thread"))?;
-        let inner = Self::make(py, &chain.inner, tolerance, max_passes)?;
-        Ok(Self { inner, offset: 0 })
+        let state = chain.get().snapshot(py)?;
+        let inner = Self::make(py, &state.inner, tolerance, max_passes)?;
+        Ok(Self::new_arm(inner, 0))
     }
 
     /// 2 or 3.
     #[getter]
-    fn dim(&self) -> usize {
-        self.inner.dim()
+    fn dim(&self, py: Python<'_>) -> PyResult<usize> {
+        self.read(py, |s| s.inner.dim())
     }
 
     /// The number of links.
     #[getter]
-    fn links(&self) -> usize {
-        dim!(&self.inner, a => a.lengths().len())
+    fn links(&self, py: Python<'_>) -> PyResult<usize> {
+        self.read(py, |s| dim!(&s.inner, a => a.lengths().len()))
     }
 
     /// The joints, head first (the last is the base): shape (links + 1, dim).
     #[getter]
-    fn positions<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let (values, dim) = dim!(&self.inner, a => (
-            points(a.positions().iter().map(|p| p.coords.as_slice().to_vec())),
-            hs::DIM,
-        ));
-        array2(py, values, dim)
+    fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
+        let (values, dim) = self.read(py, |s| {
+            dim!(&s.inner, a => (
+                points(a.positions().iter().map(|p| p.coords.as_slice().to_vec())),
+                hs::DIM,
+            ))
+        })?;
+        Ok(array2(py, values, dim))
     }
 
     /// The link lengths from the head, shape (links,).
     #[getter]
-    fn lengths<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        dim!(&self.inner, a => flat(py, a.lengths()))
+    fn lengths<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.read(py, |s| dim!(&s.inner, a => flat(py, a.lengths())))
     }
 
     /// Where the tail is anchored, shape (dim,).
     #[getter]
-    fn base<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray1<f64>> {
-        dim!(&self.inner, a => flat(py, a.base().coords.as_slice()))
+    fn base<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        self.read(
+            py,
+            |s| dim!(&s.inner, a => flat(py, a.base().coords.as_slice())),
+        )
     }
 
     /// The sum of the link lengths: the radius of the workspace.
     #[getter]
-    fn total_length(&self) -> f64 {
-        dim!(&self.inner, a => a.total_length())
+    fn total_length(&self, py: Python<'_>) -> PyResult<f64> {
+        self.read(py, |s| dim!(&s.inner, a => a.total_length()))
     }
 
     /// Distance from the target at which the head counts as there.
     #[getter]
-    fn tolerance(&self) -> f64 {
-        dim!(&self.inner, a => a.reach_settings().tolerance)
+    fn tolerance(&self, py: Python<'_>) -> PyResult<f64> {
+        self.read(py, |s| dim!(&s.inner, a => a.reach_settings().tolerance))
     }
 
     /// Passes allowed per target.
     #[getter]
-    fn max_passes(&self) -> u32 {
-        dim!(&self.inner, a => a.reach_settings().max_passes)
+    fn max_passes(&self, py: Python<'_>) -> PyResult<u32> {
+        self.read(py, |s| dim!(&s.inner, a => a.reach_settings().max_passes))
     }
 
     /// The joint limits (radians) of the chain the arm was made from, as given to
     /// :meth:`Chain.with_max_bend` (empty: none).
     ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> hs.FixedBaseChain(hs.Chain.straight([0, 4], [0, -1], 4.0, 8).with_max_bend(0.2)).max_bend
     /// [0.2]
     #[getter]
-    fn max_bend(&self) -> Vec<f64> {
-        dim!(&self.inner, a => a.max_bend().to_vec())
+    fn max_bend(&self, py: Python<'_>) -> PyResult<Vec<f64>> {
+        self.read(py, |s| dim!(&s.inner, a => a.max_bend().to_vec()))
     }
 
     /// The link-step settings in force.
     #[getter]
-    fn settings(&self) -> LinkStepSettings {
-        dim!(&self.inner, a => py_settings!(a.settings()))
+    fn settings(&self, py: Python<'_>) -> PyResult<LinkStepSettings> {
+        self.read(py, |s| dim!(&s.inner, a => py_settings!(a.settings())))
     }
 
     /// Targets reached for since the arm was made.
     #[getter]
-    fn steps_taken(&self) -> usize {
-        self.offset + dim!(&self.inner, a => a.steps_taken())
+    fn steps_taken(&self, py: Python<'_>) -> PyResult<usize> {
+        self.read(py, ArmState::steps_total)
     }
 
-    /// Passes towards ``target`` (shape (dim,)) until the head is there, the passes stall or
-    /// the budget runs out; returns the :class:`ReachReport`. Raises (leaving the arm as it
-    /// was) :class:`HeadInsideObstacleError` for a target inside an obstacle,
-    /// :class:`InvalidInputError` for a bad target or a base inside an obstacle, and the
-    /// link-step errors. The GIL is released meanwhile.
+    /// Passes towards ``target`` until the head is there, the passes stall or the budget runs out.
+    /// The GIL is released meanwhile (other threads using the arm wait), and Ctrl-C stops it.
+    ///
+    /// Parameters
+    /// ----------
+    /// scene : Scene
+    /// target : array_like
+    ///     Shape (dim,).
+    ///
+    /// Returns
+    /// -------
+    /// ReachReport
+    ///
+    /// Raises
+    /// ------
+    /// HeadInsideObstacleError
+    ///     For a target inside an obstacle (the arm is left as it was).
+    /// InvalidInputError
+    ///     For a bad target or a base inside an obstacle.
+    /// InfeasibleLinkStepError, SolverError
+    ///     From the link steps.
+    /// Interrupted
+    ///     On Ctrl-C (the arm is left as it was).
     fn reach(
-        &mut self,
+        &self,
         py: Python<'_>,
-        scene: &Bound<'_, Scene>,
+        #[pyo3(from_py_with = input::scene)] scene: Bound<'_, Scene>,
         target: &Bound<'_, PyAny>,
     ) -> PyResult<ReachReport> {
-        let (scene, target) = self.scene_target(py, scene, target)?;
-        let offset = self.offset;
-        let arm = &mut self.inner;
+        let (scene, target) = self.scene_target(py, &scene, target)?;
+        let mut signals = Signals::new(py);
+        let mut taken = self.state.take(py, "arm")?;
+        let offset = taken.offset;
+        let arm = &mut taken.inner;
         let result: Result<ReachReport, Failure> = py.detach(|| {
+            let stop = &mut |done| signals.stop(done);
             dims!((arm, &*scene), (a, s) => a
-                .reach(s, &hs::Point::from_slice(&target))
+                .reach_interruptible(s, &hs::Point::from_slice(&target), stop)
                 .map(|r| py_reach_report!(r))
                 .map_err(|e| Failure::from(&e).shifted(offset)),
             _ => unreachable!("dimensions checked above"))
         });
-        result.map_err(|failure| to_py_err(py, failure, None))
+        drop(taken);
+        result.map_err(|failure| run_err(py, failure, None, signals.raised))
     }
 
-    /// One pass (a forward and a backward sweep) towards ``target``; returns the head's
-    /// distance from it afterwards. Errors as for :meth:`reach`.
+    /// One pass (a forward and a backward sweep) towards ``target``.
     ///
+    /// Parameters
+    /// ----------
+    /// scene : Scene
+    /// target : array_like
+    ///     Shape (dim,).
+    ///
+    /// Returns
+    /// -------
+    /// float
+    ///     The head's distance from the target afterwards.
+    ///
+    /// Raises
+    /// ------
+    /// HeadInsideObstacleError, InvalidInputError, InfeasibleLinkStepError, SolverError
+    ///     As for :meth:`reach`.
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> arm = hs.FixedBaseChain(hs.Chain.straight([2, 0], [-1, 0], 2.0, 2))
     /// >>> first = arm.reach_pass(hs.Scene([], dim=2), [0.0, 1.5])
     /// >>> bool(arm.reach_pass(hs.Scene([], dim=2), [0.0, 1.5]) < first)
     /// True
     fn reach_pass(
-        &mut self,
+        &self,
         py: Python<'_>,
-        scene: &Bound<'_, Scene>,
+        #[pyo3(from_py_with = input::scene)] scene: Bound<'_, Scene>,
         target: &Bound<'_, PyAny>,
     ) -> PyResult<f64> {
-        let (scene, target) = self.scene_target(py, scene, target)?;
-        let offset = self.offset;
-        let arm = &mut self.inner;
+        let (scene, target) = self.scene_target(py, &scene, target)?;
+        let mut signals = Signals::new(py);
+        let mut taken = self.state.take(py, "arm")?;
+        let offset = taken.offset;
+        let arm = &mut taken.inner;
         let result: Result<f64, Failure> = py.detach(|| {
+            let stop = &mut |done| signals.stop(done);
             dims!((arm, &*scene), (a, s) => a
-                .pass(s, &hs::Point::from_slice(&target))
+                .pass_interruptible(s, &hs::Point::from_slice(&target), stop)
                 .map_err(|e| Failure::from(&e).shifted(offset)),
             _ => unreachable!("dimensions checked above"))
         });
-        result.map_err(|failure| to_py_err(py, failure, None))
+        drop(taken);
+        result.map_err(|failure| run_err(py, failure, None, signals.raised))
     }
 
-    /// Reaches for each of ``targets`` (shape (k, dim)) in turn; returns the joints after each
-    /// (shape (k, links + 1, dim)) and the reports. Stops at the first error (raised, the arm
-    /// left after the last target completed).
+    /// Reaches for each target in turn. Stops at the first error (raised, the arm left after the
+    /// last target completed; an :class:`Interrupted` carries the ``(positions, reports)`` of the
+    /// targets completed in ``partial``).
     ///
+    /// Parameters
+    /// ----------
+    /// scene : Scene
+    /// targets : array_like
+    ///     Shape (k, dim).
+    ///
+    /// Returns
+    /// -------
+    /// positions : numpy.ndarray
+    ///     float64, shape (k, links + 1, dim): the joints after each target.
+    /// reports : list of ReachReport
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> arm = hs.FixedBaseChain(hs.Chain.straight([0, 2], [0, -1], 2.0, 4))
     /// >>> positions, reports = arm.reach_path(hs.Scene([], dim=2), [[1, 1], [1.5, 0.5]])
     /// >>> positions.shape, [r.status for r in reports]
     /// ((2, 5, 2), ['reached', 'reached'])
     fn reach_path<'py>(
-        &mut self,
+        &self,
         py: Python<'py>,
-        scene: &Bound<'py, Scene>,
+        #[pyo3(from_py_with = input::scene)] scene: Bound<'py, Scene>,
         targets: &Bound<'py, PyAny>,
     ) -> PyResult<(Bound<'py, PyArray3<f64>>, Vec<ReachReport>)> {
-        let dim = self.inner.dim();
+        let dim = self.dim(py)?;
         let scene = Arc::clone(&scene.get().inner);
         if scene.dim() != dim {
             return Err(invalid(
@@ -748,54 +893,69 @@ impl FixedBaseChain {
             ));
         }
         let (targets, _) = input::matrix(targets, "targets", None, Some(dim))?;
-        let offset = self.offset;
-        let joints = self.links() + 1;
-        let arm = &mut self.inner;
-        let result: Result<(Vec<f64>, Vec<ReachReport>), Failure> = py.detach(|| {
+        let joints = self.links(py)? + 1;
+        let mut signals = Signals::new(py);
+        let mut taken = self.state.take(py, "arm")?;
+        let offset = taken.offset;
+        let arm = &mut taken.inner;
+        let (values, reports, failure) = py.detach(|| {
+            let stop = &mut |done| signals.stop(done);
             dims!((arm, &*scene), (a, s) => {
-                let mut values = Vec::with_capacity(targets.len() * joints);
-                let mut reports = Vec::with_capacity(targets.len() / hs::DIM);
+                let mut values = Vec::new();
+                let mut reports = Vec::new();
+                let mut failure = None;
                 for target in targets.chunks_exact(hs::DIM) {
-                    let report = a
-                        .reach(s, &hs::Point::from_slice(target))
-                        .map_err(|e| Failure::from(&e).shifted(offset))?;
-                    reports.push(py_reach_report!(report));
-                    values.extend(a.positions().iter().flat_map(|p| p.coords.iter().copied()));
+                    match a.reach_interruptible(s, &hs::Point::from_slice(target), stop) {
+                        Ok(report) => {
+                            reports.push(py_reach_report!(report));
+                            values.extend(a.positions().iter().flat_map(|p| p.coords.iter().copied()));
+                        }
+                        Err(e) => {
+                            failure = Some(Failure::from(&e).shifted(offset));
+                            break;
+                        }
+                    }
                 }
-                Ok((values, reports))
+                (values, reports, failure)
             },
             _ => unreachable!("dimensions checked above"))
         });
-        let (values, reports) = result.map_err(|failure| to_py_err(py, failure, None))?;
+        drop(taken);
         let array = Array3::from_shape_vec((reports.len(), joints, dim), values)
-            .map_err(|e| invalid(py, format!("positions: {e}")))?;
-        Ok((array.into_pyarray(py), reports))
+            .map_err(|e| invalid(py, format!("positions: {e}")))?
+            .into_pyarray(py);
+        match failure {
+            None => Ok((array, reports)),
+            Some(failure) => {
+                let partial = (array, reports).into_pyobject(py)?.into_any().unbind();
+                let partial = (failure.kind == crate::errors::Kind::Interrupted).then_some(partial);
+                Err(run_err(py, failure, partial, signals.raised))
+            }
+        }
     }
 
     /// The arm as a free :class:`Chain` (same joints, lengths, settings and joint limits).
     fn to_chain(&self, py: Python<'_>) -> PyResult<Chain> {
-        let inner = dim!(&self.inner, a => <ChainKind as FromCore<hs::Chain>>::from_core(
-            a.to_chain().map_err(|e| core_err(py, &e))?,
-        ));
-        Ok(Chain { inner, offset: 0 })
+        let inner = self.read(py, |s| {
+            dim!(&s.inner, a => a.to_chain().map(<ChainKind as FromCore<hs::Chain>>::from_core).map_err(|e| core_err(py, &e)))
+        })??;
+        Ok(Chain::new(inner, 0))
     }
 
     /// An independent copy.
-    fn copy(&self) -> Self {
-        Self {
-            inner: self.inner.clone(),
-            offset: self.offset,
-        }
+    fn copy(&self, py: Python<'_>) -> PyResult<Self> {
+        let state = self.read(py, ArmState::clone)?;
+        Ok(Self::new_arm(state.inner, state.offset))
     }
 
-    fn __copy__(&self) -> Self {
-        self.copy()
+    fn __copy__(&self, py: Python<'_>) -> PyResult<Self> {
+        self.copy(py)
     }
 
     #[pyo3(signature = (memo = None))]
-    fn __deepcopy__(&self, memo: Option<&Bound<'_, PyAny>>) -> Self {
+    fn __deepcopy__(&self, py: Python<'_>, memo: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
         let _ = memo;
-        self.copy()
+        self.copy(py)
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
@@ -803,55 +963,62 @@ impl FixedBaseChain {
             .import("hypersnake._core")?
             .getattr("_restore_fixed_base")?;
         let args = (
-            self.positions(py),
-            self.lengths(py),
-            self.settings(),
-            self.tolerance(),
-            self.max_passes(),
-            self.steps_taken(),
-            self.max_bend(),
+            self.positions(py)?,
+            self.lengths(py)?,
+            self.settings(py)?,
+            self.tolerance(py)?,
+            self.max_passes(py)?,
+            self.steps_taken(py)?,
+            self.max_bend(py)?,
         )
             .into_pyobject(py)?
             .into_any();
         PyTuple::new(py, [restore, args])
     }
 
-    fn __repr__(&self) -> String {
-        format!(
-            "<FixedBaseChain dim={} links={} steps_taken={}>",
-            self.inner.dim(),
-            self.links(),
-            self.steps_taken()
-        )
+    fn __repr__(&self, py: Python<'_>) -> PyResult<String> {
+        self.read(py, |s| {
+            format!(
+                "<FixedBaseChain dim={} links={} steps_taken={}>",
+                s.inner.dim(),
+                dim!(&s.inner, a => a.lengths().len()),
+                s.steps_total()
+            )
+        })
     }
 }
 
 /// Rebuilds an arm from its joints, lengths, settings, reach settings, step count and joint
 /// limits (used by pickling).
 #[pyfunction]
-#[pyo3(name = "_restore_fixed_base", signature = (points, lengths, settings, tolerance, max_passes, steps_taken, max_bend = Vec::new()))]
+#[pyo3(name = "_restore_fixed_base", signature = (points, lengths, settings, tolerance, max_passes, steps_taken, max_bend = None))]
 #[allow(clippy::too_many_arguments)]
 fn restore_fixed_base(
     py: Python<'_>,
     points: &Bound<'_, PyAny>,
-    lengths: Vec<f64>,
-    settings: &Bound<'_, LinkStepSettings>,
-    tolerance: f64,
-    max_passes: u32,
-    steps_taken: usize,
-    max_bend: Vec<f64>,
+    lengths: &Bound<'_, PyAny>,
+    #[pyo3(from_py_with = input::settings)] settings: Bound<'_, LinkStepSettings>,
+    #[pyo3(from_py_with = input::tolerance)] tolerance: f64,
+    #[pyo3(from_py_with = input::max_passes)] max_passes: u32,
+    #[pyo3(from_py_with = input::path_steps)] steps_taken: usize,
+    max_bend: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<FixedBaseChain> {
     let (values, dim) = input::matrix(points, "points", None, None)?;
+    let lengths = input::reals(lengths, "lengths")?;
+    let max_bend = match max_bend {
+        Some(value) if !value.is_none() => input::reals(value, "max_bend")?,
+        _ => Vec::new(),
+    };
     let s = *settings.get();
     let chain = dim!(Chain::rebuild(py, &values, dim, &lengths)?, c => ChainKind::from_core(
         c.with_settings(core_settings!(s))
             .and_then(|c| c.with_max_bend(&max_bend))
             .map_err(|e| core_err(py, &e))?,
     ));
-    Ok(FixedBaseChain {
-        inner: FixedBaseChain::make(py, &chain, tolerance, max_passes)?,
-        offset: steps_taken,
-    })
+    Ok(FixedBaseChain::new_arm(
+        FixedBaseChain::make(py, &chain, tolerance, max_passes)?,
+        steps_taken,
+    ))
 }
 
 /// Rebuilds 2D joint angles with the base rotation `(cos, sin)` as stored (used by pickling).

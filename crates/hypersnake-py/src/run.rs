@@ -12,23 +12,55 @@ use pyo3::prelude::*;
 use pyo3::types::{PySequence, PyTuple};
 use rayon::prelude::*;
 
-use crate::errors::{invalid, to_py_err, Failure};
+use crate::errors::{invalid, run_err, Failure, Kind};
 use crate::objects::{
     array2, core_err, core_settings, Chain, ChainKind, FromCore, LinkStepSettings, Scene, SceneKind,
 };
+use crate::signals::{flag_stop, Signals, SIGNAL_INTERVAL};
 use crate::{dim, dims, input};
 
 /// A trajectory of either dimension with the dimension taken out, ready for numpy.
+#[derive(Clone)]
 pub struct RawTrajectory {
-    dim: usize,
-    links: usize,
-    positions: Vec<f64>,
-    lengths: Vec<f64>,
-    links_in_contact: Vec<u32>,
-    min_clearance: Vec<f64>,
-    iterations: Vec<u32>,
-    fallbacks: Vec<u32>,
-    link_contacts: Vec<u8>,
+    pub(crate) dim: usize,
+    pub(crate) links: usize,
+    pub(crate) positions: Vec<f64>,
+    pub(crate) lengths: Vec<f64>,
+    pub(crate) links_in_contact: Vec<u32>,
+    pub(crate) min_clearance: Vec<f64>,
+    pub(crate) iterations: Vec<u32>,
+    pub(crate) fallbacks: Vec<u32>,
+    pub(crate) link_contacts: Vec<u8>,
+}
+
+impl RawTrajectory {
+    /// Steps recorded.
+    pub(crate) fn steps(&self) -> usize {
+        self.links_in_contact.len()
+    }
+
+    /// Appends the steps of `next`, which starts where this one ends (its row 0 is this one's
+    /// last row, and is dropped).
+    pub(crate) fn extend(&mut self, next: RawTrajectory) {
+        let row = (self.links + 1) * self.dim;
+        self.positions.extend_from_slice(&next.positions[row..]);
+        self.links_in_contact.extend(next.links_in_contact);
+        self.min_clearance.extend(next.min_clearance);
+        self.iterations.extend(next.iterations);
+        self.fallbacks.extend(next.fallbacks);
+        self.link_contacts.extend(next.link_contacts);
+    }
+
+    /// Keeps the first `steps` steps.
+    pub(crate) fn truncate(&mut self, steps: usize) {
+        self.positions
+            .truncate((steps + 1) * (self.links + 1) * self.dim);
+        self.links_in_contact.truncate(steps);
+        self.min_clearance.truncate(steps);
+        self.iterations.truncate(steps);
+        self.fallbacks.truncate(steps);
+        self.link_contacts.truncate(steps * self.links);
+    }
 }
 
 macro_rules! raw_trajectory {
@@ -49,16 +81,32 @@ macro_rules! raw_trajectory {
         }
     }};
 }
+pub(crate) use raw_trajectory as raw_trajectory_of;
 
 /// The result of :func:`simulate`: every joint at every step and what each step did.
 ///
-/// - ``positions``: float64, shape (steps + 1, links + 1, dim); row 0 is the chain before the
-///   first head move (handed over from Rust without a copy);
-/// - ``links_in_contact``, ``iterations``, ``fallbacks``: uint32, shape (steps,);
-///   ``min_clearance``: float64, shape (steps,) (inf where no obstacle is near the body);
-/// - ``link_contacts``: uint8, shape (steps, links): obstacles touching each link's follower;
-/// - ``lengths``: float64, shape (links,): the chain's link lengths.
+/// Its arrays are handed over from Rust without a copy. Save it with :meth:`save` (``.npz``,
+/// read back by :meth:`load`), or turn it into an :class:`xarray.Dataset` with
+/// :meth:`to_xarray`. Picklable.
 ///
+/// Parameters
+/// ----------
+/// positions : array_like
+///     Shape (steps + 1, links + 1, dim): every joint at every step, row 0 the chain before the
+///     first head move.
+/// lengths : array_like
+///     Shape (links,): the link lengths.
+/// links_in_contact, iterations, fallbacks : array_like
+///     Shape (steps,), unsigned integers: per step, the links touching an obstacle, the solver's
+///     iterations and the links solved by the fallback.
+/// min_clearance : array_like
+///     Shape (steps,): per step, the smallest clearance the solver reported (inf where nothing
+///     is near the body).
+/// link_contacts : array_like
+///     Shape (steps, links), uint8: obstacles touching each link's follower after each step.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> chain = hs.Chain.straight([0, 0], [-1, 0], 1.0, 2)
 /// >>> result = hs.simulate(hs.Scene([], dim=2), chain, [[0.1, 0], [0.2, 0]])
@@ -92,8 +140,18 @@ pub struct Trajectory {
     dim: usize,
 }
 
+/// The array, made read-only: a result is not to be written over by accident (a caller who
+/// wants to change it copies it).
+fn read_only<'py, T>(array: Bound<'py, T>) -> PyResult<Bound<'py, T>>
+where
+    Bound<'py, T>: std::ops::Deref<Target = Bound<'py, PyAny>>,
+{
+    array.call_method1("setflags", (false,))?;
+    Ok(array)
+}
+
 impl Trajectory {
-    fn from_raw(py: Python<'_>, raw: RawTrajectory) -> Self {
+    pub(crate) fn from_raw(py: Python<'_>, raw: RawTrajectory) -> PyResult<Self> {
         let steps = raw.links_in_contact.len();
         let shape = (steps + 1, raw.links + 1, raw.dim);
         let positions = Array3::from_shape_vec(shape, raw.positions)
@@ -102,18 +160,18 @@ impl Trajectory {
         let link_contacts = Array2::from_shape_vec((steps, raw.links), raw.link_contacts)
             .expect("a trajectory holds steps x links contact counts")
             .into_pyarray(py);
-        Self {
-            positions: positions.unbind(),
-            lengths: raw.lengths.into_pyarray(py).unbind(),
-            links_in_contact: raw.links_in_contact.into_pyarray(py).unbind(),
-            min_clearance: raw.min_clearance.into_pyarray(py).unbind(),
-            iterations: raw.iterations.into_pyarray(py).unbind(),
-            fallbacks: raw.fallbacks.into_pyarray(py).unbind(),
-            link_contacts: link_contacts.unbind(),
+        Ok(Self {
+            positions: read_only(positions)?.unbind(),
+            lengths: read_only(raw.lengths.into_pyarray(py))?.unbind(),
+            links_in_contact: read_only(raw.links_in_contact.into_pyarray(py))?.unbind(),
+            min_clearance: read_only(raw.min_clearance.into_pyarray(py))?.unbind(),
+            iterations: read_only(raw.iterations.into_pyarray(py))?.unbind(),
+            fallbacks: read_only(raw.fallbacks.into_pyarray(py))?.unbind(),
+            link_contacts: read_only(link_contacts)?.unbind(),
             steps,
             links: raw.links,
             dim: raw.dim,
-        }
+        })
     }
 }
 
@@ -143,8 +201,14 @@ fn contiguous<'py>(
             ),
         ));
     }
+    // A copy, whatever was given: the trajectory owns its arrays (read-only), and a caller
+    // who goes on writing into the one they passed changes nothing in it.
+    let kwargs = pyo3::types::PyDict::new(py);
+    kwargs.set_item("dtype", dtype)?;
+    kwargs.set_item("order", "C")?;
+    kwargs.set_item("copy", true)?;
     let array = np
-        .call_method1("ascontiguousarray", (&raw, dtype))
+        .call_method("array", (&raw,), Some(&kwargs))
         .map_err(|e| invalid(py, format!("{name}: expected {expected} of {dtype} ({e})")))?;
     // `ascontiguousarray` casts unsafely (-1 to 4294967295 in uint32, 1.5 to 1): counts must
     // survive the cast. (Floats are checked for finiteness by the caller.)
@@ -243,26 +307,32 @@ impl Trajectory {
         let min_clearance = per_step(min_clearance, "min_clearance", "float64")?;
         finite(&min_clearance, "min_clearance", true)?;
         Ok(Self {
-            lengths: lengths.unbind(),
-            links_in_contact: per_step(links_in_contact, "links_in_contact", "uint32")?
-                .cast_into::<PyArray1<u32>>()?
-                .unbind(),
-            min_clearance: min_clearance.cast_into::<PyArray1<f64>>()?.unbind(),
-            iterations: per_step(iterations, "iterations", "uint32")?
-                .cast_into::<PyArray1<u32>>()?
-                .unbind(),
-            fallbacks: per_step(fallbacks, "fallbacks", "uint32")?
-                .cast_into::<PyArray1<u32>>()?
-                .unbind(),
-            link_contacts: contiguous(
-                link_contacts,
-                "link_contacts",
-                "uint8",
-                &[Some(steps), Some(links)],
+            lengths: read_only(lengths)?.unbind(),
+            links_in_contact: read_only(
+                per_step(links_in_contact, "links_in_contact", "uint32")?
+                    .cast_into::<PyArray1<u32>>()?,
             )?
-            .cast_into::<PyArray2<u8>>()?
             .unbind(),
-            positions: positions.unbind(),
+            min_clearance: read_only(min_clearance.cast_into::<PyArray1<f64>>()?)?.unbind(),
+            iterations: read_only(
+                per_step(iterations, "iterations", "uint32")?.cast_into::<PyArray1<u32>>()?,
+            )?
+            .unbind(),
+            fallbacks: read_only(
+                per_step(fallbacks, "fallbacks", "uint32")?.cast_into::<PyArray1<u32>>()?,
+            )?
+            .unbind(),
+            link_contacts: read_only(
+                contiguous(
+                    link_contacts,
+                    "link_contacts",
+                    "uint8",
+                    &[Some(steps), Some(links)],
+                )?
+                .cast_into::<PyArray2<u8>>()?,
+            )?
+            .unbind(),
+            positions: read_only(positions)?.unbind(),
             steps,
             links,
             dim,
@@ -289,6 +359,13 @@ impl Trajectory {
 
     /// The largest relative link-length error ``|len - l| / l`` over every link and step.
     ///
+    /// Returns
+    /// -------
+    /// float
+    ///     0 for a perfect body; NaN if a position was overwritten with NaN.
+    ///
+    /// Examples
+    /// --------
     /// >>> import hypersnake as hs
     /// >>> scene, chain, path = hs.paper_experiment_2d()
     /// >>> hs.simulate(scene, chain, path[:50]).max_link_length_error() < 1e-12
@@ -322,6 +399,104 @@ impl Trajectory {
         worst
     }
 
+    /// Writes the trajectory to a NumPy ``.npz`` file, compressed (see :meth:`load`).
+    ///
+    /// The file holds one array per field of the trajectory, its format and the package version,
+    /// and ``attrs`` as JSON: ``numpy.load`` reads it without pickles.
+    ///
+    /// Parameters
+    /// ----------
+    /// file : str, path-like or binary file
+    ///     Where to write; NumPy appends ``.npz`` to a path without it.
+    /// attrs : dict, optional
+    ///     JSON-able values to keep with the trajectory (a seed, a scene's name, an error).
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     When ``attrs`` is not JSON-able.
+    ///
+    /// Examples
+    /// --------
+    /// >>> import hypersnake as hs, tempfile, os
+    /// >>> scene, chain, path = hs.paper_experiment_2d()
+    /// >>> result = hs.simulate(scene, chain, path[:20])
+    /// >>> with tempfile.TemporaryDirectory() as d:
+    /// ...     result.save(os.path.join(d, "run.npz"), attrs={"seed": 1})
+    /// ...     again, attrs = hs.Trajectory.load(os.path.join(d, "run.npz"), attrs=True)
+    /// >>> bool((again.positions == result.positions).all()), attrs
+    /// (True, {'seed': 1})
+    #[pyo3(signature = (file, *, attrs = None))]
+    fn save(
+        slf: &Bound<'_, Self>,
+        file: &Bound<'_, PyAny>,
+        attrs: Option<&Bound<'_, PyAny>>,
+    ) -> PyResult<()> {
+        results(slf.py())?.call_method1("save_trajectory", (slf, file, attrs))?;
+        Ok(())
+    }
+
+    /// Reads a trajectory written by :meth:`save`.
+    ///
+    /// Parameters
+    /// ----------
+    /// file : str, path-like or binary file
+    ///     The ``.npz`` file.
+    /// attrs : bool
+    ///     Whether to return the file's ``attrs`` too.
+    ///
+    /// Returns
+    /// -------
+    /// Trajectory, or (Trajectory, dict) with ``attrs=True``
+    ///     The trajectory, bit for bit as saved.
+    ///
+    /// Raises
+    /// ------
+    /// InvalidInputError
+    ///     When the file cannot be read or is not a hypersnake trajectory.
+    #[staticmethod]
+    #[pyo3(signature = (file, *, attrs = false))]
+    fn load<'py>(file: &Bound<'py, PyAny>, attrs: bool) -> PyResult<Bound<'py, PyAny>> {
+        results(file.py())?.call_method1("load_trajectory", (file, attrs))
+    }
+
+    /// The trajectory as an :class:`xarray.Dataset` (needs the optional ``xarray``).
+    ///
+    /// ``positions`` is over (``step``, ``joint``, ``axis``), step 0 the chain before the first
+    /// move; the per-step reports (``links_in_contact``, ``min_clearance``, ``iterations``,
+    /// ``fallbacks``, ``link_contacts``) are over ``move``, 1 to steps, the step each reports on;
+    /// ``lengths`` over ``link``. Write it with ``to_zarr`` or ``to_netcdf``.
+    ///
+    /// Parameters
+    /// ----------
+    /// attrs : dict, optional
+    ///     JSON-able values added to the dataset's ``attrs``.
+    ///
+    /// Returns
+    /// -------
+    /// xarray.Dataset
+    ///
+    /// Examples
+    /// --------
+    /// >>> import hypersnake as hs
+    /// >>> scene, chain, path = hs.paper_experiment_2d()
+    /// >>> data = hs.simulate(scene, chain, path[:20]).to_xarray()
+    /// >>> data["positions"].dims, data.sizes["move"]
+    /// (('step', 'joint', 'axis'), 20)
+    #[pyo3(signature = (*, attrs = None))]
+    fn to_xarray<'py>(
+        slf: &Bound<'py, Self>,
+        attrs: Option<&Bound<'py, PyAny>>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        results(slf.py())?.call_method1("trajectory_to_xarray", (slf, attrs))
+    }
+
+    fn _repr_html_(slf: &Bound<'_, Self>) -> PyResult<String> {
+        results(slf.py())?
+            .call_method1("trajectory_html", (slf,))?
+            .extract()
+    }
+
     fn __len__(&self) -> usize {
         self.steps
     }
@@ -350,12 +525,16 @@ impl Trajectory {
     }
 }
 
+/// The package's pure-Python module of results (files, xarray, HTML summaries).
+pub(crate) fn results(py: Python<'_>) -> PyResult<Bound<'_, PyModule>> {
+    py.import("hypersnake._results")
+}
+
 /// One simulation, extracted from Python and ready to run without the GIL.
-struct Job {
-    scene: Arc<SceneKind>,
-    chain: ChainKind,
-    path: Vec<f64>,
-    offset: usize,
+pub(crate) struct Job {
+    pub(crate) scene: Arc<SceneKind>,
+    pub(crate) chain: ChainKind,
+    pub(crate) path: Vec<f64>,
 }
 
 /// A finished job: its trajectory, or the failure and the steps completed before it (boxed:
@@ -372,12 +551,7 @@ impl Job {
         prefix: &str,
     ) -> PyResult<Self> {
         let scene = Arc::clone(&scene.get().inner);
-        let chain = chain.try_borrow().map_err(|_| {
-            invalid(
-                py,
-                format!("{prefix}chain: is being stepped by another thread"),
-            )
-        })?;
+        let chain = chain.get().snapshot(py)?;
         if scene.dim() != chain.inner.dim() {
             return Err(invalid(
                 py,
@@ -394,7 +568,8 @@ impl Job {
             None,
             Some(chain.inner.dim()),
         )?;
-        let mut inner = chain.inner.clone();
+        // The snapshot is the job's own copy (one copy: a chain of 10^7 links is a gigabyte).
+        let mut inner = chain.inner;
         if let Some(settings) = settings {
             let s = *settings.get();
             inner = dim!(inner, c => c
@@ -406,24 +581,25 @@ impl Job {
             scene,
             chain: inner,
             path,
-            offset: chain.offset,
         })
     }
 
-    fn run(self) -> JobResult {
+    /// Runs the simulation, asking `stop` between pieces of work (see
+    /// `simulate_interruptible`). A failure's step counts from the run's first step
+    /// (`path[step - 1]`), as the core's `simulate` numbers it.
+    fn run(self, stop: &mut dyn FnMut(usize) -> bool) -> JobResult {
         let Job {
             scene,
             mut chain,
             path,
-            offset,
         } = self;
         dims!((&mut chain, &*scene), (c, s) => {
             let lengths = c.lengths().to_vec();
             let path: Vec<hs::Point> = path.chunks_exact(hs::DIM).map(hs::Point::from_slice).collect();
-            match hs::simulate(s, c, &path) {
+            match hs::simulate_interruptible(s, c, &path, stop) {
                 Ok(trajectory) => Ok(raw_trajectory!(trajectory, lengths)),
                 Err(failure) => Err(Box::new((
-                    Failure::from(&failure.error).shifted(offset),
+                    Failure::from(&failure.error).on_path(),
                     raw_trajectory!(failure.completed, lengths),
                 ))),
             }
@@ -431,47 +607,113 @@ impl Job {
     }
 }
 
-fn finish(py: Python<'_>, result: JobResult) -> Result<Trajectory, PyErr> {
+/// The Python result of a job: its trajectory, or its exception carrying the steps completed
+/// (`raised`: what the signal handlers raised, if the run was interrupted).
+fn finish(py: Python<'_>, result: JobResult, raised: Option<PyErr>) -> Result<Trajectory, PyErr> {
     match result {
-        Ok(raw) => Ok(Trajectory::from_raw(py, raw)),
+        Ok(raw) => Ok(Trajectory::from_raw(py, raw)?),
         Err(boxed) => {
             let (failure, raw) = *boxed;
-            let partial = match Py::new(py, Trajectory::from_raw(py, raw)) {
-                Ok(partial) => partial.into_any(),
-                Err(error) => return Err(error),
-            };
-            Err(to_py_err(py, failure, Some(partial)))
+            let partial = Py::new(py, Trajectory::from_raw(py, raw)?)?.into_any();
+            Err(run_err(py, failure, Some(partial), raised))
         }
     }
 }
 
-/// Runs a whole head path: ``path[k]`` (shape (steps, dim)) is the head's position after
-/// step ``k + 1``. Returns a :class:`Trajectory`. The chain itself is not moved (the
-/// simulation runs on a copy; its final configuration is ``result.positions[-1]``).
-/// ``settings`` (a :class:`LinkStepSettings`) overrides the chain's for this run. The GIL is
-/// released while the simulation runs.
+/// Runs a whole head path and returns the :class:`Trajectory`.
 ///
-/// On failure the error (:class:`HeadInsideObstacleError`, :class:`InfeasibleLinkStepError`,
-/// :class:`SolverError`, :class:`InvalidInputError`) carries ``.partial``, the trajectory of
-/// the steps completed before it.
+/// The chain itself is not moved (the simulation runs on a copy; its final configuration is
+/// ``result.positions[-1]``). The GIL is released while the simulation runs. With ``progress``
+/// or ``callback`` the run is made in chunks of steps, the GIL released during each, and Python
+/// looks in between: the result is the same, bit for bit.
 ///
+/// Parameters
+/// ----------
+/// scene : Scene
+///     The obstacles.
+/// chain : Chain
+///     The body before the first step.
+/// path : array_like
+///     Shape (steps, dim): ``path[k]`` is the head's position after step ``k + 1``.
+/// settings : LinkStepSettings, optional
+///     Overrides the chain's settings for this run.
+/// progress : bool or dict, optional
+///     ``True`` shows a tqdm progress bar (a widget in a notebook); a dict of tqdm options
+///     (``desc``, ``delay``, ``file``, ...) shows one made with them.
+/// callback : callable, optional
+///     ``callback(step, body)`` for every step, in order, with the step number (from 1) and the
+///     body after it (float64, shape (links + 1, dim)). Returning ``False`` stops the run there
+///     (the trajectory so far is returned); an exception it raises stops the run and is raised
+///     with the completed steps as its ``partial`` attribute.
+///
+/// Returns
+/// -------
+/// Trajectory
+///
+/// Raises
+/// ------
+/// HeadInsideObstacleError, InfeasibleLinkStepError, SolverError
+///     When a step cannot be made; ``.partial`` is the trajectory of the steps completed before
+///     it, ``.step`` the failing step (counted from 1: ``path[step - 1]``).
+/// TooLargeError
+///     When the trajectory would not fit in memory (checked before the run).
+/// Interrupted
+///     On Ctrl-C, within milliseconds (with ``progress`` or ``callback`` too), carrying the
+///     steps completed in ``.partial`` (a callback may not have seen the last of them).
+/// InvalidInputError
+///     Naming the argument that is wrong.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> scene, chain, path = hs.paper_experiment_2d()
 /// >>> result = hs.simulate(scene, chain, path)
 /// >>> result.positions.shape, int(result.links_in_contact.max()) > 0
 /// ((541, 31, 2), True)
+/// >>> tails = []
+/// >>> _ = hs.simulate(scene, chain, path[:10], callback=lambda step, body: tails.append(body[-1]))
+/// >>> len(tails)
+/// 10
 #[pyfunction]
-#[pyo3(signature = (scene, chain, path, settings = None))]
+#[pyo3(signature = (scene, chain, path, settings = None, *, progress = None, callback = None))]
 fn simulate(
     py: Python<'_>,
-    scene: &Bound<'_, Scene>,
-    chain: &Bound<'_, Chain>,
+    #[pyo3(from_py_with = input::scene)] scene: Bound<'_, Scene>,
+    #[pyo3(from_py_with = input::chain)] chain: Bound<'_, Chain>,
     path: &Bound<'_, PyAny>,
-    settings: Option<&Bound<'_, LinkStepSettings>>,
+    #[pyo3(from_py_with = input::optional_settings)] settings: Option<Bound<'_, LinkStepSettings>>,
+    progress: Option<&Bound<'_, PyAny>>,
+    callback: Option<&Bound<'_, PyAny>>,
 ) -> PyResult<Trajectory> {
-    let job = Job::new(py, scene, chain, path, settings, "")?;
-    let result = py.detach(move || job.run());
-    finish(py, result)
+    let job = Job::new(py, &scene, &chain, path, settings.as_ref(), "")?;
+    let callback = match callback.filter(|c| !c.is_none()) {
+        Some(callback) if !callback.is_callable() => {
+            return Err(invalid(
+                py,
+                format!(
+                    "callback: expected a callable or None, got {}",
+                    callback.get_type().name()?
+                ),
+            ))
+        }
+        callback => callback.cloned(),
+    };
+    let bar = match progress {
+        Some(progress) if !progress.is_none() => {
+            let steps = job.path.len() / job.scene.dim();
+            let bar = py
+                .import("hypersnake._progress")?
+                .call_method1("progress_bar", (progress, steps))?;
+            (!bar.is_none()).then_some(bar)
+        }
+        _ => None,
+    };
+    if bar.is_some() || callback.is_some() {
+        return crate::watch::simulate_watched(py, job, bar, callback);
+    }
+    let mut signals = Signals::new(py);
+    let result = py.detach(|| job.run(&mut |done| signals.stop(done)));
+    finish(py, result, signals.raised)
 }
 
 /// Whether `error` is one of the package's exceptions (bad input of one job, not a failure of
@@ -519,15 +761,26 @@ fn prepare_job(py: Python<'_>, k: usize, item: &Bound<'_, PyAny>) -> PyResult<Jo
     Job::new(py, scene, chain, &path, settings, &format!("jobs[{k}]."))
 }
 
-/// Runs many independent simulations in parallel (rayon, without the GIL) and returns their
-/// :class:`Trajectory` results in input order. Each job is a tuple ``(scene, chain, path)``
-/// or ``(scene, chain, path, settings)``, as for :func:`simulate`.
+/// Runs many independent simulations in parallel (rayon, without the GIL).
 ///
-/// If a job fails (its input is invalid, or its run fails), the error of the first failing job
-/// (in input order) is raised, with its index in ``.job``; with ``return_exceptions=True`` the
-/// exception objects take the failed jobs' places in the returned list instead, and every
-/// other job still runs.
+/// Parameters
+/// ----------
+/// jobs : iterable of tuples
+///     Each ``(scene, chain, path)`` or ``(scene, chain, path, settings)``, as for
+///     :func:`simulate`.
+/// return_exceptions : bool
+///     If a job fails (its input is invalid, or its run fails), by default the error of the
+///     first failing job (in input order) is raised, with its index in ``.job``; with ``True``
+///     the exception objects take the failed jobs' places in the returned list instead, and
+///     every other job still runs.
 ///
+/// Returns
+/// -------
+/// list of Trajectory
+///     In input order (with ``return_exceptions``, exceptions in the failed jobs' places).
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> scene, chain, path = hs.paper_experiment_2d()
 /// >>> results = hs.simulate_batch([(scene, chain, path[:100]), (scene, chain, path[:200])])
@@ -538,11 +791,12 @@ fn prepare_job(py: Python<'_>, k: usize, item: &Bound<'_, PyAny>) -> PyResult<Jo
 fn simulate_batch(
     py: Python<'_>,
     jobs: &Bound<'_, PyAny>,
-    return_exceptions: bool,
+    #[pyo3(from_py_with = input::return_exceptions)] return_exceptions: bool,
 ) -> PyResult<Vec<Py<PyAny>>> {
-    let items = jobs.try_iter().map_err(|_| {
-        invalid(
+    let items = jobs.try_iter().map_err(|error| {
+        input::refused(
             py,
+            error,
             "jobs: expected a sequence of (scene, chain, path[, settings]) tuples",
         )
     })?;
@@ -567,26 +821,113 @@ fn simulate_batch(
             Err(error) => return Err(error),
         }
     }
-    let results: Vec<JobResult> = py.detach(move || valid.into_par_iter().map(Job::run).collect());
+    let (results, raised) = run_jobs(py, valid);
+    let interrupted = results
+        .iter()
+        .any(|result| matches!(result, Err(boxed) if boxed.0.kind == Kind::Interrupted));
     for (k, result) in places.into_iter().zip(results) {
-        finished[k] = Some(finish(py, result));
+        finished[k] = Some(finish(py, result, None));
     }
     let mut out = Vec::with_capacity(finished.len());
+    let mut first_error = None;
     for (k, result) in finished.into_iter().enumerate() {
         match result.expect("every job is checked or run") {
             Ok(trajectory) => out.push(Py::new(py, trajectory)?.into_any()),
             Err(error) => {
                 let value = error.value(py);
                 value.setattr("job", k)?;
-                if return_exceptions {
+                if interrupted
+                    && value
+                        .is_instance(&crate::errors::classes(py)?.interrupted.bind(py).clone())?
+                {
+                    // The job's steps so far, as every other job's result is.
+                    out.push(value.getattr("partial")?.unbind());
+                } else if return_exceptions || interrupted {
                     out.push(value.clone().unbind().into_any());
                 } else {
-                    return Err(error);
+                    first_error.get_or_insert(error);
+                    break;
                 }
             }
         }
     }
-    Ok(out)
+    if interrupted {
+        // Ctrl-C: every job's result so far (the finished ones whole) in `partial`.
+        let error = crate::errors::to_py_err(
+            py,
+            Failure {
+                kind: Kind::Interrupted,
+                ..Failure::invalid(
+                    "simulate_batch: interrupted; partial holds each job's steps so far",
+                )
+            },
+            Some(pyo3::types::PyList::new(py, out)?.into_any().unbind()),
+        );
+        return Err(match raised {
+            Some(raised) if !raised.is_instance_of::<pyo3::exceptions::PyKeyboardInterrupt>(py) => {
+                raised
+            }
+            raised => {
+                error.set_cause(py, raised);
+                error
+            }
+        });
+    }
+    match first_error {
+        Some(error) => Err(error),
+        None => Ok(out),
+    }
+}
+
+/// Runs the jobs in parallel (rayon, without the GIL). The calling thread, if it is the main
+/// one, meanwhile runs the signal handlers every few milliseconds; when one raises, every job
+/// stops at its next stop check and hands back its steps so far. Returns the results and
+/// what the handler raised.
+fn run_jobs(py: Python<'_>, jobs: Vec<Job>) -> (Vec<JobResult>, Option<PyErr>) {
+    let mut signals = Signals::new(py);
+    let cancel = std::sync::atomic::AtomicBool::new(false);
+    if !signals.watches() {
+        // No signals to watch from here: the main thread sees its own Ctrl-C.
+        let results = py.detach(|| {
+            jobs.into_par_iter()
+                .map(|job| job.run(&mut |_| false))
+                .collect()
+        });
+        return (results, None);
+    }
+    if jobs.len() == 1 {
+        let job = jobs.into_iter().next().expect("one job");
+        let result = py.detach(|| job.run(&mut |done| signals.stop(done)));
+        return (vec![result], signals.raised);
+    }
+    let results = py.detach(|| {
+        std::thread::scope(|scope| {
+            let (sender, receiver) = std::sync::mpsc::channel();
+            let cancel = &cancel;
+            scope.spawn(move || {
+                let results: Vec<JobResult> = jobs
+                    .into_par_iter()
+                    .map(|job| job.run(&mut flag_stop(cancel)))
+                    .collect();
+                let _ = sender.send(results);
+            });
+            loop {
+                match receiver.recv_timeout(SIGNAL_INTERVAL) {
+                    Ok(results) => break results,
+                    Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {
+                        if signals.poll() {
+                            cancel.store(true, std::sync::atomic::Ordering::Relaxed);
+                        }
+                    }
+                    Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                        // The worker panicked: the scope re-raises its panic.
+                        break Vec::new();
+                    }
+                }
+            }
+        })
+    });
+    (results, signals.raised)
 }
 
 type Experiment = (Scene, Chain, Py<PyArray2<f64>>);
@@ -598,14 +939,7 @@ fn experiment_objects(
     path: Vec<f64>,
     dim: usize,
 ) -> Experiment {
-    (
-        scene,
-        Chain {
-            inner: chain,
-            offset: 0,
-        },
-        array2(py, path, dim).unbind(),
-    )
+    (scene, Chain::new(chain, 0), array2(py, path, dim).unbind())
 }
 
 /// The Python scene of a core scene, its obstacles' parameters read from the specs the core
@@ -637,10 +971,20 @@ macro_rules! paper {
     }};
 }
 
-/// The paper's 2D experiment (Menon & Ghosal, Fig. 3-4) as ``(scene, chain, path)``: a body of
-/// length 5 with 30 links, 540 head steps of 0.05 through superellipses (the Rust
+/// The paper's 2D experiment (Menon & Ghosal, Fig. 3-4): a body of length 5 with 30 links, 540
+/// head steps of 0.05 through seven superellipses (the Rust
 /// ``hypersnake2d::paper_scenes::paper_experiment()``).
 ///
+/// Returns
+/// -------
+/// scene : Scene
+/// chain : Chain
+///     With the paper's rule (``LinkStepSettings.paper()``: only the joints keep clear).
+/// path : numpy.ndarray
+///     float64, shape (540, 2).
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> scene, chain, path = hs.paper_experiment_2d()
 /// >>> scene.dim, chain.links, path.shape
@@ -651,10 +995,20 @@ fn paper_experiment_2d(py: Python<'_>) -> PyResult<Experiment> {
     Ok(paper!(py))
 }
 
-/// The paper's 3D experiment (Fig. 5-6) as ``(scene, chain, path)``: a body of length 30 with
-/// 40 links, 400 head steps of 0.2 through superellipsoids of mixed shapes (the Rust
+/// The paper's 3D experiment (Fig. 5-6): a body of length 30 with 40 links, 400 head steps of
+/// 0.2 through seven superellipsoids of mixed shapes (the Rust
 /// ``hypersnake3d::paper_scenes::paper_experiment()``).
 ///
+/// Returns
+/// -------
+/// scene : Scene
+/// chain : Chain
+///     With the paper's rule (``LinkStepSettings.paper()``: only the joints keep clear).
+/// path : numpy.ndarray
+///     float64, shape (400, 3).
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> scene, chain, path = hs.paper_experiment_3d()
 /// >>> scene.dim, chain.links, path.shape
@@ -683,18 +1037,42 @@ macro_rules! loaded {
     }};
 }
 
-/// Parses a scene file's JSON text (the format of :func:`load_scene_file`) into
-/// ``(scene, chain, path)``; the chain carries the file's settings.
+/// Parses a scene file's JSON text into ``(scene, chain, path)`` (the reader of
+/// :func:`hypersnake.parse_scene_file`, which adds mesh ``file`` names).
 ///
+/// Parameters
+/// ----------
+/// text : str
+///     The scene file's JSON text.
+///
+/// Returns
+/// -------
+/// scene : Scene
+/// chain : Chain
+///     With the file's settings.
+/// path : numpy.ndarray
+///     float64, shape (steps, dim).
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     Naming the field that is wrong and what was expected.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> text = '''{"dim": 2, "obstacles": [],
 /// ...   "chain": {"straight": {"head": [0, 0], "direction": [-1, 0], "length": 1, "links": 4}},
 /// ...   "path": {"points": [[0.1, 0], [0.2, 0]]}}'''
-/// >>> scene, chain, path = hs.parse_scene_file(text)
+/// >>> scene, chain, path = hs._core.parse_scene_file(text)
 /// >>> scene.dim, chain.links, path.shape
 /// (2, 4, (2, 2))
 #[pyfunction]
-fn parse_scene_file(py: Python<'_>, text: &str) -> PyResult<Experiment> {
+fn parse_scene_file(
+    py: Python<'_>,
+    #[pyo3(from_py_with = input::scene_text)] text: String,
+) -> PyResult<Experiment> {
+    let text = text.as_str();
     let dim = hypersnake2d::scene_file::scene_file_dim(text).map_err(|e| core_err(py, &e))?;
     Ok(if dim == 2 {
         use hypersnake2d as hs;
@@ -705,30 +1083,82 @@ fn parse_scene_file(py: Python<'_>, text: &str) -> PyResult<Experiment> {
     })
 }
 
-/// Reads a scene file (JSON; the same file loads in Rust with
-/// ``hypersnake2d::scene_file::load_scene_file`` / ``hypersnake3d::scene_file::load_scene_file``) into
-/// ``(scene, chain, path)``. A bad file raises :class:`InvalidInputError` naming the field
-/// and what was expected.
-///
-/// >>> import hypersnake as hs, pathlib
-/// >>> files = sorted(pathlib.Path('examples/scenes').glob('*.json'))
-/// >>> all(hs.load_scene_file(f)[0].dim in (2, 3) for f in files)
-/// True
+/// The ``name`` a scene file's JSON text gives (``None`` if none), for the command line.
 #[pyfunction]
-fn load_scene_file(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Experiment> {
-    let text = std::fs::read_to_string(&path).map_err(|e| {
-        invalid(
-            py,
-            format!("scene file: cannot read {}: {e}", path.display()),
-        )
-    })?;
-    parse_scene_file(py, &text)
+#[pyo3(name = "_scene_file_name")]
+fn scene_file_name(
+    py: Python<'_>,
+    #[pyo3(from_py_with = input::scene_text)] text: String,
+) -> PyResult<Option<String>> {
+    hypersnake2d::scene_file::scene_file_name(&text).map_err(|e| core_err(py, &e))
 }
 
-/// The polyline through ``corners`` (shape (k, dim)), each interior corner rounded by an arc
-/// of ``radius``, sampled every ``spacing`` of arc length: a head path of at most ``steps``
-/// points starting one spacing from ``corners[0]``.
+/// Reads a scene file (JSON) into ``(scene, chain, path)``, as the Rust
+/// ``hypersnake2d::scene_file::load_scene_file`` / ``hypersnake3d::scene_file::load_scene_file`` do
+/// (:func:`hypersnake.load_scene_file` reads mesh ``file`` names too).
 ///
+/// Parameters
+/// ----------
+/// path : path-like
+///     The scene file.
+///
+/// Returns
+/// -------
+/// scene : Scene
+/// chain : Chain
+/// path : numpy.ndarray
+///     float64, shape (steps, dim).
+///
+/// Raises
+/// ------
+/// InvalidInputError
+///     When the file cannot be read, or naming the field that is wrong.
+///
+/// Examples
+/// --------
+/// >>> import hypersnake as hs, pathlib
+/// >>> files = sorted(pathlib.Path('examples/scenes').glob('*.json'))
+/// >>> all(hs._core.load_scene_file(f)[0].dim in (2, 3) for f in files)
+/// True
+#[pyfunction]
+fn load_scene_file(py: Python<'_>, path: &Bound<'_, PyAny>) -> PyResult<Experiment> {
+    parse_scene_file(py, read_scene_file(py, path)?)
+}
+
+/// A scene file's text, as the Rust reader reads it (for :func:`hypersnake.load_scene_file`,
+/// which then reads the mesh ``file`` names too).
+#[pyfunction]
+#[pyo3(name = "_read_scene_file")]
+fn read_scene_file(py: Python<'_>, path: &Bound<'_, PyAny>) -> PyResult<String> {
+    let path: std::path::PathBuf = path
+        .extract()
+        .map_err(|_| invalid(py, "path: expected a file name (str or os.PathLike)"))?;
+    // Read once (a pipe or /dev/stdin works), at most MAX_SCENE_FILE_BYTES, without the GIL.
+    py.detach(|| hypersnake2d::scene_file::read_scene_file(&path))
+        .map_err(|e| core_err(py, &e))
+}
+
+/// A head path: the polyline through ``corners``, each interior corner rounded by an arc of
+/// ``radius``, sampled every ``spacing`` of arc length.
+///
+/// Parameters
+/// ----------
+/// corners : array_like
+///     Shape (k, dim): the polyline's corners, the first where the head starts.
+/// radius : float
+///     The radius of the arcs that round the interior corners (shrunk to fit short sides).
+/// spacing : float
+///     The arc length between head positions.
+/// steps : int
+///     The most head positions to give.
+///
+/// Returns
+/// -------
+/// numpy.ndarray
+///     float64, shape (at most steps, dim), starting one spacing from ``corners[0]``.
+///
+/// Examples
+/// --------
 /// >>> import hypersnake as hs
 /// >>> hs.rounded_polyline([[0, 0], [2, 0], [2, 2]], 0.5, 0.1, 10)[-1]
 /// array([1., 0.])
@@ -736,8 +1166,8 @@ fn load_scene_file(py: Python<'_>, path: std::path::PathBuf) -> PyResult<Experim
 fn rounded_polyline<'py>(
     py: Python<'py>,
     corners: &Bound<'py, PyAny>,
-    radius: f64,
-    spacing: f64,
+    #[pyo3(from_py_with = input::radius)] radius: f64,
+    #[pyo3(from_py_with = input::spacing)] spacing: f64,
     #[pyo3(from_py_with = input::path_steps)] steps: usize,
 ) -> PyResult<Bound<'py, PyArray2<f64>>> {
     let (values, dim) = input::matrix(corners, "corners", None, None)?;
@@ -861,7 +1291,7 @@ fn rust_paper_positions(py: Python<'_>, dim: usize) -> PyResult<Bound<'_, PyArra
         }
         _ => return Err(invalid(py, format!("dim: expected 2 or 3, got {dim}"))),
     };
-    let trajectory = Trajectory::from_raw(py, raw);
+    let trajectory = Trajectory::from_raw(py, raw)?;
     Ok(trajectory.positions.bind(py).clone())
 }
 
@@ -873,6 +1303,12 @@ pub fn register(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(paper_experiment_3d, module)?)?;
     module.add_function(wrap_pyfunction!(parse_scene_file, module)?)?;
     module.add_function(wrap_pyfunction!(load_scene_file, module)?)?;
+    module.add_function(wrap_pyfunction!(scene_file_name, module)?)?;
+    module.add_function(wrap_pyfunction!(read_scene_file, module)?)?;
+    module.add(
+        "MAX_SCENE_FILE_BYTES",
+        hypersnake2d::scene_file::MAX_SCENE_FILE_BYTES,
+    )?;
     module.add_function(wrap_pyfunction!(rounded_polyline, module)?)?;
     module.add_function(wrap_pyfunction!(rust_simulate_seconds, module)?)?;
     module.add_function(wrap_pyfunction!(rust_paper_positions, module)?)?;

@@ -45,13 +45,23 @@
 //!
 //! The `serde` feature adds `Serialize` and `Deserialize` to obstacles, scenes and
 //! trajectories of both dimensions.
+//!
+//! The user guide, the scene-file format and the guarantees (with the tests behind each) are
+//! in the repository's `docs/` folder.
 
-/// The 2D library (superellipses): `hypersnake2d`.
+/// The 2D library (superellipses and parry's 2D shapes): `hypersnake2d`.
 pub use hypersnake2d as dim2;
-/// The 3D library (superellipsoids): `hypersnake3d`.
+/// The 3D library (superellipsoids and parry's 3D shapes): `hypersnake3d`.
 pub use hypersnake3d as dim3;
 
-// The repository's README shows Rust code too: compiled and run with the doc tests.
-#[doc = include_str!("../../../README.md")]
+// The Rust examples of the front page and of the docs' pages run as doctests of this crate
+// (`cargo test` only: these files are not part of the published crate).
 #[cfg(doctest)]
-pub struct ReadmeDoctests;
+#[doc = include_str!("../../../README.md")]
+mod readme {}
+#[cfg(doctest)]
+#[doc = include_str!("../../../docs/guide.md")]
+mod guide {}
+#[cfg(doctest)]
+#[doc = include_str!("../../../docs/features.md")]
+mod features {}

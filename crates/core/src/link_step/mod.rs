@@ -22,11 +22,14 @@
 //!    obstacles;
 //! 2. in 2D takes the nearer of the two exits (clockwise and counter-clockwise; the way out of
 //!    the most violated obstacle walked first, the other walk stopped at its exit): exact;
-//! 3. in 3D samples `search_directions` arcs around `d`, keeps the shortest exit, and refines
-//!    the arc's direction by a safeguarded secant iteration on the stationarity condition
+//! 3. in 3D descends from the walk that leaves the most violated obstacle steepest: the arc's
+//!    direction moves by a safeguarded secant iteration on the stationarity condition
 //!    `dE/dpsi = 0` of the exit angle `E(psi)` (the Lagrange condition: `d` lies in the plane of
 //!    `u` and the active constraint's gradient), found by implicit differentiation at the
-//!    exit point.
+//!    exit point; then certifies that no clear direction lies nearer `d` than the answer
+//!    (`cap_certificate`: the cap of nearer directions covered by patches, each proved blocked
+//!    by one constraint), or finds one there and descends again from it (`search3`): exact,
+//!    as in 2D.
 //!
 //! When an arc walk does not converge within its iteration budget, a sequential second-order
 //! cone program (clarabel) solves the same step from the best point found
@@ -35,6 +38,8 @@
 mod arc;
 mod bend_limit;
 mod body_model;
+#[cfg(feature = "dim3")]
+mod cap_certificate;
 mod joint_model;
 mod model;
 mod outcome;
@@ -58,6 +63,8 @@ use crate::obstacle::Obstacle;
 use crate::scene::{NearCache, Scene};
 use arc::GAUGE_TOLERANCE;
 use bend_limit::BendLimited;
+#[cfg(feature = "dim3")]
+use cap_certificate::CapRule;
 use joint_model::JointModel;
 use model::ArcModel;
 use socp::solve_link_step_socp;
@@ -84,7 +91,34 @@ use walk::most_violated;
 pub struct LinkStepSolver {
     settings: LinkStepSettings,
     candidates: Vec<u32>,
+    scratch: SearchScratch,
+    /// Clearances at or above this need not be exact: a bound at least as large is reported
+    /// instead (a chain sets the smallest clearance of its step so far, which such a link
+    /// cannot lower). Infinite (every clearance exact) unless set.
+    clearance_cutoff: Real,
 }
+
+/// The direction search's reusable storage: 3D keeps the cap certificate's tables.
+#[cfg(feature = "dim3")]
+type SearchScratch = cap_certificate::CapScratch;
+#[cfg(feature = "dim2")]
+type SearchScratch = NoScratch;
+
+/// 2D: the direction search keeps nothing between steps.
+#[cfg(feature = "dim2")]
+#[derive(Clone, Copy, Debug, Default)]
+struct NoScratch;
+
+/// What the direction search needs of a rule: its arcs' exits and, in 3D, the cap
+/// certificate's constraint values.
+#[cfg(feature = "dim2")]
+trait SearchModel: ArcModel {}
+#[cfg(feature = "dim2")]
+impl<T: ArcModel> SearchModel for T {}
+#[cfg(feature = "dim3")]
+trait SearchModel: ArcModel + CapRule {}
+#[cfg(feature = "dim3")]
+impl<T: ArcModel + CapRule> SearchModel for T {}
 
 /// The input checks of [`LinkStepSolver::solve`]: finite points, a positive finite length and a
 /// finite, non-zero fallback direction; the error names the argument.
@@ -150,12 +184,37 @@ impl LinkStepSolver {
         Ok(Self {
             settings,
             candidates: Vec::with_capacity(16),
+            clearance_cutoff: Real::INFINITY,
+            #[cfg(feature = "dim3")]
+            scratch: SearchScratch::reserved(),
+            #[cfg(feature = "dim2")]
+            scratch: SearchScratch::default(),
         })
     }
 
     /// The settings in force.
     pub fn settings(&self) -> &LinkStepSettings {
         &self.settings
+    }
+
+    /// Reports clearances at or above `cutoff` as bounds (at least as large) rather than
+    /// exactly, for the next steps: an obstacle near the link but certainly clear by more than
+    /// the cutoff then costs no gauge or distance. A chain passes the smallest clearance of its
+    /// step so far, which such an obstacle cannot lower, so its step's smallest clearance stays
+    /// exact. `Real::INFINITY` (the default) makes every clearance exact.
+    ///
+    /// ```
+    /// # use hypersnake2d::{link_step::LinkStepSolver, LinkStepSettings, Point, Scene, Superquadric, Vector};
+    /// let scene = Scene::new(vec![Superquadric::superellipse(Point::new(0.0, -1.6), 0.0, [0.5, 0.5], 1.0).unwrap()]);
+    /// let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
+    /// let (anchor, old) = (Point::origin(), Point::new(0.0, -1.2));
+    /// let exact = solver.solve(&scene, &anchor, &old, 1.0, &-Vector::y()).unwrap().clearance;
+    /// solver.set_clearance_cutoff(0.0);
+    /// let bound = solver.solve(&scene, &anchor, &old, 1.0, &-Vector::y()).unwrap().clearance;
+    /// assert!(bound >= 0.0 && bound <= exact);
+    /// ```
+    pub fn set_clearance_cutoff(&mut self, cutoff: Real) {
+        self.clearance_cutoff = cutoff;
     }
 
     /// The obstacles the last step looked at (those whose bounding box meets the link's ball
@@ -365,11 +424,21 @@ impl LinkStepSolver {
         }
         let obstacles = scene.obstacles();
         if within_limit {
-            // The free check and the free outcome's clearance from one gauge per candidate.
+            // The free check and the free outcome's clearance from one gauge per candidate,
+            // but none for a candidate whose box leaves the free point out (clear of it) while
+            // a cheap floor of its gauge there keeps its clearance above the cutoff.
             let mut clearance = Real::INFINITY;
             let mut clear = true;
             for &index in &self.candidates {
-                let gauge = obstacles[index as usize].gauge(&free_point);
+                let obstacle = &obstacles[index as usize];
+                if !obstacle.aabb().contains_local_point(&free_point) {
+                    let floor = gauge_floor(obstacle, &free_point) - 1.0;
+                    if floor >= self.clearance_cutoff {
+                        clearance = clearance.min(floor);
+                        continue;
+                    }
+                }
+                let gauge = obstacle.gauge(&free_point);
                 clear &= gauge >= 1.0 - GAUGE_TOLERANCE;
                 clearance = clearance.min(gauge - 1.0);
             }
@@ -398,12 +467,29 @@ impl LinkStepSolver {
         start: Vector,
         limit: Option<&BendLimit>,
     ) -> LinkStepOutcome {
-        if self.settings.clearance == Clearance::Body {
-            return self.solve_body(scene, anchor, length, &start, limit.copied());
-        }
+        // Taken out for the search (the rule's model borrows the solver), put back after.
+        let mut scratch = std::mem::take(&mut self.scratch);
+        let outcome = if self.settings.clearance == Clearance::Body {
+            self.solve_body(scene, anchor, length, &start, limit.copied(), &mut scratch)
+        } else {
+            self.solve_joints(scene, anchor, length, start, limit.copied(), &mut scratch)
+        };
+        self.scratch = scratch;
+        outcome
+    }
+
+    /// The paper's rule: only the end point keeps clear.
+    fn solve_joints(
+        &self,
+        scene: &Scene,
+        anchor: &Point,
+        length: Real,
+        start: Vector,
+        limit: Option<BendLimit>,
+        scratch: &mut SearchScratch,
+    ) -> LinkStepOutcome {
         let free_point = anchor + start * length;
         let obstacles = scene.obstacles();
-        let limit = limit.copied();
         let mut iterations = 0;
         let model = JointModel {
             solver: self,
@@ -412,7 +498,15 @@ impl LinkStepSolver {
             at_start: most_violated(obstacles, &self.candidates, &free_point, length, u32::MAX),
             last_exit: Cell::new(None),
         };
-        let found = self.search_limited(&model, limit, anchor, length, &start, &mut iterations);
+        let found = self.search_limited(
+            &model,
+            limit,
+            anchor,
+            length,
+            &start,
+            &mut iterations,
+            scratch,
+        );
         match found {
             Search::Found(direction) => {
                 let position = anchor + direction * length;
@@ -454,14 +548,16 @@ impl LinkStepSolver {
     }
 
     /// The direction search over `model`, with the joint limit on top when there is one.
+    #[allow(clippy::too_many_arguments)]
     fn search_limited(
         &self,
-        model: &impl ArcModel,
+        model: &impl SearchModel,
         limit: Option<BendLimit>,
         anchor: &Point,
         length: Real,
         start: &Vector,
         iterations: &mut u32,
+        scratch: &mut SearchScratch,
     ) -> Search {
         match limit {
             Some(limit) => {
@@ -470,9 +566,9 @@ impl LinkStepSolver {
                     limit,
                     free_direction: *start,
                 };
-                self.search(&limited, anchor, length, start, iterations)
+                self.search(&limited, anchor, length, start, iterations, scratch)
             }
-            None => self.search(model, anchor, length, start, iterations),
+            None => self.search(model, anchor, length, start, iterations, scratch),
         }
     }
 
@@ -514,6 +610,28 @@ impl LinkStepSolver {
             .iter()
             .map(|&index| (index, obstacles[index as usize].clearance(&position)));
         self.collect_outcome(position, status, iterations, clearances)
+    }
+}
+
+/// A floor of `obstacle`'s gauge at a point outside its bounding box, without its gauge: a
+/// convex shape lies within the ball about its centre through the box's furthest corner, so
+/// its gauge is at least the distance from the centre over that radius; a mesh's or
+/// polygon's stand-in gauge `1 + sd / s` is at least `1 + (distance to the box) / s`.
+#[inline]
+fn gauge_floor(obstacle: &Obstacle, point: &Point) -> Real {
+    let aabb = obstacle.aabb();
+    if obstacle.is_convex() {
+        let centre = obstacle.centre();
+        let reach = (aabb.mins - centre)
+            .abs()
+            .sup(&(aabb.maxs - centre).abs())
+            .norm();
+        (point - centre).norm() / reach
+    } else {
+        let outside = (aabb.mins - point)
+            .sup(&(point - aabb.maxs))
+            .sup(&Vector::zeros());
+        1.0 + outside.norm() / obstacle.inradius()
     }
 }
 

@@ -39,13 +39,17 @@ pub enum Clearance {
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct LinkStepSettings {
-    /// Width (radians) below which an arc's exit bracket counts as converged. Default 1e-12.
+    /// How near (radians) the answer's angle from the free direction comes to the least angle
+    /// of any clear direction. An arc's exit is certified to it (no clear stretch wider is left
+    /// unchecked before it), and in 3D the cap of directions within the answer's angle less
+    /// this (at least 1e-9) is certified blocked. Default 1e-10.
     pub angle_tolerance: Real,
     /// Iterations allowed to one arc walk, and to the 3D direction refinement, before the
     /// fallback solver takes over. Default 500.
     pub max_iterations: u32,
-    /// 3D only: how many arc directions around `d` the global search samples (at least 4).
-    /// More directions make a far-side minimum less likely to be missed. Default 16.
+    /// Accepted and checked (at least 4) so that settings and scene files that give it stay
+    /// valid, but without effect: the 3D search certifies its answer instead of sampling arc
+    /// directions around `d`. Default 16.
     pub search_directions: u32,
     /// An obstacle whose clearance `g - 1` at the solution is below this counts as a contact.
     /// Default 1e-9.
@@ -65,7 +69,7 @@ pub struct LinkStepSettings {
 impl Default for LinkStepSettings {
     fn default() -> Self {
         Self {
-            angle_tolerance: 1e-12,
+            angle_tolerance: 1e-10,
             max_iterations: 500,
             search_directions: 16,
             contact_tolerance: 1e-9,

@@ -37,7 +37,18 @@ pub(super) fn rotation_onto_y(axis: &Vector) -> Rotation {
 pub(super) fn radial(local: &Vector) -> (Real, Vector) {
     let mut off_axis = *local;
     off_axis[1] = 0.0;
-    let distance = off_axis.norm();
+    let squared = off_axis.norm_squared();
+    let distance = if squared.is_finite() {
+        squared.sqrt()
+    } else {
+        // Far off the axis the square overflows: the norm of the vector scaled to unit size.
+        let largest = off_axis.amax();
+        if largest.is_finite() {
+            largest * (off_axis / largest).norm()
+        } else {
+            largest
+        }
+    };
     if distance > 0.0 {
         (distance, off_axis / distance)
     } else {

@@ -553,3 +553,36 @@ fn specs_name_what_is_wrong() {
     assert!(field(not_unit).starts_with("unit_"));
     assert_eq!(field(two), "rotation");
 }
+
+#[test]
+fn capsule_gauges_far_away_are_finite_and_right() {
+    // A capsule of no length is a ball: its gauge is the distance from the centre over the
+    // radius, also where the squared distance times the radius squared overflows.
+    let centre = Point::from(Vector::repeat(1e7));
+    let ball_like = Obstacle::capsule(centre, centre, 1e7).unwrap();
+    // A unit capsule along x: far along its axis the gauge is the distance over h + r.
+    let mut end = Point::origin();
+    end[0] = 2.0;
+    let rod = Obstacle::capsule(Point::origin(), end, 1.0).unwrap();
+    for far in [1e100, 1e150, 1e200, 1e300] {
+        let mut across = Point::origin();
+        across[1] = far;
+        // The distance is `far` to far better than 1e-12 (and its square would overflow).
+        let expected = far / 1e7;
+        let gauge = ball_like.gauge(&across);
+        assert!(
+            (gauge / expected - 1.0).abs() < 1e-12,
+            "{far}: {gauge} vs {expected}"
+        );
+        let mut along = Point::origin();
+        along[0] = far;
+        let gauge = rod.gauge(&along);
+        let expected = (far - 1.0) / 2.0;
+        assert!(
+            (gauge / expected - 1.0).abs() < 1e-12,
+            "{far}: {gauge} vs {expected}"
+        );
+        let (_, gradient) = rod.gauge_and_gradient(&along);
+        assert!((gradient[0] - 0.5).abs() < 1e-12, "{far}: {gradient}");
+    }
+}
