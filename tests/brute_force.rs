@@ -13,7 +13,10 @@ const CASES: usize = 2_000;
 macro_rules! excess_over_brute_force {
     ($crate_name:ident, $support:ident, $seed:expr) => {{
         use hypersnake_tests::$support::{brute_force, random_problem};
-        use $crate_name::{LinkStepSettings, LinkStepSolver, LinkStepStatus, Scene, Vector};
+        use $crate_name::{
+            link_step::{LinkStepSolver, LinkStepStatus},
+            LinkStepSettings, Scene, Vector,
+        };
         let mut rng = rng($seed);
         let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
         let mut statuses = std::collections::BTreeMap::new();
@@ -97,7 +100,8 @@ fn three_dimensional_link_steps_match_brute_force_in_every_case() {
 /// either obstacle alone (the brute-force tests above check those answers are nearest).
 #[test]
 fn three_dimensional_single_contacts_are_stationary() {
-    use hypersnake3d::{LinkStepSettings, LinkStepSolver, LinkStepStatus, Scene, Vector};
+    use hypersnake3d::link_step::{LinkStepSolver, LinkStepStatus};
+    use hypersnake3d::{LinkStepSettings, Scene, Vector};
     use hypersnake_tests::dim3::random_problem;
     let mut rng = rng(3);
     let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();

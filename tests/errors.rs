@@ -1,7 +1,8 @@
 //! Every error variant, provoked, with its message and context checked.
 
 use hypersnake2d::{
-    simulate, Chain, Error, LinkStepSettings, LinkStepSolver, Point, Scene, Superquadric, Vector,
+    link_step::LinkStepSolver, simulate, Chain, Error, LinkStepSettings, Point, Scene,
+    Superquadric, Vector,
 };
 
 fn disc(x: f64, y: f64, radius: f64) -> Superquadric {
@@ -205,7 +206,7 @@ fn an_interrupted_run_keeps_its_completed_steps_bit_for_bit() {
 #[test]
 fn a_far_reach_target_is_named_as_the_target() {
     let chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 4).unwrap();
-    let mut arm = hypersnake2d::FixedBaseChain::new(&chain).unwrap();
+    let mut arm = hypersnake2d::kinematics::FixedBaseChain::new(&chain).unwrap();
     let err = arm
         .reach(&Scene::default(), &Point::new(1e200, 0.0))
         .unwrap_err();
@@ -256,7 +257,7 @@ fn degenerate_convex_hulls_are_errors_naming_the_points() {
         ],
         vec![Point::origin(), Point::new(1.0, 1.0), Point::new(2.0, 2.0)],
     ] {
-        let err = Obstacle::convex_hull(&points).unwrap_err();
+        let err = Obstacle::convex_polytope(&points).unwrap_err();
         assert!(
             matches!(
                 err,
@@ -274,7 +275,7 @@ fn degenerate_convex_hulls_are_errors_naming_the_points() {
         Point::new(1e7 + 1.0, 1e7),
         Point::new(1e7, 1e7 + 1.0),
     ];
-    let hull = Obstacle::convex_hull(&triangle).unwrap();
+    let hull = Obstacle::convex_polytope(&triangle).unwrap();
     assert!(hull.contains(&Point::new(1e7 + 0.25, 1e7 + 0.25)));
 }
 
@@ -398,7 +399,10 @@ fn a_pocket_smaller_than_the_link_is_infeasible() {
             &-Vector::x(),
         )
         .unwrap();
-    assert_eq!(outcome.status, hypersnake2d::LinkStepStatus::Infeasible);
+    assert_eq!(
+        outcome.status,
+        hypersnake2d::link_step::LinkStepStatus::Infeasible
+    );
     // A shorter link in the same room is fine.
     let mut short = Chain::from_points(vec![Point::new(0.0, 0.0), Point::new(-0.3, 0.0)]).unwrap();
     assert!(short.step(&scene, &Point::new(0.01, 0.0)).is_ok());
@@ -453,14 +457,14 @@ fn a_solver_that_cannot_converge_says_so() {
 fn a_bad_scene_file_names_the_field() {
     let text = r#"{"dim": 2, "obstacles": [{"centre": [0, 0], "semiaxes": [1, 1], "exponents": [1]}],
         "chain": {"points": [[0, 0], [-1, 0]]}, "path": {"points": [[0.1, 0]]}}"#;
-    let Err(err) = hypersnake2d::parse_scene_file(text) else {
+    let Err(err) = hypersnake2d::scene_file::parse_scene_file(text) else {
         panic!("an unknown field is rejected");
     };
     assert!(matches!(err, Error::SceneFile(_)), "{err}");
     assert!(err.to_string().contains("semiaxes"), "{err}");
     let text = r#"{"dim": 2, "obstacles": [{"centre": [0, 0], "semi_axes": [1, 1], "exponents": [1.7]}],
         "chain": {"points": [[3, 0], [2, 0]]}, "path": {"points": [[3.1, 0]]}}"#;
-    let Err(err) = hypersnake2d::parse_scene_file(text) else {
+    let Err(err) = hypersnake2d::scene_file::parse_scene_file(text) else {
         panic!("an out-of-range exponent is rejected");
     };
     assert!(
@@ -476,7 +480,7 @@ fn scene_file_type_errors_name_the_field_path() {
         {"shape": "ball", "centre": [9, 9], "radius": 1},
         {"centre": [0, 3], "semi_axes": "wide", "exponents": [1]}],
         "chain": {"points": [[0, 0], [-1, 0]]}, "path": {"points": [[0.1, 0]]}}"#;
-    let message = hypersnake2d::parse_scene_file(text)
+    let message = hypersnake2d::scene_file::parse_scene_file(text)
         .unwrap_err()
         .to_string();
     assert!(
@@ -485,7 +489,7 @@ fn scene_file_type_errors_name_the_field_path() {
     );
     let nested = format!("{}{}", "[".repeat(100_000), "]".repeat(100_000));
     assert!(matches!(
-        hypersnake2d::parse_scene_file(&nested),
+        hypersnake2d::scene_file::parse_scene_file(&nested),
         Err(Error::SceneFile(_))
     ));
 }
@@ -493,13 +497,13 @@ fn scene_file_type_errors_name_the_field_path() {
 #[test]
 fn scene_files_are_read_once_and_capped() {
     // /dev/zero never ends: the reader stops at the cap.
-    let err = hypersnake2d::read_scene_file("/dev/zero").unwrap_err();
+    let err = hypersnake2d::scene_file::read_scene_file("/dev/zero").unwrap_err();
     assert!(err.to_string().contains("larger than"), "{err}");
     let dir = std::env::temp_dir().join(format!("hypersnake-errors-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let binary = dir.join("binary.json");
     std::fs::write(&binary, b"{\"dim\": 2, \xff}").unwrap();
-    let err = hypersnake2d::read_scene_file(&binary).unwrap_err();
+    let err = hypersnake2d::scene_file::read_scene_file(&binary).unwrap_err();
     assert!(err.to_string().contains("UTF-8"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }

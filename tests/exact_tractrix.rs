@@ -3,7 +3,10 @@
 //! of a straight head path.
 
 mod dim2 {
-    use hypersnake2d::{simulate, tractrix_end, Chain, Follow, Point, Scene, Superquadric, Vector};
+    use hypersnake2d::{
+        kinematics::{tractrix_end, Follow},
+        simulate, Chain, Point, Scene, Superquadric, Vector,
+    };
 
     /// The classical tractrix: link of 1, follower at (0, 1), anchor dragged from the origin
     /// along +x; after a distance s the follower is at (s - tanh s, sech s).
@@ -137,7 +140,10 @@ mod dim2 {
 }
 
 mod dim3 {
-    use hypersnake3d::{tractrix_end, Chain, Follow, Point, Scene, Vector};
+    use hypersnake3d::{
+        kinematics::{tractrix_end, Follow},
+        Chain, Point, Scene, Vector,
+    };
     use hypersnake_tests::rng;
     use rand::Rng;
 
@@ -205,7 +211,7 @@ mod dim3 {
 fn a_follower_behind_a_long_move_trails_it_without_nan() {
     // The anchor moves 450 to 500,000 link lengths away from a follower beside it: the
     // half-angle's cotangent passes 1e154 (its square once overflowed into NaN).
-    use hypersnake2d::{tractrix_end, Point};
+    use hypersnake2d::{kinematics::tractrix_end, Point};
     for follower in [
         Point::new(1.0, 0.0),
         Point::new(1.0, 0.5),

@@ -10,8 +10,8 @@ use rand::Rng;
 mod dim2 {
     use super::*;
     use hypersnake2d::{
-        Chain, Error, FixedBaseChain, LinkStepSettings, Point, ReachSettings, ReachStatus, Scene,
-        Superquadric, Vector,
+        kinematics::{FixedBaseChain, ReachSettings, ReachStatus},
+        Chain, Error, LinkStepSettings, Point, Scene, Superquadric, Vector,
     };
     use std::f64::consts::PI;
 
@@ -255,7 +255,8 @@ mod dim2 {
 mod dim3 {
     use super::*;
     use hypersnake3d::{
-        Chain, FixedBaseChain, Point, ReachStatus, Rotation, Scene, Superquadric, Vector,
+        kinematics::{FixedBaseChain, ReachStatus},
+        Chain, Point, Rotation, Scene, Superquadric, Vector,
     };
 
     #[test]
@@ -264,12 +265,7 @@ mod dim3 {
         let chain = Chain::straight(Point::new(0.0, 0.0, 3.0), -Vector::z(), 3.0, 6).unwrap();
         let mut arm = FixedBaseChain::new(&chain).unwrap();
         for _ in 0..50 {
-            let direction = loop {
-                let v = Vector::from_fn(|_, _| rng.random_range(-1.0..1.0));
-                if v.norm() > 0.1 && v.norm() < 1.0 {
-                    break v.normalize();
-                }
-            };
+            let direction: Vector = hypersnake_tests::random::random_unit(&mut rng);
             let target = Point::from(direction * rng.random_range(0.3..2.8));
             let report = arm.reach(&Scene::default(), &target).unwrap();
             assert_eq!(report.status, ReachStatus::Reached, "{report:?}");

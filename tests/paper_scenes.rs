@@ -4,7 +4,7 @@ macro_rules! paper_scene_tests {
     ($module:ident, $crate_name:ident) => {
         mod $module {
             use $crate_name::{
-                paper_experiment, simulate, simulate_continued, Scene, Trajectory, DIM,
+                paper_scenes::paper_experiment, simulate, simulate_continued, Scene, Trajectory, DIM,
             };
 
             fn joints_inside(scene: &Scene, trajectory: &Trajectory, step: usize) -> usize {
@@ -141,5 +141,5 @@ macro_rules! paper_scene_tests {
     };
 }
 
-paper_scene_tests!(two_dimensional, hypersnake2d);
-paper_scene_tests!(three_dimensional, hypersnake3d);
+paper_scene_tests!(dim2, hypersnake2d);
+paper_scene_tests!(dim3, hypersnake3d);

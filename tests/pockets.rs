@@ -12,11 +12,10 @@
 //! HYPERSNAKE_POCKET_CASES=100000 cargo test -p hypersnake-tests --release --test pockets
 //! ```
 
-use hypersnake3d::{
-    LinkStepSettings, LinkStepSolver, LinkStepStatus, Obstacle, Point, Rotation, Scene,
-    Superquadric, Vector,
-};
+use hypersnake3d::link_step::{LinkStepSolver, LinkStepStatus};
+use hypersnake3d::{LinkStepSettings, Obstacle, Point, Rotation, Scene, Superquadric, Vector};
 use hypersnake_tests::certified_reference::{nearest_clear_angle, Reference};
+use hypersnake_tests::random::random_unit;
 use hypersnake_tests::rng;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -27,20 +26,6 @@ const REFERENCE_TOLERANCE: f64 = 1e-8;
 /// How much worse than the reference's bracket (in units of the link length) an answer may
 /// be: the issue's bar.
 const AGREEMENT: f64 = 1e-6;
-
-fn random_unit(rng: &mut ChaCha8Rng) -> Vector {
-    loop {
-        let v = Vector::new(
-            rng.random_range(-1.0..1.0),
-            rng.random_range(-1.0..1.0),
-            rng.random_range(-1.0..1.0),
-        );
-        let n = v.norm();
-        if n > 0.1 && n <= 1.0 {
-            return v / n;
-        }
-    }
-}
 
 /// A random superellipsoid of size about `scale` whose surface passes at gauge `1 + offset` of
 /// `point`, its centre on the far side of `point` along `outward`: the gauge is homogeneous
@@ -59,7 +44,7 @@ fn obstacle_by(
         scale * rng.random_range(0.3..1.5),
     ];
     let exponents = [rng.random_range(0.1..=1.0), rng.random_range(0.1..=1.0)];
-    let rotation = Rotation::from_scaled_axis(random_unit(rng) * rng.random_range(0.0..3.1));
+    let rotation = Rotation::from_scaled_axis(random_unit::<3>(rng) * rng.random_range(0.0..3.1));
     let at_origin =
         Superquadric::superellipsoid(Point::origin(), rotation, axes, exponents).unwrap();
     let t = (1.0 + offset) / at_origin.gauge_of_direction(outward);
@@ -72,11 +57,11 @@ fn obstacle_by(
 fn pocket_problem(rng: &mut ChaCha8Rng) -> (Vec<Obstacle>, Point, Point, f64, Point) {
     loop {
         let length = rng.random_range(0.5..2.0);
-        let anchor = Point::from(random_unit(rng) * rng.random_range(0.0..1.0));
-        let free = random_unit(rng);
+        let anchor = Point::from(random_unit::<3>(rng) * rng.random_range(0.0..1.0));
+        let free = random_unit::<3>(rng);
         let old = anchor + free * (length * rng.random_range(0.3..2.0));
         // The pocket's direction, some way from the free one.
-        let mut across = random_unit(rng);
+        let mut across = random_unit::<3>(rng);
         across -= free * free.dot(&across);
         if across.norm() < 1e-3 {
             continue;

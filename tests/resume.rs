@@ -6,7 +6,8 @@ macro_rules! resume_tests {
     ($module:ident, $crate_name:ident, $radius:expr) => {
         mod $module {
             use $crate_name::{
-                paper_experiment, simulate, Chain, LinkStepSettings, Point, Trajectory,
+                paper_scenes::paper_experiment, simulate, Chain, LinkStepSettings, Point,
+                Trajectory,
             };
 
             /// Steps compared after every state, and states continued to the end of the path.

@@ -10,6 +10,7 @@
 //! through fields of every shape, every joint and (whole body) every link kept clear.
 
 use hypersnake_tests::rng;
+use hypersnake_tests::scan::first_clear_angle;
 use rand::Rng;
 
 /// Golden-section minimum of a unimodal function on [0, 1].
@@ -212,7 +213,7 @@ macro_rules! references {
     };
 }
 
-mod two {
+mod dim2 {
     use super::golden;
     references!(hypersnake2d);
 
@@ -245,7 +246,7 @@ mod two {
                 // Interior points too: the hull must drop them.
                 let mut points = corners.clone();
                 points.push(Point::from((corners[0].coords + corners[2].coords) * 0.5));
-                Obstacle::convex_hull(&points)
+                Obstacle::convex_polytope(&points)
             }
             other => panic!("no 2D obstacle for {other:?} (polygons are built by l_polygon)"),
         }
@@ -316,7 +317,7 @@ mod two {
     }
 }
 
-mod three {
+mod dim3 {
     use super::golden;
     references!(hypersnake3d);
     use hypersnake3d::Rotation;
@@ -413,7 +414,7 @@ mod three {
             Reference::Polygon { corners } => {
                 let mut points = corners.clone();
                 points.push(Point::from((corners[0].coords + corners[7].coords) * 0.5));
-                Obstacle::convex_hull(&points)
+                Obstacle::convex_polytope(&points)
             }
             Reference::Union { .. } => panic!("meshes are built with l_prism"),
         }
@@ -460,11 +461,12 @@ mod three {
 /// 2D link steps around one or two random shapes, both rules, against the scan of every angle.
 #[test]
 fn two_dimensional_link_steps_around_every_shape_match_the_scan() {
+    use dim2::*;
     use hypersnake2d::{
-        Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Scene, Vector,
+        link_step::{LinkStepSolver, LinkStepStatus},
+        Clearance, LinkStepSettings, Point, Scene, Vector,
     };
     use std::f64::consts::PI;
-    use two::*;
     let mut g = rng(71);
     let (mut solved, mut worst_excess, mut worst_gap) = (0, 0.0f64, f64::INFINITY);
     let (mut polygon_body, mut polygon_misses) = (0, 0);
@@ -521,27 +523,10 @@ fn two_dimensional_link_steps_around_every_shape_match_the_scan() {
         // Reference: scan both ways from the free direction, bisect the first clear angle.
         let phi = (old - anchor).y.atan2((old - anchor).x);
         let at = |theta: f64| anchor + Vector::new(theta.cos(), theta.sin()) * length;
-        let samples = 20_000;
-        let spacing = PI / samples as f64;
-        let mut reference: Option<f64> = None;
-        for sign in [1.0, -1.0] {
-            if let Some(k) = (0..=samples)
-                .find(|&k| clear(&shapes, &anchor, &at(phi + sign * spacing * k as f64), body))
-            {
-                let (mut blocked, mut free) =
-                    ((k as f64 - 1.0).max(0.0) * spacing, k as f64 * spacing);
-                for _ in 0..50 {
-                    let mid = 0.5 * (blocked + free);
-                    if clear(&shapes, &anchor, &at(phi + sign * mid), body) {
-                        free = mid
-                    } else {
-                        blocked = mid
-                    }
-                }
-                let distance = (at(phi + sign * free) - old).norm();
-                reference = Some(reference.map_or(distance, |r: f64| r.min(distance)));
-            }
-        }
+        let reference = first_clear_angle(PI / 20_000.0, |t, side| {
+            clear(&shapes, &anchor, &at(phi + side * t), body)
+        })
+        .map(|angle| (at(phi + angle) - old).norm());
         let Some(reference) = reference else {
             assert_eq!(outcome.status, LinkStepStatus::Infeasible, "case {case}");
             continue;
@@ -586,10 +571,11 @@ fn two_dimensional_link_steps_around_every_shape_match_the_scan() {
 /// clear, up to a small miss rate (the 3D search samples directions).
 #[test]
 fn three_dimensional_link_steps_around_every_shape_are_clear_and_nearest() {
+    use dim3::*;
     use hypersnake3d::{
-        Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus, Obstacle, Point, Scene, Vector,
+        link_step::{LinkStepSolver, LinkStepStatus},
+        Clearance, LinkStepSettings, Obstacle, Point, Scene, Vector,
     };
-    use three::*;
     let mut g = rng(73);
     let directions: Vec<Vector> = (0..3000)
         .map(|k| {
@@ -708,8 +694,8 @@ fn three_dimensional_link_steps_around_every_shape_are_clear_and_nearest() {
 fn chains_through_fields_of_every_shape_keep_clear() {
     // 2D: a row of shapes above and below a straight head path with a bend.
     {
+        use dim2::*;
         use hypersnake2d::{rounded_polyline, Point, Vector};
-        use two::*;
         let mut g = rng(75);
         let mut shapes = Vec::new();
         for _ in 0..80 {
@@ -765,8 +751,8 @@ fn chains_through_fields_of_every_shape_keep_clear() {
     }
     // 3D: shapes of every kind, the L-shaped mesh among them, around a bent head path.
     {
+        use dim3::*;
         use hypersnake3d::{rounded_polyline, Point};
-        use three::*;
         let mut g = rng(77);
         let mut shapes = Vec::new();
         let mut obstacles_3d = Vec::new();
@@ -872,7 +858,7 @@ fn constructors_reject_hostile_input_by_field() {
                 Point::new(0.0, a, 0.0),
                 b,
             ));
-            tally(Obstacle::convex_hull(&[
+            tally(Obstacle::convex_polytope(&[
                 Point::origin(),
                 Point::new(a, 0.0, 0.0),
                 Point::new(0.0, b, 0.0),

@@ -9,8 +9,9 @@ macro_rules! wavefront_tests {
             use hypersnake_tests::rng;
             use rand::Rng;
             use $crate_name::{
-                paper_experiment, simulate, simulate_with, Chain, Follow, LinkStepSettings, Point,
-                Scene, SimulateOptions, SimulationError, Superquadric, Trajectory, Vector, DIM,
+                kinematics::Follow, paper_scenes::paper_experiment, simulate, simulate_with,
+                Chain, LinkStepSettings, Point, Scene, SimulateOptions, SimulationError,
+                Superquadric, Trajectory, Vector, DIM,
             };
 
             /// Runs `path` serially and on `threads` threads from copies of `chain`, and checks

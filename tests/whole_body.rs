@@ -9,6 +9,7 @@
 //! search (3D).
 
 use hypersnake_tests::rng;
+use hypersnake_tests::scan::{displacement, first_clear_angle};
 use rand::Rng;
 
 /// Golden-section minimum of a unimodal function on [low, high].
@@ -73,7 +74,7 @@ macro_rules! reference_distance {
     };
 }
 
-mod two {
+mod dim2 {
     use super::*;
     use hypersnake2d::{Point, Superquadric, Vector};
     reference_distance!(hypersnake2d);
@@ -107,8 +108,9 @@ mod two {
     }
 
     /// The reference whole-body link step: scan both arcs from the free direction for the first
-    /// clear angle (steps of 2e-3 rad), bisect it to 1e-11 with the reference distance.
-    /// Returns the displacement `|x - q|` of the nearest clear end point, or None.
+    /// clear angle (steps of 2e-3 rad), bisect it with the reference distance
+    /// ([`first_clear_angle`]). Returns the displacement `|x - q|` of the nearest clear end
+    /// point, or None.
     pub fn brute_force(
         obstacles: &[Superquadric],
         anchor: &Point,
@@ -117,7 +119,7 @@ mod two {
         radius: f64,
     ) -> Option<f64> {
         let d = (old - anchor).normalize();
-        let clear = |t: f64, side: f64| {
+        let angle = first_clear_angle(2e-3, |t, side| {
             let (sin, cos) = (side * t).sin_cos();
             let u = Vector::new(cos * d.x - sin * d.y, sin * d.x + cos * d.y);
             let x = anchor + u * length;
@@ -129,40 +131,12 @@ mod two {
                     distance(o, anchor, &x) >= radius
                 }
             })
-        };
-        let mut best: Option<f64> = None;
-        for side in [1.0, -1.0] {
-            let steps = (std::f64::consts::PI / 2e-3) as usize;
-            for k in 1..=steps {
-                let t = k as f64 * 2e-3;
-                if best.is_some_and(|b| t > b + 2e-3) {
-                    break;
-                }
-                if clear(t, side) {
-                    let (mut low, mut high) = (t - 2e-3, t);
-                    while high - low > 1e-11 {
-                        let mid = 0.5 * (low + high);
-                        if clear(mid, side) {
-                            high = mid;
-                        } else {
-                            low = mid;
-                        }
-                    }
-                    best = Some(best.map_or(high, |b: f64| b.min(high)));
-                    break;
-                }
-            }
-        }
-        let q = (old - anchor).norm();
-        best.map(|t| {
-            (length * length + q * q - 2.0 * length * q * t.cos())
-                .max(0.0)
-                .sqrt()
-        })
+        })?;
+        Some(displacement(length, (old - anchor).norm(), angle))
     }
 }
 
-mod three {
+mod dim3 {
     use super::*;
     use hypersnake3d::{Point, Superquadric, Vector};
     reference_distance!(hypersnake3d);
@@ -241,7 +215,10 @@ mod three {
 /// the reference distance >= r and is as near the old position as the reference's.
 #[test]
 fn two_dimensional_body_steps_match_the_reference() {
-    use hypersnake2d::{LinkStepSettings, LinkStepSolver, LinkStepStatus, Scene, Vector};
+    use hypersnake2d::{
+        link_step::{LinkStepSolver, LinkStepStatus},
+        LinkStepSettings, Scene, Vector,
+    };
     use hypersnake_tests::dim2::random_problem;
     let mut generator = rng(21);
     let mut worst_excess: f64 = 0.0;
@@ -257,7 +234,7 @@ fn two_dimensional_body_steps_match_the_reference() {
         };
         if obstacles
             .iter()
-            .any(|o| two::distance(o, &anchor, &anchor) < radius)
+            .any(|o| dim2::distance(o, &anchor, &anchor) < radius)
         {
             continue; // the anchor itself is too close: not a valid whole-body problem
         }
@@ -270,7 +247,7 @@ fn two_dimensional_body_steps_match_the_reference() {
         let outcome = solver
             .solve(&scene, &anchor, &old, length, &Vector::x())
             .unwrap();
-        let reference = two::brute_force(&obstacles, &anchor, &old, length, radius);
+        let reference = dim2::brute_force(&obstacles, &anchor, &old, length, radius);
         match (outcome.status, reference) {
             (LinkStepStatus::Infeasible, None) => continue,
             (status, reference) => {
@@ -284,7 +261,7 @@ fn two_dimensional_body_steps_match_the_reference() {
                 let x = outcome.position;
                 assert!(((x - anchor).norm() - length).abs() <= 1e-12 * length);
                 for (j, o) in obstacles.iter().enumerate() {
-                    let gap = two::distance(o, &anchor, &x) - radius;
+                    let gap = dim2::distance(o, &anchor, &x) - radius;
                     worst_gap = worst_gap.min(gap);
                     assert!(
                         gap >= -1e-9,
@@ -314,7 +291,10 @@ fn two_dimensional_body_steps_match_the_reference() {
 /// allows too).
 #[test]
 fn three_dimensional_body_steps_keep_clear_and_are_locally_nearest() {
-    use hypersnake3d::{LinkStepSettings, LinkStepSolver, LinkStepStatus, Scene, Vector};
+    use hypersnake3d::{
+        link_step::{LinkStepSolver, LinkStepStatus},
+        LinkStepSettings, Scene, Vector,
+    };
     use hypersnake_tests::dim3::random_problem;
     let mut generator = rng(31);
     let (mut solved, mut misses, mut worst_gap) = (0, 0, f64::INFINITY);
@@ -327,7 +307,7 @@ fn three_dimensional_body_steps_keep_clear_and_are_locally_nearest() {
         };
         if obstacles
             .iter()
-            .any(|o| three::distance(o, &anchor, &anchor) < radius)
+            .any(|o| dim3::distance(o, &anchor, &anchor) < radius)
         {
             continue; // the anchor itself is too close: not a valid whole-body problem
         }
@@ -354,7 +334,7 @@ fn three_dimensional_body_steps_keep_clear_and_are_locally_nearest() {
         let x = outcome.position;
         assert!(((x - anchor).norm() - length).abs() <= 1e-12 * length);
         for (j, o) in obstacles.iter().enumerate() {
-            let gap = three::distance(o, &anchor, &x) - radius;
+            let gap = dim3::distance(o, &anchor, &x) - radius;
             worst_gap = worst_gap.min(gap);
             assert!(
                 gap >= -1e-9,
@@ -380,7 +360,7 @@ fn three_dimensional_body_steps_keep_clear_and_are_locally_nearest() {
             let end = anchor + v * length;
             if obstacles
                 .iter()
-                .all(|o| three::smallest_gauge(o, &anchor, &end) >= 1.0)
+                .all(|o| dim3::smallest_gauge(o, &anchor, &end) >= 1.0)
             {
                 nearest_clear = nearest_clear.min(d.dot(&v).clamp(-1.0, 1.0).acos());
             }
@@ -409,7 +389,7 @@ macro_rules! paper_scene_whole_body {
     ($name:ident, $hs:ident, $reference:ident, $radius:expr) => {
         #[test]
         fn $name() {
-            use $hs::{paper_experiment, segment_distance, simulate, LinkStepSettings, Trajectory};
+            use $hs::{simulate, LinkStepSettings, Trajectory, paper_scenes::paper_experiment, query::segment_distance};
             let experiment = paper_experiment();
             let scene = &experiment.scene;
             let radius: f64 = $radius;
@@ -474,20 +454,20 @@ macro_rules! paper_scene_whole_body {
 paper_scene_whole_body!(
     paper_2d_scene_keeps_the_whole_body_clear,
     hypersnake2d,
-    two,
+    dim2,
     0.02
 );
 paper_scene_whole_body!(
     paper_3d_scene_keeps_the_whole_body_clear,
     hypersnake3d,
-    three,
+    dim3,
     0.1
 );
 
 /// Scene files choose the clearance rule and the body radius; bad values name the field.
 #[test]
 fn scene_files_carry_the_clearance_rule_and_radius() {
-    use hypersnake2d::{parse_scene_file, Clearance};
+    use hypersnake2d::{scene_file::parse_scene_file, Clearance};
     let file = |settings: &str| {
         format!(
             r#"{{"dim": 2, "obstacles": [], "chain": {{"points": [[0, 0], [-1, 0]]}},
@@ -520,7 +500,8 @@ fn scene_files_carry_the_clearance_rule_and_radius() {
 #[test]
 fn an_anchor_at_the_body_radius_to_rounding_is_not_infeasible() {
     use hypersnake2d::{
-        LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Scene, Superquadric, Vector,
+        link_step::{LinkStepSolver, LinkStepStatus},
+        LinkStepSettings, Point, Scene, Superquadric, Vector,
     };
     let circle = Superquadric::superellipse(Point::new(1.0, 0.0), 0.0, [0.3, 0.3], 1.0).unwrap();
     let scene = Scene::new(vec![circle]);
@@ -535,7 +516,7 @@ fn an_anchor_at_the_body_radius_to_rounding_is_not_infeasible() {
         .solve(&scene, &anchor, &old, 0.08, &Vector::x())
         .unwrap();
     let x = outcome.position;
-    let gap = two::distance(&circle, &anchor, &x) - 0.05;
+    let gap = dim2::distance(&circle, &anchor, &x) - 0.05;
     println!(
         "status {:?}, gap {gap:e}, |x - q| {}",
         outcome.status,
@@ -552,7 +533,7 @@ fn an_anchor_at_the_body_radius_to_rounding_is_not_infeasible() {
         outcome.clearance
     );
     assert!(((x - anchor).norm() - 0.08).abs() < 1e-12);
-    let reference = two::brute_force(&[circle], &anchor, &old, 0.08, 0.05).unwrap();
+    let reference = dim2::brute_force(&[circle], &anchor, &old, 0.08, 0.05).unwrap();
     let excess = ((x - old).norm() - reference) / 0.08;
     assert!(excess <= 1e-6, "{excess:e} l worse than the scan");
 }

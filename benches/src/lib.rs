@@ -24,13 +24,9 @@
 //! - Broad phase ([`dim2::distant_obstacles`]): obstacles spread uniformly over the box
 //!   [-1000, 1000]^dim outside the paper experiment's region (plus a margin of 10).
 
-use rand::{Rng, SeedableRng};
+pub use hypersnake_tests::rng;
+use rand::Rng;
 pub use rand_chacha::ChaCha8Rng;
-
-/// A seeded generator.
-pub fn rng(seed: u64) -> ChaCha8Rng {
-    ChaCha8Rng::seed_from_u64(seed)
-}
 
 /// How many problems each link-step bench cycles through.
 pub const PROBLEMS: usize = 256;
@@ -53,8 +49,8 @@ macro_rules! shared {
     () => {
         use super::{rng, ChaCha8Rng, Rng};
         use hs::{
-            Chain, LinkStepOutcome, LinkStepSettings, LinkStepSolver, LinkStepStatus, Point, Scene,
-            Superquadric, Vector,
+            link_step::{LinkStepOutcome, LinkStepSolver, LinkStepStatus},
+            Chain, LinkStepSettings, Point, Scene, Superquadric, Vector,
         };
 
         /// One link step: its scene, anchor, old position and link length.
@@ -446,7 +442,7 @@ macro_rules! shared {
         /// The paper experiment's chain before every `every`-th step, with that step's head
         /// position, and the experiment's scene.
         pub fn paper_snapshots(every: usize) -> Snapshots {
-            let experiment = hs::paper_experiment();
+            let experiment = hs::paper_scenes::paper_experiment();
             let mut chain = experiment.chain.clone();
             let mut snapshots = Snapshots {
                 scene: experiment.scene.clone(),
@@ -474,7 +470,7 @@ macro_rules! shared {
 
         /// The box around every joint of the paper experiment's run.
         pub fn paper_region() -> (Point, Point) {
-            let experiment = hs::paper_experiment();
+            let experiment = hs::paper_scenes::paper_experiment();
             let mut chain = experiment.chain.clone();
             let trajectory = hs::simulate(&experiment.scene, &mut chain, &experiment.path)
                 .expect("the paper run");
@@ -535,14 +531,13 @@ macro_rules! shared {
 /// The 2D workloads (`hypersnake2d`).
 pub mod dim2 {
     use hypersnake2d as hs;
-    use std::f64::consts::{PI, TAU};
+    use std::f64::consts::PI;
 
     shared!();
     moonshot!();
 
     fn random_unit(rng: &mut ChaCha8Rng) -> Vector {
-        let angle: f64 = rng.random_range(0.0..TAU);
-        Vector::new(angle.cos(), angle.sin())
+        hypersnake_tests::random::unit_at_random_angle(rng)
     }
 
     /// Semi-axes `size` x [0.1, 1.5), eps in [0.1, 1], any angle.
@@ -574,17 +569,7 @@ pub mod dim3 {
     moonshot!();
 
     fn random_unit(rng: &mut ChaCha8Rng) -> Vector {
-        loop {
-            let v = Vector::new(
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-                rng.random_range(-1.0..1.0),
-            );
-            let n = v.norm();
-            if n > 0.1 && n <= 1.0 {
-                return v / n;
-            }
-        }
+        hypersnake_tests::random::random_unit(rng)
     }
 
     /// Semi-axes `size` x [0.1, 1.5), eps1 and eps2 in [0.1, 1], any rotation.
@@ -595,8 +580,7 @@ pub mod dim3 {
             size * rng.random_range(0.1..1.5),
         ];
         let eps = [rng.random_range(0.1..=1.0), rng.random_range(0.1..=1.0)];
-        let rotation =
-            hs::Rotation::from_scaled_axis(random_unit(rng) * rng.random_range(0.0..3.1));
+        let rotation = hypersnake_tests::random::random_rotation3(rng, 3.1);
         Superquadric::superellipsoid(centre, rotation, axes, eps).expect("a valid obstacle")
     }
 

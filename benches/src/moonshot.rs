@@ -177,7 +177,8 @@ macro_rules! moonshot {
                         .iter()
                         .map(|&k| {
                             let (a, b) = (positions[k as usize], positions[k as usize + 1]);
-                            hs::segment_distance(&candidate, &a, &b, f64::INFINITY).distance()
+                            hs::query::segment_distance(&candidate, &a, &b, f64::INFINITY)
+                                .distance()
                         })
                         .fold(f64::INFINITY, f64::min);
                     if gap >= want {
@@ -188,7 +189,7 @@ macro_rules! moonshot {
                 let candidate = moved(&shape, centre);
                 let obstacle: hs::Obstacle = candidate.into();
                 let head_clear = coming.iter().all(|h| {
-                    hs::segment_distance(&obstacle, h, h, f64::INFINITY).distance() > want
+                    hs::query::segment_distance(&obstacle, h, h, f64::INFINITY).distance() > want
                 });
                 if gap >= want && head_clear {
                     placed.push(candidate);

@@ -238,8 +238,7 @@ class Obstacle:
     def kind(self) -> _ObstacleKind:
         """The shape's name: ``"superquadric"``, ``"ball"``, ``"cuboid"``, ``"capsule"``,
         ``"cylinder"``, ``"convex_polytope"``, ``"triangle_mesh"`` or ``"polygon"`` (as scene
-        files spell it,
-        but for ``"convex_hull"``, the file's name of the constructor).
+        files spell it).
 
         Examples
         --------
@@ -1640,7 +1639,8 @@ def simulate_batch(
     """
 def paper_experiment_2d() -> _Experiment:
     """The paper's 2D experiment (Menon & Ghosal, Fig. 3-4): a body of length 5 with 30 links, 540
-    head steps of 0.05 through seven superellipses (the Rust ``hypersnake2d::paper_experiment()``).
+    head steps of 0.05 through seven superellipses (the Rust
+    ``hypersnake2d::paper_scenes::paper_experiment()``).
 
     Returns
     -------
@@ -1660,7 +1660,7 @@ def paper_experiment_2d() -> _Experiment:
 def paper_experiment_3d() -> _Experiment:
     """The paper's 3D experiment (Fig. 5-6): a body of length 30 with 40 links, 400 head steps of
     0.2 through seven superellipsoids of mixed shapes (the Rust
-    ``hypersnake3d::paper_experiment()``).
+    ``hypersnake3d::paper_scenes::paper_experiment()``).
 
     Returns
     -------
@@ -1711,7 +1711,7 @@ def parse_scene_file(text: str) -> _Experiment:
     """
 def load_scene_file(path: Union[str, "os.PathLike[str]"]) -> _Experiment:
     """Reads a scene file (JSON) into ``(scene, chain, path)``, as the Rust
-    ``hypersnake2d::load_scene_file`` / ``hypersnake3d::load_scene_file`` do
+    ``hypersnake2d::scene_file::load_scene_file`` / ``hypersnake3d::scene_file::load_scene_file`` do
     (:func:`hypersnake.load_scene_file` reads mesh ``file`` names too).
 
     Parameters

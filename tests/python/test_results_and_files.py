@@ -121,15 +121,13 @@ def test_scene_files_round_trip(tmp_path, dim):
     assert json.loads(file.read_text())["name"] == "round trip"
     assert "straight" in json.loads(file.read_text())["chain"]
     scene2, chain2, path2 = hs.load_scene_file(file)
-    # Every parameter as it was; rotations to rounding where no angle or unit quaternion
-    # reproduces them bit for bit.
+    # Every parameter as it was, rotations too (each obstacle is written as the spec it was
+    # made from, a rotation in the exact unit form that rebuilds it): bit for bit.
     assert [type(o) for o in scene2.obstacles] == [type(o) for o in scene.obstacles]
     for a, b in zip(scene.obstacles, scene2.obstacles):
-        assert np.array_equal(a.centre, b.centre) and np.array_equal(a.bounds, b.bounds) or \
-            np.allclose(a.bounds, b.bounds, rtol=0, atol=1e-14)
-        assert np.allclose(a.rotation_matrix, b.rotation_matrix, rtol=0, atol=4e-16)
-    if dim == 2:
-        assert scene2 == scene   # every 2D rotation here came from an angle: exact
+        assert a.centre.tobytes() == b.centre.tobytes() and a.bounds.tobytes() == b.bounds.tobytes()
+        assert a.rotation_matrix.tobytes() == b.rotation_matrix.tobytes()
+    assert scene2 == scene
     assert chain2.positions.tobytes() == chain.positions.tobytes()
     assert chain2.lengths.tobytes() == chain.lengths.tobytes()
     assert (chain2.settings, chain2.follow, chain2.max_bend, chain2.max_substeps) == \

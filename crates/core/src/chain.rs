@@ -13,6 +13,7 @@ use crate::tractrix::{tractrix_end_unchecked, Follow};
 
 /// What one chain step did.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct StepReport {
     /// Links that touch an obstacle after the step (whole body: the segment; paper's rule: the
     /// follower point).
@@ -20,6 +21,10 @@ pub struct StepReport {
     /// The smallest clearance of any link over the obstacles near it (infinity when no obstacle
     /// is near the body): in whole-body mode a segment's distance minus the body radius, with
     /// the paper's rule `g - 1` of a follower joint.
+    #[cfg_attr(
+        feature = "serde",
+        serde(with = "crate::serde_impls::infinity_as_null")
+    )]
     pub min_clearance: Real,
     /// Newton and bracketing iterations over all links.
     pub iterations: u32,
@@ -273,7 +278,7 @@ impl Chain {
     /// by default).
     ///
     /// ```
-    /// # use hypersnake2d::{Chain, Follow, Point, Scene};
+    /// # use hypersnake2d::{Chain, Point, Scene, kinematics::Follow};
     /// // One link dragged 2 along +x in a single step: the exact tractrix lands on the
     /// // analytic curve (s - tanh s, sech s), the projection does not.
     /// let start = vec![Point::origin(), Point::new(0.0, 1.0)];

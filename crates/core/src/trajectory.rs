@@ -149,7 +149,8 @@ impl Trajectory {
         worst
     }
 
-    /// A trajectory from its flat parts, as [`into_parts`](Self::into_parts) gives them.
+    /// A trajectory from its flat parts, as [`into_parts`](Self::into_parts) gives them (they
+    /// must fit together: the `serde` feature's reader checks them first).
     pub(crate) fn from_parts(
         links: usize,
         positions: Vec<Real>,

@@ -1004,7 +1004,7 @@ impl Scene {
             |s, a, b| s
                 .obstacles()
                 .iter()
-                .map(|o| hs::segment_distance(o, &a, &b, f64::INFINITY).distance())
+                .map(|o| hs::query::segment_distance(o, &a, &b, f64::INFINITY).distance())
                 .fold(f64::INFINITY, f64::min)
         ))
     }
@@ -1044,7 +1044,7 @@ impl Scene {
                 s.obstacles().iter().any(|o| {
                     let aabb = o.aabb();
                     (0..hs::DIM).all(|i| aabb.mins[i] <= high[i] && low[i] <= aabb.maxs[i])
-                        && hs::segment_meets(o, &a, &b)
+                        && hs::query::segment_meets(o, &a, &b)
                 })
             }
         ))
@@ -1206,9 +1206,9 @@ fn with_follow(py: Python<'_>, chain: ChainKind, follow: &str) -> PyResult<Chain
     };
     Ok(
         dim!(chain, c => ChainKind::from_core(c.with_follow(if exact {
-            hs::Follow::ExactTractrix
+            hs::kinematics::Follow::ExactTractrix
         } else {
-            hs::Follow::Projection
+            hs::kinematics::Follow::Projection
         }))),
     )
 }
@@ -1714,7 +1714,7 @@ impl Chain {
 
 /// The Python name of a chain's follow rule.
 fn follow_name(chain: &ChainKind) -> &'static str {
-    let exact = dim!(chain, c => c.follow() == hs::Follow::ExactTractrix);
+    let exact = dim!(chain, c => c.follow() == hs::kinematics::Follow::ExactTractrix);
     FOLLOW_NAMES[usize::from(exact)]
 }
 

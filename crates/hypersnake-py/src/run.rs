@@ -958,23 +958,20 @@ fn experiment_objects(
     (scene, Chain::new(chain, 0), array2(py, path, dim).unbind())
 }
 
-/// The Python scene of a core scene, its obstacles' parameters read by `specs` (given the
-/// core obstacles).
-fn scene_object(
-    scene: SceneKind,
-    specs: impl FnOnce(&[crate::shapes::CoreObstacle]) -> PyResult<Vec<Arc<crate::shapes::Spec>>>,
-) -> PyResult<Scene> {
+/// The Python scene of a core scene, its obstacles' parameters read from the specs the core
+/// keeps.
+fn scene_object(scene: SceneKind) -> Scene {
     let bare = Scene::from_parts(scene, Vec::new());
-    let specs = specs(&bare.core_obstacles())?;
-    Ok(Scene {
+    let specs = crate::shapes::core_specs(&bare.core_obstacles());
+    Scene {
         inner: bare.inner,
         specs: Arc::new(specs),
-    })
+    }
 }
 
 macro_rules! paper {
     ($py:expr) => {{
-        let experiment = hs::paper_experiment();
+        let experiment = hs::paper_scenes::paper_experiment();
         let path: Vec<f64> = experiment
             .path
             .iter()
@@ -982,9 +979,7 @@ macro_rules! paper {
             .collect();
         experiment_objects(
             $py,
-            scene_object(SceneKind::from_core(experiment.scene), |o| {
-                crate::shapes::core_specs($py, o)
-            })?,
+            scene_object(SceneKind::from_core(experiment.scene)),
             ChainKind::from_core(experiment.chain),
             path,
             hs::DIM,
@@ -993,7 +988,8 @@ macro_rules! paper {
 }
 
 /// The paper's 2D experiment (Menon & Ghosal, Fig. 3-4): a body of length 5 with 30 links, 540
-/// head steps of 0.05 through seven superellipses (the Rust ``hypersnake2d::paper_experiment()``).
+/// head steps of 0.05 through seven superellipses (the Rust
+/// ``hypersnake2d::paper_scenes::paper_experiment()``).
 ///
 /// Returns
 /// -------
@@ -1017,7 +1013,7 @@ fn paper_experiment_2d(py: Python<'_>) -> PyResult<Experiment> {
 
 /// The paper's 3D experiment (Fig. 5-6): a body of length 30 with 40 links, 400 head steps of
 /// 0.2 through seven superellipsoids of mixed shapes (the Rust
-/// ``hypersnake3d::paper_experiment()``).
+/// ``hypersnake3d::paper_scenes::paper_experiment()``).
 ///
 /// Returns
 /// -------
@@ -1041,7 +1037,7 @@ fn paper_experiment_3d(py: Python<'_>) -> PyResult<Experiment> {
 
 macro_rules! loaded {
     ($py:expr, $text:expr) => {{
-        let loaded = hs::parse_scene_file($text).map_err(|e| core_err($py, &e))?;
+        let loaded = hs::scene_file::parse_scene_file($text).map_err(|e| core_err($py, &e))?;
         let path: Vec<f64> = loaded
             .path
             .iter()
@@ -1049,9 +1045,7 @@ macro_rules! loaded {
             .collect();
         experiment_objects(
             $py,
-            scene_object(SceneKind::from_core(loaded.scene), |o| {
-                crate::shapes::file_specs($py, $text, o)
-            })?,
+            scene_object(SceneKind::from_core(loaded.scene)),
             ChainKind::from_core(loaded.chain),
             path,
             hs::DIM,
@@ -1095,7 +1089,7 @@ fn parse_scene_file(
     #[pyo3(from_py_with = input::scene_text)] text: String,
 ) -> PyResult<Experiment> {
     let text = text.as_str();
-    let dim = hypersnake2d::scene_file_dim(text).map_err(|e| core_err(py, &e))?;
+    let dim = hypersnake2d::scene_file::scene_file_dim(text).map_err(|e| core_err(py, &e))?;
     Ok(if dim == 2 {
         use hypersnake2d as hs;
         loaded!(py, text)
@@ -1112,11 +1106,11 @@ fn scene_file_name(
     py: Python<'_>,
     #[pyo3(from_py_with = input::scene_text)] text: String,
 ) -> PyResult<Option<String>> {
-    hypersnake2d::scene_file_name(&text).map_err(|e| core_err(py, &e))
+    hypersnake2d::scene_file::scene_file_name(&text).map_err(|e| core_err(py, &e))
 }
 
 /// Reads a scene file (JSON) into ``(scene, chain, path)``, as the Rust
-/// ``hypersnake2d::load_scene_file`` / ``hypersnake3d::load_scene_file`` do
+/// ``hypersnake2d::scene_file::load_scene_file`` / ``hypersnake3d::scene_file::load_scene_file`` do
 /// (:func:`hypersnake.load_scene_file` reads mesh ``file`` names too).
 ///
 /// Parameters
@@ -1156,7 +1150,7 @@ fn read_scene_file(py: Python<'_>, path: &Bound<'_, PyAny>) -> PyResult<String> 
         .extract()
         .map_err(|_| invalid(py, "path: expected a file name (str or os.PathLike)"))?;
     // Read once (a pipe or /dev/stdin works), at most MAX_SCENE_FILE_BYTES, without the GIL.
-    py.detach(|| hypersnake2d::read_scene_file(&path))
+    py.detach(|| hypersnake2d::scene_file::read_scene_file(&path))
         .map_err(|e| core_err(py, &e))
 }
 
@@ -1262,7 +1256,7 @@ fn polyline_sample_bound(values: &[f64], dim: usize, spacing: f64) -> usize {
 fn rust_simulate_seconds(py: Python<'_>, dim: usize, repeats: usize) -> PyResult<Vec<f64>> {
     macro_rules! time_it {
         () => {{
-            let experiment = hs::paper_experiment();
+            let experiment = hs::paper_scenes::paper_experiment();
             let mut times = Vec::with_capacity(repeats);
             for _ in 0..repeats {
                 let mut chain = experiment.chain.clone();
@@ -1294,7 +1288,7 @@ fn rust_simulate_seconds(py: Python<'_>, dim: usize, repeats: usize) -> PyResult
 fn rust_paper_positions(py: Python<'_>, dim: usize) -> PyResult<Bound<'_, PyArray3<f64>>> {
     macro_rules! run_it {
         () => {{
-            let mut experiment = hs::paper_experiment();
+            let mut experiment = hs::paper_scenes::paper_experiment();
             let lengths = experiment.chain.lengths().to_vec();
             let trajectory =
                 hs::simulate(&experiment.scene, &mut experiment.chain, &experiment.path)
@@ -1327,7 +1321,10 @@ pub fn register(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(load_scene_file, module)?)?;
     module.add_function(wrap_pyfunction!(scene_file_name, module)?)?;
     module.add_function(wrap_pyfunction!(read_scene_file, module)?)?;
-    module.add("MAX_SCENE_FILE_BYTES", hypersnake2d::MAX_SCENE_FILE_BYTES)?;
+    module.add(
+        "MAX_SCENE_FILE_BYTES",
+        hypersnake2d::scene_file::MAX_SCENE_FILE_BYTES,
+    )?;
     module.add_function(wrap_pyfunction!(rounded_polyline, module)?)?;
     module.add_function(wrap_pyfunction!(rust_simulate_seconds, module)?)?;
     module.add_function(wrap_pyfunction!(rust_paper_positions, module)?)?;
