@@ -29,6 +29,12 @@ const MAX_ROUNDS: usize = 200;
 /// bisection.
 const STALL: Real = 64.0;
 
+/// A descent whose gain is more than this share of the one before starts the bisection.
+const SLOW_DESCENT: Real = 0.3;
+
+/// How much further below the answer each cap of the bisection reaches, at least.
+const GALLOP: Real = 4.0;
+
 /// The polish stops once `|E'(psi)|` is below this times `sin(t)` (about the distance of the
 /// free direction from the plane of the link and the normal).
 const POLISH_TOLERANCE: Real = 1e-14;
@@ -121,10 +127,15 @@ impl LinkStepSolver {
         let tolerance = model.cap_tolerance();
         let mut bisecting = false;
         let mut settled = false;
+        // How far below the answer the bisection's next cap reaches at least (it gallops down
+        // from the answer, as the nearest direction is most often just below it), and the last
+        // descent's gain.
+        let mut gallop = 0.0;
+        let mut last_gain = Real::INFINITY;
         for _ in 0..MAX_ROUNDS {
             let (target, psi, hint) = match best {
                 Some(b) if bisecting => (
-                    0.5 * (blocked_within + b.t),
+                    (b.t - gallop).max(0.5 * (blocked_within + b.t)),
                     b.psi,
                     model.constraint_of(b.obstacle),
                 ),
@@ -146,6 +157,7 @@ impl LinkStepSolver {
                 *iterations += scratch.patches as u32;
                 verdict
             };
+            gallop *= GALLOP;
             let clear = match verdict {
                 CapVerdict::Blocked => {
                     blocked_within = target;
@@ -185,9 +197,14 @@ impl LinkStepSolver {
                         settled = true;
                         break;
                     }
+                    // The walk ran out of iterations: the certificate's clear direction is
+                    // itself the bracket's new clear end.
                     Exit::Unconverged => {
-                        let direction = best.map(|b| arc_at(b.psi).direction(b.t));
-                        return Search::Unconverged(direction);
+                        best = Some(Candidate {
+                            psi,
+                            t: theta,
+                            obstacle: best.map_or(0, |b| b.obstacle),
+                        })
                     }
                 }
                 continue;
@@ -219,8 +236,13 @@ impl LinkStepSolver {
                     break;
                 }
                 // A descent that barely improves (polar coordinates about `d` degenerate near
-                // its antipode, where every arc meets): bisect the angle from now on.
-                bisecting = b.t - found.t < STALL * tolerance;
+                // its antipode, where every arc meets), or improves by less each time (it
+                // creeps along a valley, each restart a fixed share nearer): bisect the angle
+                // from now on, from caps just below the answer.
+                let gain = b.t - found.t;
+                bisecting = gain < STALL * tolerance || gain > SLOW_DESCENT * last_gain;
+                gallop = gain.max(GALLOP * tolerance);
+                last_gain = gain;
             }
             best = Some(found);
         }
