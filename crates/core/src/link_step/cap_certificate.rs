@@ -15,7 +15,10 @@
 //!   `max g(corner) + l/8 (dtheta^2 G(u) + sin(theta) dpsi^2 G(w)) < 1`; `G(u)` and `G(w)` are
 //!   bounded from the patch's central directions and the obstacle's inradius;
 //! - an obstacle that is not convex (a mesh): its stand-in gauge is `1/inradius`-Lipschitz, so
-//!   the largest corner value plus the distance to the nearest corner over the inradius;
+//!   the largest corner value plus the distance to the nearest corner over the inradius; where
+//!   that first-order bound does not do (next to a contact), the hull of the corners kept
+//!   further than the bulge from the mesh's surface (GJK against the facets near it; in the
+//!   whole-body rule, one facet within reach of the corners pulled in along their segments);
 //! - a joint limit: `u . axis` is linear, so the same bulge bound with `G = 1`.
 //!
 //! A patch that no single constraint covers is split (the rim band thin, as the contact is

@@ -236,9 +236,9 @@ impl LinkStepSolver {
                     break;
                 }
                 // A descent that barely improves (polar coordinates about `d` degenerate near
-                // its antipode, where every arc meets), or improves by less each time (it
-                // creeps along a valley, each restart a fixed share nearer): bisect the angle
-                // from now on, from caps just below the answer.
+                // its antipode, where every arc meets), or whose gains shrink slowly (it creeps
+                // along a valley, each restart a fixed share nearer): bisect the angle from now
+                // on, from caps just below the answer.
                 let gain = b.t - found.t;
                 bisecting = gain < STALL * tolerance || gain > SLOW_DESCENT * last_gain;
                 gallop = gain.max(GALLOP * tolerance);
