@@ -571,25 +571,7 @@ impl Chain {
                 length: shortest,
             });
         }
-        if let Some((obstacle, gauge)) = scene.deepest_containing(head) {
-            return Err(Error::HeadInsideObstacle {
-                step,
-                obstacle,
-                gauge,
-            });
-        }
-        let settings = self.solver.settings();
-        if settings.clearance == Clearance::Body && settings.body_radius > 0.0 {
-            let radius = settings.body_radius;
-            if let Some((obstacle, distance)) = scene.segment_within(head, head, radius) {
-                return Err(Error::HeadTooClose {
-                    step,
-                    obstacle,
-                    distance,
-                    radius,
-                });
-            }
-        }
+        check_head_clear(scene, self.solver.settings(), head, step)?;
         Ok(())
     }
 
@@ -989,4 +971,34 @@ impl Guard {
             })
             .then_some(moved)
     }
+}
+
+/// A head position (or a fixed-base arm's target, where the head goes) is outside every
+/// obstacle and, with a body radius, at least that far from each: the first link could not keep
+/// clear of a head nearer than that.
+pub(crate) fn check_head_clear(
+    scene: &Scene,
+    settings: &LinkStepSettings,
+    head: &Point,
+    step: usize,
+) -> Result<(), Error> {
+    if let Some((obstacle, gauge)) = scene.deepest_containing(head) {
+        return Err(Error::HeadInsideObstacle {
+            step,
+            obstacle,
+            gauge,
+        });
+    }
+    if settings.clearance == Clearance::Body && settings.body_radius > 0.0 {
+        let radius = settings.body_radius;
+        if let Some((obstacle, distance)) = scene.segment_within(head, head, radius) {
+            return Err(Error::HeadTooClose {
+                step,
+                obstacle,
+                distance,
+                radius,
+            });
+        }
+    }
+    Ok(())
 }

@@ -10,9 +10,9 @@
 //! is where the backward sweep left it, and the passes repeat until it is within the tolerance
 //! of the target, they stall, or the budget runs out.
 
-use crate::chain::Chain;
+use crate::chain::{check_head_clear, Chain};
 use crate::error::Error;
-use crate::link_step::{Clearance, LinkStepSettings, LinkStepSolver, LinkStepStatus};
+use crate::link_step::{LinkStepSettings, LinkStepSolver, LinkStepStatus};
 use crate::math::{Point, Real, Vector};
 use crate::scene::Scene;
 
@@ -222,26 +222,7 @@ impl FixedBaseChain {
                 length: shortest,
             });
         }
-        if let Some((obstacle, gauge)) = scene.deepest_containing(target) {
-            return Err(Error::HeadInsideObstacle {
-                step,
-                obstacle,
-                gauge,
-            });
-        }
-        let settings = self.solver.settings();
-        if settings.clearance == Clearance::Body && settings.body_radius > 0.0 {
-            // The head's link could not keep its distance from a target this close.
-            let radius = settings.body_radius;
-            if let Some((obstacle, distance)) = scene.segment_within(target, target, radius) {
-                return Err(Error::HeadTooClose {
-                    step,
-                    obstacle,
-                    distance,
-                    radius,
-                });
-            }
-        }
+        check_head_clear(scene, self.solver.settings(), target, step)?;
         if let Some((obstacle, gauge)) = scene.deepest_containing(&self.base) {
             return Err(Error::JointInsideObstacle {
                 joint: self.positions.len() - 1,
