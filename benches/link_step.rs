@@ -14,6 +14,11 @@
 //!   default, body radius 0: the segment from the anchor keeps clear, by parry's GJK). The
 //!   `solver/...` rows use the paper's joints-only rule (`LinkStepSettings::paper()`), the rule
 //!   the sets are selected with and the rule SLSQP and clarabel solve;
+//! - `solver/paper_blocked`: the paper experiment's blocked link steps (`LinkStepSettings::paper()`,
+//!   replayed from the run's states); `solver/paper_continuing`: those whose follower starts on
+//!   an obstacle's surface (continuing the contact of the step before);
+//!   `solver/paper_continuing_ball`: of those, the ones on a ball (3D: a superellipsoid with unit
+//!   exponents and equal semi-axes, whose blocked directions form a cap, solved in closed form);
 //! - `closed_form`: the bare closed-form free step `a + l (q - a)/|q - a|` in a loop over the
 //!   free problems (the floor).
 //!
@@ -74,6 +79,44 @@ macro_rules! link_step_group {
                 });
             }
         }
+        // The paper experiment's blocked steps (paper rule), all of them, those that continue
+        // the contact of the step before, and of those the ones on a ball.
+        let blocked = workload::paper_blocked_problems();
+        let continuing: Vec<_> = blocked
+            .iter()
+            .filter(|p| workload::touched_at_start(p).is_some())
+            .cloned()
+            .collect();
+        let on_ball: Vec<_> = continuing
+            .iter()
+            .filter(|p| workload::touched_at_start(p).is_some_and(workload::is_ball))
+            .cloned()
+            .collect();
+        let mut solver = workload::paper_solver();
+        for (name, problems) in [
+            ("paper_blocked", &blocked),
+            ("paper_continuing", &continuing),
+            ("paper_continuing_ball", &on_ball),
+        ] {
+            if problems.is_empty() {
+                continue;
+            }
+            eprintln!(
+                "{} solver {name}: {} steps, {}",
+                $group,
+                problems.len(),
+                workload::describe(problems, hs::LinkStepSettings::paper())
+            );
+            group.throughput(Throughput::Elements(problems.len() as u64));
+            group.bench_function(BenchmarkId::new("solver", name), |b| {
+                b.iter(|| {
+                    for problem in black_box(&problems[..]) {
+                        black_box(problem.solve(&mut solver));
+                    }
+                })
+            });
+        }
+        group.throughput(Throughput::Elements(PROBLEMS as u64));
         group.bench_function("closed_form", |b| {
             let mut out = vec![hs::Point::origin(); PROBLEMS];
             b.iter(|| {

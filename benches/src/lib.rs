@@ -107,6 +107,64 @@ macro_rules! shared {
             )
         }
 
+        /// A solver with the paper's rule, as [`paper_blocked_problems`] are solved with.
+        pub fn paper_solver() -> LinkStepSolver {
+            LinkStepSolver::new(LinkStepSettings::paper()).expect("valid settings")
+        }
+
+        /// The paper experiment's blocked link steps (those whose free point is blocked), in
+        /// the order the run meets them: each link's step replayed from the run's states, so
+        /// that most continue a contact the same link had the step before.
+        pub fn paper_blocked_problems() -> Vec<Problem> {
+            let mut experiment = hs::paper_scenes::paper_experiment();
+            let settings = LinkStepSettings::paper();
+            let mut solver = LinkStepSolver::new(settings).expect("valid settings");
+            let mut problems = Vec::new();
+            for head in experiment.path.iter().skip(1) {
+                let old = experiment.chain.positions().to_vec();
+                experiment
+                    .chain
+                    .step(&experiment.scene, head)
+                    .expect("the paper experiment runs");
+                let new = experiment.chain.positions();
+                for link in 0..experiment.chain.links() {
+                    let problem = Problem {
+                        scene: experiment.scene.clone(),
+                        anchor: new[link],
+                        old: old[link + 1],
+                        length: experiment.chain.lengths()[link],
+                    };
+                    if problem.solve(&mut solver).status != LinkStepStatus::Free {
+                        problems.push(problem);
+                    }
+                }
+            }
+            problems
+        }
+
+        /// The obstacle the follower's old position lies on (its gauge within 1e-9 of 1), if
+        /// any: a step that continues the contact of the step before.
+        pub fn touched_at_start(problem: &Problem) -> Option<&hs::Obstacle> {
+            problem
+                .scene
+                .obstacles()
+                .iter()
+                .find(|o| (o.gauge(&problem.old) - 1.0).abs() <= 1e-9)
+        }
+
+        /// Whether `obstacle` is a ball: a ball obstacle, or a superquadric with unit exponents
+        /// and equal semi-axes.
+        pub fn is_ball(obstacle: &hs::Obstacle) -> bool {
+            match obstacle.spec() {
+                hs::obstacle::ShapeSpec::Ball(_) => true,
+                hs::obstacle::ShapeSpec::Superquadric(s) => {
+                    s.exponents.iter().all(|&e| e == 1.0)
+                        && s.semi_axes.iter().all(|&a| a == s.semi_axes[0])
+                }
+                _ => false,
+            }
+        }
+
         /// The bare closed-form free step `a + l (q - a)/|q - a|`.
         #[inline]
         pub fn closed_form(anchor: &Point, old: &Point, length: f64) -> Point {

@@ -56,6 +56,17 @@ pub fn brute_force(
         let x = anchor + u * length;
         obstacles.iter().all(|o| o.gauge(&x) >= 1.0)
     };
+    brute_force_with(anchor, old, length, clear)
+}
+
+/// [`brute_force`] for any clearance rule: `clear` says whether a unit direction from the
+/// anchor is allowed.
+pub fn brute_force_with(
+    anchor: &Point,
+    old: &Point,
+    length: f64,
+    clear: impl Fn(&Vector) -> bool,
+) -> Option<f64> {
     let displacement = |u: &Vector| (anchor + u * length - old).norm();
     let samples = 40_000;
     let golden = TAU * (1.0 - 1.0 / 1.618_033_988_749_895);

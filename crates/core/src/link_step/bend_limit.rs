@@ -2,7 +2,7 @@
 
 use super::arc::{Arc, Exit};
 #[cfg(feature = "dim3")]
-use super::cap_certificate::{CapRule, OneCover, PatchShape, CLEAR_MARGIN};
+use super::cap_certificate::{CapRule, DirectionCap, OneCover, PatchShape, CLEAR_MARGIN};
 use super::model::ArcModel;
 use crate::math::{Point, Real, Vector};
 
@@ -168,6 +168,14 @@ impl<M: ArcModel + CapRule> CapRule for BendLimited<'_, M> {
             OneCover::None
         } else {
             self.inner.one_cover(k)
+        }
+    }
+
+    fn blocked_cap(&self, k: u32, anchor: &Point, length: Real) -> Option<DirectionCap> {
+        if (k as usize) == self.inner.constraint_count() {
+            None
+        } else {
+            self.inner.blocked_cap(k, anchor, length)
         }
     }
 

@@ -4,7 +4,9 @@
 use super::arc::{Arc, Exit, GAUGE_TOLERANCE, JOINT_REFINE_TOLERANCE};
 use super::bend_limit::BendLimit;
 #[cfg(feature = "dim3")]
-use super::cap_certificate::{mesh_reaches_patch, CapRule, OneCover, PatchShape, CLEAR_MARGIN};
+use super::cap_certificate::{
+    mesh_reaches_patch, CapRule, DirectionCap, OneCover, PatchShape, CLEAR_MARGIN,
+};
 use super::joint_model::KnownGradient;
 use super::model::ArcModel;
 use super::outcome::{LinkStepOutcome, LinkStepStatus};
@@ -694,6 +696,33 @@ impl CapRule for BodyModel<'_> {
 
     fn hull_value(&self, _k: u32, _point: &Point) -> Real {
         Real::INFINITY
+    }
+
+    /// A ball of radius `R` about `c`, at distance `D` from the anchor: the segment comes
+    /// nearer than `r` where it meets the ball of radius `R' = R + r` (here also plus the
+    /// noise of [`gap_noise`](Self::gap_noise), well within the cap tolerance). Along a ray at angle
+    /// `alpha` from the unit vector `w` to `c`, that ball is entered at
+    /// `D cos(alpha) - sqrt(R'^2 - D^2 sin(alpha)^2)`, which grows with `alpha`: the blocked
+    /// directions are a cap about `w`, out to the tangent cone (`sin = R'/D`) where the
+    /// tangent point lies within reach, else to where the end point meets the ball.
+    fn blocked_cap(&self, k: u32, anchor: &Point, length: Real) -> Option<DirectionCap> {
+        let index = self.candidates[k as usize];
+        let (centre, radius) = self.obstacles[index as usize].as_ball()?;
+        // Out by GJK's noise, as the walk's exits are: a link that ends exactly at the radius
+        // would leave the next link's anchor where GJK cannot tell it from touching.
+        let inflated = radius + self.radius + self.gap_noise();
+        let offset = centre - anchor;
+        let distance = offset.norm();
+        if distance <= inflated {
+            return None;
+        }
+        let squared_tangent = (distance - inflated) * (distance + inflated);
+        let cosine = if squared_tangent <= length * length {
+            squared_tangent.sqrt() / distance
+        } else {
+            (length * length + squared_tangent) / (2.0 * length * distance)
+        };
+        Some(DirectionCap::from_cosine(offset / distance, cosine))
     }
 
     fn cap_tolerance(&self) -> Real {

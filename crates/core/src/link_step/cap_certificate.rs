@@ -331,6 +331,31 @@ pub(super) trait CapRule {
     /// For [`OneCover::ConeAndHull`]: below `-CLEAR_MARGIN` where `point` (any point, not
     /// only on the sphere of reach) lies inside the constraint's obstacle.
     fn hull_value(&self, k: u32, point: &Point) -> Real;
+    /// Constraint `k`'s blocked directions from `anchor` (links of `length`), where they form a
+    /// spherical cap exactly (a ball obstacle); None otherwise.
+    fn blocked_cap(&self, _k: u32, _anchor: &Point, _length: Real) -> Option<DirectionCap> {
+        None
+    }
+}
+
+/// A spherical cap of directions: the unit vectors less than `radius` radians from `axis`.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct DirectionCap {
+    pub(super) axis: Vector,
+    pub(super) radius: Real,
+}
+
+impl DirectionCap {
+    /// The cap of directions `u` with `u . axis > cos_radius` (`axis` a unit vector).
+    pub(super) fn from_cosine(axis: Vector, cos_radius: Real) -> Self {
+        let cos_radius = cos_radius.clamp(-1.0, 1.0);
+        // From both sine and cosine: an arc cosine alone loses digits near 0 and pi.
+        let sin_radius = ((1.0 - cos_radius) * (1.0 + cos_radius)).sqrt();
+        Self {
+            axis,
+            radius: sin_radius.atan2(cos_radius),
+        }
+    }
 }
 
 /// How one constraint alone can certify a cap (`certify_by_one`).

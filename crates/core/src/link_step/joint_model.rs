@@ -2,7 +2,7 @@
 
 use super::arc::{Arc, Exit, JOINT_REFINE_TOLERANCE};
 #[cfg(feature = "dim3")]
-use super::cap_certificate::{joint_cover, CapRule, OneCover, PatchShape};
+use super::cap_certificate::{joint_cover, CapRule, DirectionCap, OneCover, PatchShape};
 use super::model::ArcModel;
 #[cfg(feature = "dim3")]
 use super::walk::most_violated;
@@ -253,5 +253,23 @@ impl CapRule for JointModel<'_> {
     fn hull_value(&self, k: u32, point: &Point) -> Real {
         let index = self.solver.candidates[k as usize];
         self.obstacles[index as usize].gauge(point) - 1.0
+    }
+
+    /// A ball of radius `R` about `c`, at distance `D` from the anchor: the end point
+    /// `a + l u` is inside where `l^2 + D^2 - 2 l D u.w < R^2` (`w` the unit vector to `c`),
+    /// a cap about `w`.
+    fn blocked_cap(&self, k: u32, anchor: &Point, length: Real) -> Option<DirectionCap> {
+        let index = self.solver.candidates[k as usize];
+        let (centre, radius) = self.obstacles[index as usize].as_ball()?;
+        // A few rounding errors out: the answer's gauge is then not below 1.
+        let radius = radius * (1.0 + 4.0 * Real::EPSILON);
+        let offset = centre - anchor;
+        let distance = offset.norm();
+        if distance <= radius {
+            return None;
+        }
+        let cosine = (length * length + (distance - radius) * (distance + radius))
+            / (2.0 * length * distance);
+        Some(DirectionCap::from_cosine(offset / distance, cosine))
     }
 }

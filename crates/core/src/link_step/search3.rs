@@ -70,6 +70,10 @@ impl LinkStepSolver {
         scratch: &mut SearchScratch,
     ) -> Search {
         use std::f64::consts::PI;
+        if let Some(direction) = out_of_ball(model, anchor, length, start) {
+            *iterations += 1;
+            return Search::Found(direction);
+        }
         let frame = PolarFrame::new(*anchor, length, *start);
         let arc_at = |psi: Real| Arc::new(*anchor, length, *start, frame.horizontal(psi));
         // The steepest way out of the most violated obstacle.
@@ -622,6 +626,47 @@ impl LinkStepSolver {
         }
         (best.1, best.0)
     }
+}
+
+/// The nearest direction out of the blocked cap of a ball (`CapRule::blocked_cap`) that holds
+/// the free direction `start`, when it is clear of every constraint: every nearer direction
+/// lies in that cap, so it is the answer, certified without a search or patches. Where several
+/// such caps hold `start`, the one whose rim lies furthest from it. None where no cap holds
+/// `start`, where `start` is within about 1e-9 radians of its cap's axis (every direction on
+/// the rim is then about as near), or where the rim's nearest direction is blocked by another
+/// constraint.
+fn out_of_ball(
+    model: &impl SearchModel,
+    anchor: &Point,
+    length: Real,
+    start: &Vector,
+) -> Option<Vector> {
+    let mut nearest: Option<(Real, Vector)> = None;
+    for k in 0..model.constraint_count() as u32 {
+        let Some(cap) = model.blocked_cap(k, anchor, length) else {
+            continue;
+        };
+        let cosine = start.dot(&cap.axis);
+        let sideways = start - cap.axis * cosine;
+        let sine = sideways.norm();
+        let to_rim = cap.radius - sine.atan2(cosine);
+        if to_rim <= 0.0 {
+            continue;
+        }
+        if sine < 1e-9 {
+            return None;
+        }
+        if nearest.is_none_or(|(furthest, _)| to_rim > furthest) {
+            let (sin_radius, cos_radius) = cap.radius.sin_cos();
+            let direction = cap.axis * cos_radius + sideways * (sin_radius / sine);
+            nearest = Some((to_rim, direction.normalize()));
+        }
+    }
+    let (_, direction) = nearest?;
+    let point = anchor + direction * length;
+    (0..model.constraint_count() as u32)
+        .all(|k| model.value(k, &direction, &point) >= -CLEAR_MARGIN)
+        .then_some(direction)
 }
 
 /// 3D: the direction where two constraints are active at once on the sphere of reach (a

@@ -315,6 +315,22 @@ impl Obstacle {
         }
     }
 
+    #[cfg(feature = "dim3")]
+    /// The centre and radius, if this obstacle is a ball: a [`Obstacle::ball`], or a
+    /// superquadric with every exponent 1 and equal semi-axes (the same set).
+    pub(crate) fn as_ball(&self) -> Option<(Point, Real)> {
+        match &self.shape {
+            AnyShape::Ball(ball) => Some((self.frame.pose.translation.vector.into(), ball.radius)),
+            AnyShape::Superquadric(s) => {
+                let axes = s.semi_axes();
+                let round =
+                    s.exponents().iter().all(|&e| e == 1.0) && axes.iter().all(|&a| a == axes[0]);
+                round.then(|| (s.centre(), axes[0]))
+            }
+            _ => None,
+        }
+    }
+
     /// The mesh, in the obstacle's frame, if this obstacle is one.
     #[cfg(feature = "dim3")]
     pub(crate) fn as_mesh(&self) -> Option<&TriMesh> {
