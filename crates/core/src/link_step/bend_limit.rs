@@ -2,8 +2,10 @@
 
 use super::arc::{Arc, Exit};
 #[cfg(feature = "dim3")]
-use super::cap_certificate::{CapRule, DirectionCap, OneCover, PatchShape, CLEAR_MARGIN};
+use super::cap_certificate::{CapRule, PatchShape, CLEAR_MARGIN};
 use super::model::ArcModel;
+#[cfg(feature = "dim3")]
+use super::one_cover::{DirectionCap, OneCover};
 use crate::math::{Point, Real, Vector};
 
 /// A joint limit on the link being solved: its direction `u` must stay within `max_bend` of

@@ -4,11 +4,13 @@
 use super::arc::{Arc, Exit, GAUGE_TOLERANCE, JOINT_REFINE_TOLERANCE};
 use super::bend_limit::BendLimit;
 #[cfg(feature = "dim3")]
-use super::cap_certificate::{
-    mesh_reaches_patch, CapRule, DirectionCap, OneCover, PatchShape, CLEAR_MARGIN,
-};
+use super::cap_certificate::{CapRule, PatchShape, CLEAR_MARGIN};
 use super::joint_model::KnownGradient;
+#[cfg(feature = "dim3")]
+use super::mesh_patch::mesh_reaches_patch;
 use super::model::ArcModel;
+#[cfg(feature = "dim3")]
+use super::one_cover::{DirectionCap, OneCover};
 use super::outcome::{LinkStepOutcome, LinkStepStatus};
 use super::settings::LinkStepSettings;
 use super::{LinkStepSolver, Search, SearchScratch};

@@ -27,6 +27,8 @@
 //! taken as blocked: only where two obstacle surfaces meet within that can a certificate need
 //! them, and no clear pocket narrower than that is looked for.
 
+use super::mesh_patch::mesh_holds_patch;
+use super::one_cover::{DirectionCap, OneCover};
 use crate::math::{Point, Real, Vector};
 use crate::obstacle::Obstacle;
 use std::collections::HashMap;
@@ -35,7 +37,7 @@ use std::collections::HashMap;
 pub(super) const CLEAR_MARGIN: Real = 1e-12;
 
 /// Patches narrower than this (radians, both ways) are taken as blocked.
-const FLOOR: Real = 1e-9;
+pub(super) const FLOOR: Real = 1e-9;
 
 /// Where the rim band of a rim patch is split off when the corner values do not say: that
 /// share of the patch's `theta` width lies inside. The contact is on the rim; the inner part
@@ -326,7 +328,8 @@ pub(super) trait CapRule {
     /// How much nearer than the answer a clear direction may lie unseen (radians): the cap
     /// certified is the answer's angle less this.
     fn cap_tolerance(&self) -> Real;
-    /// What constraint `k`'s blocked set offers [`certify_by_one`]: see [`OneCover`].
+    /// What constraint `k`'s blocked set offers [`certify_by_one`](super::one_cover::certify_by_one):
+    /// see [`OneCover`].
     fn one_cover(&self, k: u32) -> OneCover;
     /// For [`OneCover::ConeAndHull`]: below `-CLEAR_MARGIN` where `point` (any point, not
     /// only on the sphere of reach) lies inside the constraint's obstacle.
@@ -336,44 +339,6 @@ pub(super) trait CapRule {
     fn blocked_cap(&self, _k: u32, _anchor: &Point, _length: Real) -> Option<DirectionCap> {
         None
     }
-}
-
-/// A spherical cap of directions: the unit vectors less than `radius` radians from `axis`.
-#[derive(Clone, Copy, Debug)]
-pub(super) struct DirectionCap {
-    pub(super) axis: Vector,
-    pub(super) radius: Real,
-}
-
-impl DirectionCap {
-    /// The cap of directions `u` with `u . axis > cos_radius` (`axis` a unit vector).
-    pub(super) fn from_cosine(axis: Vector, cos_radius: Real) -> Self {
-        let cos_radius = cos_radius.clamp(-1.0, 1.0);
-        // From both sine and cosine: an arc cosine alone loses digits near 0 and pi.
-        let sin_radius = ((1.0 - cos_radius) * (1.0 + cos_radius)).sqrt();
-        Self {
-            axis,
-            radius: sin_radius.atan2(cos_radius),
-        }
-    }
-}
-
-/// How one constraint alone can certify a cap (`certify_by_one`).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(super) enum OneCover {
-    /// Its blocked directions form a geodesically convex set (the whole-body rule on a convex
-    /// obstacle): the cap is blocked when its rim is, so a polygon about the rim whose
-    /// vertices are blocked certifies it.
-    Cone,
-    /// The paper's rule on a convex obstacle `O`: a direction is blocked where the segment to
-    /// its end point meets `O` (a geodesically convex set, `N`) and the end point is not
-    /// beyond `O` (it lies in `conv(O + anchor)`, `Q`); so the cap is blocked when a polygon
-    /// about its rim has its vertices' end points inside `O` (which puts them in `N`), and a
-    /// polygon about the cap in the tangent plane at the free point lies inside `O` (its hull
-    /// with the anchor, inside `Q`, holds the cap).
-    ConeAndHull,
-    /// Neither (a mesh, a joint limit): only patches certify.
-    None,
 }
 
 /// How a certificate ended.
@@ -425,7 +390,7 @@ pub(crate) struct CapScratch {
     values: Vec<Real>,
     index: AngleMap,
     stack: Vec<Patch>,
-    tangents: Vec<(Real, Real)>,
+    pub(super) tangents: Vec<(Real, Real)>,
     /// Patches judged in the last certificate (for the benches' counters and tests).
     pub(crate) patches: usize,
     /// Constraint values worked out in the last certificate.
@@ -830,236 +795,4 @@ pub(super) fn joint_cover(
     } else {
         Err((radial, horizontal))
     }
-}
-
-/// Whether a mesh, which holds every corner of the patch, holds the whole patch: the patch lies
-/// within its bulge of the hull of its corners (module docs), so when that hull keeps further
-/// than the bulge from the mesh's surface the patch never crosses it. Second order in the
-/// patch's size where the Lipschitz bound is first order: near a contact, where the margin is
-/// the cap's tolerance, the Lipschitz bound alone needs millions of patches.
-fn mesh_holds_patch(obstacle: &Obstacle, shape: &PatchShape) -> bool {
-    use crate::math::parry::bounding_volume::{Aabb, BoundingVolume};
-    use crate::math::parry::query::details::distance_support_map_support_map;
-    use crate::math::Isometry;
-    let Some(boundary) = obstacle.as_mesh() else {
-        return false;
-    };
-    let pose = obstacle.pose();
-    let hull = CornerHull(
-        shape
-            .corners
-            .map(|corner| pose.inverse_transform_point(&corner)),
-    );
-    // GJK's relative accuracy is ~5e-8 (as in the whole-body distance), hence the slack.
-    let needed =
-        (shape.radial + shape.horizontal) * (1.0 + 1e-6) + CLEAR_MARGIN * obstacle.inradius();
-    let [a, b, c, d] = hull.0;
-    let reach = Aabb::new(a.inf(&b).inf(&c).inf(&d), a.sup(&b).sup(&c).sup(&d)).loosened(needed);
-    let identity = Isometry::identity();
-    // A facet inside the hull (a cavity's) is at distance zero from it, so it fails too.
-    let holds = boundary.bvh().intersect_aabb(&reach).all(|facet| {
-        let triangle = boundary.triangle(facet);
-        distance_support_map_support_map(&identity, &hull, &triangle) * (1.0 - 1e-6) > needed
-    });
-    holds
-}
-
-/// Whether every segment from `anchor` to a point of the patch comes nearer than `reach`
-/// to a mesh (the whole-body rule's cover of a non-convex obstacle): the distance to one facet
-/// is convex, so when the patch's corners, pulled in along their segments to where the
-/// segment to the first corner passes nearest the mesh, are all within `reach` less the
-/// pulled-in bulge of that facet, so is every point between them. Second order in the patch's
-/// size, as [`mesh_holds_patch`] is for the joints rule.
-pub(super) fn mesh_reaches_patch(
-    obstacle: &Obstacle,
-    anchor: &Point,
-    reach: Real,
-    shape: &PatchShape,
-) -> bool {
-    use crate::math::parry::bounding_volume::{Aabb, BoundingVolume};
-    use crate::math::parry::query::details::distance_support_map_support_map;
-    use crate::math::parry::query::{PointQuery, Ray, RayCast};
-    use crate::math::parry::shape::Segment;
-    use crate::math::Isometry;
-    let Some(boundary) = obstacle.as_mesh() else {
-        return false;
-    };
-    if reach.is_nan() || reach <= 0.0 {
-        return false;
-    }
-    let pose = obstacle.pose();
-    let start = pose.inverse_transform_point(anchor);
-    let corners = shape
-        .corners
-        .map(|corner| pose.inverse_transform_point(&corner));
-    let first = Segment::new(start, corners[0]);
-    let identity = Isometry::identity();
-    let near = Aabb::new(start.inf(&corners[0]), start.sup(&corners[0])).loosened(reach);
-    let Some((distance, facet)) = boundary
-        .bvh()
-        .intersect_aabb(&near)
-        .map(|facet| {
-            let triangle = boundary.triangle(facet);
-            (
-                distance_support_map_support_map(&identity, &first, &triangle),
-                facet,
-            )
-        })
-        .min_by(|a, b| a.0.total_cmp(&b.0))
-    else {
-        return false;
-    };
-    if distance.is_nan() || distance >= reach {
-        return false;
-    }
-    let triangle = boundary.triangle(facet);
-    // Where along the first segment it passes nearest the facet: a crossing by a ray cast,
-    // else the parameter of the nearest point found by sampling the segment's distance (convex
-    // in the parameter) with a golden-section search.
-    let span = corners[0] - start;
-    let ray = Ray::new(start, span);
-    let along = match triangle.cast_local_ray(&ray, 1.0, true) {
-        Some(toi) => toi,
-        None => {
-            let at = |s: Real| triangle.distance_to_local_point(&(start + span * s), true);
-            let (mut low, mut high) = (0.0, 1.0);
-            let ratio = 0.5 * (5.0_f64.sqrt() - 1.0);
-            for _ in 0..60 {
-                let a = high - ratio * (high - low);
-                let b = low + ratio * (high - low);
-                if at(a) <= at(b) {
-                    high = b;
-                } else {
-                    low = a;
-                }
-            }
-            0.5 * (low + high)
-        }
-    };
-    let bulge = along * (shape.radial + shape.horizontal) * (1.0 + 1e-6);
-    corners.iter().all(|corner| {
-        let pulled = start + (corner - start) * along;
-        triangle.distance_to_local_point(&pulled, true) + bulge < reach
-    })
-}
-
-/// The convex hull of a patch's four corner points, as GJK sees it.
-struct CornerHull([Point; 4]);
-
-impl crate::math::parry::shape::SupportMap for CornerHull {
-    fn local_support_point(&self, direction: &Vector) -> Point {
-        let mut best = self.0[0];
-        for corner in &self.0[1..] {
-            if corner.coords.dot(direction) > best.coords.dot(direction) {
-                best = *corner;
-            }
-        }
-        best
-    }
-}
-
-/// Polygon edges about the rim one certificate by one constraint may try.
-const ONE_COVER_BUDGET: usize = 256;
-
-/// Tangent points of the first rim polygon (evenly spaced, one at the contact).
-const ONE_COVER_SIDES: usize = 8;
-
-/// Whether the cap of gnomonic radius `radius` lies in the hull of constraint `k`'s obstacle
-/// and the anchor (`OneCover::ConeAndHull`'s `Q`): a fan of flat triangles from the axis to a
-/// polygon about the cap's disc, pushed out from the anchor to the secant of their
-/// circumradius (so that each lies beyond the sphere), with its corners inside the obstacle,
-/// holds the cap in its hull with the anchor.
-fn hull_holds_cap(
-    rule: &impl CapRule,
-    frame: &PolarFrame,
-    radius: Real,
-    contact_psi: Real,
-    k: u32,
-    scratch: &mut CapScratch,
-) -> bool {
-    use std::f64::consts::{PI, TAU};
-    let reach = radius / (PI / ONE_COVER_SIDES as Real).cos();
-    let corners: [Vector; ONE_COVER_SIDES] = std::array::from_fn(|side| {
-        let psi = contact_psi + TAU * (side as Real + 0.5) / ONE_COVER_SIDES as Real;
-        (frame.axis + frame.horizontal(psi) * reach).normalize()
-    });
-    // The fan is regular about the axis: every triangle's circumcircle has the radius of the
-    // first's, whose centre is the normal of its plane.
-    let normal = (corners[0] - frame.axis).cross(&(corners[1] - frame.axis));
-    let cosine = normal.normalize().dot(&frame.axis).abs();
-    if !below(0.0, cosine) {
-        return false;
-    }
-    let lift = frame.length / cosine;
-    std::iter::once(frame.axis).chain(corners).all(|direction| {
-        scratch.evaluations += 1;
-        rule.hull_value(k, &(frame.anchor + direction * lift)) < -CLEAR_MARGIN
-    })
-}
-
-/// Certifies every direction within `angle` (below a right angle) of the frame's axis blocked
-/// by constraint `k` alone (`OneCover`), `contact_psi` being the azimuth of the answer's
-/// contact: true if it does. Works in the gnomonic projection onto the plane tangent at the
-/// axis, where the cap is the disc of radius `tan(angle)` and great circles are lines: a
-/// polygon whose edges touch the disc at azimuths `phi_i` has its vertices at the middle
-/// azimuths and radius `tan(angle) / cos(half the gap)`, so it holds the disc; where a
-/// vertex is not blocked, a tangent point is added between (the vertices near the contact,
-/// whose margin is the cap's tolerance, come within about the square of their spacing of the
-/// rim).
-pub(super) fn certify_by_one(
-    rule: &impl CapRule,
-    frame: &PolarFrame,
-    angle: Real,
-    contact_psi: Real,
-    k: u32,
-    scratch: &mut CapScratch,
-) -> bool {
-    use std::f64::consts::{FRAC_PI_2, TAU};
-    // This certificate's own count: the step's iterations must not depend on what the solver
-    // solved before (a run resumed from a state reports what the whole run did).
-    scratch.evaluations = 0;
-    let kind = rule.one_cover(k);
-    if kind == OneCover::None || !(angle > 0.0 && angle < FRAC_PI_2 - 1e-3) {
-        return false;
-    }
-    let radius = angle.tan();
-    let gnomonic =
-        |psi: Real, reach: Real| (frame.axis + frame.horizontal(psi) * reach).normalize();
-    // Q: a fan of flat triangles over the cap, from the axis to a polygon about the rim,
-    // pushed out from the anchor until each lies beyond the sphere (by the secant of its
-    // circumradius): with the anchor, their hull holds the cap.
-    if kind == OneCover::ConeAndHull
-        && !hull_holds_cap(rule, frame, radius, contact_psi, k, scratch)
-    {
-        return false;
-    }
-    // N (or the convex cone itself): the polygon about the rim, refined where a vertex fails.
-    let gap = TAU / ONE_COVER_SIDES as Real;
-    let stack = &mut scratch.tangents;
-    stack.clear();
-    for side in 0..ONE_COVER_SIDES {
-        let from = contact_psi + gap * side as Real;
-        stack.push((from, from + gap));
-    }
-    let mut edges = 0;
-    while let Some((from, to)) = stack.pop() {
-        edges += 1;
-        if edges > ONE_COVER_BUDGET {
-            return false;
-        }
-        let half = 0.5 * (to - from);
-        let psi = from + half;
-        let direction = gnomonic(psi, radius / half.cos());
-        let point = frame.anchor + direction * frame.length;
-        scratch.evaluations += 1;
-        if rule.value(k, &direction, &point) < -CLEAR_MARGIN {
-            continue;
-        }
-        if half <= FLOOR {
-            return false;
-        }
-        stack.push((from, psi));
-        stack.push((psi, to));
-    }
-    true
 }

@@ -2,8 +2,10 @@
 
 use super::arc::{Arc, Exit, JOINT_REFINE_TOLERANCE};
 #[cfg(feature = "dim3")]
-use super::cap_certificate::{joint_cover, CapRule, DirectionCap, OneCover, PatchShape};
+use super::cap_certificate::{joint_cover, CapRule, PatchShape};
 use super::model::ArcModel;
+#[cfg(feature = "dim3")]
+use super::one_cover::{DirectionCap, OneCover};
 #[cfg(feature = "dim3")]
 use super::walk::most_violated;
 use super::walk::Violation;

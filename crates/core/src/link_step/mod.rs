@@ -41,7 +41,11 @@ mod body_model;
 #[cfg(feature = "dim3")]
 mod cap_certificate;
 mod joint_model;
+#[cfg(feature = "dim3")]
+mod mesh_patch;
 mod model;
+#[cfg(feature = "dim3")]
+mod one_cover;
 mod outcome;
 #[cfg(feature = "dim2")]
 mod search2;

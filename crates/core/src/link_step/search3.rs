@@ -13,8 +13,9 @@
 //!    round lowers the answer's angle by more than the tolerance, so the rounds end.
 
 use super::arc::{Arc, Exit, CORNER_STEPS, CORNER_TOLERANCE};
-use super::cap_certificate::{certify_by_one, certify_cap, CapVerdict, PolarFrame, CLEAR_MARGIN};
+use super::cap_certificate::{certify_cap, CapVerdict, PolarFrame, CLEAR_MARGIN};
 use super::model::ArcModel;
+use super::one_cover::certify_by_one;
 use super::{LinkStepSolver, Search, SearchModel, SearchScratch};
 use crate::math::{Point, Real, Vector};
 

@@ -139,7 +139,8 @@ fn the_first_exit_is_clear_and_no_clear_point_comes_before_it() {
 #[cfg(feature = "dim3")]
 #[test]
 fn a_certified_cap_holds_no_clear_direction() {
-    use super::cap_certificate::{certify_by_one, certify_cap, CapScratch, CapVerdict, PolarFrame};
+    use super::cap_certificate::{certify_cap, CapScratch, CapVerdict, PolarFrame};
+    use super::one_cover::certify_by_one;
     let mut rng = ChaCha8Rng::seed_from_u64(15);
     let mut solver = LinkStepSolver::new(LinkStepSettings::paper()).unwrap();
     let mut scratch = CapScratch::default();
