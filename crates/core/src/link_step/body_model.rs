@@ -152,7 +152,10 @@ impl BodyModel<'_> {
                             last_clear,
                         )
                         .ok()??;
-                    if self.most_blocking_but(&arc.point(exit), active).is_some() {
+                    if self
+                        .most_blocking_but(&arc.point(exit), Some(active))
+                        .is_some()
+                    {
                         return None;
                     }
                     self.remember(arc, exit, active, gradient);
@@ -176,7 +179,10 @@ impl BodyModel<'_> {
                 continue;
             }
             if settled {
-                if self.most_blocking_but(&arc.point(t), active).is_some() {
+                if self
+                    .most_blocking_but(&arc.point(t), Some(active))
+                    .is_some()
+                {
                     return None;
                 }
                 self.remember(arc, t, active, gradient);
@@ -409,19 +415,19 @@ impl BodyModel<'_> {
 
     /// The candidate that blocks the segment to `end` furthest (most negative gap), if any.
     pub(super) fn most_blocking(&self, end: &Point) -> Option<(u32, Real, Option<Vector>)> {
-        self.most_blocking_but(end, u32::MAX)
+        self.most_blocking_but(end, None)
     }
 
-    /// [`most_blocking`](Self::most_blocking) with candidate `known_clear` taken as clear
-    /// without a probe.
+    /// [`most_blocking`](Self::most_blocking) with candidate `known_clear`, if given, taken
+    /// as clear without a probe.
     pub(super) fn most_blocking_but(
         &self,
         end: &Point,
-        known_clear: u32,
+        known_clear: Option<u32>,
     ) -> Option<(u32, Real, Option<Vector>)> {
         let mut worst: Option<(u32, Real, Option<Vector>)> = None;
         for &index in self.candidates {
-            if index == known_clear {
+            if Some(index) == known_clear {
                 continue;
             }
             if let BodyProbe::Blocked { gap, gradient } = self.probe(index, end, 0.0) {

@@ -27,6 +27,7 @@
 //! taken as blocked: only where two obstacle surfaces meet within that can a certificate need
 //! them, and no clear pocket narrower than that is looked for.
 
+use super::arc::Arc;
 use super::mesh_patch::mesh_holds_patch;
 use super::one_cover::{DirectionCap, OneCover};
 use crate::math::{Point, Real, Vector};
@@ -161,6 +162,20 @@ impl PolarFrame {
     pub(super) fn horizontal(&self, psi: Real) -> Vector {
         let (sin, cos) = psi.sin_cos();
         self.first * cos + self.second * sin
+    }
+
+    /// The arc from the axis towards azimuth `psi`.
+    #[inline]
+    pub(super) fn arc(&self, psi: Real) -> Arc {
+        Arc::new(self.anchor, self.length, self.axis, self.horizontal(psi))
+    }
+
+    /// The derivative of [`horizontal`](Self::horizontal) in `psi`: the way the arc at `psi`
+    /// turns as `psi` grows.
+    #[inline]
+    pub(super) fn turn(&self, psi: Real) -> Vector {
+        let (sin, cos) = psi.sin_cos();
+        self.second * cos - self.first * sin
     }
 
     /// The azimuth of a direction (0 for the axis itself).

@@ -74,7 +74,7 @@ impl JointModel<'_> {
             // Newton has settled on this obstacle's surface (the next step would be far below
             // rounding): clear there, unless another candidate blocks.
             let point = arc.point(t);
-            match most_violated(self.obstacles, candidates, &point, arc.length, u32::MAX) {
+            match most_violated(self.obstacles, candidates, &point, arc.length, None) {
                 None => {
                     self.last_exit.set(Some(KnownGradient {
                         start: arc.start,
@@ -88,8 +88,8 @@ impl JointModel<'_> {
                         obstacle: active,
                     });
                 }
-                Some((other, ..)) if other != active && switches < candidates.len() => {
-                    active = other;
+                Some(other) if other.obstacle != active && switches < candidates.len() => {
+                    active = other.obstacle;
                     switches += 1;
                 }
                 Some(_) => return None,
@@ -172,7 +172,7 @@ impl ArcModel for JointModel<'_> {
 
     fn escape_gradient(&self, _free_point: &Point) -> Option<Vector> {
         // The search asks at the free point, where `at_start` was worked out.
-        self.at_start.map(|(_, _, gradient, _)| gradient)
+        self.at_start.map(|violation| violation.gradient)
     }
 
     fn refine_accuracy(&self) -> (Real, Real) {

@@ -499,7 +499,7 @@ impl LinkStepSolver {
             solver: self,
             obstacles,
             start,
-            at_start: most_violated(obstacles, &self.candidates, &free_point, length, u32::MAX),
+            at_start: most_violated(obstacles, &self.candidates, &free_point, length, None),
             last_exit: Cell::new(None),
         };
         let found = self.search_limited(

@@ -12,7 +12,7 @@
 //!    along its arc from `d` exits no later, and the descent starts again from there. Each
 //!    round lowers the answer's angle by more than the tolerance, so the rounds end.
 
-use super::arc::{Arc, Exit, CORNER_STEPS, CORNER_TOLERANCE};
+use super::arc::{Exit, CORNER_STEPS, CORNER_TOLERANCE};
 use super::cap_certificate::{certify_cap, CapVerdict, PolarFrame, CLEAR_MARGIN};
 use super::model::ArcModel;
 use super::one_cover::certify_by_one;
@@ -59,6 +59,43 @@ struct Candidate {
     obstacle: u32,
 }
 
+/// One probe of the descent: the exit angle `t` of the arc at azimuth `psi`, the slope
+/// `E'(psi)` there and the obstacle left last.
+#[derive(Clone, Copy, Debug)]
+struct Probe {
+    psi: Real,
+    t: Real,
+    slope: Real,
+    obstacle: u32,
+}
+
+impl Probe {
+    fn candidate(&self) -> Candidate {
+        Candidate {
+            psi: self.psi,
+            t: self.t,
+            obstacle: self.obstacle,
+        }
+    }
+}
+
+/// An end of the descent's Illinois bracket: its probe and the slope the secant weighs it
+/// with (halved each time the other end moves twice in a row).
+#[derive(Clone, Copy, Debug)]
+struct BracketEnd {
+    probe: Probe,
+    weighted: Real,
+}
+
+impl BracketEnd {
+    fn at(probe: Probe) -> Self {
+        Self {
+            probe,
+            weighted: probe.slope,
+        }
+    }
+}
+
 impl LinkStepSolver {
     /// 3D: the nearest clear direction to `start` (module docs).
     pub(super) fn search(
@@ -76,7 +113,6 @@ impl LinkStepSolver {
             return Search::Found(direction);
         }
         let frame = PolarFrame::new(*anchor, length, *start);
-        let arc_at = |psi: Real| Arc::new(*anchor, length, *start, frame.horizontal(psi));
         // The steepest way out of the most violated obstacle.
         let free_point = anchor + start * length;
         let escape = model
@@ -86,24 +122,21 @@ impl LinkStepSolver {
             .map_or(0.0, |tangential| frame.azimuth(&tangential));
         // The descent from the certified first exit of the arc at `psi`, walked up to `t_max`.
         let descend = |psi: Real, t_max: Real, beat: Real, iterations: &mut u32| match model
-            .first_exit(&arc_at(psi), t_max, iterations)
+            .first_exit(&frame.arc(psi), t_max, iterations)
         {
             Exit::Clear { t, obstacle } => {
-                let (refined_t, refined_psi) = self.refine_direction(
+                let refined = self.refine_direction(
                     model,
-                    &arc_at,
-                    &frame.second,
-                    &frame.first,
-                    (t, psi, obstacle),
-                    DESCENT_SPACING,
-                    0.0,
+                    &frame,
+                    Candidate { psi, t, obstacle },
                     beat,
                     iterations,
                 );
+                let (refined_t, refined_psi) = (refined.t, refined.psi);
                 let refined = (refined_t < t).then(|| {
                     // The obstacle left last at the refined exit, for the certificate's hint.
                     let obstacle = match model.first_exit_near(
-                        &arc_at(refined_psi),
+                        &frame.arc(refined_psi),
                         (refined_t + 1e-9).min(PI),
                         refined_t,
                         iterations,
@@ -118,7 +151,7 @@ impl LinkStepSolver {
                     }
                 });
                 let found = refined.unwrap_or(Candidate { psi, t, obstacle });
-                Ok(Some(self.polish(model, &arc_at, &frame, found, iterations)))
+                Ok(Some(self.polish(model, &frame, found, iterations)))
             }
             Exit::Blocked => Ok(None),
             Exit::Unconverged => Err(()),
@@ -174,7 +207,7 @@ impl LinkStepSolver {
                 }
                 CapVerdict::ClearAt(direction) => direction,
                 CapVerdict::Exhausted => {
-                    let direction = best.map(|b| arc_at(b.psi).direction(b.t));
+                    let direction = best.map(|b| frame.arc(b.psi).direction(b.t));
                     return Search::Unconverged(direction);
                 }
             };
@@ -184,7 +217,7 @@ impl LinkStepSolver {
             if bisecting {
                 // The bracket's clear end moves in to the exit of the arc through it.
                 let t_max = (theta + 1e-9).min(PI);
-                match model.first_exit(&arc_at(psi), t_max, iterations) {
+                match model.first_exit(&frame.arc(psi), t_max, iterations) {
                     Exit::Clear { t, obstacle } if t < target => {
                         best = Some(Candidate { psi, t, obstacle })
                     }
@@ -252,8 +285,8 @@ impl LinkStepSolver {
             best = Some(found);
         }
         match (settled, best) {
-            (false, best) => Search::Unconverged(best.map(|b| arc_at(b.psi).direction(b.t))),
-            (true, Some(b)) => Search::Found(arc_at(b.psi).direction(b.t)),
+            (false, best) => Search::Unconverged(best.map(|b| frame.arc(b.psi).direction(b.t))),
+            (true, Some(b)) => Search::Found(frame.arc(b.psi).direction(b.t)),
             (true, None) => Search::Infeasible,
         }
     }
@@ -266,14 +299,13 @@ impl LinkStepSolver {
     fn polish(
         &self,
         model: &impl SearchModel,
-        arc_at: &dyn Fn(Real) -> Arc,
         frame: &PolarFrame,
         candidate: Candidate,
         iterations: &mut u32,
     ) -> Candidate {
         use std::f64::consts::PI;
         let slope = |probe: &Candidate| {
-            let arc = arc_at(probe.psi);
+            let arc = frame.arc(probe.psi);
             let gradient = model.exit_gradient(probe.obstacle, &arc, probe.t);
             let sideways = frame.horizontal(probe.psi + std::f64::consts::FRAC_PI_2)
                 * (arc.length * probe.t.sin());
@@ -285,7 +317,7 @@ impl LinkStepSolver {
             }
         };
         let exit = |psi: Real, hint: Real, iterations: &mut u32| match model.first_exit_near(
-            &arc_at(psi),
+            &frame.arc(psi),
             (1.5 * hint + 0.01).min(PI),
             hint,
             iterations,
@@ -326,7 +358,7 @@ impl LinkStepSolver {
         if b.0.t <= best.0.t + 1e-15 && b.1.abs() < best.1.abs() {
             best = b;
         }
-        self.onto_corner(model, arc_at, frame, best.0, iterations)
+        self.onto_corner(model, frame, best.0, iterations)
     }
 
     /// Where another constraint is nearly active at the answer (a wedge's corner the descent
@@ -335,13 +367,12 @@ impl LinkStepSolver {
     fn onto_corner(
         &self,
         model: &impl SearchModel,
-        arc_at: &dyn Fn(Real) -> Arc,
         frame: &PolarFrame,
         candidate: Candidate,
         iterations: &mut u32,
     ) -> Candidate {
         let value_at = |k: u32, psi: Real, t: Real| {
-            let direction = arc_at(psi).direction(t);
+            let direction = frame.arc(psi).direction(t);
             model.value(k, &direction, &(frame.anchor + direction * frame.length))
         };
         let own = model.constraint_of(candidate.obstacle);
@@ -357,15 +388,7 @@ impl LinkStepSolver {
         };
         let pair = (candidate.obstacle, model.obstacle_of(other));
         let start = (candidate.psi, candidate.t);
-        let found = corner_from(
-            model,
-            arc_at,
-            &frame.second,
-            &frame.first,
-            pair,
-            start,
-            iterations,
-        );
+        let found = corner_from(model, frame, pair, start, iterations);
         let Some((psi, t)) = found else {
             return candidate;
         };
@@ -382,11 +405,12 @@ impl LinkStepSolver {
         }
     }
 
-    /// Minimises the exit angle `E(psi)` near a sampled arc: a bracketed secant (Illinois)
-    /// iteration on `E'(psi) = 0`, with `E'` from implicit differentiation at each exit,
-    /// `E'(psi) = -(grad g . dx/dpsi) / (grad g . dx/dt)`. The bracket is found by stepping
-    /// downhill with growing steps; where `E` has a kink (two obstacles exchanging the exit, a
-    /// wedge) the sign change of `E'` is still bracketed and the iteration closes on it.
+    /// Minimises the exit angle `E(psi)` near the descent's first exit `start`: a bracketed
+    /// secant (Illinois) iteration on `E'(psi) = 0`, with `E'` from implicit differentiation at
+    /// each exit, `E'(psi) = -(grad g . dx/dpsi) / (grad g . dx/dt)`. The bracket is found by
+    /// stepping downhill with growing steps; where `E` has a kink (two obstacles exchanging the
+    /// exit, a wedge) the sign change of `E'` is still bracketed and the iteration closes on it.
+    /// Returns the lowest exit seen.
     ///
     /// `beat` is the lowest exit found so far (infinite for the first seed): the basin is given
     /// up once the tangent at the current point, at the start and on the way down, stays above
@@ -394,25 +418,20 @@ impl LinkStepSolver {
     /// neighbouring sample, which is higher). That is a bound where `E` is convex; it need not
     /// be, but on 8,000 cases of the brute-force test the search misses the same 12 cases with
     /// it as without. (The tangents at a bracket's two ends, where they meet, made that 20.)
-    #[allow(clippy::too_many_arguments)]
-    pub(super) fn refine_direction(
+    fn refine_direction(
         &self,
         model: &impl ArcModel,
-        arc_at: &dyn Fn(Real) -> Arc,
-        second: &Vector,
-        first: &Vector,
-        start: (Real, Real, u32),
-        spacing: Real,
-        curvature: Real,
+        frame: &PolarFrame,
+        start: Candidate,
         beat: Real,
         iterations: &mut u32,
-    ) -> (Real, Real) {
+    ) -> Candidate {
         use std::f64::consts::PI;
+        let spacing = DESCENT_SPACING;
         let slope_at = |t: Real, psi: Real, obstacle: u32| -> Real {
-            let arc = arc_at(psi);
+            let arc = frame.arc(psi);
             let gradient = model.exit_gradient(obstacle, &arc, t);
-            let (sin_psi, cos_psi) = psi.sin_cos();
-            let sideways = (second * cos_psi - first * sin_psi) * (arc.length * t.sin());
+            let sideways = frame.turn(psi) * (arc.length * t.sin());
             let along = gradient.dot(&arc.velocity(t));
             if along > 0.0 {
                 -gradient.dot(&sideways) / along
@@ -420,76 +439,79 @@ impl LinkStepSolver {
                 0.0
             }
         };
-        // (psi, exit angle, slope) of a probe, or None where the arc does not clear.
-        let (t0, psi0, obstacle0) = start;
         // Probes whose exit lies far beyond the start's are of no use: stop walking them.
-        let cutoff = (1.5 * t0 + 0.01).min(PI);
-        // (psi, exit angle, slope, obstacle left last) of a probe.
-        let probe = |psi: Real,
-                     hint: Real,
-                     iterations: &mut u32|
-         -> Option<(Real, Real, Real, u32)> {
-            match model.first_exit_near(&arc_at(psi), cutoff, hint, iterations) {
-                Exit::Clear { t, obstacle } => Some((psi, t, slope_at(t, psi, obstacle), obstacle)),
+        let cutoff = (1.5 * start.t + 0.01).min(PI);
+        // The exit of the arc at `psi` and the slope there, or None where the arc does not
+        // clear.
+        let probe = |psi: Real, hint: Real, iterations: &mut u32| -> Option<Probe> {
+            match model.first_exit_near(&frame.arc(psi), cutoff, hint, iterations) {
+                Exit::Clear { t, obstacle } => Some(Probe {
+                    psi,
+                    t,
+                    slope: slope_at(t, psi, obstacle),
+                    obstacle,
+                }),
                 _ => None,
             }
         };
-        let mut best = (psi0, t0);
-        let mut a = (psi0, t0, slope_at(t0, psi0, obstacle0), obstacle0);
+        let mut best = start;
+        let keep = |best: &mut Candidate, probe: &Probe| {
+            if probe.t < best.t {
+                *best = probe.candidate();
+            }
+        };
+        let mut a = Probe {
+            psi: start.psi,
+            t: start.t,
+            slope: slope_at(start.t, start.psi, start.obstacle),
+            obstacle: start.obstacle,
+        };
         // E(psi) - E* <= |E'| |psi - psi*|: stop once that bound is below the accuracy asked.
         let (accuracy, refine_tolerance) = model.refine_accuracy();
-        if a.2.abs() * spacing < accuracy {
-            return (t0, psi0);
+        if a.slope.abs() * spacing < accuracy {
+            return start;
         }
-        if t0 - a.2.abs() * spacing >= beat {
-            return (t0, psi0);
+        if start.t - a.slope.abs() * spacing >= beat {
+            return start;
         }
         // Bracket a sign change of E' by stepping downhill, doubling the step until a probe
         // fails (no exit within the cut-off, or no descent: E jumps there), then bisecting
         // towards the failure, which is where the minimum sits when E is discontinuous.
-        let direction = -a.2.signum();
-        // With E'' estimated, the first step goes a little past the minimum of the parabola
-        // (so that the probe brackets it); without, small and doubling.
-        let mut step = if curvature > 0.0 {
-            (1.5 * a.2.abs() / curvature).clamp(spacing / 64.0, spacing)
-        } else {
-            spacing / 32.0
-        };
-        let mut failure: Option<Real> = None; // distance from a.0 to the nearest failed probe
+        let direction = -a.slope.signum();
+        let mut step = spacing / 32.0;
+        let mut failure: Option<Real> = None; // distance from a.psi to the nearest failed probe
         let mut bracket = None;
         for _ in 0..60 {
             // As at the start: the tangent over what is left of the basin.
-            if beat.is_finite() && a.1 - a.2.abs() * (spacing - (a.0 - psi0).abs()) >= beat {
+            if beat.is_finite()
+                && a.t - a.slope.abs() * (spacing - (a.psi - start.psi).abs()) >= beat
+            {
                 break;
             }
             if let Some(limit) = failure {
-                if limit < refine_tolerance || a.2.abs() * limit < accuracy {
+                if limit < refine_tolerance || a.slope.abs() * limit < accuracy {
                     break;
                 }
                 step = 0.5 * limit;
             }
-            let psi = a.0 + direction * step;
+            let psi = a.psi + direction * step;
             // Downhill the exit comes earlier: the current one is a guess just beyond it.
-            match probe(psi, a.1, iterations) {
-                Some(b) if b.2.signum() != a.2.signum() => {
-                    if b.1 < best.1 {
-                        best = (b.0, b.1);
-                    }
+            match probe(psi, a.t, iterations) {
+                Some(b) if b.slope.signum() != a.slope.signum() => {
+                    keep(&mut best, &b);
                     bracket = Some((a, b));
                     break;
                 }
-                Some(b) if b.1 < a.1 => {
-                    if b.1 < best.1 {
-                        best = (b.0, b.1);
-                    }
+                Some(b) if b.t < a.t => {
+                    keep(&mut best, &b);
                     // The secant of E' estimates E'': step a little past its zero when it is
                     // convex there, else double the step.
-                    let curvature = (b.2 - a.2) / (b.0 - a.0);
+                    let curvature = (b.slope - a.slope) / (b.psi - a.psi);
                     a = b;
                     match failure.as_mut() {
                         Some(limit) => *limit -= step,
                         None if curvature > 0.0 => {
-                            step = (1.5 * a.2.abs() / curvature).clamp(0.5 * step, spacing);
+                            step = (1.5 * a.slope.abs() / curvature).clamp(0.5 * step, spacing);
                         }
                         None => step = (2.0 * step).min(spacing),
                     }
@@ -498,49 +520,47 @@ impl LinkStepSolver {
             }
         }
         let Some((low, high)) = bracket else {
-            return (best.1, best.0);
+            return best;
         };
-        // Illinois iteration on E' within the bracket: (psi, weighted slope, true slope, exit
-        // angle, obstacle left last).
-        let mut low = (low.0, low.2, low.2, low.1, low.3);
-        let mut high = (high.0, high.2, high.2, high.1, high.3);
+        // Illinois iteration on E' within the bracket, each end with its weighted slope.
+        let mut low = BracketEnd::at(low);
+        let mut high = BracketEnd::at(high);
         let mut side = 0i8;
         let mut corner_tried = false;
         for _ in 0..self.settings.max_iterations.min(60) {
-            let width = (high.0 - low.0).abs();
-            if width < refine_tolerance || low.2.abs().min(high.2.abs()) * width < accuracy {
+            let width = (high.probe.psi - low.probe.psi).abs();
+            if width < refine_tolerance
+                || low.probe.slope.abs().min(high.probe.slope.abs()) * width < accuracy
+            {
                 break;
             }
             // A wedge: the ends leave different obstacles, so E has a kink in between, where
             // the secant only creeps. Solve for the corner (both surfaces on the sphere) by
             // Newton, and keep it where walks just either side of it bracket E' = 0.
-            if !corner_tried && low.4 != high.4 {
+            if !corner_tried && low.probe.obstacle != high.probe.obstacle {
                 corner_tried = true;
-                let ends = ((low.0, low.3, low.4), (high.0, high.3, high.4));
-                if let Some(psi) = corner(model, arc_at, second, first, ends, iterations) {
-                    let toward_high = (high.0 - low.0).signum();
+                if let Some(psi) = corner(model, frame, (&low.probe, &high.probe), iterations) {
+                    let toward_high = (high.probe.psi - low.probe.psi).signum();
                     let step = 0.25 * refine_tolerance * toward_high;
                     let inside = |x: Real| {
-                        (x - low.0) * toward_high > 0.0 && (high.0 - x) * toward_high > 0.0
+                        (x - low.probe.psi) * toward_high > 0.0
+                            && (high.probe.psi - x) * toward_high > 0.0
                     };
                     if inside(psi - step) && inside(psi + step) {
-                        let guess = low.3.max(high.3);
+                        let guess = low.probe.t.max(high.probe.t);
                         let before = probe(psi - step, guess, iterations);
                         let after = probe(psi + step, guess, iterations);
-                        for c in [before, after].into_iter().flatten() {
-                            if c.1 < best.1 {
-                                best = (c.0, c.1);
-                            }
+                        for c in [before, after].iter().flatten() {
+                            keep(&mut best, c);
                         }
                         // Walked probes bracket E' = 0 whether or not they confirm the
                         // corner: keep the first sign change along low, before, after, high.
                         let mut previous = low;
                         for c in [before, after].into_iter().flatten() {
-                            let c = (c.0, c.2, c.2, c.1, c.3);
-                            if c.2.signum() == low.2.signum() {
-                                previous = c;
+                            if c.slope.signum() == low.probe.slope.signum() {
+                                previous = BracketEnd::at(c);
                             } else {
-                                high = c;
+                                high = BracketEnd::at(c);
                                 break;
                             }
                         }
@@ -548,21 +568,23 @@ impl LinkStepSolver {
                         // Both on one side: E jumps near the corner (the later obstacle covers
                         // the earlier one's exit on one side), not at it. Search outwards from
                         // the corner by growing steps, towards the end the probes are not on.
-                        let near_high = (high.0 - psi).abs() <= 2.0 * step.abs();
-                        let near_low = (low.0 - psi).abs() <= 2.0 * step.abs();
+                        let near_high = (high.probe.psi - psi).abs() <= 2.0 * step.abs();
+                        let near_low = (low.probe.psi - psi).abs() <= 2.0 * step.abs();
                         if near_high != near_low {
                             let away = if near_high { -toward_high } else { toward_high };
-                            let far = if near_high { low.0 } else { high.0 };
+                            let far = if near_high {
+                                low.probe.psi
+                            } else {
+                                high.probe.psi
+                            };
                             let mut offset = 1e-8;
                             while offset < (far - psi).abs() {
                                 let Some(c) = probe(psi + away * offset, guess, iterations) else {
                                     break;
                                 };
-                                if c.1 < best.1 {
-                                    best = (c.0, c.1);
-                                }
-                                let c = (c.0, c.2, c.2, c.1, c.3);
-                                let on_high = c.2.signum() == high.2.signum();
+                                keep(&mut best, &c);
+                                let on_high = c.slope.signum() == high.probe.slope.signum();
+                                let c = BracketEnd::at(c);
                                 match (near_high, on_high) {
                                     (true, true) => high = c,
                                     (true, false) => {
@@ -585,15 +607,20 @@ impl LinkStepSolver {
             }
             // Once the corner has been tried, ends that leave different obstacles enclose a
             // kink or a jump of E, where secants on E' creep: bisect.
-            let secant = if corner_tried && low.4 != high.4 {
+            let secant = if corner_tried && low.probe.obstacle != high.probe.obstacle {
                 Real::NAN
             } else {
-                low.0 - low.1 * (high.0 - low.0) / (high.1 - low.1)
+                low.probe.psi
+                    - low.weighted * (high.probe.psi - low.probe.psi)
+                        / (high.weighted - low.weighted)
             };
-            let (left, right) = (low.0.min(high.0), low.0.max(high.0));
+            let (left, right) = (
+                low.probe.psi.min(high.probe.psi),
+                low.probe.psi.max(high.probe.psi),
+            );
             let margin = 0.05 * width;
             let psi = if !(secant.is_finite() && secant > left && secant < right) {
-                0.5 * (low.0 + high.0)
+                0.5 * (low.probe.psi + high.probe.psi)
             } else if secant < left + margin {
                 // The secant hugs an end: that end is nearly the zero. Twice as far from it
                 // brackets the zero tightly, where a midpoint would only halve the bracket.
@@ -604,28 +631,28 @@ impl LinkStepSolver {
                 secant
             };
             // Near a minimum E lies below its chord: the chord's value is a guess just beyond.
-            let guess = low.3 + (high.3 - low.3) * (psi - low.0) / (high.0 - low.0);
+            let guess = low.probe.t
+                + (high.probe.t - low.probe.t) * (psi - low.probe.psi)
+                    / (high.probe.psi - low.probe.psi);
             let Some(c) = probe(psi, guess, iterations) else {
                 break;
             };
-            if c.1 < best.1 {
-                best = (c.0, c.1);
-            }
-            if c.2.signum() == low.2.signum() {
-                low = (c.0, c.2, c.2, c.1, c.3);
+            keep(&mut best, &c);
+            if c.slope.signum() == low.probe.slope.signum() {
+                low = BracketEnd::at(c);
                 if side == -1 {
-                    high.1 *= 0.5;
+                    high.weighted *= 0.5;
                 }
                 side = -1;
             } else {
-                high = (c.0, c.2, c.2, c.1, c.3);
+                high = BracketEnd::at(c);
                 if side == 1 {
-                    low.1 *= 0.5;
+                    low.weighted *= 0.5;
                 }
                 side = 1;
             }
         }
-        (best.1, best.0)
+        best
     }
 }
 
@@ -671,40 +698,33 @@ fn out_of_ball(
 }
 
 /// 3D: the direction where two constraints are active at once on the sphere of reach (a
-/// wedge's corner), by Newton's method on `(psi, t)` from two exits `(psi, t, obstacle)` that
-/// leave different obstacles: `psi` of the corner, or None when the model has no constraint
-/// values or Newton does not settle.
-#[cfg(feature = "dim3")]
-pub(super) fn corner(
+/// wedge's corner), by Newton's method on `(psi, t)` from two exits that leave different
+/// obstacles: `psi` of the corner, or None when the model has no constraint values or Newton
+/// does not settle.
+fn corner(
     model: &impl ArcModel,
-    arc_at: &dyn Fn(Real) -> Arc,
-    second: &Vector,
-    first: &Vector,
-    ends: ((Real, Real, u32), (Real, Real, u32)),
+    frame: &PolarFrame,
+    (a, b): (&Probe, &Probe),
     iterations: &mut u32,
 ) -> Option<Real> {
-    let ((psi_a, t_a, a), (psi_b, t_b, b)) = ends;
     // Where E jumps (the later obstacle covers the earlier one's exit on one side), the
     // corner lies on the lower branch: start from the lower end, then from the midpoint.
-    let lower = if t_a <= t_b {
-        (psi_a, t_a)
+    let lower = if a.t <= b.t {
+        (a.psi, a.t)
     } else {
-        (psi_b, t_b)
+        (b.psi, b.t)
     };
-    let middle = (0.5 * (psi_a + psi_b), 0.5 * (t_a + t_b));
+    let middle = (0.5 * (a.psi + b.psi), 0.5 * (a.t + b.t));
     [lower, middle]
         .into_iter()
-        .find_map(|start| corner_from(model, arc_at, second, first, (a, b), start, iterations))
+        .find_map(|start| corner_from(model, frame, (a.obstacle, b.obstacle), start, iterations))
         .map(|(psi, _)| psi)
 }
 
 /// [`corner`]'s Newton iteration on `(psi, t)` from `start`, for obstacles `a` and `b`.
-#[cfg(feature = "dim3")]
-pub(super) fn corner_from(
+fn corner_from(
     model: &impl ArcModel,
-    arc_at: &dyn Fn(Real) -> Arc,
-    second: &Vector,
-    first: &Vector,
+    frame: &PolarFrame,
     (a, b): (u32, u32),
     start: (Real, Real),
     iterations: &mut u32,
@@ -712,12 +732,11 @@ pub(super) fn corner_from(
     let (mut psi, mut t) = start;
     for _ in 0..CORNER_STEPS {
         *iterations += 1;
-        let arc = arc_at(psi);
+        let arc = frame.arc(psi);
         let (value_a, gradient_a) = model.constraint(a, &arc, t)?;
         let (value_b, gradient_b) = model.constraint(b, &arc, t)?;
         let along = arc.velocity(t);
-        let (sin_psi, cos_psi) = psi.sin_cos();
-        let sideways = (second * cos_psi - first * sin_psi) * (arc.length * t.sin());
+        let sideways = frame.turn(psi) * (arc.length * t.sin());
         let (j11, j12) = (gradient_a.dot(&sideways), gradient_a.dot(&along));
         let (j21, j22) = (gradient_b.dot(&sideways), gradient_b.dot(&along));
         let determinant = j11 * j22 - j12 * j21;

@@ -10,22 +10,33 @@ use crate::math::{Point, Real, Vector};
 use crate::obstacle::Obstacle;
 use std::f64::consts::FRAC_PI_2;
 
-/// The most violated candidate at a point: (index, gauge, gradient, certified angular step).
-pub(super) type Violation = (u32, Real, Vector, Real);
+/// The candidate violated most at a point: the one that certifies the longest step along
+/// an arc before it can let the point out.
+#[derive(Clone, Copy, Debug)]
+pub(super) struct Violation {
+    /// The obstacle (an index into the scene).
+    pub(super) obstacle: u32,
+    /// Its gauge at the point (below 1).
+    pub(super) gauge: Real,
+    /// Its gauge's gradient there.
+    pub(super) gradient: Vector,
+    /// The angle (radians) along any arc through the point that it certainly still blocks.
+    pub(super) certified_step: Real,
+}
 
-/// The most violated candidate at a point: (index, gauge, gradient), or None when clear;
-/// candidate `known_clear` is taken as clear there without evaluating it (`u32::MAX`: none).
+/// The most violated candidate at a point, or None when clear; candidate `known_clear`, if
+/// given, is taken as clear there without evaluating it.
 #[inline]
 pub(super) fn most_violated(
     obstacles: &[Obstacle],
     candidates: &[u32],
     point: &Point,
     length: Real,
-    known_clear: u32,
-) -> Option<(u32, Real, Vector, Real)> {
-    let mut best: Option<(u32, Real, Vector, Real)> = None;
+    known_clear: Option<u32>,
+) -> Option<Violation> {
+    let mut best: Option<Violation> = None;
     for &index in candidates {
-        if index == known_clear {
+        if Some(index) == known_clear {
             continue;
         }
         let obstacle = &obstacles[index as usize];
@@ -36,8 +47,13 @@ pub(super) fn most_violated(
         if gauge < 1.0 - GAUGE_TOLERANCE {
             // Certified angular step: obstacle `index` still blocks the arc for this long.
             let certified = (1.0 - gauge) * obstacle.inradius() / length;
-            if best.is_none_or(|b| certified > b.3) {
-                best = Some((index, gauge, gradient, certified));
+            if best.is_none_or(|b| certified > b.certified_step) {
+                best = Some(Violation {
+                    obstacle: index,
+                    gauge,
+                    gradient,
+                    certified_step: certified,
+                });
             }
         }
     }
@@ -67,8 +83,13 @@ pub(super) fn most_violated_and_gauge(
         }
         if gauge < 1.0 - GAUGE_TOLERANCE {
             let certified = (1.0 - gauge) * obstacle.inradius() / length;
-            if best.is_none_or(|b| certified > b.3) {
-                best = Some((index, gauge, gradient, certified));
+            if best.is_none_or(|b| certified > b.certified_step) {
+                best = Some(Violation {
+                    obstacle: index,
+                    gauge,
+                    gradient,
+                    certified_step: certified,
+                });
             }
         }
     }
@@ -149,8 +170,8 @@ impl LinkStepSolver {
                 Some((at, violated, reach)) if at == t => (violated, reach),
                 _ => {
                     let known_clear = match exited {
-                        Some((at, index, _)) if at == t => index,
-                        _ => u32::MAX,
+                        Some((at, index, _)) if at == t => Some(index),
+                        _ => None,
                     };
                     let point = arc.point(t);
                     (
@@ -159,7 +180,13 @@ impl LinkStepSolver {
                     )
                 }
             };
-            let Some((index, gauge, gradient, _)) = violated else {
+            let Some(Violation {
+                obstacle: index,
+                gauge,
+                gradient,
+                ..
+            }) = violated
+            else {
                 let gradient = exited
                     .filter(|&(at, index, _)| at == t && index == last)
                     .map(|(_, _, gradient)| gradient);
@@ -220,9 +247,13 @@ impl LinkStepSolver {
                     let mut blocker_reach = None;
                     let certified_jump = (trial_gauge < 1.0
                         && chord_certified(obstacle, arc.length, gauge, trial_gauge, trial - t))
-                        || blocker.is_some_and(|(other, other_gauge, _, _)| {
-                            let other = &obstacles[other as usize];
-                            let reach = certified_reach(other, arc, trial, other_gauge);
+                        || blocker.is_some_and(|other| {
+                            let reach = certified_reach(
+                                &obstacles[other.obstacle as usize],
+                                arc,
+                                trial,
+                                other.gauge,
+                            );
                             blocker_reach = Some(reach);
                             trial - reach <= next + JUMP_TOLERANCE
                         });
