@@ -15,10 +15,13 @@
 //!   `solver/...` rows use the paper's joints-only rule (`LinkStepSettings::paper()`), the rule
 //!   the sets are selected with and the rule SLSQP and clarabel solve;
 //! - `solver/paper_blocked`: the paper experiment's blocked link steps (`LinkStepSettings::paper()`,
-//!   replayed from the run's states); `solver/paper_continuing`: those whose follower starts on
-//!   an obstacle's surface (continuing the contact of the step before);
+//!   replayed from the run's states); `solver/paper_continuing`: those that continue the contact
+//!   of the step before (the follower starts on an obstacle's surface, and the answer touches
+//!   that obstacle alone);
 //!   `solver/paper_continuing_ball`: of those, the ones on a ball (3D: a superellipsoid with unit
-//!   exponents and equal semi-axes, whose blocked directions form a cap, solved in closed form);
+//!   exponents and equal semi-axes, whose blocked directions form a cap); `solver/paper_closed_form`:
+//!   the blocked steps that cap answers in closed form (one iteration: the nearest direction out
+//!   of it is clear of the other obstacles);
 //! - `closed_form`: the bare closed-form free step `a + l (q - a)/|q - a|` in a loop over the
 //!   free problems (the floor).
 //!
@@ -79,24 +82,31 @@ macro_rules! link_step_group {
                 });
             }
         }
-        // The paper experiment's blocked steps (paper rule), all of them, those that continue
-        // the contact of the step before, and of those the ones on a ball.
+        // The paper experiment's blocked steps (paper rule): all of them, those that continue
+        // the contact of the step before, of those the ones on a ball, and those a ball's
+        // blocked cap answers in closed form.
         let blocked = workload::paper_blocked_problems();
-        let continuing: Vec<_> = blocked
-            .iter()
-            .filter(|p| workload::touched_at_start(p).is_some())
-            .cloned()
-            .collect();
-        let on_ball: Vec<_> = continuing
-            .iter()
-            .filter(|p| workload::touched_at_start(p).is_some_and(workload::is_ball))
-            .cloned()
-            .collect();
         let mut solver = workload::paper_solver();
+        let mut continuing = Vec::new();
+        let mut on_ball = Vec::new();
+        let closed_form: Vec<_> = blocked
+            .iter()
+            .filter(|p| p.solve(&mut solver).iterations == 1)
+            .cloned()
+            .collect();
+        for problem in &blocked {
+            if let Some(obstacle) = workload::continued_contact(problem, &mut solver) {
+                continuing.push(problem.clone());
+                if workload::is_ball(obstacle) {
+                    on_ball.push(problem.clone());
+                }
+            }
+        }
         for (name, problems) in [
             ("paper_blocked", &blocked),
             ("paper_continuing", &continuing),
             ("paper_continuing_ball", &on_ball),
+            ("paper_closed_form", &closed_form),
         ] {
             if problems.is_empty() {
                 continue;

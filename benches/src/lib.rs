@@ -142,14 +142,18 @@ macro_rules! shared {
             problems
         }
 
-        /// The obstacle the follower's old position lies on (its gauge within 1e-9 of 1), if
-        /// any: a step that continues the contact of the step before.
-        pub fn touched_at_start(problem: &Problem) -> Option<&hs::Obstacle> {
-            problem
-                .scene
-                .obstacles()
-                .iter()
-                .find(|o| (o.gauge(&problem.old) - 1.0).abs() <= 1e-9)
+        /// The obstacle a step continues the contact with: the one the follower's old position
+        /// lies on (its gauge within 1e-9 of 1, the contact of the step before), when the
+        /// answer (by `solver`) touches that obstacle alone.
+        pub fn continued_contact<'a>(
+            problem: &'a Problem,
+            solver: &mut LinkStepSolver,
+        ) -> Option<&'a hs::Obstacle> {
+            let obstacles = problem.scene.obstacles();
+            let before = (0..obstacles.len() as u32)
+                .find(|&k| (obstacles[k as usize].gauge(&problem.old) - 1.0).abs() <= 1e-9)?;
+            let outcome = problem.solve(solver);
+            (outcome.contacts.indices() == [before]).then(|| &obstacles[before as usize])
         }
 
         /// Whether `obstacle` is a ball: a ball obstacle, or a superquadric with unit exponents
