@@ -8,7 +8,8 @@ use numpy::IntoPyArray;
 use pyo3::prelude::*;
 
 use crate::errors::invalid;
-use crate::shapes::{CoreObstacle, Spec};
+use crate::kinds::CoreObstacle;
+use crate::obstacle::spec::Spec;
 use crate::Dim;
 
 /// `sgn(v) |v|^e`.

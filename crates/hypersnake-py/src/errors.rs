@@ -441,3 +441,11 @@ pub fn run_err(
 pub fn invalid(py: Python<'_>, message: impl Into<String>) -> PyErr {
     to_py_err(py, Failure::invalid(message), None)
 }
+
+/// A core error of either dimension, as a Python exception.
+pub fn core_err<E>(py: Python<'_>, error: &E) -> PyErr
+where
+    for<'a> Failure: From<&'a E>,
+{
+    to_py_err(py, Failure::from(error), None)
+}

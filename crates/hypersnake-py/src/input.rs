@@ -416,10 +416,10 @@ named_arguments! {
     status: "status" => text -> String;
     scene_text: "text" => text -> String;
     optional_name: "name" => optional_text -> Option<String>;
-    scene: "scene" => instance -> Bound<'py, crate::objects::Scene>;
-    chain: "chain" => instance -> Bound<'py, crate::objects::Chain>;
-    settings: "settings" => instance -> Bound<'py, crate::objects::LinkStepSettings>;
-    optional_settings: "settings" => optional_instance -> Option<Bound<'py, crate::objects::LinkStepSettings>>;
+    scene: "scene" => instance -> Bound<'py, crate::scene::Scene>;
+    chain: "chain" => instance -> Bound<'py, crate::chain::Chain>;
+    settings: "settings" => instance -> Bound<'py, crate::settings::LinkStepSettings>;
+    optional_settings: "settings" => optional_instance -> Option<Bound<'py, crate::settings::LinkStepSettings>>;
 }
 
 /// A whole-number argument in `[0, max]`, or an `InvalidInputError` naming it: pyo3's own

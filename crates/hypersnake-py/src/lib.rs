@@ -8,16 +8,27 @@
 use pyo3::prelude::*;
 
 mod boundary;
+mod chain;
 mod errors;
+mod experiments;
+mod fixed_base;
+mod head_path;
 mod input;
-mod kinematics;
+mod joint_angles;
+mod kinds;
 mod link_step;
-mod objects;
-mod run;
+mod obstacle;
+mod output;
+mod report;
+mod scene;
 mod scene_json;
-mod shapes;
+mod settings;
 mod shared;
 mod signals;
+mod simulate;
+mod timing;
+mod tractrix;
+mod trajectory;
 mod watch;
 
 /// A value of the 2D crate or of the 3D crate.
@@ -86,9 +97,19 @@ macro_rules! dims {
 fn _core(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add("__version__", env!("CARGO_PKG_VERSION"))?;
     errors::register(module)?;
-    objects::register(module)?;
-    run::register(module)?;
+    obstacle::register(module)?;
+    settings::register(module)?;
+    report::register(module)?;
+    scene::register(module)?;
+    chain::register(module)?;
+    trajectory::register(module)?;
+    simulate::register(module)?;
+    experiments::register(module)?;
+    head_path::register(module)?;
+    timing::register(module)?;
     link_step::register(module)?;
-    kinematics::register(module)?;
+    tractrix::register(module)?;
+    joint_angles::register(module)?;
+    fixed_base::register(module)?;
     Ok(())
 }

@@ -8,10 +8,12 @@ use std::time::Instant;
 use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 
+use crate::errors::core_err;
 use crate::errors::invalid;
-use crate::objects::{
-    array2, core_err, core_settings, py_settings, LinkStepSettings, Scene, SceneKind,
-};
+use crate::kinds::SceneKind;
+use crate::output::array2;
+use crate::scene::Scene;
+use crate::settings::{core_settings, py_settings, LinkStepSettings};
 use crate::{input, Dim};
 
 /// The Python name of a link-step status.

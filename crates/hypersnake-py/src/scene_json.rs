@@ -10,7 +10,8 @@ use pyo3::prelude::*;
 
 use crate::dims;
 use crate::errors::invalid;
-use crate::objects::{ChainKind, Scene};
+use crate::kinds::ChainKind;
+use crate::scene::Scene;
 
 /// The scene-file text of a scene, chain and head path (`path`: row-major, `dim` columns).
 pub fn scene_file_json(

@@ -19,9 +19,10 @@ use pyo3::prelude::*;
 
 use crate::dims;
 use crate::errors::{run_err, to_py_err, Failure, Kind};
-use crate::objects::ChainKind;
-use crate::run::{raw_trajectory_of, Job, RawTrajectory, Trajectory};
+use crate::kinds::ChainKind;
 use crate::signals::Signals;
+use crate::simulate::Job;
+use crate::trajectory::{raw_trajectory_of, RawTrajectory, Trajectory};
 
 /// The time one chunk of Rust work aims at, in seconds.
 const CHUNK_SECONDS: f64 = 0.05;

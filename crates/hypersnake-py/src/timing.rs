@@ -1,0 +1,79 @@
+//! Helpers of the overhead benchmark and the parity tests: the Rust-side paper runs.
+
+use std::time::Instant;
+
+use numpy::PyArray3;
+use pyo3::prelude::*;
+
+use crate::errors::{core_err, invalid};
+use crate::trajectory::{raw_trajectory_of, RawTrajectory, Trajectory};
+
+/// Benchmark helper: seconds taken by ``repeats`` runs of the Rust ``simulate`` on the paper
+/// experiment of dimension ``dim``, timed in Rust around the call alone (a fresh copy of the
+/// chain each run, made outside the timed region).
+#[pyfunction]
+#[pyo3(name = "_rust_simulate_seconds")]
+fn rust_simulate_seconds(py: Python<'_>, dim: usize, repeats: usize) -> PyResult<Vec<f64>> {
+    macro_rules! time_it {
+        () => {{
+            let experiment = hs::paper_scenes::paper_experiment();
+            let mut times = Vec::with_capacity(repeats);
+            for _ in 0..repeats {
+                let mut chain = experiment.chain.clone();
+                let start = Instant::now();
+                let trajectory = hs::simulate(&experiment.scene, &mut chain, &experiment.path);
+                times.push(start.elapsed().as_secs_f64());
+                std::hint::black_box(trajectory.is_ok());
+            }
+            times
+        }};
+    }
+    match dim {
+        2 => Ok(py.detach(|| {
+            use hypersnake2d as hs;
+            time_it!()
+        })),
+        3 => Ok(py.detach(|| {
+            use hypersnake3d as hs;
+            time_it!()
+        })),
+        _ => Err(invalid(py, format!("dim: expected 2 or 3, got {dim}"))),
+    }
+}
+
+/// Test helper: the positions of the paper experiment of dimension ``dim`` computed entirely
+/// in Rust (``paper_experiment()`` then ``simulate``), as a float64 array.
+#[pyfunction]
+#[pyo3(name = "_rust_paper_positions")]
+fn rust_paper_positions(py: Python<'_>, dim: usize) -> PyResult<Bound<'_, PyArray3<f64>>> {
+    macro_rules! run_it {
+        () => {{
+            let mut experiment = hs::paper_scenes::paper_experiment();
+            let lengths = experiment.chain.lengths().to_vec();
+            let trajectory =
+                hs::simulate(&experiment.scene, &mut experiment.chain, &experiment.path)
+                    .map_err(|e| core_err(py, &e.error))?;
+            raw_trajectory_of!(trajectory, lengths)
+        }};
+    }
+    let raw = match dim {
+        2 => {
+            use hypersnake2d as hs;
+            run_it!()
+        }
+        3 => {
+            use hypersnake3d as hs;
+            run_it!()
+        }
+        _ => return Err(invalid(py, format!("dim: expected 2 or 3, got {dim}"))),
+    };
+    let trajectory = Trajectory::from_raw(py, raw)?;
+    Ok(trajectory.positions.bind(py).clone())
+}
+
+/// Adds this module's classes and functions to the extension module.
+pub fn register(module: &Bound<'_, PyModule>) -> PyResult<()> {
+    module.add_function(wrap_pyfunction!(rust_simulate_seconds, module)?)?;
+    module.add_function(wrap_pyfunction!(rust_paper_positions, module)?)?;
+    Ok(())
+}
