@@ -10,7 +10,8 @@ use pyo3::prelude::*;
 use crate::errors::invalid;
 use crate::kinds::CoreObstacle;
 use crate::obstacle::spec::Spec;
-use crate::Dim;
+use crate::output::flat_points;
+use crate::{dim, input, Dim};
 
 /// `sgn(v) |v|^e`.
 fn signed_power(value: f64, exponent: f64) -> f64 {
@@ -50,9 +51,8 @@ pub fn boundary<'py>(
         ));
     }
     match core {
-        Dim::D2(o) => {
+        Dim::D2(o) => dim!(2 => {
             use hs::math::parry::shape::{Ball, Capsule, ConvexPolygon, Cuboid};
-            use hypersnake2d as hs;
             let pose = *o.pose();
             let posed = |local: Vec<hs::Point>| -> Vec<hs::Point> {
                 local.iter().map(|p| pose * p).collect()
@@ -89,26 +89,19 @@ pub fn boundary<'py>(
                 )
                 .to_polyline(resolution.div_ceil(2).max(2)),
                 Spec::ConvexPolytope { points } => {
-                    let points: Vec<hs::Point> =
-                        points.chunks_exact(2).map(hs::Point::from_slice).collect();
-                    ConvexPolygon::from_convex_hull(&points)
+                    ConvexPolygon::from_convex_hull(&input::points(points))
                         .map(|hull| hull.points().to_vec())
                         .ok_or_else(|| invalid(py, "points: no convex hull (collinear points)"))?
                 }
-                Spec::Polygon { vertices } => vertices
-                    .chunks_exact(2)
-                    .map(hs::Point::from_slice)
-                    .collect(),
+                Spec::Polygon { vertices } => input::points(vertices),
                 Spec::Cylinder { .. } | Spec::TriangleMesh { .. } => {
                     return Err(invalid(py, "a 3D shape in a 2D obstacle"))
                 }
             };
-            let flat: Vec<f64> = outline.iter().flat_map(|p| [p.x, p.y]).collect();
-            Ok(rows(py, flat, 2))
-        }
-        Dim::D3(o) => {
+            Ok(rows(py, flat_points(&outline), 2))
+        }),
+        Dim::D3(o) => dim!(3 => {
             use hs::math::parry::shape::{Ball, Capsule, ConvexPolyhedron, Cuboid, Cylinder};
-            use hypersnake3d as hs;
             let pose = *o.pose();
             let posed = |(local, faces): (Vec<hs::Point>, Vec<[u32; 3]>)| {
                 (local.iter().map(|p| pose * p).collect::<Vec<_>>(), faces)
@@ -136,9 +129,7 @@ pub fn boundary<'py>(
                     posed(Cylinder::new(half_height, *radius).to_trimesh(resolution))
                 }
                 Spec::ConvexPolytope { points } => {
-                    let points: Vec<hs::Point> =
-                        points.chunks_exact(3).map(hs::Point::from_slice).collect();
-                    ConvexPolyhedron::from_convex_hull(&points)
+                    ConvexPolyhedron::from_convex_hull(&input::points(points))
                         .map(|hull| hull.to_trimesh())
                         .ok_or_else(|| invalid(py, "points: no convex hull (coplanar points)"))?
                 }
@@ -146,19 +137,15 @@ pub fn boundary<'py>(
                     vertices,
                     triangles: faces,
                 } => (
-                    vertices
-                        .chunks_exact(3)
-                        .map(hs::Point::from_slice)
-                        .collect(),
+                    input::points(vertices),
                     faces.chunks_exact(3).map(|t| [t[0], t[1], t[2]]).collect(),
                 ),
                 Spec::Polygon { .. } => return Err(invalid(py, "a 2D shape in a 3D obstacle")),
             };
-            let flat: Vec<f64> = vertices.iter().flat_map(|p| [p.x, p.y, p.z]).collect();
-            Ok((rows(py, flat, 3), triangles(py, &faces))
+            Ok((rows(py, flat_points(&vertices), 3), triangles(py, &faces))
                 .into_pyobject(py)?
                 .into_any())
-        }
+        }),
     }
 }
 
@@ -166,16 +153,16 @@ pub fn boundary<'py>(
 /// `resolution / 2` latitudes of the parametric form `x = a1 c(eta)^e2 c(w)^e1`,
 /// `y = a2 c(eta)^e2 s(w)^e1`, `z = a3 s(eta)^e2` (signed powers), the poles shared.
 fn superquadric_mesh(
-    semi_axes: &hypersnake3d::Vector,
+    semi_axes: &nalgebra::Vector3<f64>,
     exponents: &[f64],
     resolution: u32,
-) -> (Vec<hypersnake3d::Point>, Vec<[u32; 3]>) {
+) -> (Vec<nalgebra::Point3<f64>>, Vec<[u32; 3]>) {
     use std::f64::consts::{FRAC_PI_2, PI, TAU};
     let (e1, e2) = (exponents[0], exponents[1]);
     let (columns, rings) = (resolution, (resolution / 2).max(2));
     let point = |eta: f64, omega: f64| {
         let c = signed_power(eta.cos(), e2);
-        hypersnake3d::Point::new(
+        nalgebra::Point3::new(
             semi_axes[0] * c * signed_power(omega.cos(), e1),
             semi_axes[1] * c * signed_power(omega.sin(), e1),
             semi_axes[2] * signed_power(eta.sin(), e2),

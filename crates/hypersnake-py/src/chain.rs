@@ -7,14 +7,14 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::errors::{core_err, invalid, Failure};
-use crate::kinds::{ChainKind, FromCore};
-use crate::output::{array2, flat};
+use crate::kinds::ChainKind;
+use crate::output::{array2, flat, flat_points};
 use crate::report::{py_report, StepReport};
 use crate::scene::Scene;
 use crate::settings::{core_settings, py_settings, LinkStepSettings};
 use crate::shared::Shared;
 use crate::signals::Signals;
-use crate::{dim, dims, input};
+use crate::{by_dim, dim, dims, input};
 
 /// The most links a chain may have (a guard against allocations that cannot succeed).
 pub const MAX_LINKS: usize = 10_000_000;
@@ -57,7 +57,7 @@ pub(crate) fn with_settings(
     let s = *settings.get();
     dim!(chain, c => c
         .with_settings(core_settings!(s))
-        .map(<ChainKind as FromCore<hs::Chain>>::from_core)
+        .map(InDim)
         .map_err(|e| core_err(py, &e)))
 }
 
@@ -76,13 +76,11 @@ pub(crate) fn with_follow(py: Python<'_>, chain: ChainKind, follow: &str) -> PyR
             ))
         }
     };
-    Ok(
-        dim!(chain, c => ChainKind::from_core(c.with_follow(if exact {
-            hs::kinematics::Follow::ExactTractrix
-        } else {
-            hs::kinematics::Follow::Projection
-        }))),
-    )
+    Ok(dim!(chain, c => InDim(c.with_follow(if exact {
+        hs::kinematics::Follow::ExactTractrix
+    } else {
+        hs::kinematics::Follow::Projection
+    }))))
 }
 
 impl Chain {
@@ -111,24 +109,9 @@ impl Chain {
         dim: usize,
         lengths: &[f64],
     ) -> PyResult<ChainKind> {
-        macro_rules! exact {
-            () => {{
-                let joints: Vec<hs::Point> = points
-                    .chunks_exact(hs::DIM)
-                    .map(hs::Point::from_slice)
-                    .collect();
-                hs::Chain::from_points_and_lengths(joints, lengths.to_vec())
-                    .map(ChainKind::from_core)
-                    .map_err(|e| core_err(py, &e))
-            }};
-        }
-        if dim == 2 {
-            use hypersnake2d as hs;
-            exact!()
-        } else {
-            use hypersnake3d as hs;
-            exact!()
-        }
+        by_dim!(dim => hs::Chain::from_points_and_lengths(input::points(points), lengths.to_vec())
+            .map(InDim)
+            .map_err(|e| core_err(py, &e)))
     }
 }
 
@@ -189,29 +172,15 @@ impl Chain {
         let direction = input::vector(direction, "direction", head.len())?;
         // A bool is no link count (Python takes True for 1).
         let links = input::count(links, "links", MAX_LINKS as u64)? as usize;
-        let chain: ChainKind = if head.len() == 2 {
-            use hypersnake2d as hs;
-            ChainKind::from_core(
-                hs::Chain::straight(
-                    hs::Point::from_slice(&head),
-                    hs::Vector::from_column_slice(&direction),
-                    length,
-                    links,
-                )
-                .map_err(|e| core_err(py, &e))?,
+        let chain: ChainKind = by_dim!(head.len() => InDim(
+            hs::Chain::straight(
+                hs::Point::from_slice(&head),
+                hs::Vector::from_column_slice(&direction),
+                length,
+                links,
             )
-        } else {
-            use hypersnake3d as hs;
-            ChainKind::from_core(
-                hs::Chain::straight(
-                    hs::Point::from_slice(&head),
-                    hs::Vector::from_column_slice(&direction),
-                    length,
-                    links,
-                )
-                .map_err(|e| core_err(py, &e))?,
-            )
-        };
+            .map_err(|e| core_err(py, &e))?,
+        ));
         let chain = with_follow(py, chain, &follow)?;
         Ok(Self::new(with_settings(py, chain, settings.as_ref())?, 0))
     }
@@ -261,22 +230,9 @@ impl Chain {
                 let lengths = input::vector(lengths, "lengths", count)?;
                 Chain::rebuild(py, &values, dim, &lengths)?
             }
-            None if dim == 2 => {
-                use hypersnake2d as hs;
-                let joints = values
-                    .chunks_exact(hs::DIM)
-                    .map(hs::Point::from_slice)
-                    .collect();
-                ChainKind::from_core(hs::Chain::from_points(joints).map_err(|e| core_err(py, &e))?)
-            }
-            None => {
-                use hypersnake3d as hs;
-                let joints = values
-                    .chunks_exact(hs::DIM)
-                    .map(hs::Point::from_slice)
-                    .collect();
-                ChainKind::from_core(hs::Chain::from_points(joints).map_err(|e| core_err(py, &e))?)
-            }
+            None => by_dim!(dim => InDim(
+                hs::Chain::from_points(input::points(&values)).map_err(|e| core_err(py, &e))?
+            )),
         };
         let chain = with_follow(py, chain, &follow)?;
         Ok(Self::new(with_settings(py, chain, settings.as_ref())?, 0))
@@ -299,7 +255,7 @@ impl Chain {
     fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let (values, dim) = self.read(py, |s| {
             dim!(&s.inner, c => (
-                c.positions().iter().flat_map(|p| p.coords.iter().copied()).collect::<Vec<f64>>(),
+                flat_points(c.positions()),
                 hs::DIM,
             ))
         })?;
@@ -373,7 +329,7 @@ impl Chain {
         let state = self.snapshot(py)?;
         let inner = dim!(state.inner, c => c
             .with_max_bend(&angles)
-            .map(<ChainKind as FromCore<hs::Chain>>::from_core)
+            .map(InDim)
             .map_err(|e| core_err(py, &e)))?;
         Ok(Chain::new(inner, state.offset))
     }
@@ -425,7 +381,7 @@ impl Chain {
         let state = self.snapshot(py)?;
         let inner = dim!(state.inner, c => c
             .with_max_substeps(max_substeps)
-            .map(<ChainKind as FromCore<hs::Chain>>::from_core)
+            .map(InDim)
             .map_err(|e| core_err(py, &e)))?;
         Ok(Chain::new(inner, state.offset))
     }
@@ -553,7 +509,7 @@ impl Chain {
         let restore = py.import("hypersnake._core")?.getattr("_restore_chain")?;
         let state = self.snapshot(py)?;
         let (points, lengths, dim) = dim!(&state.inner, c => (
-            c.positions().iter().flat_map(|p| p.coords.iter().copied()).collect::<Vec<f64>>(),
+            flat_points(c.positions()),
             c.lengths().to_vec(),
             hs::DIM,
         ));
@@ -617,7 +573,7 @@ pub fn restore_chain(
     let inner = dim!(inner, c => c
         .with_max_bend(&max_bend)
         .and_then(|c| c.with_max_substeps(max_substeps))
-        .map(<ChainKind as FromCore<hs::Chain>>::from_core)
+        .map(InDim)
         .map_err(|e| core_err(py, &e)))?;
     Ok(Chain::new(inner, steps_taken))
 }

@@ -87,8 +87,8 @@ impl Failure {
 }
 
 /// The one mapping from a core `Error` (of either dimension) to a [`Failure`]: written once,
-/// expanded for `hypersnake2d::Error` and `hypersnake3d::Error`, which are distinct types
-/// compiled from the same source.
+/// expanded by [`dim!`](crate::dim) for the `Error` of each core crate (distinct types compiled
+/// from the same source).
 macro_rules! impl_from_core_error {
     ($core:ident) => {
         impl From<&$core::Error> for Failure {
@@ -176,8 +176,7 @@ macro_rules! impl_from_core_error {
     };
 }
 
-impl_from_core_error!(hypersnake2d);
-impl_from_core_error!(hypersnake3d);
+crate::dim!(items impl_from_core_error);
 
 /// The exception classes, made once per interpreter.
 pub struct Classes {

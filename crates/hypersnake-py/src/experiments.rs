@@ -7,21 +7,24 @@ use pyo3::prelude::*;
 
 use crate::chain::Chain;
 use crate::errors::{core_err, invalid};
-use crate::input;
-use crate::kinds::{ChainKind, FromCore, SceneKind};
-use crate::output::array2;
+use crate::kinds::SceneKind;
+use crate::output::{array2, flat_points};
 use crate::scene::Scene;
+use crate::{by_dim, dim, input};
 
 type Experiment = (Scene, Chain, Py<PyArray2<f64>>);
 
-fn experiment_objects(
-    py: Python<'_>,
-    scene: Scene,
-    chain: ChainKind,
-    path: Vec<f64>,
-    dim: usize,
-) -> Experiment {
-    (scene, Chain::new(chain, 0), array2(py, path, dim).unbind())
+/// The Python objects of a core experiment or scene file of `hs`'s dimension (inside [`dim!`]):
+/// its scene, its chain and its head path.
+macro_rules! experiment {
+    ($py:expr, $experiment:expr) => {{
+        let experiment = $experiment;
+        (
+            scene_object(InDim(experiment.scene)),
+            Chain::new(InDim(experiment.chain), 0),
+            array2($py, flat_points(&experiment.path), hs::DIM).unbind(),
+        )
+    }};
 }
 
 /// The Python scene of a core scene, its obstacles' parameters read from the specs the core
@@ -33,24 +36,6 @@ fn scene_object(scene: SceneKind) -> Scene {
         inner: bare.inner,
         specs: Arc::new(specs),
     }
-}
-
-macro_rules! paper {
-    ($py:expr) => {{
-        let experiment = hs::paper_scenes::paper_experiment();
-        let path: Vec<f64> = experiment
-            .path
-            .iter()
-            .flat_map(|p| p.coords.iter().copied())
-            .collect();
-        experiment_objects(
-            $py,
-            scene_object(SceneKind::from_core(experiment.scene)),
-            ChainKind::from_core(experiment.chain),
-            path,
-            hs::DIM,
-        )
-    }};
 }
 
 /// The paper's 2D experiment (Menon & Ghosal, Fig. 3-4): a body of length 5 with 30 links, 540
@@ -73,8 +58,7 @@ macro_rules! paper {
 /// (2, 30, (540, 2))
 #[pyfunction]
 fn paper_experiment_2d(py: Python<'_>) -> PyResult<Experiment> {
-    use hypersnake2d as hs;
-    Ok(paper!(py))
+    Ok(dim!(2 => experiment!(py, hs::paper_scenes::paper_experiment())))
 }
 
 /// The paper's 3D experiment (Fig. 5-6): a body of length 30 with 40 links, 400 head steps of
@@ -97,26 +81,7 @@ fn paper_experiment_2d(py: Python<'_>) -> PyResult<Experiment> {
 /// (3, 40, (400, 3))
 #[pyfunction]
 fn paper_experiment_3d(py: Python<'_>) -> PyResult<Experiment> {
-    use hypersnake3d as hs;
-    Ok(paper!(py))
-}
-
-macro_rules! loaded {
-    ($py:expr, $text:expr) => {{
-        let loaded = hs::scene_file::parse_scene_file($text).map_err(|e| core_err($py, &e))?;
-        let path: Vec<f64> = loaded
-            .path
-            .iter()
-            .flat_map(|p| p.coords.iter().copied())
-            .collect();
-        experiment_objects(
-            $py,
-            scene_object(SceneKind::from_core(loaded.scene)),
-            ChainKind::from_core(loaded.chain),
-            path,
-            hs::DIM,
-        )
-    }};
+    Ok(dim!(3 => experiment!(py, hs::paper_scenes::paper_experiment())))
 }
 
 /// Parses a scene file's JSON text into ``(scene, chain, path)`` (the reader of
@@ -155,14 +120,12 @@ fn parse_scene_file(
     #[pyo3(from_py_with = input::scene_text)] text: String,
 ) -> PyResult<Experiment> {
     let text = text.as_str();
-    let dim = hypersnake2d::scene_file::scene_file_dim(text).map_err(|e| core_err(py, &e))?;
-    Ok(if dim == 2 {
-        use hypersnake2d as hs;
-        loaded!(py, text)
-    } else {
-        use hypersnake3d as hs;
-        loaded!(py, text)
-    })
+    // The dimension's field is read the same by either crate.
+    let dim = dim!(2 => hs::scene_file::scene_file_dim(text)).map_err(|e| core_err(py, &e))?;
+    Ok(by_dim!(dim => experiment!(
+        py,
+        hs::scene_file::parse_scene_file(text).map_err(|e| core_err(py, &e))?
+    )))
 }
 
 /// The ``name`` a scene file's JSON text gives (``None`` if none), for the command line.
@@ -172,7 +135,8 @@ fn scene_file_name(
     py: Python<'_>,
     #[pyo3(from_py_with = input::scene_text)] text: String,
 ) -> PyResult<Option<String>> {
-    hypersnake2d::scene_file::scene_file_name(&text).map_err(|e| core_err(py, &e))
+    // Read the same by either crate.
+    dim!(2 => hs::scene_file::scene_file_name(&text)).map_err(|e| core_err(py, &e))
 }
 
 /// Reads a scene file (JSON) into ``(scene, chain, path)``, as the Rust
@@ -216,7 +180,8 @@ fn read_scene_file(py: Python<'_>, path: &Bound<'_, PyAny>) -> PyResult<String> 
         .extract()
         .map_err(|_| invalid(py, "path: expected a file name (str or os.PathLike)"))?;
     // Read once (a pipe or /dev/stdin works), at most MAX_SCENE_FILE_BYTES, without the GIL.
-    py.detach(|| hypersnake2d::scene_file::read_scene_file(&path))
+    // (The same reader in either crate.)
+    py.detach(|| dim!(2 => hs::scene_file::read_scene_file(&path)))
         .map_err(|e| core_err(py, &e))
 }
 
@@ -230,7 +195,7 @@ pub fn register(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(read_scene_file, module)?)?;
     module.add(
         "MAX_SCENE_FILE_BYTES",
-        hypersnake2d::scene_file::MAX_SCENE_FILE_BYTES,
+        dim!(2 => hs::scene_file::MAX_SCENE_FILE_BYTES),
     )?;
     Ok(())
 }

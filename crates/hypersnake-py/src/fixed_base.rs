@@ -9,17 +9,13 @@ use pyo3::types::PyTuple;
 
 use crate::chain::Chain;
 use crate::errors::{core_err, invalid, run_err, Failure};
-use crate::joint_angles::points;
-use crate::kinds::{ChainKind, FromCore};
-use crate::output::{array2, flat};
+use crate::kinds::{ArmKind, ChainKind, SceneKind};
+use crate::output::{array2, flat, flat_points};
 use crate::scene::Scene;
 use crate::settings::{core_settings, py_settings, LinkStepSettings};
 use crate::shared::Shared;
 use crate::signals::Signals;
-use crate::{dim, dims, input, Dim};
-
-type ArmKind =
-    Dim<hypersnake2d::kinematics::FixedBaseChain, hypersnake3d::kinematics::FixedBaseChain>;
+use crate::{dim, dims, input};
 
 const STATUS_NAMES: [&str; 3] = ["reached", "out_of_reach", "not_converged"];
 
@@ -205,7 +201,7 @@ impl FixedBaseChain {
     ) -> PyResult<ArmKind> {
         Ok(dim!(chain, c => {
             let settings = hs::kinematics::ReachSettings { tolerance, max_passes };
-            ArmKind::from(
+            InDim(
                 hs::kinematics::FixedBaseChain::new(c)
                     .and_then(|arm| arm.with_reach_settings(settings))
                     .map_err(|e| core_err(py, &e))?,
@@ -218,7 +214,7 @@ impl FixedBaseChain {
         py: Python<'_>,
         scene: &Bound<'_, Scene>,
         target: &Bound<'_, PyAny>,
-    ) -> PyResult<(Arc<crate::kinds::SceneKind>, Vec<f64>)> {
+    ) -> PyResult<(Arc<SceneKind>, Vec<f64>)> {
         let scene = Arc::clone(&scene.get().inner);
         let dim = self.dim(py)?;
         if scene.dim() != dim {
@@ -228,18 +224,6 @@ impl FixedBaseChain {
             ));
         }
         Ok((scene, input::vector(target, "target", dim)?))
-    }
-}
-
-impl From<hypersnake2d::kinematics::FixedBaseChain> for ArmKind {
-    fn from(value: hypersnake2d::kinematics::FixedBaseChain) -> Self {
-        Dim::D2(value)
-    }
-}
-
-impl From<hypersnake3d::kinematics::FixedBaseChain> for ArmKind {
-    fn from(value: hypersnake3d::kinematics::FixedBaseChain) -> Self {
-        Dim::D3(value)
     }
 }
 
@@ -275,7 +259,7 @@ impl FixedBaseChain {
     fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
         let (values, dim) = self.read(py, |s| {
             dim!(&s.inner, a => (
-                points(a.positions().iter().map(|p| p.coords.as_slice().to_vec())),
+                flat_points(a.positions()),
                 hs::DIM,
             ))
         })?;
@@ -486,7 +470,7 @@ impl FixedBaseChain {
                     match a.reach_interruptible(s, &hs::Point::from_slice(target), stop) {
                         Ok(report) => {
                             reports.push(py_reach_report!(report));
-                            values.extend(a.positions().iter().flat_map(|p| p.coords.iter().copied()));
+                            values.extend(flat_points(a.positions()));
                         }
                         Err(e) => {
                             failure = Some(Failure::from(&e).shifted(offset));
@@ -514,9 +498,10 @@ impl FixedBaseChain {
 
     /// The arm as a free :class:`Chain` (same joints, lengths, settings and joint limits).
     fn to_chain(&self, py: Python<'_>) -> PyResult<Chain> {
-        let inner = self.read(py, |s| {
-            dim!(&s.inner, a => a.to_chain().map(<ChainKind as FromCore<hs::Chain>>::from_core).map_err(|e| core_err(py, &e)))
-        })??;
+        let inner = self.read(
+            py,
+            |s| dim!(&s.inner, a => a.to_chain().map(InDim).map_err(|e| core_err(py, &e))),
+        )??;
         Ok(Chain::new(inner, 0))
     }
 
@@ -588,7 +573,7 @@ fn restore_fixed_base(
         _ => Vec::new(),
     };
     let s = *settings.get();
-    let chain = dim!(Chain::rebuild(py, &values, dim, &lengths)?, c => ChainKind::from_core(
+    let chain = dim!(Chain::rebuild(py, &values, dim, &lengths)?, c => InDim(
         c.with_settings(core_settings!(s))
             .and_then(|c| c.with_max_bend(&max_bend))
             .map_err(|e| core_err(py, &e))?,

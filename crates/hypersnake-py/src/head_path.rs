@@ -4,8 +4,8 @@ use numpy::PyArray2;
 use pyo3::prelude::*;
 
 use crate::errors::{core_err, invalid};
-use crate::input;
-use crate::output::array2;
+use crate::output::{array2, flat_points};
+use crate::{by_dim, input};
 
 /// A head path: the polyline through ``corners``, each interior corner rounded by an arc of
 /// ``radius``, sampled every ``spacing`` of arc length.
@@ -49,26 +49,10 @@ fn rounded_polyline<'py>(
             ),
         ));
     }
-    macro_rules! polyline {
-        () => {{
-            let corners: Vec<hs::Point> = values
-                .chunks_exact(hs::DIM)
-                .map(hs::Point::from_slice)
-                .collect();
-            let path = hs::rounded_polyline(&corners, radius, spacing, steps)
-                .map_err(|e| core_err(py, &e))?;
-            path.iter()
-                .flat_map(|p| p.coords.iter().copied())
-                .collect::<Vec<f64>>()
-        }};
-    }
-    let flat = if dim == 2 {
-        use hypersnake2d as hs;
-        polyline!()
-    } else {
-        use hypersnake3d as hs;
-        polyline!()
-    };
+    let flat = by_dim!(dim => flat_points(
+        &hs::rounded_polyline(&input::points(&values), radius, spacing, steps)
+            .map_err(|e| core_err(py, &e))?,
+    ));
     Ok(array2(py, flat, dim))
 }
 

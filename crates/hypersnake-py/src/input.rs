@@ -114,6 +114,14 @@ fn small_array_values(array: &Bound<'_, PyArrayDyn<f64>>) -> Vec<f64> {
         .unwrap_or_else(|_| array.readonly().as_array().iter().copied().collect())
 }
 
+/// The points of a row-major list of numbers, `D` a row (read by [`matrix`] or kept in a spec).
+pub fn points<const D: usize>(values: &[f64]) -> Vec<nalgebra::Point<f64, D>> {
+    values
+        .chunks_exact(D)
+        .map(nalgebra::Point::from_slice)
+        .collect()
+}
+
 /// A vector of exactly `len` finite numbers (shape `(len,)`).
 pub fn vector(value: &Bound<'_, PyAny>, name: &str, len: usize) -> PyResult<Vec<f64>> {
     if let Some(values) = plain_numbers(value, &[len]) {

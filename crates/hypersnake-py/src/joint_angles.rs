@@ -7,29 +7,11 @@ use pyo3::types::PyTuple;
 
 use crate::chain::Chain;
 use crate::errors::{core_err, invalid};
-use crate::kinds::{ChainKind, FromCore};
+use crate::kinds::AnglesKind;
 use crate::obstacle::rotation::rotation3;
-use crate::output::{array2, flat};
+use crate::output::{array2, flat, flat_points};
 use crate::settings::{core_settings, LinkStepSettings};
-use crate::{dim, input, Dim};
-
-pub(crate) fn points<P: AsRef<[f64]>>(points: impl Iterator<Item = P>) -> Vec<f64> {
-    points.flat_map(|p| p.as_ref().to_vec()).collect()
-}
-
-fn joints_2d(values: &[f64]) -> Vec<hypersnake2d::Point> {
-    values
-        .chunks_exact(2)
-        .map(hypersnake2d::Point::from_slice)
-        .collect()
-}
-
-fn joints_3d(values: &[f64]) -> Vec<hypersnake3d::Point> {
-    values
-        .chunks_exact(3)
-        .map(hypersnake3d::Point::from_slice)
-        .collect()
-}
+use crate::{by_dim, dim, input, Dim};
 
 /// A one-dimensional real array of any length.
 fn array_1d(value: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
@@ -43,28 +25,36 @@ fn array_1d(value: &Bound<'_, PyAny>, name: &str) -> PyResult<Vec<f64>> {
     Ok(array.readonly().as_array().iter().copied().collect())
 }
 
-type AnglesKind = Dim<hypersnake2d::kinematics::JointAngles, hypersnake3d::kinematics::JointAngles>;
-
-/// A 2D base frame: an angle in radians (``None``: 0).
-fn base_2d(base: Option<&Bound<'_, PyAny>>) -> PyResult<hypersnake2d::Rotation> {
-    let Some(base) = base else {
-        return Ok(hypersnake2d::Rotation::identity());
-    };
-    let angle = input::real(base, "base")?;
-    if !angle.is_finite() {
-        return Err(invalid(
-            base.py(),
-            format!("base: is {angle}, expected a finite angle"),
-        ));
-    }
-    Ok(hypersnake2d::Rotation::new(angle))
+/// A base frame as Python gives it, read as the rotation of its dimension.
+trait BaseFrame: Sized {
+    /// `None`: no rotation.
+    fn read(base: Option<&Bound<'_, PyAny>>) -> PyResult<Self>;
 }
 
-/// A 3D base frame: a quaternion ``[w, x, y, z]`` or a rotation matrix (``None``: identity).
-fn base_3d(base: Option<&Bound<'_, PyAny>>) -> PyResult<hypersnake3d::Rotation> {
-    match base {
-        None => Ok(hypersnake3d::Rotation::identity()),
-        Some(base) => rotation3(base, "base"),
+/// 2D: an angle in radians.
+impl BaseFrame for nalgebra::UnitComplex<f64> {
+    fn read(base: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        let Some(base) = base else {
+            return Ok(Self::identity());
+        };
+        let angle = input::real(base, "base")?;
+        if !angle.is_finite() {
+            return Err(invalid(
+                base.py(),
+                format!("base: is {angle}, expected a finite angle"),
+            ));
+        }
+        Ok(Self::new(angle))
+    }
+}
+
+/// 3D: a quaternion ``[w, x, y, z]`` or a rotation matrix.
+impl BaseFrame for nalgebra::UnitQuaternion<f64> {
+    fn read(base: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
+        match base {
+            None => Ok(Self::identity()),
+            Some(base) => rotation3(base, "base"),
+        }
     }
 }
 
@@ -124,31 +114,23 @@ impl JointAngles {
         let py = head.py();
         let head = input::any_point(head, "head")?;
         let lengths = array_1d(lengths, "lengths")?;
-        let inner = if head.len() == 2 {
-            use hypersnake2d as hs;
-            let angles = array_1d(angles, "angles")?;
-            AnglesKind::D2(
+        let inner = by_dim!(head.len() => {
+            // One angle a link in 2D, two (bend, plane) in 3D.
+            let angles = if hs::DIM == 2 {
+                array_1d(angles, "angles")?
+            } else {
+                input::matrix(angles, "angles", Some(lengths.len()), Some(2))?.0
+            };
+            InDim(
                 hs::kinematics::JointAngles::new(
                     hs::Point::from_slice(&head),
-                    base_2d(base)?,
+                    BaseFrame::read(base)?,
                     lengths,
                     angles,
                 )
                 .map_err(|e| core_err(py, &e))?,
             )
-        } else {
-            use hypersnake3d as hs;
-            let (angles, _) = input::matrix(angles, "angles", Some(lengths.len()), Some(2))?;
-            AnglesKind::D3(
-                hs::kinematics::JointAngles::new(
-                    hs::Point::from_slice(&head),
-                    base_3d(base)?,
-                    lengths,
-                    angles,
-                )
-                .map_err(|e| core_err(py, &e))?,
-            )
-        };
+        });
         Ok(Self { inner })
     }
 
@@ -173,23 +155,13 @@ impl JointAngles {
     ) -> PyResult<Self> {
         let py = points.py();
         let (values, dim) = input::matrix(points, "points", None, None)?;
-        let inner = if dim == 2 {
-            AnglesKind::D2(
-                hypersnake2d::kinematics::JointAngles::from_positions(
-                    &joints_2d(&values),
-                    &base_2d(base)?,
-                )
-                .map_err(|e| core_err(py, &e))?,
+        let inner = by_dim!(dim => InDim(
+            hs::kinematics::JointAngles::from_positions(
+                &input::points(&values),
+                &BaseFrame::read(base)?,
             )
-        } else {
-            AnglesKind::D3(
-                hypersnake3d::kinematics::JointAngles::from_positions(
-                    &joints_3d(&values),
-                    &base_3d(base)?,
-                )
-                .map_err(|e| core_err(py, &e))?,
-            )
-        };
+            .map_err(|e| core_err(py, &e))?,
+        ));
         Ok(Self { inner })
     }
 
@@ -215,16 +187,10 @@ impl JointAngles {
     fn from_chain(chain: &Bound<'_, Chain>, base: Option<&Bound<'_, PyAny>>) -> PyResult<Self> {
         let py = chain.py();
         let chain = chain.get().snapshot(py)?;
-        let inner = match &chain.inner {
-            Dim::D2(c) => AnglesKind::D2(
-                hypersnake2d::kinematics::JointAngles::from_chain(c, &base_2d(base)?)
-                    .map_err(|e| core_err(py, &e))?,
-            ),
-            Dim::D3(c) => AnglesKind::D3(
-                hypersnake3d::kinematics::JointAngles::from_chain(c, &base_3d(base)?)
-                    .map_err(|e| core_err(py, &e))?,
-            ),
-        };
+        let inner = dim!(&chain.inner, c => InDim(
+            hs::kinematics::JointAngles::from_chain(c, &BaseFrame::read(base)?)
+                .map_err(|e| core_err(py, &e))?,
+        ));
         Ok(Self { inner })
     }
 
@@ -276,7 +242,7 @@ impl JointAngles {
     /// Forward kinematics: the joints, head first, shape (n + 1, dim).
     fn positions<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
         let (values, dim) = dim!(&self.inner, a => (
-            points(a.positions().iter().map(|p| p.coords.as_slice().to_vec())),
+            flat_points(&a.positions()),
             hs::DIM,
         ));
         array2(py, values, dim)
@@ -326,7 +292,7 @@ impl JointAngles {
                 let s = *settings.get();
                 chain = chain.with_settings(core_settings!(s)).map_err(|e| core_err(py, &e))?;
             }
-            <ChainKind as FromCore<hs::Chain>>::from_core(chain)
+            InDim(chain)
         });
         Ok(Chain::new(inner, 0))
     }
@@ -379,7 +345,6 @@ fn restore_joint_angles_2d(
     angles: &Bound<'_, PyAny>,
     base: (f64, f64),
 ) -> PyResult<JointAngles> {
-    use hypersnake2d as hs;
     let py = head.py();
     let (re, im) = base;
     if (re * re + im * im - 1.0).abs() > 1e-12 || re.is_nan() || im.is_nan() {
@@ -389,15 +354,15 @@ fn restore_joint_angles_2d(
         ));
     }
     let head = input::vector(head, "head", 2)?;
-    let inner = hs::kinematics::JointAngles::new(
+    let inner = dim!(2 => hs::kinematics::JointAngles::new(
         hs::Point::from_slice(&head),
         hs::Rotation::new_unchecked(nalgebra::Complex::new(re, im)),
         array_1d(lengths, "lengths")?,
         array_1d(angles, "angles")?,
-    )
+    ))
     .map_err(|e| core_err(py, &e))?;
     Ok(JointAngles {
-        inner: AnglesKind::D2(inner),
+        inner: Dim::D2(inner),
     })
 }
 

@@ -1,9 +1,10 @@
 //! Python bindings of hypersnake: the extension module `hypersnake._core`.
 //!
 //! Every Python object holds a [`Dim`]: the `hypersnake2d` or the `hypersnake3d` value. The
-//! wrapper logic is written once, in the bodies of [`dim!`] and [`dims!`], which expand each
-//! body twice with `hs` naming the crate of that dimension (the two crates are compiled from
-//! one source and have the same names).
+//! wrapper logic is written once, in the bodies of [`dim!`] (and [`by_dim!`] and [`dims!`],
+//! which go through it), which expand each body twice with `hs` naming the crate of that
+//! dimension (the two crates are compiled from one source and have the same names). `dim!` is
+//! the only place that names a core crate.
 
 use pyo3::prelude::*;
 
@@ -50,41 +51,74 @@ impl<A, B> Dim<A, B> {
     }
 }
 
-/// Runs `$body` on the value inside a [`Dim`], with `hs` naming that dimension's crate.
+/// The one place that names the core crates: runs a body in one dimension with `hs` naming that
+/// dimension's crate and `InDim` putting a core value into its [`Dim`] (`InDim(chain)` is
+/// `Dim::D2(chain)` in 2D, `Dim::D3(chain)` in 3D).
+///
+/// - `dim!(value, binding => body)`: on the value inside a [`Dim`], once per dimension;
+/// - `dim!(2 => body)`, `dim!(3 => body)`: in one dimension (code of that dimension only, or
+///   what does not depend on it);
+/// - `dim!(type Name)`: the type `Dim<hypersnake2d::Name, hypersnake3d::Name>` (a path works
+///   too: `dim!(type kinematics::JointAngles)`); `dim!(type 2 Name)`, `dim!(type 3 Name)`: one
+///   crate's type;
+/// - `dim!(items macro_name)`: `macro_name!(hypersnake2d); macro_name!(hypersnake3d);`, for
+///   items (trait impls) written once for both crates.
+///
+/// [`by_dim!`] dispatches on a dimension number and [`dims!`] on two values: both through this.
 #[macro_export]
 macro_rules! dim {
+    (2 => $body:expr) => {{
+        #[allow(unused_imports)]
+        use hypersnake2d as hs;
+        #[allow(unused_imports)]
+        use $crate::Dim::D2 as InDim;
+        $body
+    }};
+    (3 => $body:expr) => {{
+        #[allow(unused_imports)]
+        use hypersnake3d as hs;
+        #[allow(unused_imports)]
+        use $crate::Dim::D3 as InDim;
+        $body
+    }};
+    (type 2 $($name:ident)::+) => { hypersnake2d::$($name)::+ };
+    (type 3 $($name:ident)::+) => { hypersnake3d::$($name)::+ };
+    (type $($name:ident)::+) => {
+        $crate::Dim<hypersnake2d::$($name)::+, hypersnake3d::$($name)::+>
+    };
+    (items $macro:ident) => {
+        $macro!(hypersnake2d);
+        $macro!(hypersnake3d);
+    };
     ($value:expr, $binding:pat => $body:expr) => {
         match $value {
-            $crate::Dim::D2($binding) => {
-                #[allow(unused_imports)]
-                use hypersnake2d as hs;
-                $body
-            }
-            $crate::Dim::D3($binding) => {
-                #[allow(unused_imports)]
-                use hypersnake3d as hs;
-                $body
-            }
+            $crate::Dim::D2($binding) => $crate::dim!(2 => $body),
+            $crate::Dim::D3($binding) => $crate::dim!(3 => $body),
         }
     };
 }
 
-/// Runs `$body` on two [`Dim`] values of the same dimension (`hs` naming its crate), or
-/// evaluates `$mismatch` when their dimensions differ.
+/// Runs `$body` in the dimension `$dim` (a number already checked to be 2 or 3: anything but 2
+/// is 3), as [`dim!`] does: `by_dim!(dim => body)`.
+#[macro_export]
+macro_rules! by_dim {
+    ($dim:expr => $body:expr) => {
+        if $dim == 2 {
+            $crate::dim!(2 => $body)
+        } else {
+            $crate::dim!(3 => $body)
+        }
+    };
+}
+
+/// Runs `$body` on two [`Dim`] values of the same dimension, as [`dim!`] does, or evaluates
+/// `$mismatch` when their dimensions differ.
 #[macro_export]
 macro_rules! dims {
     (($a:expr, $b:expr), ($x:pat, $y:pat) => $body:expr, _ => $mismatch:expr) => {
         match ($a, $b) {
-            ($crate::Dim::D2($x), $crate::Dim::D2($y)) => {
-                #[allow(unused_imports)]
-                use hypersnake2d as hs;
-                $body
-            }
-            ($crate::Dim::D3($x), $crate::Dim::D3($y)) => {
-                #[allow(unused_imports)]
-                use hypersnake3d as hs;
-                $body
-            }
+            ($crate::Dim::D2($x), $crate::Dim::D2($y)) => $crate::dim!(2 => $body),
+            ($crate::Dim::D3($x), $crate::Dim::D3($y)) => $crate::dim!(3 => $body),
             _ => $mismatch,
         }
     };

@@ -11,10 +11,10 @@ use pyo3::prelude::*;
 use crate::errors::core_err;
 use crate::errors::invalid;
 use crate::kinds::SceneKind;
-use crate::output::array2;
+use crate::output::{array2, flat_points};
 use crate::scene::Scene;
 use crate::settings::{core_settings, py_settings, LinkStepSettings};
-use crate::{input, Dim};
+use crate::{by_dim, dim, input};
 
 /// The Python name of a link-step status.
 macro_rules! status_name {
@@ -32,10 +32,8 @@ macro_rules! status_name {
 fn settings_or_default(settings: Option<&Bound<'_, LinkStepSettings>>) -> LinkStepSettings {
     match settings {
         Some(settings) => *settings.get(),
-        None => {
-            use hypersnake2d as hs;
-            py_settings!(hs::LinkStepSettings::default())
-        }
+        // The defaults are the same in either crate.
+        None => dim!(2 => py_settings!(hs::LinkStepSettings::default())),
     }
 }
 
@@ -104,34 +102,22 @@ fn solve_link_step<'py>(
         }
     };
     let settings = settings_or_default(settings.as_ref());
-    macro_rules! solve {
-        ($scene:expr) => {{
-            let mut solver = hs::link_step::LinkStepSolver::new(core_settings!(settings))
-                .map_err(|e| core_err(py, &e))?;
-            let outcome = solver
-                .solve(
-                    $scene,
-                    &hs::Point::from_slice(&anchor),
-                    &hs::Point::from_slice(&old_position),
-                    length,
-                    &hs::Vector::from_column_slice(&previous_direction),
-                )
-                .map_err(|e| core_err(py, &e))?;
-            (
-                PyArray1::from_slice(py, outcome.position.coords.as_slice()),
-                status_name!(outcome.status),
+    dim!(scene, scene => {
+        let mut solver = hs::link_step::LinkStepSolver::new(core_settings!(settings))
+            .map_err(|e| core_err(py, &e))?;
+        let outcome = solver
+            .solve(
+                scene,
+                &hs::Point::from_slice(&anchor),
+                &hs::Point::from_slice(&old_position),
+                length,
+                &hs::Vector::from_column_slice(&previous_direction),
             )
-        }};
-    }
-    Ok(match scene {
-        Dim::D2(scene) => {
-            use hypersnake2d as hs;
-            solve!(scene)
-        }
-        Dim::D3(scene) => {
-            use hypersnake3d as hs;
-            solve!(scene)
-        }
+            .map_err(|e| core_err(py, &e))?;
+        Ok((
+            PyArray1::from_slice(py, outcome.position.coords.as_slice()),
+            status_name!(outcome.status),
+        ))
     })
 }
 
@@ -200,12 +186,11 @@ fn time_link_steps<'py>(
         ));
     }
     let settings = settings_or_default(settings);
-    macro_rules! run {
-        ($variant:ident) => {{
+    by_dim!(dim => {
             let scenes: Vec<&hs::Scene> = scenes
                 .iter()
                 .map(|s| match &**s {
-                    Dim::$variant(scene) => scene,
+                    InDim(scene) => scene,
                     _ => unreachable!("every scene has the first one's dimension"),
                 })
                 .collect();
@@ -280,19 +265,7 @@ fn time_link_steps<'py>(
                 Ok((positions, statuses, seconds))
             });
             let (positions, statuses, seconds) = result.map_err(|e| core_err(py, &e))?;
-            let flat: Vec<f64> = positions
-                .iter()
-                .flat_map(|p| p.coords.iter().copied())
-                .collect();
-            (array2(py, flat, dim), statuses, seconds)
-        }};
-    }
-    Ok(if dim == 2 {
-        use hypersnake2d as hs;
-        run!(D2)
-    } else {
-        use hypersnake3d as hs;
-        run!(D3)
+            Ok((array2(py, flat_points(&positions), dim), statuses, seconds))
     })
 }
 

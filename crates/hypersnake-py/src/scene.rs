@@ -60,10 +60,7 @@ impl Scene {
 
     /// The core obstacles, each of its dimension.
     pub fn core_obstacles(&self) -> Vec<CoreObstacle> {
-        match &*self.inner {
-            Dim::D2(s) => s.obstacles().iter().cloned().map(Dim::D2).collect(),
-            Dim::D3(s) => s.obstacles().iter().cloned().map(Dim::D3).collect(),
-        }
+        dim!(&*self.inner, s => s.obstacles().iter().cloned().map(InDim).collect())
     }
 }
 
@@ -155,9 +152,9 @@ impl Scene {
             }
         };
         let inner = if dim == 2 {
-            Dim::D2(hypersnake2d::Scene::new(two))
+            dim!(2 => InDim(hs::Scene::new(two)))
         } else {
-            Dim::D3(hypersnake3d::Scene::new(three))
+            dim!(3 => InDim(hs::Scene::new(three)))
         };
         Ok(Self::from_parts(inner, specs))
     }

@@ -4,7 +4,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::errors::{core_err, invalid};
-use crate::input;
+use crate::{dim, input};
 
 /// Settings of the link-step solver: one flat set of fields, checked when made (the same
 /// fields, and defaults, as Rust's ``LinkStepSettings``). Immutable, compared by value.
@@ -113,13 +113,12 @@ pub(crate) use py_settings;
 
 /// The Python name of the core's default clearance mode.
 fn default_clearance() -> &'static str {
-    use hypersnake2d as hs;
-    py_settings!(core_defaults()).clearance
+    dim!(2 => py_settings!(core_defaults()).clearance)
 }
 
 /// The core's default settings (the same in both dimensions).
-fn core_defaults() -> hypersnake2d::LinkStepSettings {
-    hypersnake2d::LinkStepSettings::default()
+fn core_defaults() -> dim!(type 2 LinkStepSettings) {
+    dim!(2 => hs::LinkStepSettings::default())
 }
 
 #[pymethods]
@@ -176,8 +175,8 @@ impl LinkStepSettings {
     /// 0.0
     #[staticmethod]
     fn paper() -> Self {
-        use hypersnake2d as hs;
-        py_settings!(hs::LinkStepSettings::paper())
+        // The same in either crate.
+        dim!(2 => py_settings!(hs::LinkStepSettings::paper()))
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
@@ -212,10 +211,8 @@ impl LinkStepSettings {
 
 impl LinkStepSettings {
     fn check(&self, py: Python<'_>) -> PyResult<()> {
-        use hypersnake2d as hs;
-        core_settings!(self)
-            .validate()
-            .map_err(|e| core_err(py, &e))
+        // The same checks in either crate.
+        dim!(2 => core_settings!(self).validate()).map_err(|e| core_err(py, &e))
     }
 }
 

@@ -8,7 +8,7 @@ use rayon::prelude::*;
 
 use crate::chain::Chain;
 use crate::errors::{core_err, invalid, run_err, Failure, Kind};
-use crate::kinds::{ChainKind, FromCore, SceneKind};
+use crate::kinds::{ChainKind, SceneKind};
 use crate::scene::Scene;
 use crate::settings::{core_settings, LinkStepSettings};
 use crate::signals::{flag_stop, Signals, SIGNAL_INTERVAL};
@@ -61,7 +61,7 @@ impl Job {
             let s = *settings.get();
             inner = dim!(inner, c => c
                 .with_settings(core_settings!(s))
-                .map(<ChainKind as FromCore<hs::Chain>>::from_core)
+                .map(InDim)
                 .map_err(|e| core_err(py, &e))?);
         }
         Ok(Self {
@@ -84,7 +84,7 @@ impl Job {
         } = self;
         dims!((&mut chain, &*scene), (c, s) => {
             let lengths = c.lengths().to_vec();
-            let path: Vec<hs::Point> = path.chunks_exact(hs::DIM).map(hs::Point::from_slice).collect();
+            let path: Vec<hs::Point> = input::points(&path);
             let options = hs::SimulateOptions { threads, ..hs::SimulateOptions::default() };
             match hs::simulate_with_interruptible(s, c, &path, &options, stop) {
                 Ok(trajectory) => Ok(raw_trajectory_of!(trajectory, lengths)),

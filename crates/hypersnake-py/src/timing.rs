@@ -5,6 +5,7 @@ use std::time::Instant;
 use numpy::PyArray3;
 use pyo3::prelude::*;
 
+use crate::by_dim;
 use crate::errors::{core_err, invalid};
 use crate::trajectory::{raw_trajectory_of, RawTrajectory, Trajectory};
 
@@ -14,8 +15,9 @@ use crate::trajectory::{raw_trajectory_of, RawTrajectory, Trajectory};
 #[pyfunction]
 #[pyo3(name = "_rust_simulate_seconds")]
 fn rust_simulate_seconds(py: Python<'_>, dim: usize, repeats: usize) -> PyResult<Vec<f64>> {
-    macro_rules! time_it {
-        () => {{
+    check_dim(py, dim)?;
+    Ok(py.detach(|| {
+        by_dim!(dim => {
             let experiment = hs::paper_scenes::paper_experiment();
             let mut times = Vec::with_capacity(repeats);
             for _ in 0..repeats {
@@ -26,17 +28,14 @@ fn rust_simulate_seconds(py: Python<'_>, dim: usize, repeats: usize) -> PyResult
                 std::hint::black_box(trajectory.is_ok());
             }
             times
-        }};
-    }
+        })
+    }))
+}
+
+/// An error unless `dim` is 2 or 3.
+fn check_dim(py: Python<'_>, dim: usize) -> PyResult<()> {
     match dim {
-        2 => Ok(py.detach(|| {
-            use hypersnake2d as hs;
-            time_it!()
-        })),
-        3 => Ok(py.detach(|| {
-            use hypersnake3d as hs;
-            time_it!()
-        })),
+        2 | 3 => Ok(()),
         _ => Err(invalid(py, format!("dim: expected 2 or 3, got {dim}"))),
     }
 }
@@ -46,27 +45,14 @@ fn rust_simulate_seconds(py: Python<'_>, dim: usize, repeats: usize) -> PyResult
 #[pyfunction]
 #[pyo3(name = "_rust_paper_positions")]
 fn rust_paper_positions(py: Python<'_>, dim: usize) -> PyResult<Bound<'_, PyArray3<f64>>> {
-    macro_rules! run_it {
-        () => {{
-            let mut experiment = hs::paper_scenes::paper_experiment();
-            let lengths = experiment.chain.lengths().to_vec();
-            let trajectory =
-                hs::simulate(&experiment.scene, &mut experiment.chain, &experiment.path)
-                    .map_err(|e| core_err(py, &e.error))?;
-            raw_trajectory_of!(trajectory, lengths)
-        }};
-    }
-    let raw = match dim {
-        2 => {
-            use hypersnake2d as hs;
-            run_it!()
-        }
-        3 => {
-            use hypersnake3d as hs;
-            run_it!()
-        }
-        _ => return Err(invalid(py, format!("dim: expected 2 or 3, got {dim}"))),
-    };
+    check_dim(py, dim)?;
+    let raw = by_dim!(dim => {
+        let mut experiment = hs::paper_scenes::paper_experiment();
+        let lengths = experiment.chain.lengths().to_vec();
+        let trajectory = hs::simulate(&experiment.scene, &mut experiment.chain, &experiment.path)
+            .map_err(|e| core_err(py, &e.error))?;
+        raw_trajectory_of!(trajectory, lengths)
+    });
     let trajectory = Trajectory::from_raw(py, raw)?;
     Ok(trajectory.positions.bind(py).clone())
 }

@@ -4,8 +4,8 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 
 use crate::errors::core_err;
-use crate::input;
 use crate::output::flat;
+use crate::{by_dim, input};
 
 /// Where a follower ends when its anchor moves in a straight line: the end point of the
 /// analytic tractrix, ``tan(theta_1/2) = tan(theta_0/2) exp(-s/l)`` with ``theta`` the angle
@@ -39,29 +39,15 @@ fn tractrix_end<'py>(
     let a0 = input::any_point(anchor_from, "anchor_from")?;
     let a1 = input::vector(anchor_to, "anchor_to", a0.len())?;
     let q = input::vector(follower, "follower", a0.len())?;
-    let end: Vec<f64> = if a0.len() == 2 {
-        use hypersnake2d as hs;
-        hs::kinematics::tractrix_end(
-            &hs::Point::from_slice(&a0),
-            &hs::Point::from_slice(&a1),
-            &hs::Point::from_slice(&q),
-        )
-        .map_err(|e| core_err(py, &e))?
-        .coords
-        .as_slice()
-        .to_vec()
-    } else {
-        use hypersnake3d as hs;
-        hs::kinematics::tractrix_end(
-            &hs::Point::from_slice(&a0),
-            &hs::Point::from_slice(&a1),
-            &hs::Point::from_slice(&q),
-        )
-        .map_err(|e| core_err(py, &e))?
-        .coords
-        .as_slice()
-        .to_vec()
-    };
+    let end: Vec<f64> = by_dim!(a0.len() => hs::kinematics::tractrix_end(
+        &hs::Point::from_slice(&a0),
+        &hs::Point::from_slice(&a1),
+        &hs::Point::from_slice(&q),
+    )
+    .map_err(|e| core_err(py, &e))?
+    .coords
+    .as_slice()
+    .to_vec());
     Ok(flat(py, &end))
 }
 

@@ -17,12 +17,12 @@ use numpy::ndarray::Array2;
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 
-use crate::dims;
 use crate::errors::{run_err, to_py_err, Failure, Kind};
 use crate::kinds::ChainKind;
 use crate::signals::Signals;
 use crate::simulate::Job;
 use crate::trajectory::{raw_trajectory_of, RawTrajectory, Trajectory};
+use crate::{dim, dims, input};
 
 /// The time one chunk of Rust work aims at, in seconds.
 const CHUNK_SECONDS: f64 = 0.05;
@@ -45,10 +45,7 @@ fn run_chunk(
     dims!((chain, &**scene), (c, s) => {
         let options = hs::SimulateOptions { threads: *threads, ..hs::SimulateOptions::default() };
         let lengths = c.lengths().to_vec();
-        let path: Vec<hs::Point> = path[from * hs::DIM..to * hs::DIM]
-            .chunks_exact(hs::DIM)
-            .map(hs::Point::from_slice)
-            .collect();
+        let path: Vec<hs::Point> = input::points(&path[from * hs::DIM..to * hs::DIM]);
         // The first chunk checks the chain and the path as `simulate` does; the others go on
         // from the body the run has made.
         let result = if from == 0 {
@@ -117,7 +114,7 @@ pub fn simulate_watched(
             if error.is_instance_of::<pyo3::exceptions::PyKeyboardInterrupt>(py)
                 && !error.is_instance(py, crate::errors::classes(py)?.interrupted.bind(py))
             {
-                let interrupted = hypersnake2d::Error::Interrupted { step: steps + 1 };
+                let interrupted = dim!(2 => hs::Error::Interrupted { step: steps + 1 });
                 return Ok(run_err(
                     py,
                     Failure::from(&interrupted).on_path(),

@@ -67,7 +67,7 @@ impl Cuboid {
             }
             match rotation {
                 Some(value) => rotation3(value, "rotation")?.raw(),
-                None => hypersnake3d::Rotation::identity().raw(),
+                None => nalgebra::UnitQuaternion::identity().raw(),
             }
         };
         let spec = Spec::Cuboid {

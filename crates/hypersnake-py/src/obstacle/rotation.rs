@@ -15,7 +15,7 @@ pub(crate) trait RawRotation {
     fn from_raw(raw: &[f64]) -> Self;
 }
 
-impl RawRotation for hypersnake2d::Rotation {
+impl RawRotation for nalgebra::UnitComplex<f64> {
     fn raw(&self) -> Vec<f64> {
         vec![self.re, self.im]
     }
@@ -24,7 +24,7 @@ impl RawRotation for hypersnake2d::Rotation {
     }
 }
 
-impl RawRotation for hypersnake3d::Rotation {
+impl RawRotation for nalgebra::UnitQuaternion<f64> {
     fn raw(&self) -> Vec<f64> {
         let q = self.coords;
         vec![q[3], q[0], q[1], q[2]]
@@ -42,11 +42,14 @@ pub(crate) fn rotation2(py: Python<'_>, angle: f64) -> PyResult<Vec<f64>> {
             format!("angle: is {angle}, expected a finite number (radians)"),
         ));
     }
-    Ok(hypersnake2d::Rotation::new(angle).raw())
+    Ok(nalgebra::UnitComplex::new(angle).raw())
 }
 
 /// Reads a 3D rotation: a quaternion ``[w, x, y, z]`` (normalised) or a 3x3 rotation matrix.
-pub(crate) fn rotation3(value: &Bound<'_, PyAny>, name: &str) -> PyResult<hypersnake3d::Rotation> {
+pub(crate) fn rotation3(
+    value: &Bound<'_, PyAny>,
+    name: &str,
+) -> PyResult<nalgebra::UnitQuaternion<f64>> {
     let py = value.py();
     let expected = "a quaternion [w, x, y, z] (shape (4,)) or a rotation matrix (shape (3, 3))";
     let array = input::float_array(value, name, expected)?;

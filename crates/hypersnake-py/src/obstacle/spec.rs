@@ -10,7 +10,8 @@ use crate::errors::{invalid, to_py_err, Failure};
 use crate::kinds::CoreObstacle;
 use crate::obstacle::rotation::RawRotation;
 use crate::obstacle::Obstacle;
-use crate::Dim;
+use crate::output::flat_points;
+use crate::{dim, input, Dim};
 
 /// The parameters an obstacle was made from (flat row-major arrays for point lists). The
 /// dimension is the core obstacle's.
@@ -79,29 +80,19 @@ macro_rules! of_core_spec {
     }};
 }
 
-/// Points as one row-major list of numbers.
-fn flat_points<const D: usize>(points: &[nalgebra::Point<f64, D>]) -> Vec<f64> {
-    points
-        .iter()
-        .flat_map(|p| p.coords.iter().copied())
-        .collect()
-}
-
 impl Spec {
     /// The parameters of a core obstacle, read from the spec the core keeps (a cuboid's
     /// rotation from its pose, as [`RawRotation`] stores it).
     pub fn of_core(obstacle: &CoreObstacle) -> Spec {
         match obstacle {
-            Dim::D2(o) => {
+            Dim::D2(o) => dim!(2 => {
                 use hs::obstacle::ShapeSpec as S;
-                use hypersnake2d as hs;
                 of_core_spec!(o, S::Polygon(polygon) => Spec::Polygon {
                     vertices: flat_points(&polygon.vertices),
                 })
-            }
-            Dim::D3(o) => {
+            }),
+            Dim::D3(o) => dim!(3 => {
                 use hs::obstacle::ShapeSpec as S;
-                use hypersnake3d as hs;
                 of_core_spec!(o,
                     S::Cylinder(axis) => Spec::Cylinder {
                         start: axis.start.coords.iter().copied().collect(),
@@ -113,7 +104,7 @@ impl Spec {
                         triangles: mesh.triangles.iter().flatten().copied().collect(),
                     },
                 )
-            }
+            }),
         }
     }
 }
@@ -139,8 +130,7 @@ macro_rules! build_common {
                 Some(hs::Obstacle::capsule(point(start), point(end), *radius))
             }
             Spec::ConvexPolytope { points } => {
-                let points: Vec<hs::Point> = points.chunks_exact(hs::DIM).map(point).collect();
-                Some(hs::Obstacle::convex_polytope(&points))
+                Some(hs::Obstacle::convex_polytope(&input::points(points)))
             }
             _ => None,
         }
@@ -150,15 +140,10 @@ macro_rules! build_common {
 /// Builds the core obstacle of `spec` in dimension `dim` (not for superquadrics).
 pub fn build(dim: usize, spec: &Spec) -> Result<CoreObstacle, Failure> {
     if dim == 2 {
-        use hypersnake2d as hs;
+        dim!(2 => {
         let built = match (build_common!(spec), spec) {
             (Some(result), _) => result,
-            (None, Spec::Polygon { vertices }) => hs::Obstacle::polygon(
-                vertices
-                    .chunks_exact(2)
-                    .map(hs::Point::from_slice)
-                    .collect(),
-            ),
+            (None, Spec::Polygon { vertices }) => hs::Obstacle::polygon(input::points(vertices)),
             (None, _) => {
                 return Err(Failure::invalid(format!(
                     "{}: a 3D shape, not available in 2D",
@@ -166,9 +151,10 @@ pub fn build(dim: usize, spec: &Spec) -> Result<CoreObstacle, Failure> {
                 )))
             }
         };
-        built.map(Dim::D2).map_err(|e| Failure::from(&e))
+        built.map(InDim).map_err(|e| Failure::from(&e))
+        })
     } else {
-        use hypersnake3d as hs;
+        dim!(3 => {
         let built = match build_common!(spec) {
             Some(result) => result,
             None => match spec {
@@ -181,10 +167,7 @@ pub fn build(dim: usize, spec: &Spec) -> Result<CoreObstacle, Failure> {
                     vertices,
                     triangles,
                 } => hs::Obstacle::triangle_mesh(
-                    vertices
-                        .chunks_exact(3)
-                        .map(hs::Point::from_slice)
-                        .collect(),
+                    input::points(vertices),
                     triangles
                         .chunks_exact(3)
                         .map(|t| [t[0], t[1], t[2]])
@@ -202,7 +185,8 @@ pub fn build(dim: usize, spec: &Spec) -> Result<CoreObstacle, Failure> {
                 }
             },
         };
-        built.map(Dim::D3).map_err(|e| Failure::from(&e))
+        built.map(InDim).map_err(|e| Failure::from(&e))
+        })
     }
 }
 

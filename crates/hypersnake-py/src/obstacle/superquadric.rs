@@ -14,7 +14,7 @@ use crate::obstacle::rotation::{rotation3, RawRotation};
 use crate::obstacle::spec::Spec;
 use crate::obstacle::Obstacle;
 use crate::output::flat;
-use crate::{dim, input, Dim};
+use crate::{by_dim, dim, input, Dim};
 
 /// The parts every obstacle is rebuilt from, bit for bit: centre, semi-axes, exponents and the
 /// raw rotation (a unit complex number `[re, im]` in 2D, a unit quaternion `[w, x, y, z]` in 3D).
@@ -65,43 +65,27 @@ pub fn restore_obstacle(
             ),
         ));
     }
-    match (
+    let dim = match (
         centre.len(),
         semi_axes.len(),
         exponents.len(),
         rotation.len(),
     ) {
-        (2, 2, 1, 2) => {
-            use hypersnake2d as hs;
-            let rotation =
-                hs::Rotation::new_unchecked(nalgebra::Complex::new(rotation[0], rotation[1]));
-            let pose =
-                hs::Isometry::from_parts(hs::Vector::from_column_slice(&centre).into(), rotation);
-            let inner = hs::Superquadric::new(
-                pose,
-                hs::Vector::from_column_slice(&semi_axes),
-                [exponents[0]],
-            )
+        (2, 2, 1, 2) => 2,
+        (3, 3, 2, 4) => 3,
+        _ => return Err(bad()),
+    };
+    by_dim!(dim => {
+        let pose = hs::Isometry::from_parts(
+            hs::Vector::from_column_slice(&centre).into(),
+            <hs::Rotation as RawRotation>::from_raw(&rotation),
+        );
+        let exponents =
+            hs::math::Exponents::try_from(exponents.as_slice()).expect("lengths checked");
+        let inner = hs::Superquadric::new(pose, hs::Vector::from_column_slice(&semi_axes), exponents)
             .map_err(|e| core_err(py, &e))?;
-            Obstacle::object(py, Dim::D2(inner.into()), Arc::new(Spec::Superquadric))
-        }
-        (3, 3, 2, 4) => {
-            use hypersnake3d as hs;
-            let q = nalgebra::Quaternion::new(rotation[0], rotation[1], rotation[2], rotation[3]);
-            let pose = hs::Isometry::from_parts(
-                hs::Vector::from_column_slice(&centre).into(),
-                hs::Rotation::new_unchecked(q),
-            );
-            let inner = hs::Superquadric::new(
-                pose,
-                hs::Vector::from_column_slice(&semi_axes),
-                [exponents[0], exponents[1]],
-            )
-            .map_err(|e| core_err(py, &e))?;
-            Obstacle::object(py, Dim::D3(inner.into()), Arc::new(Spec::Superquadric))
-        }
-        _ => Err(bad()),
-    }
+        Obstacle::object(py, InDim(inner.into()), Arc::new(Spec::Superquadric))
+    })
 }
 
 /// A superellipse obstacle (2D), the paper's eq. (8):
@@ -132,7 +116,7 @@ pub fn restore_obstacle(
 #[pyclass(extends = Obstacle, frozen, module = "hypersnake._core")]
 #[derive(Clone)]
 pub struct Superellipse {
-    pub inner: hypersnake2d::Superquadric,
+    pub inner: dim!(type 2 Superquadric),
 }
 
 #[pymethods]
@@ -148,12 +132,12 @@ impl Superellipse {
         let py = centre.py();
         let centre = input::vector(centre, "centre", 2)?;
         let semi_axes = input::vector(semi_axes, "semi_axes", 2)?;
-        let inner = hypersnake2d::Superquadric::superellipse(
-            hypersnake2d::Point::from_slice(&centre),
+        let inner = dim!(2 => hs::Superquadric::superellipse(
+            hs::Point::from_slice(&centre),
             angle,
             [semi_axes[0], semi_axes[1]],
             exponent,
-        )
+        ))
         .map_err(|e| core_err(py, &e))?;
         Ok(superquadric_base(Dim::D2(inner.into())).add_subclass(Self { inner }))
     }
@@ -230,7 +214,7 @@ impl Superellipse {
 #[pyclass(extends = Obstacle, frozen, module = "hypersnake._core")]
 #[derive(Clone)]
 pub struct Superellipsoid {
-    pub inner: hypersnake3d::Superquadric,
+    pub inner: dim!(type 3 Superquadric),
 }
 
 #[pymethods]
@@ -249,14 +233,14 @@ impl Superellipsoid {
         let exponents = input::vector(exponents, "exponents", 2)?;
         let rotation = match rotation {
             Some(value) if !value.is_none() => rotation3(value, "rotation")?,
-            _ => hypersnake3d::Rotation::identity(),
+            _ => nalgebra::UnitQuaternion::identity(),
         };
-        let inner = hypersnake3d::Superquadric::superellipsoid(
-            hypersnake3d::Point::from_slice(&centre),
+        let inner = dim!(3 => hs::Superquadric::superellipsoid(
+            hs::Point::from_slice(&centre),
             rotation,
             [semi_axes[0], semi_axes[1], semi_axes[2]],
             [exponents[0], exponents[1]],
-        )
+        ))
         .map_err(|e| core_err(py, &e))?;
         Ok(superquadric_base(Dim::D3(inner.into())).add_subclass(Self { inner }))
     }
