@@ -8,7 +8,7 @@ use pyo3::types::PyTuple;
 
 use crate::errors::{core_err, invalid, Failure};
 use crate::kinds::ChainKind;
-use crate::output::{array2, flat, flat_points};
+use crate::output::{flat, points_array, reduce, restorer};
 use crate::report::{py_report, StepReport};
 use crate::scene::Scene;
 use crate::settings::{core_settings, py_settings, LinkStepSettings};
@@ -253,13 +253,7 @@ impl Chain {
     /// The joints, head first: a new float64 array of shape (links + 1, dim).
     #[getter]
     fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let (values, dim) = self.read(py, |s| {
-            dim!(&s.inner, c => (
-                flat_points(c.positions()),
-                hs::DIM,
-            ))
-        })?;
-        Ok(array2(py, values, dim))
+        self.read(py, |s| dim!(&s.inner, c => points_array(py, c.positions())))
     }
 
     /// The link lengths from the head, shape (links,).
@@ -506,25 +500,24 @@ impl Chain {
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let restore = py.import("hypersnake._core")?.getattr("_restore_chain")?;
         let state = self.snapshot(py)?;
-        let (points, lengths, dim) = dim!(&state.inner, c => (
-            flat_points(c.positions()),
-            c.lengths().to_vec(),
-            hs::DIM,
+        let (points, lengths, settings, max_bend, max_substeps) = dim!(&state.inner, c => (
+            points_array(py, c.positions()),
+            flat(py, c.lengths()),
+            py_settings!(c.settings()),
+            c.max_bend(),
+            c.max_substeps(),
         ));
         let args = (
-            array2(py, points, dim),
-            flat(py, &lengths),
-            dim!(&state.inner, c => py_settings!(c.settings())),
+            points,
+            lengths,
+            settings,
             state.steps_total(),
             follow_name(&state.inner),
-            dim!(&state.inner, c => c.max_bend()),
-            dim!(&state.inner, c => c.max_substeps()),
-        )
-            .into_pyobject(py)?
-            .into_any();
-        PyTuple::new(py, [restore, args])
+            max_bend,
+            max_substeps,
+        );
+        reduce(restorer(py, "_restore_chain")?, args)
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {

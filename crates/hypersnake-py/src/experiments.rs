@@ -8,7 +8,7 @@ use pyo3::prelude::*;
 use crate::chain::Chain;
 use crate::errors::{core_err, invalid};
 use crate::kinds::SceneKind;
-use crate::output::{array2, flat_points};
+use crate::output::points_array;
 use crate::scene::Scene;
 use crate::{by_dim, dim, input};
 
@@ -22,7 +22,7 @@ macro_rules! experiment {
         (
             scene_object(InDim(experiment.scene)),
             Chain::new(InDim(experiment.chain), 0),
-            array2($py, flat_points(&experiment.path), hs::DIM).unbind(),
+            points_array($py, &experiment.path).unbind(),
         )
     }};
 }

@@ -10,7 +10,7 @@ use pyo3::types::PyTuple;
 use crate::chain::Chain;
 use crate::errors::{core_err, invalid, run_err, Failure};
 use crate::kinds::{ArmKind, ChainKind, SceneKind};
-use crate::output::{array2, flat, flat_points};
+use crate::output::{flat, flat_points, points_array, reduce, restorer};
 use crate::scene::Scene;
 use crate::settings::{core_settings, py_settings, LinkStepSettings};
 use crate::shared::Shared;
@@ -112,18 +112,17 @@ impl ReachReport {
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let class = py.get_type::<ReachReport>().into_any();
-        let args = (
-            self.status,
-            self.head_error,
-            self.passes,
-            self.min_clearance,
-            self.iterations,
-            self.fallbacks,
+        reduce(
+            py.get_type::<ReachReport>().into_any(),
+            (
+                self.status,
+                self.head_error,
+                self.passes,
+                self.min_clearance,
+                self.iterations,
+                self.fallbacks,
+            ),
         )
-            .into_pyobject(py)?
-            .into_any();
-        PyTuple::new(py, [class, args])
     }
 
     fn __repr__(&self) -> String {
@@ -257,13 +256,7 @@ impl FixedBaseChain {
     /// The joints, head first (the last is the base): shape (links + 1, dim).
     #[getter]
     fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        let (values, dim) = self.read(py, |s| {
-            dim!(&s.inner, a => (
-                flat_points(a.positions()),
-                hs::DIM,
-            ))
-        })?;
-        Ok(array2(py, values, dim))
+        self.read(py, |s| dim!(&s.inner, a => points_array(py, a.positions())))
     }
 
     /// The link lengths from the head, shape (links,).
@@ -522,9 +515,6 @@ impl FixedBaseChain {
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let restore = py
-            .import("hypersnake._core")?
-            .getattr("_restore_fixed_base")?;
         let args = (
             self.positions(py)?,
             self.lengths(py)?,
@@ -533,10 +523,8 @@ impl FixedBaseChain {
             self.max_passes(py)?,
             self.steps_taken(py)?,
             self.max_bend(py)?,
-        )
-            .into_pyobject(py)?
-            .into_any();
-        PyTuple::new(py, [restore, args])
+        );
+        reduce(restorer(py, "_restore_fixed_base")?, args)
     }
 
     fn __repr__(&self, py: Python<'_>) -> PyResult<String> {

@@ -4,7 +4,7 @@ use numpy::PyArray2;
 use pyo3::prelude::*;
 
 use crate::errors::{core_err, invalid};
-use crate::output::{array2, flat_points};
+use crate::output::points_array;
 use crate::{by_dim, input};
 
 /// A head path: the polyline through ``corners``, each interior corner rounded by an arc of
@@ -49,11 +49,11 @@ fn rounded_polyline<'py>(
             ),
         ));
     }
-    let flat = by_dim!(dim => flat_points(
+    Ok(by_dim!(dim => points_array(
+        py,
         &hs::rounded_polyline(&input::points(&values), radius, spacing, steps)
             .map_err(|e| core_err(py, &e))?,
-    ));
-    Ok(array2(py, flat, dim))
+    )))
 }
 
 /// The most head positions `rounded_polyline` makes (a guard against allocations that cannot

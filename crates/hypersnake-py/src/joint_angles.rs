@@ -9,7 +9,7 @@ use crate::chain::Chain;
 use crate::errors::{core_err, invalid};
 use crate::kinds::AnglesKind;
 use crate::obstacle::rotation::rotation3;
-use crate::output::{array2, flat, flat_points};
+use crate::output::{array2, flat, points_array, reduce, restorer};
 use crate::settings::{core_settings, LinkStepSettings};
 use crate::{by_dim, dim, input, Dim};
 
@@ -241,11 +241,7 @@ impl JointAngles {
 
     /// Forward kinematics: the joints, head first, shape (n + 1, dim).
     fn positions<'py>(&self, py: Python<'py>) -> Bound<'py, PyArray2<f64>> {
-        let (values, dim) = dim!(&self.inner, a => (
-            flat_points(&a.positions()),
-            hs::DIM,
-        ));
-        array2(py, values, dim)
+        dim!(&self.inner, a => points_array(py, &a.positions()))
     }
 
     /// The link frames as rotation matrices, shape (n, dim, dim): the first column of
@@ -301,30 +297,24 @@ impl JointAngles {
         if let Dim::D2(a) = &self.inner {
             // The base angle, turned back into a rotation, may be an ulp off the one stored:
             // the rotation itself, for a copy bit for bit.
-            let restore = py
-                .import("hypersnake._core")?
-                .getattr("_restore_joint_angles_2d")?;
             let base = a.base();
             let args = (
                 self.head(py),
                 self.lengths(py),
                 self.angles(py),
                 (base.re, base.im),
-            )
-                .into_pyobject(py)?
-                .into_any();
-            return PyTuple::new(py, [restore, args]);
+            );
+            return reduce(restorer(py, "_restore_joint_angles_2d")?, args);
         }
-        let class = py.get_type::<JointAngles>().into_any();
-        let args = (
-            self.head(py),
-            self.lengths(py),
-            self.angles(py),
-            self.base(py)?,
+        reduce(
+            py.get_type::<JointAngles>().into_any(),
+            (
+                self.head(py),
+                self.lengths(py),
+                self.angles(py),
+                self.base(py)?,
+            ),
         )
-            .into_pyobject(py)?
-            .into_any();
-        PyTuple::new(py, [class, args])
     }
 
     fn __repr__(&self) -> String {

@@ -11,7 +11,7 @@ use pyo3::prelude::*;
 use crate::errors::core_err;
 use crate::errors::invalid;
 use crate::kinds::SceneKind;
-use crate::output::{array2, flat_points};
+use crate::output::points_array;
 use crate::scene::Scene;
 use crate::settings::{core_settings, py_settings, LinkStepSettings};
 use crate::{by_dim, dim, input};
@@ -265,7 +265,7 @@ fn time_link_steps<'py>(
                 Ok((positions, statuses, seconds))
             });
             let (positions, statuses, seconds) = result.map_err(|e| core_err(py, &e))?;
-            Ok((array2(py, flat_points(&positions), dim), statuses, seconds))
+            Ok((points_array(py, &positions), statuses, seconds))
     })
 }
 

@@ -1,6 +1,8 @@
 //! `StepReport`: what one chain step did.
 
 use pyo3::prelude::*;
+
+use crate::output::reduce;
 use pyo3::types::PyTuple;
 
 use crate::input;
@@ -55,17 +57,16 @@ impl StepReport {
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let class = py.get_type::<StepReport>().into_any();
-        let args = (
-            self.links_in_contact,
-            self.min_clearance,
-            self.iterations,
-            self.fallbacks,
-            self.substeps,
+        reduce(
+            py.get_type::<StepReport>().into_any(),
+            (
+                self.links_in_contact,
+                self.min_clearance,
+                self.iterations,
+                self.fallbacks,
+                self.substeps,
+            ),
         )
-            .into_pyobject(py)?
-            .into_any();
-        PyTuple::new(py, [class, args])
     }
 
     fn __repr__(&self) -> String {

@@ -4,6 +4,8 @@ use std::sync::Arc;
 
 use numpy::{IntoPyArray, PyArray1};
 use pyo3::prelude::*;
+
+use crate::output::reduce;
 use pyo3::types::{PyList, PyTuple};
 
 use crate::chain::Chain;
@@ -363,11 +365,10 @@ impl Scene {
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let class = py.get_type::<Scene>().into_any();
-        let args = (self.obstacles(py)?, self.inner.dim())
-            .into_pyobject(py)?
-            .into_any();
-        PyTuple::new(py, [class, args])
+        reduce(
+            py.get_type::<Scene>().into_any(),
+            (self.obstacles(py)?, self.inner.dim()),
+        )
     }
 
     fn __eq__(&self, other: &Bound<'_, PyAny>) -> bool {

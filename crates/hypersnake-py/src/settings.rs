@@ -1,6 +1,8 @@
 //! `LinkStepSettings`: the link-step solver's settings, and their conversions to and from the core's.
 
 use pyo3::prelude::*;
+
+use crate::output::reduce;
 use pyo3::types::PyTuple;
 
 use crate::errors::{core_err, invalid};
@@ -180,19 +182,18 @@ impl LinkStepSettings {
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let class = py.get_type::<LinkStepSettings>().into_any();
-        let args = (
-            self.angle_tolerance,
-            self.max_iterations,
-            self.search_directions,
-            self.contact_tolerance,
-            self.fallback,
-            self.clearance,
-            self.body_radius,
+        reduce(
+            py.get_type::<LinkStepSettings>().into_any(),
+            (
+                self.angle_tolerance,
+                self.max_iterations,
+                self.search_directions,
+                self.contact_tolerance,
+                self.fallback,
+                self.clearance,
+                self.body_radius,
+            ),
         )
-            .into_pyobject(py)?
-            .into_any();
-        PyTuple::new(py, [class, args])
     }
 
     fn __repr__(&self) -> String {

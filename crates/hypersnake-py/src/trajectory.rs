@@ -8,7 +8,7 @@ use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
 use crate::errors::invalid;
-use crate::output::results;
+use crate::output::{reduce, results};
 
 /// A trajectory of either dimension with the dimension taken out, ready for numpy.
 #[derive(Clone)]
@@ -493,19 +493,18 @@ impl Trajectory {
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let class = py.get_type::<Trajectory>().into_any();
-        let args = (
-            self.positions.clone_ref(py),
-            self.lengths.clone_ref(py),
-            self.links_in_contact.clone_ref(py),
-            self.min_clearance.clone_ref(py),
-            self.iterations.clone_ref(py),
-            self.fallbacks.clone_ref(py),
-            self.link_contacts.clone_ref(py),
+        reduce(
+            py.get_type::<Trajectory>().into_any(),
+            (
+                self.positions.clone_ref(py),
+                self.lengths.clone_ref(py),
+                self.links_in_contact.clone_ref(py),
+                self.min_clearance.clone_ref(py),
+                self.iterations.clone_ref(py),
+                self.fallbacks.clone_ref(py),
+                self.link_contacts.clone_ref(py),
+            ),
         )
-            .into_pyobject(py)?
-            .into_any();
-        PyTuple::new(py, [class, args])
     }
 
     fn __repr__(&self) -> String {

@@ -19,7 +19,7 @@ use crate::errors::{invalid, to_py_err};
 use crate::kinds::CoreObstacle;
 use crate::obstacle::spec::{build, spec_class, Spec};
 use crate::obstacle::superquadric::{Superellipse, Superellipsoid};
-use crate::output::{array2, flat};
+use crate::output::{array2, flat, reduce, restorer};
 use crate::{dim, input, Dim};
 
 pub mod axis;
@@ -449,7 +449,7 @@ impl Obstacle {
     }
 
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let restore = py.import("hypersnake._core")?.getattr("_restore_shape")?;
+        let restore = restorer(py, "_restore_shape")?;
         let dim = self.core.dim();
         let state = PyDict::new(py);
         match &*self.spec {
@@ -484,10 +484,7 @@ impl Obstacle {
             }
             Spec::Polygon { vertices } => state.set_item("vertices", vertices.clone())?,
         }
-        let args = (spec_class(&self.spec), dim, state)
-            .into_pyobject(py)?
-            .into_any();
-        PyTuple::new(py, [restore, args])
+        reduce(restore, (spec_class(&self.spec), dim, state))
     }
 
     fn __repr__(&self) -> String {

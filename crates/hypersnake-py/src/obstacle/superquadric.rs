@@ -13,7 +13,7 @@ use crate::kinds::{CoreObstacle, ObstacleKind};
 use crate::obstacle::rotation::{rotation3, RawRotation};
 use crate::obstacle::spec::Spec;
 use crate::obstacle::Obstacle;
-use crate::output::flat;
+use crate::output::{flat, reduce, restorer};
 use crate::{by_dim, dim, input, Dim};
 
 /// The parts every obstacle is rebuilt from, bit for bit: centre, semi-axes, exponents and the
@@ -28,19 +28,7 @@ fn obstacle_state(obstacle: &ObstacleKind) -> (Vec<f64>, Vec<f64>, Vec<f64>, Vec
 }
 
 fn obstacle_reduce<'py>(py: Python<'py>, obstacle: &ObstacleKind) -> PyResult<Bound<'py, PyTuple>> {
-    let restore = py
-        .import("hypersnake._core")?
-        .getattr("_restore_obstacle")?;
-    let (centre, semi_axes, exponents, rotation) = obstacle_state(obstacle);
-    PyTuple::new(
-        py,
-        [
-            restore,
-            (centre, semi_axes, exponents, rotation)
-                .into_pyobject(py)?
-                .into_any(),
-        ],
-    )
+    reduce(restorer(py, "_restore_obstacle")?, obstacle_state(obstacle))
 }
 
 /// Rebuilds an obstacle from [`obstacle_state`] (used by pickling).
