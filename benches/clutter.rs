@@ -138,7 +138,7 @@ macro_rules! guard_group {
 macro_rules! wavefront_group {
     ($criterion:expr, $dim:ident, $crate_name:ident, $group:literal) => {{
         use hypersnake_benches::$dim as workload;
-        use $crate_name::{simulate_with, LinkStepSettings, SimulateOptions};
+        use $crate_name::{LinkStepSettings, SimulateOptions};
         let mut group = $criterion.benchmark_group($group);
         group.sampling_mode(SamplingMode::Flat);
         let mut runs = Vec::new();
@@ -175,7 +175,13 @@ macro_rules! wavefront_group {
                         || snapshots.chains[0].clone(),
                         |chain| {
                             black_box(
-                                simulate_with(&snapshots.scene, chain, &snapshots.heads, &options)
+                                chain
+                                    .step_along_with(
+                                        &snapshots.scene,
+                                        &snapshots.heads,
+                                        &options,
+                                        &mut |_| false,
+                                    )
                                     .expect("feasible"),
                             )
                         },

@@ -27,9 +27,10 @@ macro_rules! paper_bench {
         group.bench_function($name, |b| {
             b.iter(|| {
                 let mut experiment = hs::paper_scenes::paper_experiment();
-                let trajectory =
-                    hs::simulate(&experiment.scene, &mut experiment.chain, &experiment.path)
-                        .expect("the paper experiment runs");
+                let trajectory = experiment
+                    .chain
+                    .step_along(&experiment.scene, &experiment.path)
+                    .expect("the paper experiment runs");
                 black_box(trajectory)
             })
         });

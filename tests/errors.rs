@@ -1,8 +1,7 @@
 //! Every error variant, provoked, with its message and context checked.
 
 use hypersnake2d::{
-    link_step::LinkStepSolver, simulate, Chain, Error, LinkStepSettings, Point, Scene,
-    Superquadric, Vector,
+    link_step::LinkStepSolver, Chain, Error, LinkStepSettings, Point, Scene, Superquadric, Vector,
 };
 
 fn disc(x: f64, y: f64, radius: f64) -> Superquadric {
@@ -73,7 +72,7 @@ fn non_finite_input_names_the_argument_and_index() {
     );
     let mut chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 2).unwrap();
     let path = [Point::new(0.1, 0.0), Point::new(f64::INFINITY, 0.0)];
-    let failure = simulate(&Scene::default(), &mut chain, &path).unwrap_err();
+    let failure = chain.step_along(&Scene::default(), &path).unwrap_err();
     // One numbering: the path point by its index (path[1]), the step from 1 (step 2).
     assert!(matches!(
         failure.error,
@@ -96,7 +95,7 @@ fn a_run_numbers_its_steps_from_its_first_head_position() {
     let path: Vec<Point> = (1..=100)
         .map(|k| Point::new(0.05 * k as f64, 0.0))
         .collect();
-    let failure = simulate(&scene, &mut chain, &path).unwrap_err();
+    let failure = chain.step_along(&scene, &path).unwrap_err();
     let index = path
         .iter()
         .position(|p| scene.deepest_containing(p).is_some())
@@ -118,7 +117,7 @@ fn a_trajectory_too_large_to_allocate_is_an_error_naming_its_size() {
     let path: Vec<Point> = (1..=10_000)
         .map(|k| Point::new(0.1 * k as f64, 0.0))
         .collect();
-    let failure = simulate(&Scene::default(), &mut chain, &path).unwrap_err();
+    let failure = chain.step_along(&Scene::default(), &path).unwrap_err();
     match &failure.error {
         Error::TooLarge { field, bytes, .. } => {
             assert_eq!(*field, "head path");
@@ -154,7 +153,7 @@ fn a_head_jumping_across_a_thin_wall_is_named_with_its_step_and_jump() {
             Point::new(0.7, 0.0),
             Point::new(0.8, 0.0),
         ];
-        let failure = simulate(&scene, &mut chain, &path).unwrap_err();
+        let failure = chain.step_along(&scene, &path).unwrap_err();
         match failure.error {
             Error::HeadMoveCrossesObstacle {
                 step,
@@ -180,16 +179,17 @@ fn an_interrupted_run_keeps_its_completed_steps_bit_for_bit() {
     let fresh = || Chain::straight(Point::origin(), -Vector::x(), 2.0, 100).unwrap();
     let mut work = 0;
     let mut chain = fresh();
-    let failure = hypersnake2d::simulate_interruptible(&scene, &mut chain, &path, &mut |done| {
-        work += done;
-        work > 5_000
-    })
-    .unwrap_err();
+    let failure = chain
+        .step_along_interruptible(&scene, &path, &mut |done| {
+            work += done;
+            work > 5_000
+        })
+        .unwrap_err();
     let steps = failure.completed.steps();
     assert!(matches!(failure.error, Error::Interrupted { step } if step == steps + 1));
     assert!(steps > 10 && steps < 100, "{steps}");
     // The chain is left at the last completed step: it goes on exactly as an unbroken run.
-    let run = |chain: &mut Chain, path: &[Point]| match simulate(&scene, chain, path) {
+    let run = |chain: &mut Chain, path: &[Point]| match chain.step_along(&scene, path) {
         Ok(trajectory) => trajectory,
         Err(failure) => panic!("{}", failure.error),
     };
@@ -286,7 +286,7 @@ fn invalid_sizes_are_named() {
     let err = Chain::from_points(vec![Point::origin()]).unwrap_err();
     assert!(err.to_string().contains("at least 2 points"), "{err}");
     let mut chain = Chain::straight(Point::origin(), Vector::x(), 1.0, 1).unwrap();
-    let failure = simulate(&Scene::default(), &mut chain, &[]).unwrap_err();
+    let failure = chain.step_along(&Scene::default(), &[]).unwrap_err();
     assert!(matches!(
         failure.error,
         Error::InvalidSize {
@@ -331,7 +331,9 @@ fn invalid_settings_are_rejected_at_construction() {
 fn initial_joint_inside_an_obstacle_is_named() {
     let scene = Scene::new(vec![disc(-0.5, 0.0, 0.2)]);
     let mut chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 4).unwrap();
-    let failure = simulate(&scene, &mut chain, &[Point::new(0.1, 0.0)]).unwrap_err();
+    let failure = chain
+        .step_along(&scene, &[Point::new(0.1, 0.0)])
+        .unwrap_err();
     assert!(
         matches!(
             failure.error,
@@ -351,7 +353,7 @@ fn head_inside_an_obstacle_stops_with_the_completed_steps() {
     let scene = Scene::new(vec![disc(3.0, 5.0, 1.0), disc(1.0, 0.0, 0.25)]);
     let mut chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 4).unwrap();
     let path: Vec<Point> = (1..=20).map(|k| Point::new(0.1 * k as f64, 0.0)).collect();
-    let failure = simulate(&scene, &mut chain, &path).unwrap_err();
+    let failure = chain.step_along(&scene, &path).unwrap_err();
     match failure.error {
         Error::HeadInsideObstacle {
             step,

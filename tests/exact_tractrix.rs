@@ -5,7 +5,7 @@
 mod dim2 {
     use hypersnake2d::{
         kinematics::{tractrix_end, Follow},
-        simulate, Chain, Point, Scene, Superquadric, Vector,
+        Chain, Point, Scene, Superquadric, Vector,
     };
 
     /// The classical tractrix: link of 1, follower at (0, 1), anchor dragged from the origin
@@ -22,7 +22,7 @@ mod dim2 {
         let path: Vec<Point> = (1..=steps)
             .map(|k| Point::new(step * k as f64, 0.0))
             .collect();
-        let trajectory = simulate(&Scene::default(), &mut chain, &path).unwrap();
+        let trajectory = chain.step_along(&Scene::default(), &path).unwrap();
         (0..=steps)
             .map(|k| (trajectory.joint(k, 1) - analytic(step * k as f64)).norm())
             .fold(0.0, f64::max)
@@ -76,7 +76,7 @@ mod dim2 {
             let path: Vec<Point> = (1..=samples)
                 .map(|k| Point::origin() + direction * (3.0 * k as f64 / samples as f64))
                 .collect();
-            simulate(&Scene::default(), &mut chain, &path).unwrap();
+            chain.step_along(&Scene::default(), &path).unwrap();
             chain.positions().to_vec()
         };
         let coarse = run(10, Follow::ExactTractrix);
@@ -128,7 +128,7 @@ mod dim2 {
                 }
             })
             .collect();
-        let trajectory = simulate(&scene, &mut chain, &path).unwrap();
+        let trajectory = chain.step_along(&scene, &path).unwrap();
         for step in 0..=trajectory.steps() {
             for joint in 0..=trajectory.links() {
                 let g = scene.obstacles()[0].gauge(&trajectory.joint(step, joint));

@@ -176,7 +176,7 @@ macro_rules! fuzz_dimension {
     ($module:ident, $krate:ident, $dim:expr, $make:ident) => {
         mod $module {
             use super::*;
-            use $krate::{simulate, Chain, Clearance, Error, LinkStepSettings, Point, Scene, Superquadric, Vector, link_step::{LinkStepSolver, LinkStepStatus}, query::segment_meets};
+            use $krate::{Chain, Clearance, Error, LinkStepSettings, Point, Scene, Superquadric, Vector, link_step::{LinkStepSolver, LinkStepStatus}, query::segment_meets};
 
             const DIM: usize = $dim;
 
@@ -493,7 +493,7 @@ macro_rules! fuzz_dimension {
                         return Ok(());
                     }
                     let mut replay = start.clone();
-                    let recorded = match (simulate(&scene, &mut replay, &path), &first_error) {
+                    let recorded = match (replay.step_along(&scene, &path), &first_error) {
                         (Ok(trajectory), None) => trajectory,
                         (Err(failure), Some(error)) => {
                             prop_assert_eq!(&failure.error, error);
@@ -795,7 +795,7 @@ mod scene_files {
                         let mut chain = loaded.chain.clone();
                         let steps = loaded.path.len().min(3);
                         let path = &loaded.path[..steps];
-                        if let Ok(trajectory) = $krate::simulate(&loaded.scene, &mut chain, path) {
+                        if let Ok(trajectory) = chain.step_along(&loaded.scene, path) {
                             // A head jump to 1e300 and back ends in non-finite joints without
                             // an error (reported): finite joints are promised below 1e150.
                             if path.iter().all(|p| inf_norm(p.coords.as_slice()) <= 1e150) {

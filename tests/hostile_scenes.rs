@@ -10,7 +10,7 @@ mod dim2 {
     use super::support2;
     use hypersnake2d::{
         link_step::{LinkStepSolver, LinkStepStatus},
-        simulate, Chain, Error, LinkStepSettings, Point, Scene, Superquadric, Vector,
+        Chain, Error, LinkStepSettings, Point, Scene, Superquadric, Vector,
     };
 
     fn block(x: f64, y: f64, a1: f64, a2: f64, eps: f64) -> Superquadric {
@@ -53,7 +53,7 @@ mod dim2 {
     ) {
         assert_eq!(completed.steps(), failed_at - 1);
         let mut again = start.clone();
-        let prefix = simulate(scene, &mut again, &path[..failed_at - 1]).unwrap();
+        let prefix = again.step_along(scene, &path[..failed_at - 1]).unwrap();
         assert_eq!(completed.positions(), prefix.positions());
         assert_eq!(completed.reports(), prefix.reports());
         assert_eq!(chain_after.positions(), again.positions());
@@ -66,7 +66,7 @@ mod dim2 {
         let start = Chain::straight(Point::origin(), -Vector::x(), 2.0, 8).unwrap();
         let path: Vec<Point> = (1..=40).map(|k| Point::new(0.05 * k as f64, 0.0)).collect();
         let mut chain = start.clone();
-        let failure = simulate(&scene, &mut chain, &path).unwrap_err();
+        let failure = chain.step_along(&scene, &path).unwrap_err();
         // 1.5 is the disc's edge (gauge exactly 1, clear); 1.55, step 31, is the first inside.
         let Error::HeadInsideObstacle {
             step,
@@ -114,7 +114,7 @@ mod dim2 {
         path.push(Point::new(0.6, 0.0));
         // The jump into the room crosses its wall: with sub-steps (the default) the tunnelling
         // guard splits the step before link 1 is tried, and the head's straight move is refused.
-        let failure = simulate(&scene, &mut splitting.clone(), &path).unwrap_err();
+        let failure = splitting.clone().step_along(&scene, &path).unwrap_err();
         assert!(
             matches!(
                 failure.error,
@@ -131,7 +131,7 @@ mod dim2 {
         // Made whole, the step reaches the room, where link 1 does not fit.
         let start = splitting.with_max_substeps(1).unwrap();
         let mut chain = start.clone();
-        let failure = simulate(&scene, &mut chain, &path).unwrap_err();
+        let failure = chain.step_along(&scene, &path).unwrap_err();
         match &failure.error {
             Error::InfeasibleLinkStep {
                 step,
@@ -245,7 +245,7 @@ mod dim2 {
             .collect();
         assert!(path.iter().all(|p| scene.deepest_containing(p).is_none()));
         let mut chain = start.clone();
-        let trajectory = simulate(&scene, &mut chain, &path).unwrap();
+        let trajectory = chain.step_along(&scene, &path).unwrap();
         let mut contacts = 0;
         for step in 0..=trajectory.steps() {
             let joints: Vec<Point> = (0..=15).map(|j| trajectory.joint(step, j)).collect();
@@ -335,7 +335,7 @@ mod dim2 {
             .filter(|p| scene.deepest_containing(p).is_none())
             .collect();
         let mut chain = start.clone();
-        let trajectory = simulate(&scene, &mut chain, &path).unwrap();
+        let trajectory = chain.step_along(&scene, &path).unwrap();
         for step in 0..=trajectory.steps() {
             let joints: Vec<Point> = (0..=3).map(|j| trajectory.joint(step, j)).collect();
             assert_sound(&scene, start.lengths(), &joints);
@@ -364,7 +364,7 @@ mod dim3 {
     use super::support3;
     use hypersnake3d::{
         link_step::{LinkStepSolver, LinkStepStatus},
-        simulate, Chain, Error, LinkStepSettings, Point, Rotation, Scene, Superquadric, Vector,
+        Chain, Error, LinkStepSettings, Point, Rotation, Scene, Superquadric, Vector,
     };
 
     /// A closed box room smaller than the link: every direction is blocked, in both modes; the
@@ -446,7 +446,7 @@ mod dim3 {
             .map(|k| Point::new(0.0, 0.0, 0.05 * k as f64))
             .collect();
         let mut chain = start.clone();
-        let failure = simulate(&scene, &mut chain, &path).unwrap_err();
+        let failure = chain.step_along(&scene, &path).unwrap_err();
         assert!(
             matches!(
                 failure.error,
@@ -461,7 +461,7 @@ mod dim3 {
         );
         assert_eq!(failure.completed.steps(), 50);
         let mut again = start.clone();
-        let prefix = simulate(&scene, &mut again, &path[..50]).unwrap();
+        let prefix = again.step_along(&scene, &path[..50]).unwrap();
         assert_eq!(failure.completed.positions(), prefix.positions());
         assert_eq!(chain.positions(), again.positions());
         for k in 1..=10 {
@@ -542,7 +542,7 @@ mod dim3 {
             .filter(|p| scene.deepest_containing(p).is_none())
             .collect();
         let mut chain = start.clone();
-        let trajectory = simulate(&scene, &mut chain, &path).unwrap();
+        let trajectory = chain.step_along(&scene, &path).unwrap();
         for step in 0..=trajectory.steps() {
             let joints: Vec<Point> = (0..=3).map(|j| trajectory.joint(step, j)).collect();
             assert_sound(&scene, start.lengths(), &joints);

@@ -3,9 +3,7 @@
 macro_rules! paper_scene_tests {
     ($module:ident, $crate_name:ident) => {
         mod $module {
-            use $crate_name::{
-                paper_scenes::paper_experiment, simulate, simulate_continued, Scene, Trajectory, DIM,
-            };
+            use $crate_name::{paper_scenes::paper_experiment, Scene, Trajectory, DIM};
 
             fn joints_inside(scene: &Scene, trajectory: &Trajectory, step: usize) -> usize {
                 (0..=trajectory.links())
@@ -20,13 +18,13 @@ macro_rules! paper_scene_tests {
             fn no_joint_enters_an_obstacle_where_the_free_body_would() {
                 let experiment = paper_experiment();
                 let mut chain = experiment.chain.clone();
-                let trajectory = simulate(&experiment.scene, &mut chain, &experiment.path).unwrap();
+                let trajectory = chain.step_along(&experiment.scene, &experiment.path).unwrap();
                 for step in 0..=trajectory.steps() {
                     assert_eq!(joints_inside(&experiment.scene, &trajectory, step), 0, "step {step}");
                 }
                 // The same head path with the obstacles ignored.
                 let mut blind = experiment.chain.clone();
-                let free = simulate(&Scene::default(), &mut blind, &experiment.path).unwrap();
+                let free = blind.step_along(&Scene::default(), &experiment.path).unwrap();
                 let penetrating = (1..=free.steps())
                     .filter(|&step| joints_inside(&experiment.scene, &free, step) > 0)
                     .count();
@@ -42,11 +40,40 @@ macro_rules! paper_scene_tests {
                 assert!(contact_steps > 0);
             }
 
+            /// `simulate` leaves the chain as it was (as Python's does) and gives the trajectory
+            /// that `Chain::step_along` makes on a copy, which it leaves at the last row; on a
+            /// failure too (the path cut short into an obstacle).
+            #[test]
+            fn simulate_leaves_the_chain_and_step_along_moves_it() {
+                let experiment = paper_experiment();
+                let before = experiment.chain.positions().to_vec();
+                let path = &experiment.path[..120];
+                let run = $crate_name::simulate(&experiment.scene, &experiment.chain, path).unwrap();
+                assert_eq!(experiment.chain.positions(), &before[..]);
+                assert_eq!(experiment.chain.steps_taken(), 0);
+                let mut moved = experiment.chain.clone();
+                assert_eq!(moved.step_along(&experiment.scene, path).unwrap(), run);
+                assert_eq!(moved.steps_taken(), path.len());
+                let last = (run.steps() * (run.links() + 1)) * DIM;
+                let flat: Vec<f64> = moved.positions().iter().flat_map(|p| p.coords.iter().copied()).collect();
+                assert_eq!(&run.positions()[last..], &flat[..]);
+                // A path that ends inside the first obstacle fails; the chain is still as it was.
+                let mut into = path.to_vec();
+                into.push(experiment.scene.obstacles()[0].centre());
+                let failure = $crate_name::simulate(&experiment.scene, &experiment.chain, &into).unwrap_err();
+                assert_eq!(failure.completed.steps(), path.len());
+                assert_eq!(experiment.chain.positions(), &before[..]);
+                let mut moved = experiment.chain.clone();
+                let moved_failure = moved.step_along(&experiment.scene, &into).unwrap_err();
+                assert_eq!(moved_failure.completed, failure.completed);
+                assert_eq!(moved.steps_taken(), path.len());
+            }
+
             #[test]
             fn link_lengths_are_preserved() {
                 let experiment = paper_experiment();
                 let mut chain = experiment.chain.clone();
-                let trajectory = simulate(&experiment.scene, &mut chain, &experiment.path).unwrap();
+                let trajectory = chain.step_along(&experiment.scene, &experiment.path).unwrap();
                 let error = trajectory.max_link_length_error(chain.lengths());
                 assert!(error <= 1e-12, "relative link-length error {error}");
             }
@@ -55,7 +82,7 @@ macro_rules! paper_scene_tests {
             fn motion_dies_down_along_the_body() {
                 let experiment = paper_experiment();
                 let mut chain = experiment.chain.clone();
-                let trajectory = simulate(&experiment.scene, &mut chain, &experiment.path).unwrap();
+                let trajectory = chain.step_along(&experiment.scene, &experiment.path).unwrap();
                 let joints = trajectory.links() + 1;
                 let mean: Vec<f64> = (0..joints)
                     .map(|joint| {
@@ -82,7 +109,7 @@ macro_rules! paper_scene_tests {
                 let experiment = paper_experiment();
                 let run = || {
                     let mut chain = experiment.chain.clone();
-                    simulate(&experiment.scene, &mut chain, &experiment.path).unwrap()
+                    chain.step_along(&experiment.scene, &experiment.path).unwrap()
                 };
                 let (first, second) = (run(), run());
                 assert_eq!(first.positions().len(), (first.steps() + 1) * (first.links() + 1) * DIM);
@@ -103,7 +130,7 @@ macro_rules! paper_scene_tests {
             #[test]
             fn a_run_made_in_pieces_is_the_same_run() {
                 let experiment = paper_experiment();
-                let whole = simulate(&experiment.scene, &mut experiment.chain.clone(), &experiment.path)
+                let whole = experiment.chain.clone().step_along(&experiment.scene, &experiment.path)
                     .unwrap();
                 let mut chain = experiment.chain.clone();
                 let mut positions = chain
@@ -116,9 +143,9 @@ macro_rules! paper_scene_tests {
                 for (done, head) in experiment.path.iter().enumerate() {
                     refused_as_initial += usize::from(chain.check_clear(&experiment.scene).is_err());
                     from_contact += usize::from(chain.link_contacts().iter().any(|&c| c > 0));
-                    let piece = simulate_continued(
+                    let piece = chain
+                        .continue_along(
                         &experiment.scene,
-                        &mut chain,
                         std::slice::from_ref(head),
                         done,
                         &mut |_| false,

@@ -6,8 +6,7 @@ macro_rules! resume_tests {
     ($module:ident, $crate_name:ident, $radius:expr) => {
         mod $module {
             use $crate_name::{
-                paper_scenes::paper_experiment, simulate, Chain, LinkStepSettings, Point,
-                Trajectory,
+                paper_scenes::paper_experiment, Chain, LinkStepSettings, Point, Trajectory,
             };
 
             /// Steps compared after every state, and states continued to the end of the path.
@@ -47,8 +46,10 @@ macro_rules! resume_tests {
                 let experiment = paper_experiment();
                 let chain = experiment.chain.clone().with_settings(settings).unwrap();
                 let lengths = chain.lengths().to_vec();
-                let whole =
-                    simulate(&experiment.scene, &mut chain.clone(), &experiment.path).unwrap();
+                let whole = chain
+                    .clone()
+                    .step_along(&experiment.scene, &experiment.path)
+                    .unwrap();
                 let steps = whole.steps();
                 let mut in_contact = 0;
                 for from in 0..steps {
@@ -67,9 +68,9 @@ macro_rules! resume_tests {
                     } else {
                         (from + AHEAD).min(steps)
                     };
-                    let part =
-                        simulate(&experiment.scene, &mut resumed, &experiment.path[from..end])
-                            .unwrap_or_else(|e| panic!("from state {from}: {}", e.error));
+                    let part = resumed
+                        .step_along(&experiment.scene, &experiment.path[from..end])
+                        .unwrap_or_else(|e| panic!("from state {from}: {}", e.error));
                     assert_continues(&whole, &part, from, "from positions and lengths");
                     // From the positions alone (lengths recomputed, to the last bits): accepted.
                     let mut recomputed = Chain::from_points(state(&whole, from))
@@ -78,14 +79,14 @@ macro_rules! resume_tests {
                     recomputed
                         .check_clear(&experiment.scene)
                         .unwrap_or_else(|e| panic!("state {from}: {e}"));
-                    simulate(
-                        &experiment.scene,
-                        &mut recomputed,
-                        &experiment.path[from..(from + 1).min(steps)],
-                    )
-                    .unwrap_or_else(|e| {
-                        panic!("from state {from}, lengths recomputed: {}", e.error)
-                    });
+                    recomputed
+                        .step_along(
+                            &experiment.scene,
+                            &experiment.path[from..(from + 1).min(steps)],
+                        )
+                        .unwrap_or_else(|e| {
+                            panic!("from state {from}, lengths recomputed: {}", e.error)
+                        });
                 }
                 // The last state, too.
                 Chain::from_points_and_lengths(state(&whole, steps), lengths)
@@ -95,10 +96,12 @@ macro_rules! resume_tests {
                     .unwrap();
                 // The chain object itself, stopped and continued.
                 let mut stopped = chain.clone();
-                let first =
-                    simulate(&experiment.scene, &mut stopped, &experiment.path[..200]).unwrap();
-                let rest =
-                    simulate(&experiment.scene, &mut stopped, &experiment.path[200..]).unwrap();
+                let first = stopped
+                    .step_along(&experiment.scene, &experiment.path[..200])
+                    .unwrap();
+                let rest = stopped
+                    .step_along(&experiment.scene, &experiment.path[200..])
+                    .unwrap();
                 assert_continues(&whole, &first, 0, "the first 200 steps");
                 assert_continues(&whole, &rest, 200, "the chain continued");
                 println!(

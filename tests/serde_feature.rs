@@ -4,7 +4,7 @@
 macro_rules! serde_tests {
     ($module:ident, $hs:ident) => {
         mod $module {
-            use $hs::{paper_scenes::paper_experiment, simulate, Obstacle, Scene, Trajectory};
+            use $hs::{paper_scenes::paper_experiment, Obstacle, Scene, Trajectory};
 
             /// The paper's obstacles and one of every other shape of the dimension, each made
             /// through the Rust constructors (rotations from poses: kept exactly).
@@ -40,7 +40,8 @@ macro_rules! serde_tests {
             fn a_trajectory_reads_back_bit_for_bit_and_must_fit_together() {
                 let experiment = paper_experiment();
                 let mut chain = experiment.chain.clone();
-                let trajectory = simulate(&experiment.scene, &mut chain, &experiment.path[..40])
+                let trajectory = chain
+                    .step_along(&experiment.scene, &experiment.path[..40])
                     .expect("the paper's scene is feasible");
                 let text = serde_json::to_string(&trajectory).unwrap();
                 let again: Trajectory = serde_json::from_str(&text).unwrap();

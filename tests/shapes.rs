@@ -169,7 +169,7 @@ macro_rules! references {
             path: &[Point],
             links: usize,
         ) {
-            use $hs::{simulate, Chain, Clearance, LinkStepSettings, Scene};
+            use $hs::{Chain, Clearance, LinkStepSettings, Scene};
             for (rule, body) in [(Clearance::Joints, None), (Clearance::Body, Some(0.03))] {
                 let settings = LinkStepSettings {
                     clearance: rule,
@@ -181,7 +181,8 @@ macro_rules! references {
                     .with_settings(settings)
                     .unwrap();
                 let scene = Scene::new(obstacles.to_vec());
-                let trajectory = simulate(&scene, &mut chain, path)
+                let trajectory = chain
+                    .step_along(&scene, path)
                     .unwrap_or_else(|e| panic!("{label} {rule:?}: {e}"));
                 assert_eq!(trajectory.steps(), path.len());
                 let mut worst = Real::INFINITY;

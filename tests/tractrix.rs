@@ -2,7 +2,7 @@
 //! from the origin. The tail follows `x = ln((1 + sqrt(1 - y^2))/y) - sqrt(1 - y^2)`; the
 //! discrete follow-the-leader answer must converge to it at first order in the step.
 
-use hypersnake2d::{simulate, Chain, Point, Scene};
+use hypersnake2d::{Chain, Point, Scene};
 
 fn analytic_x(y: f64) -> f64 {
     let root = (1.0 - y * y).sqrt();
@@ -32,7 +32,7 @@ fn max_error(step: f64) -> f64 {
     let path: Vec<Point> = (1..=steps)
         .map(|k| Point::new(step * k as f64, 0.0))
         .collect();
-    let trajectory = simulate(&Scene::default(), &mut chain, &path).unwrap();
+    let trajectory = chain.step_along(&Scene::default(), &path).unwrap();
     (0..=steps)
         .map(|k| distance_to_tractrix(&trajectory.joint(k, 1)))
         .fold(0.0, f64::max)

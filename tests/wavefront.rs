@@ -9,9 +9,9 @@ macro_rules! wavefront_tests {
             use hypersnake_tests::rng;
             use rand::Rng;
             use $crate_name::{
-                kinematics::Follow, paper_scenes::paper_experiment, simulate, simulate_with,
-                Chain, LinkStepSettings, Point, Scene, SimulateOptions, SimulationError,
-                Superquadric, Trajectory, Vector, DIM,
+                kinematics::Follow, paper_scenes::paper_experiment, Chain, LinkStepSettings,
+                Point, Scene, SimulateOptions, SimulationError, Superquadric, Trajectory, Vector,
+                DIM,
             };
 
             /// Runs `path` serially and on `threads` threads from copies of `chain`, and checks
@@ -25,13 +25,13 @@ macro_rules! wavefront_tests {
                 threads: usize,
             ) -> Result<Trajectory, SimulationError> {
                 let mut serial_chain = chain.clone();
-                let serial = simulate(scene, &mut serial_chain, path);
+                let serial = serial_chain.step_along(scene, path);
                 let mut parallel_chain = chain.clone();
                 let options = SimulateOptions {
                     threads,
                     min_links: 0,
                 };
-                let parallel = simulate_with(scene, &mut parallel_chain, path, &options);
+                let parallel = parallel_chain.step_along_with(scene, path, &options, &mut |_| false);
                 match (&serial, &parallel) {
                     (Ok(a), Ok(b)) => assert_eq!(a, b, "{threads} threads"),
                     (Err(a), Err(b)) => {
@@ -264,14 +264,14 @@ macro_rules! wavefront_tests {
             fn zero_threads_is_an_error_and_small_bodies_run_serially() {
                 let experiment = paper_experiment();
                 let mut chain = experiment.chain.clone();
-                let failure = simulate_with(
+                let failure = chain.step_along_with(
                     &experiment.scene,
-                    &mut chain,
                     &experiment.path,
                     &SimulateOptions {
                         threads: 0,
                         ..SimulateOptions::default()
                     },
+                    &mut |_| false,
                 )
                 .unwrap_err();
                 assert!(matches!(
@@ -281,19 +281,19 @@ macro_rules! wavefront_tests {
                         ..
                     }
                 ));
-                let default = simulate_with(
+                let default = chain.clone().step_along_with(
                     &experiment.scene,
-                    &mut chain.clone(),
                     &experiment.path,
                     &SimulateOptions {
                         threads: 2,
                         ..SimulateOptions::default()
                     },
+                    &mut |_| false,
                 )
                 .unwrap();
                 assert_eq!(
                     default,
-                    simulate(&experiment.scene, &mut chain, &experiment.path).unwrap()
+                    chain.step_along(&experiment.scene, &experiment.path).unwrap()
                 );
             }
 
@@ -314,7 +314,7 @@ macro_rules! wavefront_tests {
                 .unwrap()]);
                 let fresh = || Chain::straight(Point::origin(), -Vector::x(), 30.0, 3000).unwrap();
                 let path = straight_path(Point::origin(), Vector::x(), 0.01, 1000);
-                let whole = simulate(&scene, &mut fresh(), &path)
+                let whole = fresh().step_along(&scene, &path)
                     .unwrap_or_else(|failure| panic!("{}", failure.error));
                 let options = SimulateOptions {
                     threads: 2,
@@ -322,9 +322,8 @@ macro_rules! wavefront_tests {
                 };
                 let (mut work, mut asked) = (0, 0);
                 let mut chain = fresh();
-                let failure = $crate_name::simulate_with_interruptible(
+                let failure = chain.step_along_with(
                     &scene,
-                    &mut chain,
                     &path,
                     &options,
                     &mut |done| {
@@ -350,7 +349,7 @@ macro_rules! wavefront_tests {
                 );
                 assert_eq!(failure.completed.reports(), &whole.reports()[..steps]);
                 assert_eq!(chain.steps_taken(), steps);
-                let rest = simulate_with(&scene, &mut chain, &path[steps..], &options)
+                let rest = chain.step_along_with(&scene, &path[steps..], &options, &mut |_| false)
                     .unwrap_or_else(|failure| panic!("{}", failure.error));
                 assert_eq!(rest.positions(), &whole.positions()[steps * row..]);
             }

@@ -389,7 +389,7 @@ macro_rules! paper_scene_whole_body {
     ($name:ident, $hs:ident, $reference:ident, $radius:expr) => {
         #[test]
         fn $name() {
-            use $hs::{simulate, LinkStepSettings, Trajectory, paper_scenes::paper_experiment, query::segment_distance};
+            use $hs::{LinkStepSettings, Trajectory, paper_scenes::paper_experiment, query::segment_distance};
             let experiment = paper_experiment();
             let scene = &experiment.scene;
             let radius: f64 = $radius;
@@ -425,12 +425,12 @@ macro_rules! paper_scene_whole_body {
             assert!(head_clearance > radius, "the head path passes {head_clearance} from an obstacle");
 
             let mut chain = experiment.chain.clone();
-            let joints = simulate(scene, &mut chain, &experiment.path).unwrap();
+            let joints = chain.step_along(scene, &experiment.path).unwrap();
             let (joints_clipping, joints_smallest) = measure(&joints);
 
             let settings = LinkStepSettings { body_radius: radius, ..LinkStepSettings::default() };
             let mut chain = experiment.chain.clone().with_settings(settings).unwrap();
-            let body = simulate(scene, &mut chain, &experiment.path).unwrap();
+            let body = chain.step_along(scene, &experiment.path).unwrap();
             let (body_clipping, body_smallest) = measure(&body);
             let contact_steps = body.reports().iter().filter(|r| r.links_in_contact > 0).count();
             println!(

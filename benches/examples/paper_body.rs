@@ -11,7 +11,7 @@ use std::time::Instant;
 
 macro_rules! run {
     ($crate_name:ident, $radius:expr, $runs:expr) => {{
-        use $crate_name::{simulate, LinkStepSettings, paper_scenes::paper_experiment};
+        use $crate_name::{paper_scenes::paper_experiment, LinkStepSettings};
         let experiment = paper_experiment();
         let settings = LinkStepSettings {
             body_radius: $radius,
@@ -22,7 +22,7 @@ macro_rules! run {
         for _ in 0..$runs {
             let mut chain = experiment.chain.clone().with_settings(settings).unwrap();
             let start = Instant::now();
-            let body = simulate(&experiment.scene, &mut chain, &experiment.path).unwrap();
+            let body = chain.step_along(&experiment.scene, &experiment.path).unwrap();
             let seconds = start.elapsed().as_secs_f64();
             best = best.min(seconds / (body.steps() * experiment.chain.links()) as f64);
             smallest = body

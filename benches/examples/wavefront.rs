@@ -34,7 +34,7 @@ fn cpu_seconds() -> f64 {
 macro_rules! run {
     ($dim:ident, $crate_name:ident, $workload:expr, $links:expr, $rounds:expr, $forced:expr) => {{
         use hypersnake_benches::$dim as workload;
-        use $crate_name::{simulate_with, LinkStepSettings, SimulateOptions};
+        use $crate_name::{LinkStepSettings, SimulateOptions};
         let settings = LinkStepSettings::paper();
         let snapshots = match $workload {
             "free" => workload::meander_with($links, false, 60, 16, settings),
@@ -51,7 +51,7 @@ macro_rules! run {
                 let mut chain = snapshots.chains[0].clone();
                 let options = SimulateOptions { threads, min_links };
                 let (start, cpu_start) = (Instant::now(), cpu_seconds());
-                let trajectory = simulate_with(&snapshots.scene, &mut chain, &snapshots.heads, &options)
+                let trajectory = chain.step_along_with(&snapshots.scene, &snapshots.heads, &options, &mut |_| false)
                     .expect("feasible");
                 times[k].push(start.elapsed().as_secs_f64());
                 cpu[k] += cpu_seconds() - cpu_start;

@@ -472,7 +472,8 @@ macro_rules! shared {
         pub fn paper_region() -> (Point, Point) {
             let experiment = hs::paper_scenes::paper_experiment();
             let mut chain = experiment.chain.clone();
-            let trajectory = hs::simulate(&experiment.scene, &mut chain, &experiment.path)
+            let trajectory = chain
+                .step_along(&experiment.scene, &experiment.path)
                 .expect("the paper run");
             let mut lower = Point::from(Vector::repeat(f64::INFINITY));
             let mut upper = Point::from(Vector::repeat(f64::NEG_INFINITY));

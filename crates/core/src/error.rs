@@ -277,9 +277,9 @@ fn obstacle_prefix(obstacle: Option<usize>) -> String {
 /// # use hypersnake2d::{simulate, Chain, Point, Scene, Superquadric, Vector, Error};
 /// let wall = Superquadric::superellipse([2.0, 0.0].into(), 0.0, [0.5, 0.5], 1.0).unwrap();
 /// let scene = Scene::new(vec![wall]);
-/// let mut chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 4).unwrap();
+/// let chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 4).unwrap();
 /// let path: Vec<Point> = (1..=30).map(|k| Point::new(0.1 * k as f64, 0.0)).collect();
-/// let failure = simulate(&scene, &mut chain, &path).unwrap_err();
+/// let failure = simulate(&scene, &chain, &path).unwrap_err();
 /// assert!(matches!(failure.error, Error::HeadInsideObstacle { step: 16, obstacle: 0, .. }));
 /// assert_eq!(failure.completed.steps(), 15);
 /// ```

@@ -36,9 +36,11 @@
 //!
 //! The crate root holds what a simulation needs: the [`math`] names, [`Obstacle`] and
 //! [`Superquadric`], [`Scene`], [`Chain`], [`LinkStepSettings`] and [`Clearance`],
-//! [`simulate`] (and [`simulate_continued`], [`simulate_interruptible`]; [`simulate_with`] on
-//! several threads) and its [`Trajectory`], [`rounded_polyline`] for a head path, and the
-//! [`Error`]s. The modules hold the rest:
+//! [`simulate`] (and [`simulate_interruptible`]; [`simulate_with`] on several threads), which
+//! runs a head path from a chain and leaves the chain as it is (as the Python package's
+//! `simulate` does), and its [`Trajectory`]; [`Chain::step_along`] (and
+//! [`Chain::continue_along`], for a run in pieces) makes the same steps on the chain itself;
+//! [`rounded_polyline`] for a head path, and the [`Error`]s. The modules hold the rest:
 //!
 //! - [`obstacle`]: every shape, its [`ShapeSpec`](obstacle::ShapeSpec) (what scene files and
 //!   the Python package read and write) and its kind;
@@ -59,12 +61,12 @@ use hypersnake2d::{simulate, Chain, Point, Scene, Superquadric, Vector};
 // A rounded square in the way of a body that turns a corner.
 let block = Superquadric::superellipse(Point::new(1.5, 1.0), 0.0, [0.6, 0.6], 0.3)?;
 let scene = Scene::new(vec![block]);
-let mut chain = Chain::straight(Point::origin(), -Vector::x(), 3.0, 20)?;
+let chain = Chain::straight(Point::origin(), -Vector::x(), 3.0, 20)?;
 // The head goes 2 along +x, then 2 up.
 let path: Vec<Point> = (1..=40)
     .map(|k| if k <= 20 { Point::new(0.1 * k as f64, 0.0) } else { Point::new(2.1, 0.1 * (k - 20) as f64) })
     .collect();
-let trajectory = simulate(&scene, &mut chain, &path)?;
+let trajectory = simulate(&scene, &chain, &path)?;
 assert!(trajectory.reports().iter().all(|r| r.min_clearance >= -1e-9));
 assert!(trajectory.max_link_length_error(chain.lengths()) < 1e-12);
 # Ok::<(), Box<dyn std::error::Error>>(())
@@ -81,12 +83,12 @@ use hypersnake3d::{simulate, Chain, Point, Rotation, Scene, Superquadric, Vector
 let block = Superquadric::superellipsoid(
     Point::new(1.5, 0.0, 1.0), Rotation::identity(), [0.6, 0.6, 0.6], [0.3, 0.3])?;
 let scene = Scene::new(vec![block]);
-let mut chain = Chain::straight(Point::origin(), -Vector::x(), 3.0, 20)?;
+let chain = Chain::straight(Point::origin(), -Vector::x(), 3.0, 20)?;
 // The head goes 2 along +x, then 2 up.
 let path: Vec<Point> = (1..=40)
     .map(|k| if k <= 20 { Point::new(0.1 * k as f64, 0.0, 0.0) } else { Point::new(2.1, 0.0, 0.1 * (k - 20) as f64) })
     .collect();
-let trajectory = simulate(&scene, &mut chain, &path)?;
+let trajectory = simulate(&scene, &chain, &path)?;
 assert!(trajectory.reports().iter().all(|r| r.min_clearance >= -1e-9));
 assert!(trajectory.max_link_length_error(chain.lengths()) < 1e-12);
 # Ok::<(), Box<dyn std::error::Error>>(())
@@ -146,10 +148,9 @@ pub use link_step::{Clearance, LinkStepSettings};
 pub use math::{Isometry, Point, Real, Rotation, Vector, DIM};
 pub use obstacle::{Obstacle, Superquadric};
 pub use scene::Scene;
-pub use trajectory::{simulate, simulate_continued, simulate_interruptible, Trajectory};
+pub use trajectory::{simulate, simulate_interruptible, Trajectory};
 pub use wavefront::{
-    simulate_continued_with, simulate_with, simulate_with_interruptible, SimulateOptions,
-    PARALLEL_MIN_LINKS,
+    simulate_with, simulate_with_interruptible, SimulateOptions, PARALLEL_MIN_LINKS,
 };
 
 /// The superquadric of this dimension under its usual name.

@@ -12,9 +12,9 @@ use crate::scene::Scene;
 ///
 /// ```
 /// # use hypersnake2d::{simulate, Chain, Point, Scene, Vector};
-/// let mut chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 2).unwrap();
+/// let chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 2).unwrap();
 /// let path = [Point::new(0.1, 0.0), Point::new(0.2, 0.0)];
-/// let trajectory = simulate(&Scene::default(), &mut chain, &path).unwrap();
+/// let trajectory = simulate(&Scene::default(), &chain, &path).unwrap();
 /// assert_eq!(trajectory.steps(), 2);
 /// assert_eq!(trajectory.positions().len(), 3 * 3 * 2);
 /// assert_eq!(trajectory.joint(2, 0), path[1]);
@@ -173,49 +173,149 @@ impl Trajectory {
     }
 }
 
-/// Runs a whole head path: `path[k]` is the head's position after step `k + 1`.
+/// Runs a whole head path from `chain`'s configuration and leaves `chain` as it is: `path[k]`
+/// is the head's position after step `k + 1`, and the trajectory holds every step (its last row
+/// is where the body ends). The Python package's `simulate` means the same;
+/// [`Chain::step_along`] makes the same steps on the chain itself.
 ///
 /// Fails if the path is empty, if a joint of the initial chain is inside an obstacle, if the
 /// trajectory is too large to allocate ([`Error::TooLarge`]), or at the first step that cannot
 /// be made; the error hands back every step completed before it. Its step counts from 1 for
 /// `path[0]` whatever steps the chain took before (a head-path point's index is its step minus
 /// one, and `completed.steps()` is the step minus one).
+///
+/// ```
+/// # use hypersnake2d::{simulate, Chain, Point, Scene, Vector};
+/// let chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 2).unwrap();
+/// let path = [Point::new(0.1, 0.0), Point::new(0.2, 0.0)];
+/// let trajectory = simulate(&Scene::default(), &chain, &path).unwrap();
+/// assert_eq!(trajectory.joint(2, 0), path[1]);
+/// // The chain itself has not moved.
+/// assert_eq!(chain.positions()[0], Point::origin());
+/// assert_eq!(chain.steps_taken(), 0);
+/// ```
 // The error carries the completed trajectory on purpose: a failed run keeps its work.
 #[allow(clippy::result_large_err)]
 pub fn simulate(
     scene: &Scene,
-    chain: &mut Chain,
+    chain: &Chain,
     path: &[Point],
 ) -> Result<Trajectory, SimulationError> {
-    simulate_interruptible(scene, chain, path, &mut |_| false)
+    chain.clone().step_along(scene, path)
 }
 
 /// [`simulate`], asking `stop` between pieces of work whether to stop: it is called at least
 /// every 64 link steps with the link steps done since its last call (so that it can decide
 /// from the work done, or from a clock, how often to look further: a signal, a flag, a
 /// deadline). When it returns true the run ends with [`Error::Interrupted`] and the steps
-/// completed before the one under way, which is undone.
+/// completed before the one under way. `chain` is left as it is, as by [`simulate`];
+/// [`Chain::step_along_interruptible`] steps the chain itself.
 ///
 /// ```
 /// # use hypersnake2d::{simulate_interruptible, Chain, Error, Point, Scene, Vector};
-/// let mut chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 4).unwrap();
+/// let chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 4).unwrap();
 /// let path: Vec<Point> = (1..=100).map(|k| Point::new(0.01 * k as f64, 0.0)).collect();
 /// let mut work = 0;
 /// let stop = &mut |done: usize| { work += done; work > 40 };
-/// let failure = simulate_interruptible(&Scene::default(), &mut chain, &path, stop).unwrap_err();
+/// let failure = simulate_interruptible(&Scene::default(), &chain, &path, stop).unwrap_err();
 /// assert!(matches!(failure.error, Error::Interrupted { .. }));
 /// assert_eq!(failure.error.step(), Some(failure.completed.steps() + 1));
-/// assert_eq!(chain.steps_taken(), failure.completed.steps());
+/// assert_eq!(chain.steps_taken(), 0);
 /// ```
 #[allow(clippy::result_large_err)]
 pub fn simulate_interruptible(
     scene: &Scene,
-    chain: &mut Chain,
+    chain: &Chain,
     path: &[Point],
     stop: &mut dyn FnMut(usize) -> bool,
 ) -> Result<Trajectory, SimulationError> {
-    let trajectory = begin(scene, chain, path)?;
-    follow_path(scene, chain, path, 0, stop, trajectory)
+    chain.clone().step_along_interruptible(scene, path, stop)
+}
+
+impl Chain {
+    /// Steps the chain along a whole head path, as [`simulate`] runs it, and leaves it where
+    /// the last completed step put it (after an error too): to go on from there, with its
+    /// settings, limits and caches. The trajectory and the errors are [`simulate`]'s.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Chain, Point, Scene, Vector};
+    /// let mut chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 2).unwrap();
+    /// let trajectory = chain.step_along(&Scene::default(), &[Point::new(0.1, 0.0)]).unwrap();
+    /// assert_eq!(chain.positions()[0], Point::new(0.1, 0.0));
+    /// assert_eq!(chain.steps_taken(), trajectory.steps());
+    /// ```
+    // The error carries the completed trajectory on purpose: a failed run keeps its work.
+    #[allow(clippy::result_large_err)]
+    pub fn step_along(
+        &mut self,
+        scene: &Scene,
+        path: &[Point],
+    ) -> Result<Trajectory, SimulationError> {
+        self.step_along_interruptible(scene, path, &mut |_| false)
+    }
+
+    /// [`Chain::step_along`], asking `stop` as [`simulate_interruptible`] does; when it says
+    /// to stop, the step under way is undone and the chain is left after the steps completed.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Chain, Error, Point, Scene, Vector};
+    /// let mut chain = Chain::straight(Point::origin(), -Vector::x(), 1.0, 4).unwrap();
+    /// let path: Vec<Point> = (1..=100).map(|k| Point::new(0.01 * k as f64, 0.0)).collect();
+    /// let mut work = 0;
+    /// let stop = &mut |done: usize| { work += done; work > 40 };
+    /// let failure = chain.step_along_interruptible(&Scene::default(), &path, stop).unwrap_err();
+    /// assert!(matches!(failure.error, Error::Interrupted { .. }));
+    /// assert_eq!(chain.steps_taken(), failure.completed.steps());
+    /// ```
+    #[allow(clippy::result_large_err)]
+    pub fn step_along_interruptible(
+        &mut self,
+        scene: &Scene,
+        path: &[Point],
+        stop: &mut dyn FnMut(usize) -> bool,
+    ) -> Result<Trajectory, SimulationError> {
+        let trajectory = begin(scene, self, path)?;
+        follow_path(scene, self, path, 0, stop, trajectory)
+    }
+
+    /// The next piece of a run under way: the chain, which has followed the run's first `done`
+    /// head positions, follows `path` (the run's head positions `done..done + path.len()`),
+    /// asking `stop` as [`simulate_interruptible`] does. A long path run piece by piece this
+    /// way (to look in between: a progress bar, a callback) gives the pieces of one run's
+    /// trajectory, bit for bit, and the same failure. The chain is not checked again before
+    /// the piece (its state is the run's own, kept clear by the steps to their tolerance, which
+    /// a fresh initial chain's check does not grant); a failure's step counts from the run's
+    /// first step (`done + 1` for `path[0]`), and `completed` holds the piece's steps before
+    /// it. An empty `path` is an empty piece.
+    ///
+    /// ```
+    /// # use hypersnake2d::{simulate, Chain, Obstacle, Point, Scene, Vector};
+    /// let scene = Scene::new(vec![Obstacle::ball(Point::new(1.0, 0.3), 0.25).unwrap()]);
+    /// let path: Vec<Point> = (1..=40).map(|k| Point::new(0.05 * k as f64, 0.0)).collect();
+    /// let start = Chain::straight(Point::origin(), -Vector::x(), 1.0, 8).unwrap();
+    /// let whole = simulate(&scene, &start, &path).unwrap();
+    /// let mut chain = start.clone();
+    /// let first = chain.step_along(&scene, &path[..15]).unwrap();
+    /// let rest = chain.continue_along(&scene, &path[15..], 15, &mut |_| false).unwrap();
+    /// let joined = [first.positions(), &rest.positions()[9 * 2..]].concat();
+    /// assert_eq!(joined, whole.positions());
+    /// ```
+    #[allow(clippy::result_large_err)]
+    pub fn continue_along(
+        &mut self,
+        scene: &Scene,
+        path: &[Point],
+        done: usize,
+        stop: &mut dyn FnMut(usize) -> bool,
+    ) -> Result<Trajectory, SimulationError> {
+        match Trajectory::starting_from(self, path.len(), "head path") {
+            Ok(trajectory) => follow_path(scene, self, path, done, stop, trajectory),
+            Err(error) => Err(SimulationError {
+                error,
+                completed: Trajectory::start_only(self),
+            }),
+        }
+    }
 }
 
 /// What every run checks before its first step (a path to follow, a chain clear of the
@@ -250,45 +350,6 @@ pub(crate) fn begin(
         return Err(fail(error, trajectory));
     }
     Ok(trajectory)
-}
-
-/// The next piece of a run under way: the chain, which has followed the run's first `done`
-/// head positions, follows `path` (the run's head positions `done..done + path.len()`),
-/// asking `stop` as [`simulate_interruptible`] does. A long path run piece by piece this way
-/// (to look in between: a progress bar, a callback) gives the pieces of one run's
-/// trajectory, bit for bit, and the same failure. The chain is not checked again before the
-/// piece (its state is the run's own, kept clear by the steps to their tolerance, which a fresh
-/// initial chain's check does not grant); a failure's step counts from the run's first step
-/// (`done + 1` for `path[0]`), and `completed` holds the piece's steps before it. An empty
-/// `path` is an empty piece.
-///
-/// ```
-/// # use hypersnake2d::{simulate, simulate_continued, Chain, Obstacle, Point, Scene, Vector};
-/// let scene = Scene::new(vec![Obstacle::ball(Point::new(1.0, 0.3), 0.25).unwrap()]);
-/// let path: Vec<Point> = (1..=40).map(|k| Point::new(0.05 * k as f64, 0.0)).collect();
-/// let start = Chain::straight(Point::origin(), -Vector::x(), 1.0, 8).unwrap();
-/// let whole = simulate(&scene, &mut start.clone(), &path).unwrap();
-/// let mut chain = start.clone();
-/// let first = simulate(&scene, &mut chain, &path[..15]).unwrap();
-/// let rest = simulate_continued(&scene, &mut chain, &path[15..], 15, &mut |_| false).unwrap();
-/// let joined = [first.positions(), &rest.positions()[9 * 2..]].concat();
-/// assert_eq!(joined, whole.positions());
-/// ```
-#[allow(clippy::result_large_err)]
-pub fn simulate_continued(
-    scene: &Scene,
-    chain: &mut Chain,
-    path: &[Point],
-    done: usize,
-    stop: &mut dyn FnMut(usize) -> bool,
-) -> Result<Trajectory, SimulationError> {
-    match Trajectory::starting_from(chain, path.len(), "head path") {
-        Ok(trajectory) => follow_path(scene, chain, path, done, stop, trajectory),
-        Err(error) => Err(SimulationError {
-            error,
-            completed: Trajectory::start_only(chain),
-        }),
-    }
 }
 
 /// The steps of a run along `path`, recorded into `trajectory`; `done` head positions of the

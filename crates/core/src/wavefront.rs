@@ -27,9 +27,7 @@ use crate::error::{Error, SimulationError};
 use crate::link_step::LinkStepStatus;
 use crate::math::{Point, Real, DIM};
 use crate::scene::{NearCache, Scene};
-use crate::trajectory::{
-    begin, follow_path, simulate_continued, simulate_interruptible, Trajectory,
-};
+use crate::trajectory::{begin, follow_path, Trajectory};
 
 /// Bodies with fewer links than this run serially: the threads would wait on each other more
 /// than they work (`benches/clutter.rs`, group `wavefront`).
@@ -60,7 +58,7 @@ impl Default for SimulateOptions {
 }
 
 /// [`simulate`](crate::simulate) on `options.threads` threads: the same trajectory, the same
-/// error and partial trajectory, the chain left in the same state, to the bit.
+/// error and partial trajectory, to the bit; `chain` is left as it is.
 ///
 /// ```
 /// # use hypersnake2d::{simulate, simulate_with, Chain, Point, Scene, SimulateOptions, Superquadric, Vector};
@@ -68,93 +66,121 @@ impl Default for SimulateOptions {
 /// let chain = Chain::straight(Point::origin(), -Vector::x(), 50.0, 500).unwrap();
 /// let path: Vec<Point> = (1..=100).map(|k| Point::new(0.05 * k as f64, 0.0)).collect();
 /// let options = SimulateOptions { threads: 2, min_links: 0 };
-/// let parallel = simulate_with(&scene, &mut chain.clone(), &path, &options).unwrap();
-/// let serial = simulate(&scene, &mut chain.clone(), &path).unwrap();
+/// let parallel = simulate_with(&scene, &chain, &path, &options).unwrap();
+/// let serial = simulate(&scene, &chain, &path).unwrap();
 /// assert_eq!(parallel, serial);
 /// ```
 // The error carries the completed trajectory on purpose: a failed run keeps its work.
 #[allow(clippy::result_large_err)]
 pub fn simulate_with(
     scene: &Scene,
-    chain: &mut Chain,
+    chain: &Chain,
     path: &[Point],
     options: &SimulateOptions,
 ) -> Result<Trajectory, SimulationError> {
     simulate_with_interruptible(scene, chain, path, options, &mut |_| false)
 }
 
-/// [`simulate_interruptible`] on `options.threads` threads: the run of [`simulate_with`],
-/// asking `stop` whether to stop. While the threads work, `stop` is asked from the calling
-/// thread (which only waits for them) about every millisecond, with the link steps done
-/// since it was last asked; the steps that the wavefront makes alone (see the module) ask it
-/// as [`simulate_interruptible`] does. When it returns true the run ends with
-/// [`Error::Interrupted`] and every step completed before the first one not finished, the
-/// chain left after the last of them: a prefix of the serial run's trajectory, bit for bit.
+/// [`simulate_interruptible`](crate::simulate_interruptible) on `options.threads` threads: the
+/// run of [`simulate_with`], asking `stop` whether to stop, `chain` left as it is.
+/// [`Chain::step_along_with`] makes the same run on the chain itself.
 ///
 /// ```
 /// # use hypersnake2d::{simulate_with_interruptible, Chain, Error, Point, Scene, SimulateOptions, Vector};
 /// let chain = Chain::straight(Point::origin(), -Vector::x(), 50.0, 500).unwrap();
 /// let path: Vec<Point> = (1..=1000).map(|k| Point::new(0.05 * k as f64, 0.0)).collect();
 /// let options = SimulateOptions { threads: 2, min_links: 0 };
-/// let mut chain = chain.clone();
-/// let failure = simulate_with_interruptible(&Scene::default(), &mut chain, &path, &options, &mut |_| true)
+/// let failure = simulate_with_interruptible(&Scene::default(), &chain, &path, &options, &mut |_| true)
 ///     .unwrap_err();
 /// assert!(matches!(failure.error, Error::Interrupted { .. }));
 /// assert_eq!(failure.error.step(), Some(failure.completed.steps() + 1));
-/// assert_eq!(chain.steps_taken(), failure.completed.steps());
+/// assert_eq!(chain.steps_taken(), 0);
 /// ```
 #[allow(clippy::result_large_err)]
 pub fn simulate_with_interruptible(
     scene: &Scene,
-    chain: &mut Chain,
+    chain: &Chain,
     path: &[Point],
     options: &SimulateOptions,
     stop: &mut dyn FnMut(usize) -> bool,
 ) -> Result<Trajectory, SimulationError> {
-    check_threads(chain, options)?;
-    if serial(chain, path, options) {
-        return simulate_interruptible(scene, chain, path, stop);
-    }
-    let trajectory = begin(scene, chain, path)?;
-    run_wavefront(scene, chain, path, 0, options, stop, trajectory)
+    chain.clone().step_along_with(scene, path, options, stop)
 }
 
-/// [`simulate_continued`] on `options.threads` threads, asking `stop` as
-/// [`simulate_with_interruptible`] does: the next piece of a run under way, bit for bit the
-/// serial piece.
-///
-/// ```
-/// # use hypersnake2d::{simulate, simulate_continued_with, Chain, Point, Scene, SimulateOptions, Vector};
-/// let path: Vec<Point> = (1..=40).map(|k| Point::new(0.05 * k as f64, 0.0)).collect();
-/// let start = Chain::straight(Point::origin(), -Vector::x(), 50.0, 500).unwrap();
-/// let whole = simulate(&Scene::default(), &mut start.clone(), &path).unwrap();
-/// let mut chain = start.clone();
-/// let first = simulate(&Scene::default(), &mut chain, &path[..15]).unwrap();
-/// let options = SimulateOptions { threads: 2, min_links: 0 };
-/// let rest = simulate_continued_with(&Scene::default(), &mut chain, &path[15..], 15, &options, &mut |_| false)
-///     .unwrap();
-/// let joined = [first.positions(), &rest.positions()[501 * 2..]].concat();
-/// assert_eq!(joined, whole.positions());
-/// ```
-#[allow(clippy::result_large_err)]
-pub fn simulate_continued_with(
-    scene: &Scene,
-    chain: &mut Chain,
-    path: &[Point],
-    done: usize,
-    options: &SimulateOptions,
-    stop: &mut dyn FnMut(usize) -> bool,
-) -> Result<Trajectory, SimulationError> {
-    check_threads(chain, options)?;
-    if serial(chain, path, options) {
-        return simulate_continued(scene, chain, path, done, stop);
+impl Chain {
+    /// [`Chain::step_along_interruptible`] on `options.threads` threads: the run of
+    /// [`simulate_with_interruptible`] made on the chain itself. While the threads work, `stop`
+    /// is asked from the calling thread (which only waits for them) about every millisecond,
+    /// with the link steps done since it was last asked; the steps that the wavefront makes
+    /// alone (see the module) ask it as [`simulate_interruptible`](crate::simulate_interruptible)
+    /// does. When it returns true the run ends with [`Error::Interrupted`] and every step
+    /// completed before the first one not finished, the chain left after the last of them: a
+    /// prefix of the serial run's trajectory, bit for bit.
+    ///
+    /// ```
+    /// # use hypersnake2d::{Chain, Error, Point, Scene, SimulateOptions, Vector};
+    /// let mut chain = Chain::straight(Point::origin(), -Vector::x(), 50.0, 500).unwrap();
+    /// let path: Vec<Point> = (1..=1000).map(|k| Point::new(0.05 * k as f64, 0.0)).collect();
+    /// let options = SimulateOptions { threads: 2, min_links: 0 };
+    /// let failure = chain.step_along_with(&Scene::default(), &path, &options, &mut |_| true)
+    ///     .unwrap_err();
+    /// assert!(matches!(failure.error, Error::Interrupted { .. }));
+    /// assert_eq!(chain.steps_taken(), failure.completed.steps());
+    /// ```
+    #[allow(clippy::result_large_err)]
+    pub fn step_along_with(
+        &mut self,
+        scene: &Scene,
+        path: &[Point],
+        options: &SimulateOptions,
+        stop: &mut dyn FnMut(usize) -> bool,
+    ) -> Result<Trajectory, SimulationError> {
+        check_threads(self, options)?;
+        if serial(self, path, options) {
+            return self.step_along_interruptible(scene, path, stop);
+        }
+        let trajectory = begin(scene, self, path)?;
+        run_wavefront(scene, self, path, 0, options, stop, trajectory)
     }
-    match Trajectory::starting_from(chain, path.len(), "head path") {
-        Ok(trajectory) => run_wavefront(scene, chain, path, done, options, stop, trajectory),
-        Err(error) => Err(SimulationError {
-            error,
-            completed: Trajectory::start_only(chain),
-        }),
+
+    /// [`Chain::continue_along`] on `options.threads` threads, asking `stop` as
+    /// [`Chain::step_along_with`] does: the next piece of a run under way, bit for bit the
+    /// serial piece.
+    ///
+    /// ```
+    /// # use hypersnake2d::{simulate, Chain, Point, Scene, SimulateOptions, Vector};
+    /// let path: Vec<Point> = (1..=40).map(|k| Point::new(0.05 * k as f64, 0.0)).collect();
+    /// let start = Chain::straight(Point::origin(), -Vector::x(), 50.0, 500).unwrap();
+    /// let whole = simulate(&Scene::default(), &start, &path).unwrap();
+    /// let mut chain = start.clone();
+    /// let first = chain.step_along(&Scene::default(), &path[..15]).unwrap();
+    /// let options = SimulateOptions { threads: 2, min_links: 0 };
+    /// let rest = chain
+    ///     .continue_along_with(&Scene::default(), &path[15..], 15, &options, &mut |_| false)
+    ///     .unwrap();
+    /// let joined = [first.positions(), &rest.positions()[501 * 2..]].concat();
+    /// assert_eq!(joined, whole.positions());
+    /// ```
+    #[allow(clippy::result_large_err)]
+    pub fn continue_along_with(
+        &mut self,
+        scene: &Scene,
+        path: &[Point],
+        done: usize,
+        options: &SimulateOptions,
+        stop: &mut dyn FnMut(usize) -> bool,
+    ) -> Result<Trajectory, SimulationError> {
+        check_threads(self, options)?;
+        if serial(self, path, options) {
+            return self.continue_along(scene, path, done, stop);
+        }
+        match Trajectory::starting_from(self, path.len(), "head path") {
+            Ok(trajectory) => run_wavefront(scene, self, path, done, options, stop, trajectory),
+            Err(error) => Err(SimulationError {
+                error,
+                completed: Trajectory::start_only(self),
+            }),
+        }
     }
 }
 

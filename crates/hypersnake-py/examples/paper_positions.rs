@@ -14,7 +14,9 @@ macro_rules! write_experiment {
     ($crate_name:ident, $dir:expr) => {{
         use $crate_name as hs;
         let mut experiment = hs::paper_scenes::paper_experiment();
-        let trajectory = hs::simulate(&experiment.scene, &mut experiment.chain, &experiment.path)
+        let trajectory = experiment
+            .chain
+            .step_along(&experiment.scene, &experiment.path)
             .expect("the paper experiment runs");
         let path = $dir.join(format!("{}.f64", experiment.name));
         let mut file = std::io::BufWriter::new(std::fs::File::create(&path)?);

@@ -86,7 +86,7 @@ impl Job {
             let lengths = c.lengths().to_vec();
             let path: Vec<hs::Point> = input::points(&path);
             let options = hs::SimulateOptions { threads, ..hs::SimulateOptions::default() };
-            match hs::simulate_with_interruptible(s, c, &path, &options, stop) {
+            match c.step_along_with(s, &path, &options, stop) {
                 Ok(trajectory) => Ok(raw_trajectory_of!(trajectory, lengths)),
                 Err(failure) => Err(Box::new((
                     Failure::from(&failure.error).on_path(),

@@ -23,7 +23,7 @@ fn rust_simulate_seconds(py: Python<'_>, dim: usize, repeats: usize) -> PyResult
             for _ in 0..repeats {
                 let mut chain = experiment.chain.clone();
                 let start = Instant::now();
-                let trajectory = hs::simulate(&experiment.scene, &mut chain, &experiment.path);
+                let trajectory = chain.step_along(&experiment.scene, &experiment.path);
                 times.push(start.elapsed().as_secs_f64());
                 std::hint::black_box(trajectory.is_ok());
             }
@@ -49,7 +49,8 @@ fn rust_paper_positions(py: Python<'_>, dim: usize) -> PyResult<Bound<'_, PyArra
     let raw = by_dim!(dim => {
         let mut experiment = hs::paper_scenes::paper_experiment();
         let lengths = experiment.chain.lengths().to_vec();
-        let trajectory = hs::simulate(&experiment.scene, &mut experiment.chain, &experiment.path)
+        let trajectory = (experiment.chain)
+            .step_along(&experiment.scene, &experiment.path)
             .map_err(|e| core_err(py, &e.error))?;
         raw_trajectory_of!(trajectory, lengths)
     });

@@ -5,7 +5,7 @@
 //! polled every few milliseconds of work, [`Signals`], one for the whole run); between chunks
 //! the GIL is taken back to advance the progress bar and call the per-step callback for every
 //! step of the chunk. The chain carries over from chunk to chunk (with its broad-phase
-//! caches; `simulate_continued` after the first; with `threads`, their wavefront forms), so the result is bit for bit that of one
+//! caches; `Chain::continue_along` after the first; with `threads`, their wavefront forms), so the result is bit for bit that of one
 //! `simulate` call, and so are a failure's step and message. Chunks grow or shrink towards about `CHUNK_SECONDS` of work each,
 //! starting from one step, so that a slow run reports often and a fast one pays for few GIL
 //! round trips. The whole trajectory is reserved before the first chunk: a run too large to
@@ -49,9 +49,9 @@ fn run_chunk(
         // The first chunk checks the chain and the path as `simulate` does; the others go on
         // from the body the run has made.
         let result = if from == 0 {
-            hs::simulate_with_interruptible(s, c, &path, &options, stop)
+            c.step_along_with(s, &path, &options, stop)
         } else {
-            hs::simulate_continued_with(s, c, &path, from, &options, stop)
+            c.continue_along_with(s, &path, from, &options, stop)
         };
         match result {
             Ok(trajectory) => Ok(raw_trajectory_of!(trajectory, lengths)),

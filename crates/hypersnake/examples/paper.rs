@@ -8,8 +8,7 @@ macro_rules! run_experiment {
     ($dim:ident) => {{
         use hypersnake::$dim::{paper_scenes::paper_experiment, simulate, Scene};
         let experiment = paper_experiment();
-        let mut chain = experiment.chain.clone();
-        let trajectory = simulate(&experiment.scene, &mut chain, &experiment.path)
+        let trajectory = simulate(&experiment.scene, &experiment.chain, &experiment.path)
             .expect("the paper scene is feasible");
         let links = trajectory.links();
         let steps = trajectory.steps();
@@ -18,7 +17,10 @@ macro_rules! run_experiment {
             .map(|_| {
                 let mut chain = experiment.chain.clone();
                 let start = Instant::now();
-                let run = simulate(&experiment.scene, &mut chain, &experiment.path).unwrap();
+                // The copy outside the clock: the time is the steps'.
+                let run = chain
+                    .step_along(&experiment.scene, &experiment.path)
+                    .unwrap();
                 let elapsed = start.elapsed().as_secs_f64();
                 assert_eq!(run.positions(), trajectory.positions());
                 elapsed
@@ -52,8 +54,7 @@ macro_rules! run_experiment {
                 .sum::<f64>()
                 / steps as f64
         };
-        let mut blind = experiment.chain.clone();
-        let free = simulate(&Scene::default(), &mut blind, &experiment.path).unwrap();
+        let free = simulate(&Scene::default(), &experiment.chain, &experiment.path).unwrap();
         let penetrating = (1..=steps)
             .filter(|&s| (0..=links).any(|j| experiment.scene.clearance(&free.joint(s, j)) < 0.0))
             .count();
@@ -66,7 +67,7 @@ macro_rules! run_experiment {
         );
         println!(
             "  max relative link-length error  {:.2e}",
-            trajectory.max_link_length_error(chain.lengths())
+            trajectory.max_link_length_error(experiment.chain.lengths())
         );
         println!("  minimum joint clearance (g - 1) {:.3e}", min_clearance);
         println!("  steps with a link in contact    {contact_steps} of {steps}");

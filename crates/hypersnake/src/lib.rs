@@ -17,10 +17,10 @@
 //! // A rounded square (eps = 0.3) in the way of a body that turns a corner.
 //! let block = Superquadric::superellipse(Point::new(1.5, 1.0), 0.0, [0.6, 0.6], 0.3)?;
 //! let scene = Scene::new(vec![block]);
-//! let mut chain = Chain::straight(Point::origin(), -Vector::x(), 3.0, 20)?;
+//! let chain = Chain::straight(Point::origin(), -Vector::x(), 3.0, 20)?;
 //! let path = hypersnake::dim2::rounded_polyline(
 //!     &[Point::new(0.0, 0.0), Point::new(2.1, 0.0), Point::new(2.1, 2.0)], 0.3, 0.1, 35)?;
-//! let trajectory = simulate(&scene, &mut chain, &path)?;
+//! let trajectory = simulate(&scene, &chain, &path)?;
 //! assert!(trajectory.reports().iter().any(|report| report.links_in_contact > 0));
 //! assert!(trajectory.max_link_length_error(chain.lengths()) < 1e-12);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
@@ -34,11 +34,11 @@
 //! let block = Superquadric::superellipsoid(
 //!     Point::new(1.5, 0.0, 1.0), Rotation::identity(), [0.6, 0.6, 0.6], [0.3, 0.3])?;
 //! let scene = Scene::new(vec![block]);
-//! let mut chain = Chain::straight(Point::origin(), -Vector::x(), 3.0, 20)?;
+//! let chain = Chain::straight(Point::origin(), -Vector::x(), 3.0, 20)?;
 //! let path = hypersnake::dim3::rounded_polyline(
 //!     &[Point::new(0.0, 0.0, 0.0), Point::new(2.1, 0.0, 0.0), Point::new(2.1, 0.0, 2.0)],
 //!     0.3, 0.1, 35)?;
-//! let trajectory = simulate(&scene, &mut chain, &path)?;
+//! let trajectory = simulate(&scene, &chain, &path)?;
 //! assert!(trajectory.reports().iter().any(|report| report.links_in_contact > 0));
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
