@@ -301,18 +301,18 @@ fn invalid_sizes_are_named() {
 #[test]
 fn invalid_settings_are_rejected_at_construction() {
     let settings = LinkStepSettings {
-        search_directions: 2,
+        max_iterations: 0,
         ..LinkStepSettings::default()
     };
     let err = LinkStepSolver::new(settings).unwrap_err();
     assert!(matches!(
         err,
         Error::InvalidSetting {
-            field: "search_directions",
+            field: "max_iterations",
             ..
         }
     ));
-    assert!(err.to_string().contains("at least 4"), "{err}");
+    assert!(err.to_string().contains("at least 1"), "{err}");
     let chain = Chain::straight(Point::origin(), Vector::x(), 1.0, 1).unwrap();
     let settings = LinkStepSettings {
         angle_tolerance: f64::NAN,
@@ -473,6 +473,41 @@ fn a_bad_scene_file_names_the_field() {
         err.to_string().contains("exponents") && err.to_string().contains("1.7"),
         "{err}"
     );
+}
+
+/// `settings.search_directions` (deprecated: it had no effect) is read and ignored, whatever
+/// its value, so that older scene files load as they did; it is not written back, and any
+/// other unknown setting is still an error.
+#[test]
+fn a_scene_file_with_the_deprecated_search_directions_loads() {
+    let file = |settings: &str| {
+        format!(
+            r#"{{"dim": 2, "obstacles": [], "chain": {{"points": [[0, 0], [-1, 0]]}},
+            "path": {{"points": [[0.1, 0]]}}, "settings": {settings}}}"#
+        )
+    };
+    let plain =
+        hypersnake2d::scene_file::parse_scene_file(&file(r#"{"max_iterations": 70}"#)).unwrap();
+    for deprecated in ["16", "2", "\"many\""] {
+        let text = file(&format!(
+            r#"{{"max_iterations": 70, "search_directions": {deprecated}}}"#
+        ));
+        let loaded = hypersnake2d::scene_file::parse_scene_file(&text).unwrap();
+        assert_eq!(loaded.chain.settings(), plain.chain.settings());
+        assert_eq!(loaded.chain.settings().max_iterations, 70);
+    }
+    let written = hypersnake2d::scene_file::SceneFile::from_json(&file(
+        r#"{"max_iterations": 70, "search_directions": 16}"#,
+    ))
+    .unwrap()
+    .to_json();
+    assert!(written.contains("max_iterations"), "{written}");
+    assert!(!written.contains("search_directions"), "{written}");
+    let Err(err) = hypersnake2d::scene_file::parse_scene_file(&file(r#"{"search_direction": 16}"#))
+    else {
+        panic!("a misspelt setting is rejected");
+    };
+    assert!(err.to_string().contains("search_direction"), "{err}");
 }
 
 #[test]

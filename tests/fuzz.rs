@@ -78,24 +78,18 @@ fn length() -> impl Strategy<Value = f64> {
 }
 
 /// Link-step settings, valid or not; the flag says whether they are valid.
-fn settings2d() -> impl Strategy<Value = (f64, u32, u32, f64, bool)> {
+fn settings2d() -> impl Strategy<Value = (f64, u32, f64, bool)> {
     (
         prop::sample::select(&[1e-12, 1e-9, 1e-6, 5e-4, 0.0, 1e-3, 1.0, f64::NAN, -1e-12][..]),
         prop_oneof![9 => 1u32..600, 1 => Just(0u32)],
-        prop_oneof![9 => 4u32..24, 1 => 0u32..4],
         prop::sample::select(&[1e-9, 0.0, 1e-6, 1e-3, -1e-9, f64::NAN, f64::INFINITY][..]),
         any::<bool>(),
     )
 }
 
-fn settings_valid(s: &(f64, u32, u32, f64, bool)) -> bool {
-    let (angle, iterations, directions, contact, _) = *s;
-    angle > 0.0
-        && angle < 1e-3
-        && iterations >= 1
-        && directions >= 4
-        && contact >= 0.0
-        && contact.is_finite()
+fn settings_valid(s: &(f64, u32, f64, bool)) -> bool {
+    let (angle, iterations, contact, _) = *s;
+    angle > 0.0 && angle < 1e-3 && iterations >= 1 && contact >= 0.0 && contact.is_finite()
 }
 
 /// A valid obstacle near the origin: centre, semi-axes, exponents, rotation parameters.
@@ -184,13 +178,12 @@ macro_rules! fuzz_dimension {
                 Point::from_slice(values)
             }
 
-            fn settings_of(s: &(f64, u32, u32, f64, bool)) -> LinkStepSettings {
+            fn settings_of(s: &(f64, u32, f64, bool)) -> LinkStepSettings {
                 LinkStepSettings {
                     angle_tolerance: s.0,
                     max_iterations: s.1,
-                    search_directions: s.2,
-                    contact_tolerance: s.3,
-                    fallback: s.4,
+                    contact_tolerance: s.2,
+                    fallback: s.3,
                     // Both rules: the default (whole body) and the paper's (joints only).
                     ..if s.1 % 2 == 0 {
                         LinkStepSettings::default()
@@ -722,7 +715,11 @@ mod scene_files {
             2 => (
                 field("angle_tolerance", json!(1e-10), json!(0.1)),
                 field("max_iterations", json!(60), json!(0)),
-                field("search_directions", json!(8), json!(2)),
+                // Deprecated, read and ignored whatever its value.
+                prop_oneof![
+                    1 => Just(None),
+                    1 => Just(Some(("search_directions", valid(json!(2))))),
+                ],
                 field("contact_tolerance", json!(1e-8), json!(-1.0)),
                 field("fallback", json!(false), json!("no")),
             )

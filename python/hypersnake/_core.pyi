@@ -820,8 +820,9 @@ _Obstacle = Obstacle
 
 @final
 class LinkStepSettings:
-    """Settings of the link-step solver: one flat set of fields, checked when made (the same
-    fields, and defaults, as Rust's ``LinkStepSettings``). Immutable, compared by value.
+    """Settings of the link-step solver: one flat set of fields, given by keyword and checked when
+    made (the same fields, and defaults, as Rust's ``LinkStepSettings``). Immutable, compared by
+    value.
 
     Parameters
     ----------
@@ -832,9 +833,6 @@ class LinkStepSettings:
         blocked. Default 1e-10.
     max_iterations : int
         Iterations of one arc walk before the fallback takes over.
-    search_directions : int
-        Accepted (at least 4) but without effect: the 3D search certifies its answer instead
-        of sampling directions.
     contact_tolerance : float
         Clearance below which an obstacle counts as a contact.
     fallback : bool
@@ -854,16 +852,16 @@ class LinkStepSettings:
     Examples
     --------
     >>> import hypersnake as hs
-    >>> hs.LinkStepSettings(search_directions=16).search_directions
-    16
+    >>> hs.LinkStepSettings(max_iterations=200).max_iterations
+    200
     >>> hs.LinkStepSettings(body_radius=0.05).clearance, hs.LinkStepSettings.paper().clearance
     ('body', 'joints')
     """
     def __new__(
         cls,
+        *,
         angle_tolerance: float = ...,
         max_iterations: int = ...,
-        search_directions: int = ...,
         contact_tolerance: float = ...,
         fallback: bool = ...,
         clearance: _Clearance = ...,
@@ -885,9 +883,6 @@ class LinkStepSettings:
     @property
     def max_iterations(self) -> int:
         """Iterations allowed to one arc walk before the fallback takes over."""
-    @property
-    def search_directions(self) -> int:
-        """At least 4; without effect (the 3D search certifies its answer instead of sampling)."""
     @property
     def contact_tolerance(self) -> float:
         """An obstacle whose clearance at the solution is below this counts as a contact."""

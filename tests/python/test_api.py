@@ -83,12 +83,51 @@ def test_chain_constructors_and_step():
 
 
 def test_settings():
-    settings = hs.LinkStepSettings(search_directions=16, fallback=False)
-    assert settings.search_directions == 16 and settings.fallback is False
-    assert settings.max_iterations == hs.LinkStepSettings().max_iterations
+    settings = hs.LinkStepSettings(max_iterations=200, fallback=False)
+    assert settings.max_iterations == 200 and settings.fallback is False
+    assert settings.angle_tolerance == hs.LinkStepSettings().angle_tolerance
     chain = hs.Chain.straight([0, 0, 0], [-1, 0, 0], 1.0, 2, settings=settings)
     assert chain.settings == settings
-    assert "search_directions=16" in repr(settings)
+    assert "max_iterations=200" in repr(settings)
+    assert not hasattr(settings, "search_directions")
+
+
+def test_settings_are_given_by_keyword():
+    with pytest.raises(TypeError, match="keyword"):
+        hs.LinkStepSettings(1e-10)  # type: ignore[misc]
+    with pytest.raises(TypeError, match="keyword"):
+        hs.LinkStepSettings(1e-10, 500, 1e-9)  # type: ignore[misc]
+    with pytest.raises(TypeError):
+        hs.LinkStepSettings(search_directions=16)  # type: ignore[call-arg]
+    # The signature Python shows is keyword-only.
+    import inspect
+    parameters = inspect.signature(hs.LinkStepSettings).parameters.values()
+    assert all(p.kind is inspect.Parameter.KEYWORD_ONLY for p in parameters)
+
+
+def test_pickles_of_the_positional_settings_with_search_directions_still_load():
+    # What a pickle of LinkStepSettings held when the fields were positional and
+    # search_directions (without effect, dropped) was the third: the class and seven values.
+    import pickle
+
+    class Old:
+        def __reduce__(self):
+            return (hs.LinkStepSettings, (1e-10, 50, 8, 1e-8, False, "joints", 0.0))
+
+    old = pickle.dumps(Old())
+    settings = pickle.loads(old)
+    assert settings == hs.LinkStepSettings(angle_tolerance=1e-10, max_iterations=50,
+                                           contact_tolerance=1e-8, fallback=False, clearance="joints")
+    # New pickles are by keyword, and round-trip.
+    assert pickle.loads(pickle.dumps(settings)) == settings
+
+
+def test_scene_files_with_search_directions_still_load():
+    text = """{"dim": 2, "obstacles": [], "chain": {"points": [[0, 0], [-1, 0]]},
+               "path": {"points": [[0.1, 0]]}, "settings": {"max_iterations": 70, "search_directions": 12}}"""
+    scene, chain, path = hs.parse_scene_file(text)
+    assert chain.settings == hs.LinkStepSettings(max_iterations=70)
+    assert "search_directions" not in scene.to_json(chain, path)
 
 
 def test_simulate_shapes_and_dtypes(paper2d, paper3d):

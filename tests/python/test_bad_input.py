@@ -309,7 +309,7 @@ def test_huge_and_tiny_values(big):
 def test_settings_out_of_range():
     for field, value in [("angle_tolerance", 0.0), ("angle_tolerance", np.nan), ("angle_tolerance", 1.0),
                          ("contact_tolerance", -1.0), ("contact_tolerance", np.inf),
-                         ("search_directions", 3), ("max_iterations", 0)]:
+                         ("max_iterations", 0)]:
         with pytest.raises(hs.InvalidInputError, match=field):
             hs.LinkStepSettings(**{field: value})
 
@@ -335,7 +335,6 @@ def test_integer_arguments_out_of_range_or_of_the_wrong_type_are_named():
     chain = hs.Chain.straight([0, 0], [-1, 0], 2.0, 4)
     calls = {
         "max_iterations": lambda v: hs.LinkStepSettings(max_iterations=v),
-        "search_directions": lambda v: hs.LinkStepSettings(search_directions=v),
         "steps": lambda v: hs.rounded_polyline([[0, 0], [1, 0]], 0.1, 0.1, steps=v),
         "max_passes": lambda v: hs.FixedBaseChain(chain, max_passes=v),
         "max_substeps": lambda v: chain.with_max_substeps(v),

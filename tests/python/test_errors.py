@@ -61,7 +61,7 @@ def test_hierarchy():
         (lambda: hs.Chain.from_points([0, 1, 2]), "points: expected shape (n, 2 or 3)"),
         (lambda: hs.Chain.from_points([[0, 0], [1, np.nan]]), "points[1, 1]"),
         (lambda: hs.LinkStepSettings(angle_tolerance=0.0), "angle_tolerance"),
-        (lambda: hs.LinkStepSettings(search_directions=2), "search_directions"),
+        (lambda: hs.LinkStepSettings(max_iterations=0), "max_iterations"),
         (lambda: hs.LinkStepSettings(contact_tolerance=float("nan")), "contact_tolerance"),
         (lambda: hs.rounded_polyline([[0, 0]], 0.5, 0.1, 10), "corners"),
         (lambda: hs.rounded_polyline([[0, 0], [1, 0]], 0.5, 0.0, 10), "spacing"),

@@ -33,7 +33,7 @@ def test_obstacles_and_scenes_pickle_exactly(paper2d, paper3d):
 
 
 def test_small_values_pickle():
-    settings = hs.LinkStepSettings(angle_tolerance=1e-10, max_iterations=50, search_directions=8,
+    settings = hs.LinkStepSettings(angle_tolerance=1e-10, max_iterations=50,
                                    contact_tolerance=1e-8, fallback=False)
     assert round_trip(settings) == settings
     report = hs.StepReport(3, 0.25, 17, 1)
@@ -215,7 +215,7 @@ def _count_rate() -> float:
 def test_simulate_batch_equals_a_loop(paper2d, paper3d):
     scene2, chain2, path2 = paper2d
     scene3, chain3, path3 = paper3d
-    loose = hs.LinkStepSettings(search_directions=6)
+    loose = hs.LinkStepSettings(contact_tolerance=1e-8)
     jobs = [
         (scene2, chain2, path2),
         (scene3, chain3, path3),

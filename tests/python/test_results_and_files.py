@@ -111,7 +111,7 @@ def shapes_scene(dim: int) -> hs.Scene:
 @pytest.mark.parametrize("dim", [2, 3])
 def test_scene_files_round_trip(tmp_path, dim):
     scene = shapes_scene(dim)
-    settings = hs.LinkStepSettings(body_radius=0.01, search_directions=12, fallback=False)
+    settings = hs.LinkStepSettings(body_radius=0.01, max_iterations=200, fallback=False)
     head, direction = ([0, -3], [-1, 0]) if dim == 2 else ([0, -3, 0], [-1, 0, 0])
     chain = (hs.Chain.straight(head, direction, 2.0, 8, settings=settings, follow="exact_tractrix")
              .with_max_bend(0.4).with_max_substeps(32))

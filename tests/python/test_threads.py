@@ -53,7 +53,7 @@ def jobs_for(experiment):
     directions, other settings."""
     scene, chain, path = experiment
     n = len(path)
-    loose = hs.LinkStepSettings(search_directions=6)
+    loose = hs.LinkStepSettings(contact_tolerance=1e-8)
     return [
         (scene, chain, path, None),
         (scene, chain, path[: n // 2], None),

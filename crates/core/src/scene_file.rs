@@ -13,7 +13,7 @@
 //!   "chain": { "straight": { "head": [0, 0], "direction": [-1, 0], "length": 3.0, "links": 20 } },
 //!   "path": { "rounded_polyline": { "corners": [[0, 0], [2.1, 0], [2.1, 2]], "radius": 0.3,
 //!                                   "spacing": 0.1, "steps": 40 } },
-//!   "settings": { "search_directions": 16 }
+//!   "settings": { "max_iterations": 200 }
 //! }
 //! ```
 //!

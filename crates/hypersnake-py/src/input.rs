@@ -491,7 +491,6 @@ macro_rules! integer_arguments {
 
 integer_arguments! {
     max_iterations: "max_iterations", u32;
-    search_directions: "search_directions", u32;
     max_passes: "max_passes", u32;
     max_substeps: "max_substeps", u32;
     path_steps: "steps", usize;

@@ -3,13 +3,14 @@
 use pyo3::prelude::*;
 
 use crate::output::reduce;
-use pyo3::types::PyTuple;
+use pyo3::types::{PyDict, PyTuple};
 
 use crate::errors::{core_err, invalid};
 use crate::{dim, input};
 
-/// Settings of the link-step solver: one flat set of fields, checked when made (the same
-/// fields, and defaults, as Rust's ``LinkStepSettings``). Immutable, compared by value.
+/// Settings of the link-step solver: one flat set of fields, given by keyword and checked when
+/// made (the same fields, and defaults, as Rust's ``LinkStepSettings``). Immutable, compared by
+/// value.
 ///
 /// Parameters
 /// ----------
@@ -20,9 +21,6 @@ use crate::{dim, input};
 ///     blocked. Default 1e-10.
 /// max_iterations : int
 ///     Iterations of one arc walk before the fallback takes over.
-/// search_directions : int
-///     Accepted (at least 4) but without effect: the 3D search certifies its answer instead
-///     of sampling directions.
 /// contact_tolerance : float
 ///     Clearance below which an obstacle counts as a contact.
 /// fallback : bool
@@ -42,8 +40,8 @@ use crate::{dim, input};
 /// Examples
 /// --------
 /// >>> import hypersnake as hs
-/// >>> hs.LinkStepSettings(search_directions=16).search_directions
-/// 16
+/// >>> hs.LinkStepSettings(max_iterations=200).max_iterations
+/// 200
 /// >>> hs.LinkStepSettings(body_radius=0.05).clearance, hs.LinkStepSettings.paper().clearance
 /// ('body', 'joints')
 #[pyclass(frozen, eq, module = "hypersnake._core")]
@@ -55,9 +53,6 @@ pub struct LinkStepSettings {
     /// Iterations allowed to one arc walk before the fallback takes over.
     #[pyo3(get)]
     pub max_iterations: u32,
-    /// At least 4; without effect (the 3D search certifies its answer instead of sampling).
-    #[pyo3(get)]
-    pub search_directions: u32,
     /// An obstacle whose clearance at the solution is below this counts as a contact.
     #[pyo3(get)]
     pub contact_tolerance: f64,
@@ -81,7 +76,6 @@ macro_rules! core_settings {
         hs::LinkStepSettings {
             angle_tolerance: $s.angle_tolerance,
             max_iterations: $s.max_iterations,
-            search_directions: $s.search_directions,
             contact_tolerance: $s.contact_tolerance,
             fallback: $s.fallback,
             clearance: if $s.clearance == "joints" {
@@ -100,7 +94,6 @@ macro_rules! py_settings {
         $crate::settings::LinkStepSettings {
             angle_tolerance: $s.angle_tolerance,
             max_iterations: $s.max_iterations,
-            search_directions: $s.search_directions,
             contact_tolerance: $s.contact_tolerance,
             fallback: $s.fallback,
             clearance: match $s.clearance {
@@ -125,27 +118,32 @@ fn core_defaults() -> dim!(type 2 LinkStepSettings) {
 
 #[pymethods]
 impl LinkStepSettings {
+    // `legacy`: the seven positional values of a pickle made when the settings were positional
+    // and had `search_directions` (deprecated, ignored); anything else positional is refused.
     #[new]
     #[pyo3(signature = (
+        *legacy,
         angle_tolerance = core_defaults().angle_tolerance,
         max_iterations = core_defaults().max_iterations,
-        search_directions = core_defaults().search_directions,
         contact_tolerance = core_defaults().contact_tolerance,
         fallback = core_defaults().fallback,
         clearance = default_clearance().to_string(),
         body_radius = core_defaults().body_radius,
-    ))]
+    ), text_signature = "(*, angle_tolerance=1e-10, max_iterations=500, contact_tolerance=1e-09, fallback=True, clearance='body', body_radius=0.0)")]
     #[allow(clippy::too_many_arguments)]
     fn new(
         py: Python<'_>,
+        legacy: &Bound<'_, PyTuple>,
         #[pyo3(from_py_with = input::angle_tolerance)] angle_tolerance: f64,
         #[pyo3(from_py_with = input::max_iterations)] max_iterations: u32,
-        #[pyo3(from_py_with = input::search_directions)] search_directions: u32,
         #[pyo3(from_py_with = input::contact_tolerance)] contact_tolerance: f64,
         #[pyo3(from_py_with = input::fallback)] fallback: bool,
         #[pyo3(from_py_with = input::clearance)] clearance: String,
         #[pyo3(from_py_with = input::body_radius)] body_radius: f64,
     ) -> PyResult<Self> {
+        if !legacy.is_empty() {
+            return Self::from_legacy(py, legacy);
+        }
         let Some(clearance) = CLEARANCE_NAMES
             .iter()
             .find(|name| **name == clearance.as_str())
@@ -158,7 +156,6 @@ impl LinkStepSettings {
         let settings = Self {
             angle_tolerance,
             max_iterations,
-            search_directions,
             contact_tolerance,
             fallback,
             clearance,
@@ -181,27 +178,25 @@ impl LinkStepSettings {
         dim!(2 => py_settings!(hs::LinkStepSettings::paper()))
     }
 
+    // By keyword, as the constructor takes them: `copyreg.__newobj_ex__(cls, (), fields)`.
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        reduce(
-            py.get_type::<LinkStepSettings>().into_any(),
-            (
-                self.angle_tolerance,
-                self.max_iterations,
-                self.search_directions,
-                self.contact_tolerance,
-                self.fallback,
-                self.clearance,
-                self.body_radius,
-            ),
-        )
+        let fields = PyDict::new(py);
+        fields.set_item("angle_tolerance", self.angle_tolerance)?;
+        fields.set_item("max_iterations", self.max_iterations)?;
+        fields.set_item("contact_tolerance", self.contact_tolerance)?;
+        fields.set_item("fallback", self.fallback)?;
+        fields.set_item("clearance", self.clearance)?;
+        fields.set_item("body_radius", self.body_radius)?;
+        let class = py.get_type::<LinkStepSettings>();
+        let rebuild = py.import("copyreg")?.getattr("__newobj_ex__")?;
+        reduce(rebuild, (class, PyTuple::empty(py), fields))
     }
 
     fn __repr__(&self) -> String {
         format!(
-            "LinkStepSettings(angle_tolerance={:e}, max_iterations={}, search_directions={}, contact_tolerance={:e}, fallback={}, clearance={:?}, body_radius={:?})",
+            "LinkStepSettings(angle_tolerance={:e}, max_iterations={}, contact_tolerance={:e}, fallback={}, clearance={:?}, body_radius={:?})",
             self.angle_tolerance,
             self.max_iterations,
-            self.search_directions,
             self.contact_tolerance,
             if self.fallback { "True" } else { "False" },
             self.clearance,
@@ -211,6 +206,38 @@ impl LinkStepSettings {
 }
 
 impl LinkStepSettings {
+    /// The settings of a pickle made when they were positional: `(angle_tolerance,
+    /// max_iterations, search_directions, contact_tolerance, fallback, clearance,
+    /// body_radius)`, `search_directions` ignored.
+    fn from_legacy(py: Python<'_>, values: &Bound<'_, PyTuple>) -> PyResult<Self> {
+        if values.len() != 7 {
+            return Err(pyo3::exceptions::PyTypeError::new_err(format!(
+                "LinkStepSettings() takes its settings by keyword only (e.g. \
+                 LinkStepSettings(body_radius=0.01)), got {} positional arguments",
+                values.len()
+            )));
+        }
+        let kwargs = PyDict::new(py);
+        for (k, name) in [
+            "angle_tolerance",
+            "max_iterations",
+            "search_directions",
+            "contact_tolerance",
+            "fallback",
+            "clearance",
+            "body_radius",
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            if name != "search_directions" {
+                kwargs.set_item(name, values.get_item(k)?)?;
+            }
+        }
+        let settings = py.get_type::<LinkStepSettings>().call((), Some(&kwargs))?;
+        Ok(*settings.cast_into::<LinkStepSettings>()?.get())
+    }
+
     fn check(&self, py: Python<'_>) -> PyResult<()> {
         // The same checks in either crate.
         dim!(2 => core_settings!(self).validate()).map_err(|e| core_err(py, &e))

@@ -26,7 +26,9 @@ pub enum Clearance {
 
 /// Settings of the link-step solver: one flat struct, checked by [`LinkStepSettings::validate`]
 /// when a solver is made from it. serde reads it with every field optional (a missing one takes
-/// its default) and no other field allowed, as a scene file's `settings` are.
+/// its default) and no other field allowed, as a scene file's `settings` are, but for
+/// `search_directions`: deprecated (it has had no effect since the 3D search certifies its
+/// answer), read and ignored so that older scene files still load, and never written.
 ///
 /// ```
 /// # use hypersnake2d::{Clearance, LinkStepSettings};
@@ -37,7 +39,7 @@ pub enum Clearance {
 /// assert!(LinkStepSettings { clearance: Clearance::Joints, ..settings }.validate().is_err());
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(default, deny_unknown_fields)]
+#[serde(from = "SettingsFields")]
 pub struct LinkStepSettings {
     /// How near (radians) the answer's angle from the free direction comes to the least angle
     /// of any clear direction. An arc's exit is certified to it (no clear stretch wider is left
@@ -47,10 +49,6 @@ pub struct LinkStepSettings {
     /// Iterations allowed to one arc walk, and to the 3D direction refinement, before the
     /// fallback solver takes over. Default 500.
     pub max_iterations: u32,
-    /// Accepted and checked (at least 4) so that settings and scene files that give it stay
-    /// valid, but without effect: the 3D search certifies its answer instead of sampling arc
-    /// directions around `d`. Default 16.
-    pub search_directions: u32,
     /// An obstacle whose clearance `g - 1` at the solution is below this counts as a contact.
     /// Default 1e-9.
     pub contact_tolerance: Real,
@@ -71,7 +69,6 @@ impl Default for LinkStepSettings {
         Self {
             angle_tolerance: 1e-10,
             max_iterations: 500,
-            search_directions: 16,
             contact_tolerance: 1e-9,
             fallback: true,
             clearance: Clearance::Body,
@@ -114,13 +111,6 @@ impl LinkStepSettings {
         if self.max_iterations < 1 {
             return invalid("max_iterations", self.max_iterations as Real, "at least 1");
         }
-        if self.search_directions < 4 {
-            return invalid(
-                "search_directions",
-                self.search_directions as Real,
-                "at least 4",
-            );
-        }
         if !(self.contact_tolerance >= 0.0 && self.contact_tolerance.is_finite()) {
             return invalid(
                 "contact_tolerance",
@@ -139,5 +129,65 @@ impl LinkStepSettings {
             );
         }
         Ok(())
+    }
+}
+
+/// What serde reads a [`LinkStepSettings`] from: its fields, each optional, and the deprecated
+/// `search_directions`, read (any value) and dropped.
+#[derive(Deserialize)]
+#[serde(default, deny_unknown_fields)]
+struct SettingsFields {
+    angle_tolerance: Real,
+    max_iterations: u32,
+    contact_tolerance: Real,
+    fallback: bool,
+    clearance: Clearance,
+    body_radius: Real,
+    /// Deprecated: without effect, ignored.
+    #[serde(rename = "search_directions")]
+    _search_directions: Option<serde::de::IgnoredAny>,
+}
+
+impl Default for SettingsFields {
+    fn default() -> Self {
+        let LinkStepSettings {
+            angle_tolerance,
+            max_iterations,
+            contact_tolerance,
+            fallback,
+            clearance,
+            body_radius,
+        } = LinkStepSettings::default();
+        Self {
+            angle_tolerance,
+            max_iterations,
+            contact_tolerance,
+            fallback,
+            clearance,
+            body_radius,
+            _search_directions: None,
+        }
+    }
+}
+
+impl From<SettingsFields> for LinkStepSettings {
+    fn from(fields: SettingsFields) -> Self {
+        let SettingsFields {
+            angle_tolerance,
+            max_iterations,
+            contact_tolerance,
+            fallback,
+            clearance,
+            body_radius,
+            _search_directions,
+        } = fields;
+        Self {
+            angle_tolerance,
+            max_iterations,
+            contact_tolerance,
+            fallback,
+            clearance,
+            body_radius,
+        }
     }
 }
