@@ -8,7 +8,7 @@ use pyo3::types::PyTuple;
 
 use crate::errors::{core_err, invalid, Failure};
 use crate::kinds::ChainKind;
-use crate::output::{flat, points_array, reduce, restorer};
+use crate::output::{array2, flat, flat_points, points_array, reduce, restorer};
 use crate::report::{py_report, StepReport};
 use crate::scene::Scene;
 use crate::settings::{core_settings, py_settings, LinkStepSettings};
@@ -253,7 +253,13 @@ impl Chain {
     /// The joints, head first: a new float64 array of shape (links + 1, dim).
     #[getter]
     fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        self.read(py, |s| dim!(&s.inner, c => points_array(py, c.positions())))
+        // The array is made after the read: no Python object is made while the chain's lock is
+        // held (that could let another thread run Python and wait on the lock with the GIL).
+        let (values, dim) = self.read(
+            py,
+            |s| dim!(&s.inner, c => (flat_points(c.positions()), hs::DIM)),
+        )?;
+        Ok(array2(py, values, dim))
     }
 
     /// The link lengths from the head, shape (links,).

@@ -10,7 +10,7 @@ use pyo3::types::PyTuple;
 use crate::chain::Chain;
 use crate::errors::{core_err, invalid, run_err, Failure};
 use crate::kinds::{ArmKind, ChainKind, SceneKind};
-use crate::output::{flat, flat_points, points_array, reduce, restorer};
+use crate::output::{array2, flat, flat_points, reduce, restorer};
 use crate::scene::Scene;
 use crate::settings::{core_settings, py_settings, LinkStepSettings};
 use crate::shared::Shared;
@@ -256,7 +256,12 @@ impl FixedBaseChain {
     /// The joints, head first (the last is the base): shape (links + 1, dim).
     #[getter]
     fn positions<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray2<f64>>> {
-        self.read(py, |s| dim!(&s.inner, a => points_array(py, a.positions())))
+        // The array is made after the read, as `Chain.positions` does.
+        let (values, dim) = self.read(
+            py,
+            |s| dim!(&s.inner, a => (flat_points(a.positions()), hs::DIM)),
+        )?;
+        Ok(array2(py, values, dim))
     }
 
     /// The link lengths from the head, shape (links,).
