@@ -226,6 +226,30 @@ impl FixedBaseChain {
     }
 }
 
+/// One reach of the arm towards a target: `$call`, an expression of the core arm `$a`, the core
+/// scene `$s`, the target point `$t` and the stop check `$stop` (inside [`dims!`]), run on the
+/// arm taken out for it, without the GIL and answering Ctrl-C; a failure's step counts the
+/// steps taken before a pickle.
+macro_rules! with_arm {
+    ($self:ident, $py:ident, $scene:ident, $target:ident, |$a:ident, $s:ident, $t:ident, $stop:ident| $call:expr) => {{
+        let (scene, target) = $self.scene_target($py, &$scene, $target)?;
+        let mut signals = Signals::new($py);
+        let mut taken = $self.state.take($py, "arm")?;
+        let offset = taken.offset;
+        let arm = &mut taken.inner;
+        let result = $py.detach(|| {
+            let $stop = &mut |done| signals.stop(done);
+            dims!((arm, &*scene), ($a, $s) => {
+                let $t = hs::Point::from_slice(&target);
+                $call.map_err(|e| Failure::from(&e).shifted(offset))
+            },
+            _ => unreachable!("dimensions checked above"))
+        });
+        drop(taken);
+        result.map_err(|failure| run_err($py, failure, None, signals.raised))
+    }};
+}
+
 #[pymethods]
 impl FixedBaseChain {
     #[new]
@@ -351,21 +375,9 @@ impl FixedBaseChain {
         #[pyo3(from_py_with = input::scene)] scene: Bound<'_, Scene>,
         target: &Bound<'_, PyAny>,
     ) -> PyResult<ReachReport> {
-        let (scene, target) = self.scene_target(py, &scene, target)?;
-        let mut signals = Signals::new(py);
-        let mut taken = self.state.take(py, "arm")?;
-        let offset = taken.offset;
-        let arm = &mut taken.inner;
-        let result: Result<ReachReport, Failure> = py.detach(|| {
-            let stop = &mut |done| signals.stop(done);
-            dims!((arm, &*scene), (a, s) => a
-                .reach_interruptible(s, &hs::Point::from_slice(&target), stop)
-                .map(|r| py_reach_report!(r))
-                .map_err(|e| Failure::from(&e).shifted(offset)),
-            _ => unreachable!("dimensions checked above"))
-        });
-        drop(taken);
-        result.map_err(|failure| run_err(py, failure, None, signals.raised))
+        with_arm!(self, py, scene, target, |a, s, target, stop| a
+            .reach_interruptible(s, &target, stop)
+            .map(|r| py_reach_report!(r)))
     }
 
     /// One pass (a forward and a backward sweep) towards ``target``.
@@ -399,20 +411,8 @@ impl FixedBaseChain {
         #[pyo3(from_py_with = input::scene)] scene: Bound<'_, Scene>,
         target: &Bound<'_, PyAny>,
     ) -> PyResult<f64> {
-        let (scene, target) = self.scene_target(py, &scene, target)?;
-        let mut signals = Signals::new(py);
-        let mut taken = self.state.take(py, "arm")?;
-        let offset = taken.offset;
-        let arm = &mut taken.inner;
-        let result: Result<f64, Failure> = py.detach(|| {
-            let stop = &mut |done| signals.stop(done);
-            dims!((arm, &*scene), (a, s) => a
-                .pass_interruptible(s, &hs::Point::from_slice(&target), stop)
-                .map_err(|e| Failure::from(&e).shifted(offset)),
-            _ => unreachable!("dimensions checked above"))
-        });
-        drop(taken);
-        result.map_err(|failure| run_err(py, failure, None, signals.raised))
+        with_arm!(self, py, scene, target, |a, s, target, stop| a
+            .pass_interruptible(s, &target, stop))
     }
 
     /// Reaches for each target in turn. Stops at the first error (raised, the arm left after the

@@ -28,18 +28,8 @@ pub fn float_array<'py>(
     if let Ok(array) = value.cast::<PyArrayDyn<f64>>() {
         return Ok(array.clone());
     }
-    let np = numpy(py)?;
     let describe = |detail: String| invalid(py, format!("{name}: expected {expected}, {detail}"));
-    let array =
-        np.call_method1("asarray", (value,))
-            .map_err(|error| match passed_through(py, error) {
-                Ok(error) => with_cause(
-                    py,
-                    describe(format!("could not read it as an array ({error})")),
-                    error,
-                ),
-                Err(interrupt) => interrupt,
-            })?;
+    let array = as_array(value, describe)?;
     let kind: String = array.getattr("dtype")?.getattr("kind")?.extract()?;
     if !matches!(kind.as_str(), "i" | "u" | "f") {
         let dtype = array.getattr("dtype")?.str()?.to_string();
@@ -49,6 +39,25 @@ pub fn float_array<'py>(
     }
     let converted = array.call_method1("astype", ("float64",))?;
     Ok(converted.cast_into::<PyArrayDyn<f64>>()?)
+}
+
+/// `numpy.asarray(value)`; when numpy cannot read it, the error `describe` makes of what
+/// numpy said, caused by it (an interrupt passes through).
+pub fn as_array<'py>(
+    value: &Bound<'py, PyAny>,
+    describe: impl Fn(String) -> PyErr,
+) -> PyResult<Bound<'py, PyAny>> {
+    let py = value.py();
+    numpy(py)?
+        .call_method1("asarray", (value,))
+        .map_err(|error| match passed_through(py, error) {
+            Ok(error) => with_cause(
+                py,
+                describe(format!("could not read it as an array ({error})")),
+                error,
+            ),
+            Err(interrupt) => interrupt,
+        })
 }
 
 fn shape_text(shape: &[usize]) -> String {

@@ -18,17 +18,7 @@ fn triangle_indices(value: &Bound<'_, PyAny>) -> PyResult<Vec<u32>> {
             format!("triangles: expected an integer array of shape (m, 3), {detail}"),
         )
     };
-    let array = py
-        .import("numpy")?
-        .call_method1("asarray", (value,))
-        .map_err(|error| match input::passed_through(py, error) {
-            Ok(error) => input::with_cause(
-                py,
-                describe(format!("could not read it as an array ({error})")),
-                error,
-            ),
-            Err(interrupt) => interrupt,
-        })?;
+    let array = input::as_array(value, describe)?;
     let kind: String = array.getattr("dtype")?.getattr("kind")?.extract()?;
     if !matches!(kind.as_str(), "i" | "u") {
         let dtype = array.getattr("dtype")?.str()?.to_string();
