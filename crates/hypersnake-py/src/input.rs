@@ -28,18 +28,8 @@ pub fn float_array<'py>(
     if let Ok(array) = value.cast::<PyArrayDyn<f64>>() {
         return Ok(array.clone());
     }
-    let np = numpy(py)?;
     let describe = |detail: String| invalid(py, format!("{name}: expected {expected}, {detail}"));
-    let array =
-        np.call_method1("asarray", (value,))
-            .map_err(|error| match passed_through(py, error) {
-                Ok(error) => with_cause(
-                    py,
-                    describe(format!("could not read it as an array ({error})")),
-                    error,
-                ),
-                Err(interrupt) => interrupt,
-            })?;
+    let array = as_array(value, describe)?;
     let kind: String = array.getattr("dtype")?.getattr("kind")?.extract()?;
     if !matches!(kind.as_str(), "i" | "u" | "f") {
         let dtype = array.getattr("dtype")?.str()?.to_string();
@@ -49,6 +39,25 @@ pub fn float_array<'py>(
     }
     let converted = array.call_method1("astype", ("float64",))?;
     Ok(converted.cast_into::<PyArrayDyn<f64>>()?)
+}
+
+/// `numpy.asarray(value)`; when numpy cannot read it, the error `describe` makes of what
+/// numpy said, caused by it (an interrupt passes through).
+pub fn as_array<'py>(
+    value: &Bound<'py, PyAny>,
+    describe: impl Fn(String) -> PyErr,
+) -> PyResult<Bound<'py, PyAny>> {
+    let py = value.py();
+    numpy(py)?
+        .call_method1("asarray", (value,))
+        .map_err(|error| match passed_through(py, error) {
+            Ok(error) => with_cause(
+                py,
+                describe(format!("could not read it as an array ({error})")),
+                error,
+            ),
+            Err(interrupt) => interrupt,
+        })
 }
 
 fn shape_text(shape: &[usize]) -> String {
@@ -112,6 +121,14 @@ fn small_array_values(array: &Bound<'_, PyArrayDyn<f64>>) -> Vec<f64> {
     array
         .to_vec()
         .unwrap_or_else(|_| array.readonly().as_array().iter().copied().collect())
+}
+
+/// The points of a row-major list of numbers, `D` a row (read by [`matrix`] or kept in a spec).
+pub fn points<const D: usize>(values: &[f64]) -> Vec<nalgebra::Point<f64, D>> {
+    values
+        .chunks_exact(D)
+        .map(nalgebra::Point::from_slice)
+        .collect()
 }
 
 /// A vector of exactly `len` finite numbers (shape `(len,)`).
@@ -416,10 +433,10 @@ named_arguments! {
     status: "status" => text -> String;
     scene_text: "text" => text -> String;
     optional_name: "name" => optional_text -> Option<String>;
-    scene: "scene" => instance -> Bound<'py, crate::objects::Scene>;
-    chain: "chain" => instance -> Bound<'py, crate::objects::Chain>;
-    settings: "settings" => instance -> Bound<'py, crate::objects::LinkStepSettings>;
-    optional_settings: "settings" => optional_instance -> Option<Bound<'py, crate::objects::LinkStepSettings>>;
+    scene: "scene" => instance -> Bound<'py, crate::scene::Scene>;
+    chain: "chain" => instance -> Bound<'py, crate::chain::Chain>;
+    settings: "settings" => instance -> Bound<'py, crate::settings::LinkStepSettings>;
+    optional_settings: "settings" => optional_instance -> Option<Bound<'py, crate::settings::LinkStepSettings>>;
 }
 
 /// A whole-number argument in `[0, max]`, or an `InvalidInputError` naming it: pyo3's own
@@ -483,7 +500,6 @@ macro_rules! integer_arguments {
 
 integer_arguments! {
     max_iterations: "max_iterations", u32;
-    search_directions: "search_directions", u32;
     max_passes: "max_passes", u32;
     max_substeps: "max_substeps", u32;
     path_steps: "steps", usize;

@@ -5,7 +5,7 @@
 //! polled every few milliseconds of work, [`Signals`], one for the whole run); between chunks
 //! the GIL is taken back to advance the progress bar and call the per-step callback for every
 //! step of the chunk. The chain carries over from chunk to chunk (with its broad-phase
-//! caches; `simulate_continued` after the first; with `threads`, their wavefront forms), so the result is bit for bit that of one
+//! caches; `Chain::continue_along` after the first; with `threads`, their wavefront forms), so the result is bit for bit that of one
 //! `simulate` call, and so are a failure's step and message. Chunks grow or shrink towards about `CHUNK_SECONDS` of work each,
 //! starting from one step, so that a slow run reports often and a fast one pays for few GIL
 //! round trips. The whole trajectory is reserved before the first chunk: a run too large to
@@ -17,11 +17,12 @@ use numpy::ndarray::Array2;
 use numpy::IntoPyArray;
 use pyo3::prelude::*;
 
-use crate::dims;
 use crate::errors::{run_err, to_py_err, Failure, Kind};
-use crate::objects::ChainKind;
-use crate::run::{raw_trajectory_of, Job, RawTrajectory, Trajectory};
+use crate::kinds::ChainKind;
 use crate::signals::Signals;
+use crate::simulate::Job;
+use crate::trajectory::{raw_trajectory_of, RawTrajectory, Trajectory};
+use crate::{dim, dims, input};
 
 /// The time one chunk of Rust work aims at, in seconds.
 const CHUNK_SECONDS: f64 = 0.05;
@@ -44,16 +45,13 @@ fn run_chunk(
     dims!((chain, &**scene), (c, s) => {
         let options = hs::SimulateOptions { threads: *threads, ..hs::SimulateOptions::default() };
         let lengths = c.lengths().to_vec();
-        let path: Vec<hs::Point> = path[from * hs::DIM..to * hs::DIM]
-            .chunks_exact(hs::DIM)
-            .map(hs::Point::from_slice)
-            .collect();
+        let path: Vec<hs::Point> = input::points(&path[from * hs::DIM..to * hs::DIM]);
         // The first chunk checks the chain and the path as `simulate` does; the others go on
         // from the body the run has made.
         let result = if from == 0 {
-            hs::simulate_with_interruptible(s, c, &path, &options, stop)
+            c.step_along_with(s, &path, &options, stop)
         } else {
-            hs::simulate_continued_with(s, c, &path, from, &options, stop)
+            c.continue_along_with(s, &path, from, &options, stop)
         };
         match result {
             Ok(trajectory) => Ok(raw_trajectory_of!(trajectory, lengths)),
@@ -116,7 +114,7 @@ pub fn simulate_watched(
             if error.is_instance_of::<pyo3::exceptions::PyKeyboardInterrupt>(py)
                 && !error.is_instance(py, crate::errors::classes(py)?.interrupted.bind(py))
             {
-                let interrupted = hypersnake2d::Error::Interrupted { step: steps + 1 };
+                let interrupted = dim!(2 => hs::Error::Interrupted { step: steps + 1 });
                 return Ok(run_err(
                     py,
                     Failure::from(&interrupted).on_path(),
