@@ -265,7 +265,10 @@ impl Chain {
     /// The link lengths from the head, shape (links,).
     #[getter]
     fn lengths<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        self.read(py, |s| dim!(&s.inner, c => flat(py, c.lengths())))
+        // Copied out under the lock and made into an array after it: making a Python object
+        // can run other Python code, which could wait on this chain while holding the GIL.
+        let lengths = self.read(py, |s| dim!(&s.inner, c => c.lengths().to_vec()))?;
+        Ok(flat(py, &lengths))
     }
 
     /// Steps taken since the chain was made.
@@ -396,10 +399,9 @@ impl Chain {
     /// uint8 of shape (links,).
     #[getter]
     fn link_contacts<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<u8>>> {
-        self.read(
-            py,
-            |s| dim!(&s.inner, c => PyArray1::from_slice(py, c.link_contacts())),
-        )
+        // As `lengths`: the array made after the lock.
+        let contacts = self.read(py, |s| dim!(&s.inner, c => c.link_contacts().to_vec()))?;
+        Ok(PyArray1::from_vec(py, contacts))
     }
 
     /// One step: moves the head to ``head``, then every link follows the one in front. The GIL is

@@ -291,16 +291,19 @@ impl FixedBaseChain {
     /// The link lengths from the head, shape (links,).
     #[getter]
     fn lengths<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        self.read(py, |s| dim!(&s.inner, a => flat(py, a.lengths())))
+        // Copied out under the lock and made into an array after it (see `Chain.lengths`).
+        let lengths = self.read(py, |s| dim!(&s.inner, a => a.lengths().to_vec()))?;
+        Ok(flat(py, &lengths))
     }
 
     /// Where the tail is anchored, shape (dim,).
     #[getter]
     fn base<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyArray1<f64>>> {
-        self.read(
+        let base = self.read(
             py,
-            |s| dim!(&s.inner, a => flat(py, a.base().coords.as_slice())),
-        )
+            |s| dim!(&s.inner, a => a.base().coords.as_slice().to_vec()),
+        )?;
+        Ok(flat(py, &base))
     }
 
     /// The sum of the link lengths: the radius of the workspace.
