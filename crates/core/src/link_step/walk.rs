@@ -44,20 +44,34 @@ pub(super) fn most_violated(
             continue;
         }
         let (gauge, gradient) = obstacle.gauge_and_gradient(point);
-        if gauge < 1.0 - GAUGE_TOLERANCE {
-            // Certified angular step: obstacle `index` still blocks the arc for this long.
-            let certified = (1.0 - gauge) * obstacle.inradius() / length;
-            if best.is_none_or(|b| certified > b.certified_step) {
-                best = Some(Violation {
-                    obstacle: index,
-                    gauge,
-                    gradient,
-                    certified_step: certified,
-                });
-            }
-        }
+        keep_most_violated(&mut best, obstacle, index, gauge, gradient, length);
     }
     best
+}
+
+/// Takes candidate `index` (`obstacle`, with this gauge and gradient at the point) as `best`
+/// when it blocks the point and certifies a longer step than `best` does.
+#[inline]
+fn keep_most_violated(
+    best: &mut Option<Violation>,
+    obstacle: &Obstacle,
+    index: u32,
+    gauge: Real,
+    gradient: Vector,
+    length: Real,
+) {
+    if gauge < 1.0 - GAUGE_TOLERANCE {
+        // Certified angular step: obstacle `index` still blocks the arc for this long.
+        let certified = (1.0 - gauge) * obstacle.inradius() / length;
+        if best.is_none_or(|b| certified > b.certified_step) {
+            *best = Some(Violation {
+                obstacle: index,
+                gauge,
+                gradient,
+                certified_step: certified,
+            });
+        }
+    }
 }
 
 /// [`most_violated`], and the gauge and gradient of candidate `of` at the same point (from
@@ -81,17 +95,7 @@ pub(super) fn most_violated_and_gauge(
         if index == of {
             gauge_of = Some((gauge, gradient));
         }
-        if gauge < 1.0 - GAUGE_TOLERANCE {
-            let certified = (1.0 - gauge) * obstacle.inradius() / length;
-            if best.is_none_or(|b| certified > b.certified_step) {
-                best = Some(Violation {
-                    obstacle: index,
-                    gauge,
-                    gradient,
-                    certified_step: certified,
-                });
-            }
-        }
+        keep_most_violated(&mut best, obstacle, index, gauge, gradient, length);
     }
     let gauge_of = gauge_of.unwrap_or_else(|| obstacles[of as usize].gauge_and_gradient(point));
     (best, gauge_of)
