@@ -129,46 +129,11 @@ fn shape_2d(
 /// A closed icosphere (an icosahedron subdivided `levels` times, 20 * 4^levels triangles).
 fn icosphere(centre: hypersnake3d::Point, radius: f64, levels: usize) -> hypersnake3d::Obstacle {
     use hypersnake3d::{Obstacle, Vector};
-    let t = (1.0 + 5f64.sqrt()) / 2.0;
-    let mut vertices: Vec<Vector> = [
-        (-1.0, t, 0.0),
-        (1.0, t, 0.0),
-        (-1.0, -t, 0.0),
-        (1.0, -t, 0.0),
-        (0.0, -1.0, t),
-        (0.0, 1.0, t),
-        (0.0, -1.0, -t),
-        (0.0, 1.0, -t),
-        (t, 0.0, -1.0),
-        (t, 0.0, 1.0),
-        (-t, 0.0, -1.0),
-        (-t, 0.0, 1.0),
-    ]
-    .iter()
-    .map(|&(x, y, z)| Vector::new(x, y, z).normalize())
-    .collect();
-    let mut triangles: Vec<[u32; 3]> = vec![
-        [0, 11, 5],
-        [0, 5, 1],
-        [0, 1, 7],
-        [0, 7, 10],
-        [0, 10, 11],
-        [1, 5, 9],
-        [5, 11, 4],
-        [11, 10, 2],
-        [10, 7, 6],
-        [7, 1, 8],
-        [3, 9, 4],
-        [3, 4, 2],
-        [3, 2, 6],
-        [3, 6, 8],
-        [3, 8, 9],
-        [4, 9, 5],
-        [2, 4, 11],
-        [6, 2, 10],
-        [8, 6, 7],
-        [9, 8, 1],
-    ];
+    let (mut vertices, faces) = hypersnake_tests::dim3::icosahedron();
+    let mut triangles: Vec<[u32; 3]> = faces
+        .iter()
+        .map(|face| face.map(|corner| corner as u32))
+        .collect();
     for _ in 0..levels {
         let mut middles = std::collections::HashMap::new();
         let mut middle = |a: u32, b: u32, vertices: &mut Vec<Vector>| -> u32 {

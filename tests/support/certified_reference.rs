@@ -74,46 +74,7 @@ pub fn nearest_clear_angle(
         let x = anchor + u * length;
         obstacles.iter().all(|o| o.gauge(&x) >= 1.0 - 1e-12)
     };
-    let golden = (1.0 + 5f64.sqrt()) / 2.0;
-    let vertices: Vec<Vector> = [
-        (-1.0, golden, 0.0),
-        (1.0, golden, 0.0),
-        (-1.0, -golden, 0.0),
-        (1.0, -golden, 0.0),
-        (0.0, -1.0, golden),
-        (0.0, 1.0, golden),
-        (0.0, -1.0, -golden),
-        (0.0, 1.0, -golden),
-        (golden, 0.0, -1.0),
-        (golden, 0.0, 1.0),
-        (-golden, 0.0, -1.0),
-        (-golden, 0.0, 1.0),
-    ]
-    .iter()
-    .map(|&(x, y, z)| Vector::new(x, y, z).normalize())
-    .collect();
-    const FACES: [[usize; 3]; 20] = [
-        [0, 11, 5],
-        [0, 5, 1],
-        [0, 1, 7],
-        [0, 7, 10],
-        [0, 10, 11],
-        [1, 5, 9],
-        [5, 11, 4],
-        [11, 10, 2],
-        [10, 7, 6],
-        [7, 1, 8],
-        [3, 9, 4],
-        [3, 4, 2],
-        [3, 2, 6],
-        [3, 6, 8],
-        [3, 8, 9],
-        [4, 9, 5],
-        [2, 4, 11],
-        [6, 2, 10],
-        [8, 6, 7],
-        [9, 8, 1],
-    ];
+    let (vertices, faces) = crate::dim3::icosahedron();
     let mut best = f64::INFINITY;
     // The centre of a triangle, its angular radius, and the bound of its angles from `free`.
     let measure = |corners: &[Vector; 3]| {
@@ -127,7 +88,7 @@ pub fn nearest_clear_angle(
         (centre, spread, (angle(free, &centre) - spread).max(0.0))
     };
     let mut heap = BinaryHeap::new();
-    for face in FACES {
+    for face in faces {
         let corners = face.map(|i| vertices[i]);
         let (_, _, bound) = measure(&corners);
         heap.push(Triangle { corners, bound });

@@ -124,3 +124,50 @@ pub fn brute_force_with(
     }
     Some(best)
 }
+
+/// The icosahedron: its 12 unit vertices and 20 faces (counter-clockwise seen from outside),
+/// the start of the certified reference's subdivision of the sphere and of the benches'
+/// icospheres.
+pub fn icosahedron() -> (Vec<Vector>, [[usize; 3]; 20]) {
+    let golden = (1.0 + 5f64.sqrt()) / 2.0;
+    let vertices = [
+        (-1.0, golden, 0.0),
+        (1.0, golden, 0.0),
+        (-1.0, -golden, 0.0),
+        (1.0, -golden, 0.0),
+        (0.0, -1.0, golden),
+        (0.0, 1.0, golden),
+        (0.0, -1.0, -golden),
+        (0.0, 1.0, -golden),
+        (golden, 0.0, -1.0),
+        (golden, 0.0, 1.0),
+        (-golden, 0.0, -1.0),
+        (-golden, 0.0, 1.0),
+    ]
+    .iter()
+    .map(|&(x, y, z)| Vector::new(x, y, z).normalize())
+    .collect();
+    let faces = [
+        [0, 11, 5],
+        [0, 5, 1],
+        [0, 1, 7],
+        [0, 7, 10],
+        [0, 10, 11],
+        [1, 5, 9],
+        [5, 11, 4],
+        [11, 10, 2],
+        [10, 7, 6],
+        [7, 1, 8],
+        [3, 9, 4],
+        [3, 4, 2],
+        [3, 2, 6],
+        [3, 6, 8],
+        [3, 8, 9],
+        [4, 9, 5],
+        [2, 4, 11],
+        [6, 2, 10],
+        [8, 6, 7],
+        [9, 8, 1],
+    ];
+    (vertices, faces)
+}
