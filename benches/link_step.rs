@@ -3,7 +3,8 @@
 //! - `solver/free_far`: `LinkStepSolver::solve` on a free step whose scene has no obstacle
 //!   near the link (the broad phase answers "none", the closed form stands);
 //! - `solver/free_near`: a free step with one obstacle whose bounding box meets the link's
-//!   ball of reach (broad phase, one gauge evaluation, the closed form);
+//!   ball of reach but which touches neither the free point nor the link's segment (broad
+//!   phase, one gauge evaluation, the closed form);
 //! - `solver/blocked_one`: a blocked step whose solution touches its one obstacle;
 //! - `solver/blocked_wedge`: a blocked step with two overlapping obstacles that both block
 //!   (the second contains the one-obstacle solution, so the way out crosses both);

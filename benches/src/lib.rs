@@ -11,7 +11,8 @@
 //!   lengths from the anchor), with
 //!   - *free, none near*: one obstacle 100 lengths away (the broad phase finds nothing);
 //!   - *free, near*: one obstacle whose box meets the link's ball of reach, clear of the free
-//!     point (the broad phase finds it, its gauge is evaluated, the closed form stands);
+//!     point and of the whole link (the broad phase finds it, the rule's check clears it, the
+//!     closed form stands: free under both rules);
 //!   - *one*: one obstacle containing the free point; kept when the solution touches exactly
 //!     that obstacle;
 //!   - *wedge*: a second obstacle containing the one-obstacle solution, so that the way out
@@ -165,7 +166,8 @@ macro_rules! shared {
         }
 
         /// `count` free link steps with one obstacle whose bounding box meets the link's ball
-        /// of reach but which leaves the free point clear.
+        /// of reach but which leaves the free point and the whole link clear (by at least
+        /// 1e-6 of the link length): free under both rules.
         pub fn free_near_problems(count: usize, seed: u64) -> Vec<Problem> {
             let mut rng = rng(seed);
             let mut near = Vec::new();
@@ -180,7 +182,13 @@ macro_rules! shared {
                 }
                 let scene = Scene::new(vec![obstacle]);
                 scene.obstacles_near(&anchor, length, &mut near);
-                if near.is_empty() {
+                // Near but touched by neither rule: the whole link keeps clear too, so that
+                // the whole-body rule's set has no blocked step in it either.
+                if near.is_empty()
+                    || scene
+                        .segment_within(&anchor, &free, 1e-6 * length)
+                        .is_some()
+                {
                     continue;
                 }
                 out.push(Problem {
