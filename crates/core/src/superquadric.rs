@@ -41,6 +41,12 @@ pub struct Superquadric {
     dual_powers: Exponents,
     // 2^(1/p) per level: `||(u, v)||_p <= 2^(1/p) max(|u|, |v|)`, for the cheap gauge bound.
     max_norm_factors: Exponents,
+    // 2^(1/p - 1/2) per level: `||(u, v)||_p >= 2^(1/p - 1/2) ||(u, v)||_2`, for the cheap
+    // gauge floor.
+    floor_factors: Exponents,
+    // 2^(1/q - 1/2) per level of the dual norm: `||(u, v)||_q <= 2^(1/q - 1/2) ||(u, v)||_2`,
+    // for the cheap support-function ceiling.
+    dual_ceiling_factors: Exponents,
     rotation_matrix: SMatrix<Real, DIM, DIM>,
     inradius: Real,
 }
@@ -178,6 +184,14 @@ impl Superquadric {
         for factor in max_norm_factors.iter_mut() {
             *factor = Real::powf(2.0, 1.0 / *factor);
         }
+        let mut floor_factors = powers;
+        for factor in floor_factors.iter_mut() {
+            *factor = Real::powf(2.0, 1.0 / *factor - 0.5);
+        }
+        let mut dual_ceiling_factors = dual_powers;
+        for factor in dual_ceiling_factors.iter_mut() {
+            *factor = Real::powf(2.0, 1.0 / *factor - 0.5);
+        }
         Ok(Self {
             pose,
             semi_axes,
@@ -186,6 +200,8 @@ impl Superquadric {
             powers,
             dual_powers,
             max_norm_factors,
+            floor_factors,
+            dual_ceiling_factors,
             rotation_matrix,
             // With every exponent <= 1 the body contains the ellipsoid of the same semi-axes,
             // so it contains the ball of the smallest semi-axis: 1/inradius bounds |grad g|.
@@ -306,6 +322,54 @@ impl Superquadric {
             let inner = bound(scaled.x, scaled.y, self.max_norm_factors[0]);
             bound(inner, scaled.z, self.max_norm_factors[1])
         }
+    }
+
+    /// A floor of [`gauge`](Self::gauge) without `powf`: every `p = 2/eps >= 2`, so
+    /// `||(u, v)||_p` is at least both `max(|u|, |v|)` and `2^(1/p - 1/2) ||(u, v)||_2`; both
+    /// floors grow with `|u|` and `|v|`, so they compose through the nesting. Exact for an
+    /// ellipse or ellipsoid (`p = 2`) up to rounding, which the last factor takes off.
+    #[inline]
+    pub(crate) fn gauge_floor(&self, point: &Point) -> Real {
+        let scaled = self.local_point(point).component_mul(&self.inverse_axes);
+        let floor = |u: Real, v: Real, factor: Real| {
+            let (u, v) = (u.abs(), v.abs());
+            (factor * (u * u + v * v).sqrt()).max(u.max(v))
+        };
+        #[cfg(feature = "dim2")]
+        let value = floor(scaled.x, scaled.y, self.floor_factors[0]);
+        #[cfg(feature = "dim3")]
+        let value = {
+            let inner = floor(scaled.x, scaled.y, self.floor_factors[0]);
+            floor(inner, scaled.z, self.floor_factors[1])
+        };
+        value * (1.0 - 16.0 * Real::EPSILON)
+    }
+
+    /// A ceiling of [`support_function`](Self::support_function) without `powf`: the dual
+    /// norm's exponents are `q = p/(p-1)` in `(1, 2]`, so `||(u, v)||_q` is at most both
+    /// `|u| + |v|` and `2^(1/q - 1/2) ||(u, v)||_2`, which compose through the nesting as the
+    /// gauge's floors do. Any unit `n` then certifies that a segment `a`-`b` keeps at least
+    /// `min(n . a, n . b) - support_ceiling(n)` from the obstacle.
+    #[inline]
+    pub(crate) fn support_ceiling(&self, direction: &Vector) -> Real {
+        let weighted = self
+            .rotation_matrix
+            .tr_mul(direction)
+            .component_mul(&self.semi_axes);
+        let ceiling = |u: Real, v: Real, factor: Real| {
+            let (u, v) = (u.abs(), v.abs());
+            (factor * (u * u + v * v).sqrt()).min(u + v)
+        };
+        #[cfg(feature = "dim2")]
+        let value = ceiling(weighted.x, weighted.y, self.dual_ceiling_factors[0]);
+        #[cfg(feature = "dim3")]
+        let value = {
+            let inner = ceiling(weighted.x, weighted.y, self.dual_ceiling_factors[0]);
+            ceiling(inner, weighted.z, self.dual_ceiling_factors[1])
+        };
+        let offset = direction.dot(&self.pose.translation.vector);
+        // Rounding: a few ulps of the terms' sizes, added.
+        offset + value * (1.0 + 16.0 * Real::EPSILON) + 16.0 * Real::EPSILON * offset.abs()
     }
 
     /// The clearance `g - 1` of a point: negative inside, zero on the surface.
@@ -826,5 +890,78 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The cheap floor of the gauge is at most the gauge and the cheap ceiling of the support
+    /// function at least the support function, everywhere (exponents from ellipse to nearly
+    /// box, points near and far, along the axes where the floor is exact), and neither is
+    /// slack by more than the norms' equivalence constants allow.
+    #[test]
+    fn cheap_gauge_floor_and_support_ceiling_bound_the_exact_ones() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as Real / (1u64 << 53) as Real * 2.0 - 1.0
+        };
+        let mut obstacles = sample_obstacles();
+        #[cfg(feature = "dim2")]
+        obstacles.push(
+            Superquadric::superellipse(Point::new(3.0, 1.0), -0.4, [0.2, 2.5], 0.02).unwrap(),
+        );
+        #[cfg(feature = "dim3")]
+        obstacles.push(
+            Superquadric::superellipsoid(
+                Point::new(3.0, 1.0, -2.0),
+                crate::math::Rotation::from_euler_angles(-0.9, 0.2, 0.4),
+                [0.2, 2.5, 1.0],
+                [0.02, 0.7],
+            )
+            .unwrap(),
+        );
+        for obstacle in obstacles {
+            for k in 0..20_000 {
+                let direction = Vector::from_fn(|_, _| uniform());
+                let scale = [1e-3, 0.5, 1.0, 1.5, 10.0, 1e4][k % 6];
+                let point = obstacle.centre() + direction * scale;
+                let (floor, gauge) = (obstacle.gauge_floor(&point), obstacle.gauge(&point));
+                assert!(floor <= gauge, "floor {floor} > gauge {gauge} at {point:?}");
+                // Two levels of at worst 2^(1/2) each in 3D.
+                assert!(
+                    floor >= gauge / 2.0 - 1e-300,
+                    "floor {floor} slack, gauge {gauge}"
+                );
+                let normal = direction.normalize();
+                let (ceiling, support) = (
+                    obstacle.support_ceiling(&normal),
+                    obstacle.support_function(&normal),
+                );
+                assert!(ceiling >= support, "ceiling {ceiling} < support {support}");
+                let centre_part = normal.dot(&obstacle.centre().coords);
+                assert!(ceiling - centre_part <= 2.0 * (support - centre_part) + 1e-12);
+            }
+            // Exact along the local axes (up to the safety factor) and, for an ellipse, everywhere.
+            let axis = obstacle.rotation_matrix.column(0).into_owned() * obstacle.semi_axes[0];
+            let on_axis = obstacle.centre() + axis * 2.0;
+            assert!((obstacle.gauge_floor(&on_axis) - 2.0).abs() < 1e-12);
+        }
+        #[cfg(feature = "dim2")]
+        let ellipse =
+            Superquadric::superellipse(Point::new(1.0, 2.0), 0.3, [2.0, 0.5], 1.0).unwrap();
+        #[cfg(feature = "dim3")]
+        let ellipse = Superquadric::superellipsoid(
+            Point::new(1.0, 2.0, 3.0),
+            crate::math::Rotation::from_euler_angles(0.3, 0.2, 0.1),
+            [2.0, 0.5, 1.0],
+            [1.0, 1.0],
+        )
+        .unwrap();
+        let point = ellipse.centre() + Vector::from_fn(|i, _| 1.0 + i as Real);
+        let normal = Vector::from_fn(|i, _| 1.0 - i as Real).normalize();
+        assert!((ellipse.gauge_floor(&point) - ellipse.gauge(&point)).abs() < 1e-12);
+        assert!(
+            (ellipse.support_ceiling(&normal) - ellipse.support_function(&normal)).abs() < 1e-12
+        );
     }
 }

@@ -342,21 +342,19 @@ impl BodyModel<'_> {
     }
 
     /// A floor of the gap (distance less radius) of obstacle `index` from the segment to `end`,
-    /// without a gauge: a convex obstacle lies within the ball about its centre through its
-    /// box's furthest corner, so the segment is at least its distance from the centre less
-    /// that radius away; `-inf` for a mesh.
+    /// without a gauge or a `powf`, from the segment's point `p` nearest the obstacle's centre
+    /// `c`: a superquadric keeps at least `min(n . a, n . b) - h(n)` from the segment for any
+    /// unit `n` (`n = (p - c)/|p - c|` here, `h` bounded above by
+    /// `Superquadric::support_ceiling`); another convex obstacle lies within the ball about its
+    /// centre through its box's furthest corner, so the segment is at least `|p - c|` less that
+    /// radius away; `-inf` for a mesh.
     #[inline]
     pub(super) fn gap_floor(&self, index: u32, end: &Point) -> Real {
         let obstacle = &self.obstacles[index as usize];
         if !obstacle.is_convex() {
             return Real::NEG_INFINITY;
         }
-        let aabb = obstacle.aabb();
         let centre = obstacle.centre();
-        let reach = (aabb.mins - centre)
-            .abs()
-            .sup(&(aabb.maxs - centre).abs())
-            .norm();
         let span = end - self.anchor;
         let along = span.norm_squared();
         let t = if along > 0.0 {
@@ -364,19 +362,57 @@ impl BodyModel<'_> {
         } else {
             0.0
         };
-        (self.anchor + span * t - centre).norm() - reach - self.radius
+        let offset = self.anchor + span * t - centre;
+        let distance = offset.norm();
+        if let Some(superquadric) = obstacle.as_superquadric() {
+            if distance > 0.0 {
+                let normal = offset / distance;
+                let nearest = normal.dot(&self.anchor.coords).min(normal.dot(&end.coords));
+                return nearest - superquadric.support_ceiling(&normal) - self.radius;
+            }
+        }
+        let aabb = obstacle.aabb();
+        let reach = (aabb.mins - centre)
+            .abs()
+            .sup(&(aabb.maxs - centre).abs())
+            .norm();
+        distance - reach - self.radius
     }
 
     /// The certified distance of obstacle `index` from the segment to `end` (zero where they
-    /// meet): from the normal the walk found nearest `end` when there is one, so that an
-    /// outcome reports the clearance its walk certified, else GJK's (polished).
-    pub(super) fn distance(&self, index: u32, end: &Point) -> Real {
+    /// meet), or infinity where it exceeds `max_distance`: from the normal the walk found
+    /// nearest `end` when there is one, so that an outcome reports the clearance its walk
+    /// certified, else GJK's (polished).
+    pub(super) fn distance(&self, index: u32, end: &Point, max_distance: Real) -> Real {
         let obstacle = &self.obstacles[index as usize];
         let guess = self.normal_near(index, end);
-        match warm_segment_distance(obstacle, &self.anchor, end, Real::INFINITY, guess.as_ref()) {
+        match warm_segment_distance(obstacle, &self.anchor, end, max_distance, guess.as_ref()) {
             Ok((found, _, _)) => found.distance(),
-            Err(_) => segment_distance(obstacle, &self.anchor, end, Real::INFINITY).distance(),
+            Err(_) => segment_distance(obstacle, &self.anchor, end, max_distance).distance(),
         }
+    }
+
+    /// The free check and the free outcome's clearance at once: `None` when a candidate blocks
+    /// the segment to `end`; else the smallest gap of the candidates, exact below `cutoff`
+    /// (and 0), and for a candidate that stays further away a floor at or above it (its
+    /// cheap floor, or the bound its distance query stopped at), so that each candidate costs
+    /// one probe and none a second distance.
+    pub(super) fn free_clearance(&self, end: &Point, cutoff: Real) -> Option<Real> {
+        let within = cutoff.max(0.0);
+        let mut clearance = Real::INFINITY;
+        for &index in self.candidates {
+            let floor = self.gap_floor(index, end);
+            if floor >= within {
+                clearance = clearance.min(floor);
+                continue;
+            }
+            match self.probe(index, end, within) {
+                BodyProbe::Clear { gap, .. } => clearance = clearance.min(gap),
+                BodyProbe::Far => clearance = clearance.min(floor.max(within)),
+                BodyProbe::Blocked { .. } => return None,
+            }
+        }
+        Some(clearance)
     }
 
     /// Keeps the normal found for obstacle `index` and the segment to `end`, replacing the
@@ -728,8 +764,17 @@ impl LinkStepSolver {
             last_exit: Cell::new(None),
         };
         let within_limit = limit.is_none_or(|l| l.allows(start));
-        if within_limit && model.most_blocking(&free_point).is_none() {
-            return self.body_outcome(&model, free_point, LinkStepStatus::Free, 0);
+        if within_limit {
+            if let Some(clearance) = model.free_clearance(&free_point, self.clearance_cutoff) {
+                return LinkStepOutcome {
+                    position: free_point,
+                    status: LinkStepStatus::Free,
+                    contacts: Default::default(),
+                    clearance,
+                    iterations: 0,
+                    at_bend_limit: false,
+                };
+            }
         }
         let mut iterations = 0;
         let mut found = self.search_limited(
@@ -792,13 +837,23 @@ impl LinkStepSolver {
         iterations: u32,
     ) -> LinkStepOutcome {
         // A candidate whose gap floor is at or above the cutoff cannot lower the smallest
-        // clearance a chain keeps: its floor is reported, without a distance.
+        // clearance a chain keeps: its floor is reported, without a distance; nor one whose
+        // distance query stops beyond the cutoff (the cutoff is reported then). Contacts are
+        // gaps below the contact tolerance: those stay exact.
+        let within = self
+            .clearance_cutoff
+            .max(self.settings.contact_tolerance)
+            .max(0.0);
         let gaps = model.candidates.iter().map(|&index| {
             let floor = model.gap_floor(index, &position);
-            if floor >= self.clearance_cutoff {
-                (index, floor)
+            if floor >= within {
+                return (index, floor);
+            }
+            let distance = model.distance(index, &position, model.radius + within);
+            if distance == Real::INFINITY && within < Real::INFINITY {
+                (index, floor.max(within))
             } else {
-                (index, model.distance(index, &position) - model.radius)
+                (index, distance - model.radius)
             }
         });
         self.collect_outcome(position, status, iterations, gaps)

@@ -429,9 +429,11 @@ impl LinkStepSolver {
             // a cheap floor of its gauge there keeps its clearance above the cutoff.
             let mut clearance = Real::INFINITY;
             let mut clear = true;
+            // With no cutoff (every clearance exact) the floor could never stand in.
+            let floors = self.clearance_cutoff < Real::INFINITY;
             for &index in &self.candidates {
                 let obstacle = &obstacles[index as usize];
-                if !obstacle.aabb().contains_local_point(&free_point) {
+                if floors {
                     let floor = gauge_floor(obstacle, &free_point) - 1.0;
                     if floor >= self.clearance_cutoff {
                         clearance = clearance.min(floor);
@@ -613,12 +615,16 @@ impl LinkStepSolver {
     }
 }
 
-/// A floor of `obstacle`'s gauge at a point outside its bounding box, without its gauge: a
-/// convex shape lies within the ball about its centre through the box's furthest corner, so
-/// its gauge is at least the distance from the centre over that radius; a mesh's or
-/// polygon's stand-in gauge `1 + sd / s` is at least `1 + (distance to the box) / s`.
+/// A floor of `obstacle`'s gauge at a point, without its gauge: a superquadric's by the p-norm
+/// inequalities (`Superquadric::gauge_floor`, no `powf`); another convex shape lies within the
+/// ball about its centre through its box's furthest corner, so its gauge is at least the
+/// distance from the centre over that radius; a mesh's or polygon's stand-in gauge `1 + sd / s`
+/// is at least `1 + (distance to the box) / s` outside its box (inside, no floor: `-inf`).
 #[inline]
 fn gauge_floor(obstacle: &Obstacle, point: &Point) -> Real {
+    if let Some(superquadric) = obstacle.as_superquadric() {
+        return superquadric.gauge_floor(point);
+    }
     let aabb = obstacle.aabb();
     if obstacle.is_convex() {
         let centre = obstacle.centre();
@@ -627,6 +633,8 @@ fn gauge_floor(obstacle: &Obstacle, point: &Point) -> Real {
             .sup(&(aabb.maxs - centre).abs())
             .norm();
         (point - centre).norm() / reach
+    } else if aabb.contains_local_point(point) {
+        Real::NEG_INFINITY
     } else {
         let outside = (aabb.mins - point)
             .sup(&(point - aabb.maxs))
