@@ -9,6 +9,11 @@
 //!   `clutter_unguarded/<rule>` the same without the tunnelling guard; rules `paper`
 //!   (`LinkStepSettings::paper()`) and `body` (whole body, radius 0.05 links). The links in
 //!   contact at each step are printed when a workload is built.
+//! - `near_2d` / `near_3d`: near, not touching: `near/<rule>` a 1,000-link body among 1,000
+//!   obstacles placed as the moonshot's but none where the body will press
+//!   (`hypersnake_benches::dim2::near_clutter`: every obstacle 0.3-2 links clear of the body's
+//!   capsule when placed, so that most links have obstacles within reach and almost none a
+//!   contact), against `empty/<rule>` the same body in empty space; rules as the moonshot's.
 //! - `guard_2d` / `guard_3d`: `<field>/guarded` and `<field>/unguarded` for the `chain_step`
 //!   benches' meander field at 1,000 links (`field`, paper rule; `field_body`, whole body),
 //!   1,000 links among 10,000 small obstacles (semi-axes 0.1-0.3 links, paper rule:
@@ -25,6 +30,7 @@
 //! ```sh
 //! cargo bench -p hypersnake-benches --bench clutter
 //! cargo bench -p hypersnake-benches --bench clutter -- 'moonshot_3d'
+//! cargo bench -p hypersnake-benches --bench clutter -- 'near_'
 //! ```
 
 use criterion::{
@@ -36,6 +42,7 @@ mod criterion_config;
 use std::hint::black_box;
 
 const MOONSHOT_LINKS: usize = 10_000;
+const NEAR_LINKS: usize = 1_000;
 const STATES: usize = 4;
 
 /// One bench: steps fresh copies of `snapshots`' chains.
@@ -93,6 +100,26 @@ macro_rules! moonshot_group {
                 BenchmarkId::new("clutter_unguarded", rule),
                 &moonshot.clutter.unguarded()
             );
+        }
+        group.finish();
+    }};
+}
+
+macro_rules! near_group {
+    ($criterion:expr, $dim:ident, $crate_name:ident, $group:literal) => {{
+        use hypersnake_benches::$dim as workload;
+        use $crate_name::LinkStepSettings;
+        let mut group = $criterion.benchmark_group($group);
+        group.sampling_mode(SamplingMode::Flat);
+        let body = LinkStepSettings {
+            body_radius: 0.05 * hypersnake_benches::MEANDER_LINK,
+            ..LinkStepSettings::default()
+        };
+        for (rule, settings) in [("paper", LinkStepSettings::paper()), ("body", body)] {
+            let near = workload::near_clutter(NEAR_LINKS, NEAR_LINKS, settings, STATES);
+            describe!(format!("{} near/{rule}", $group), &near.clutter);
+            bench_snapshots!(group, BenchmarkId::new("empty", rule), &near.empty);
+            bench_snapshots!(group, BenchmarkId::new("near", rule), &near.clutter);
         }
         group.finish();
     }};
@@ -204,6 +231,14 @@ fn moonshot_3d(criterion: &mut Criterion) {
     moonshot_group!(criterion, dim3, hypersnake3d, "moonshot_3d");
 }
 
+fn near_2d(criterion: &mut Criterion) {
+    near_group!(criterion, dim2, hypersnake2d, "near_2d");
+}
+
+fn near_3d(criterion: &mut Criterion) {
+    near_group!(criterion, dim3, hypersnake3d, "near_3d");
+}
+
 fn guard_2d(criterion: &mut Criterion) {
     guard_group!(criterion, dim2, hypersnake2d, "guard_2d");
 }
@@ -215,6 +250,6 @@ fn guard_3d(criterion: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = criterion_config::config(2);
-    targets = moonshot_2d, moonshot_3d, guard_2d, guard_3d, wavefront_2d, wavefront_3d
+    targets = moonshot_2d, moonshot_3d, near_2d, near_3d, guard_2d, guard_3d, wavefront_2d, wavefront_3d
 }
 criterion_main!(benches);

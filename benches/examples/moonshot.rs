@@ -10,13 +10,15 @@
 //!
 //! Arguments: dimension (2 or 3), rule (`paper`, `body`: whole body, radius 0.05 links, or
 //! `body0`: radius 0), links, passes; optionally obstacles (default: as many as links) and
-//! their smallest and largest semi-axes in links (default 0.3 and 1.5, the moonshot's), and
-//! `unguarded` to time the steps with the tunnelling guard off.
+//! their smallest and largest semi-axes in links (default 0.3 and 1.5, the moonshot's),
+//! `unguarded` (or `guarded`) to time the steps with the tunnelling guard off (on), and how
+//! many obstacles go where the body will press (default `MOONSHOT_TOUCHING`; 0: near, none
+//! touched, as the `near_2d` / `near_3d` benches).
 
 use std::time::Instant;
 
 macro_rules! run {
-    ($dim:ident, $crate_name:ident, $rule:expr, $links:expr, $passes:expr, $obstacles:expr, $sizes:expr, $unguarded:expr) => {{
+    ($dim:ident, $crate_name:ident, $rule:expr, $links:expr, $passes:expr, $obstacles:expr, $sizes:expr, $unguarded:expr, $touching:expr) => {{
         use hypersnake_benches::$dim as workload;
         use $crate_name::LinkStepSettings;
         let settings = match $rule {
@@ -29,7 +31,8 @@ macro_rules! run {
             other => panic!("unknown rule {other}"),
         };
         let built = Instant::now();
-        let moonshot = workload::clutter($links, $obstacles, settings, 8, $sizes);
+        let moonshot =
+            workload::clutter_touching($links, $obstacles, settings, 8, $sizes, $touching);
         eprintln!("built in {:.1} s", built.elapsed().as_secs_f64());
         let (clutter, empty) = if $unguarded {
             (moonshot.clutter.unguarded(), moonshot.empty.unguarded())
@@ -84,6 +87,12 @@ fn main() {
         arg(7, "1.5").parse().expect("largest semi-axis"),
     ];
     let unguarded = arg(8, "") == "unguarded";
+    let touching: usize = arg(
+        9,
+        &hypersnake_benches::moonshot::MOONSHOT_TOUCHING.to_string(),
+    )
+    .parse()
+    .expect("touching obstacles");
     match dim {
         2 => run!(
             dim2,
@@ -93,7 +102,8 @@ fn main() {
             passes,
             obstacles,
             sizes,
-            unguarded
+            unguarded,
+            touching
         ),
         3 => run!(
             dim3,
@@ -103,7 +113,8 @@ fn main() {
             passes,
             obstacles,
             sizes,
-            unguarded
+            unguarded,
+            touching
         ),
         _ => panic!("dimension 2 or 3"),
     }

@@ -56,7 +56,37 @@ macro_rules! moonshot {
             states: usize,
             sizes: [f64; 2],
         ) -> Moonshot {
-            use super::moonshot::MOONSHOT_TOUCHING;
+            clutter_touching(
+                links,
+                obstacles,
+                settings,
+                states,
+                sizes,
+                super::moonshot::MOONSHOT_TOUCHING,
+            )
+        }
+
+        /// The moonshot's clutter with none of the obstacles placed where the body will press:
+        /// every obstacle near the body (0.3-2 links clear of its capsule when placed), none
+        /// touched, so that nearly every link has obstacles near it and almost none a contact.
+        pub fn near_clutter(
+            links: usize,
+            obstacles: usize,
+            settings: LinkStepSettings,
+            states: usize,
+        ) -> Moonshot {
+            clutter_touching(links, obstacles, settings, states, [0.3, 1.5], 0)
+        }
+
+        /// [`clutter`] with at most `touching` obstacles placed where the body will press.
+        pub fn clutter_touching(
+            links: usize,
+            obstacles: usize,
+            settings: LinkStepSettings,
+            states: usize,
+            sizes: [f64; 2],
+            touching: usize,
+        ) -> Moonshot {
             use super::{MEANDER_LINK, MEANDER_STEP};
             const WARM_UP: usize = 60;
             const SETTLE: usize = 12;
@@ -114,7 +144,7 @@ macro_rules! moonshot {
             // 12 links apart at least.
             let mut pressed: Vec<(f64, usize)> = Vec::new();
             for &(shift, joint) in inward.iter().filter(|(shift, _)| *shift > 1.5 * radius) {
-                if pressed.len() == MOONSHOT_TOUCHING.min(obstacles) {
+                if pressed.len() == touching.min(obstacles) {
                     break;
                 }
                 if pressed
