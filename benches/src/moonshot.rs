@@ -67,8 +67,10 @@ macro_rules! moonshot {
         }
 
         /// The moonshot's clutter with none of the obstacles placed where the body will press:
-        /// every obstacle near the body (0.3-2 links clear of its capsule when placed), none
-        /// touched, so that nearly every link has obstacles near it and almost none a contact.
+        /// every obstacle near the body (0.3-2 links clear of its capsule when placed), and
+        /// those that a run among them brings within half a body radius of a link's capsule
+        /// dropped (a few per cent), so that most links have obstacles near them and none a
+        /// contact.
         pub fn near_clutter(
             links: usize,
             obstacles: usize,
@@ -225,6 +227,31 @@ macro_rules! moonshot {
                     placed.push(candidate);
                 } else {
                     assert!(touching.is_none(), "a touched obstacle could not be placed");
+                }
+            }
+            if touching == 0 {
+                // Near, none touched: the obstacles that a run among them brings a link within
+                // half a body radius of its capsule are dropped, until none is.
+                for _ in 0..4 {
+                    let scene = Scene::new(placed.clone());
+                    let mut chain = start.clone();
+                    let mut close = vec![false; placed.len()];
+                    for head in &path[next..next + SETTLE + states + 1] {
+                        chain.step(&scene, head).expect("the moonshot is feasible");
+                        for w in chain.positions().windows(2) {
+                            if let Some((k, _)) = scene.segment_within(&w[0], &w[1], 1.5 * radius) {
+                                close[k] = true;
+                            }
+                        }
+                    }
+                    if !close.contains(&true) {
+                        break;
+                    }
+                    let mut k = 0;
+                    placed.retain(|_| {
+                        k += 1;
+                        !close[k - 1]
+                    });
                 }
             }
             let scene = Scene::new(placed.clone());

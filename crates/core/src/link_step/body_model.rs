@@ -222,28 +222,44 @@ impl BodyModel<'_> {
     /// Obstacle `index` against the segment to `end`; distances beyond `radius + within` are
     /// reported [`BodyProbe::Far`].
     pub(super) fn probe(&self, index: u32, end: &Point, within: Real) -> BodyProbe {
-        let obstacle = &self.obstacles[index as usize];
+        if self.boxes_apart(index, end, within) || self.gap_floor(index, end) > within {
+            return BodyProbe::Far;
+        }
+        self.probe_close(index, end, within)
+    }
+
+    /// Whether the segment's box, loosened by the radius and `within`, misses obstacle
+    /// `index`'s box: then its gap exceeds `within`.
+    #[inline]
+    fn boxes_apart(&self, index: u32, end: &Point, within: Real) -> bool {
         let reach = self.radius + within;
         let segment_box = Aabb::new(self.anchor.inf(end), self.anchor.sup(end));
-        if !segment_box
+        !segment_box
             .loosened(reach.min(1e300))
-            .intersects(&obstacle.aabb())
-        {
-            return BodyProbe::Far;
-        }
-        if self.gap_floor(index, end) > within {
-            return BodyProbe::Far;
-        }
+            .intersects(&self.obstacles[index as usize].aabb())
+    }
+
+    /// [`probe`](Self::probe) past its box test and gap floor.
+    fn probe_close(&self, index: u32, end: &Point, within: Real) -> BodyProbe {
+        let obstacle = &self.obstacles[index as usize];
+        let reach = self.radius + within;
         // An end point inside is blocked, certified by its depth, without GJK (which would
         // have to enclose the origin to say so, and then find the same depth).
-        let end_gauge = obstacle.gauge(end);
+        let (end_gauge, end_gradient) = obstacle.gauge_and_gradient(end);
         if end_gauge < 1.0 - GAUGE_TOLERANCE {
             return BodyProbe::Blocked {
                 gap: -(self.radius + (1.0 - end_gauge) * obstacle.inradius()),
                 gradient: None,
             };
         }
-        let guess = self.normal_near(index, end);
+        let guess = self.normal_near(index, end).or_else(|| {
+            let span = end - self.anchor;
+            if obstacle.is_convex() && end_gradient.dot(&span) <= 0.0 {
+                return Some(end_gradient);
+            }
+            let (_, anchor_gradient) = obstacle.gauge_and_gradient(&self.anchor);
+            (obstacle.is_convex() && anchor_gradient.dot(&span) >= 0.0).then_some(anchor_gradient)
+        });
         // Iterated from a nearby segment's normal, most probes of a walk settle in a few
         // support points; where not, a segment that enters the obstacle is told by its gauge
         // at once, and GJK (polished by the same iteration) decides the rest. The warm
@@ -401,12 +417,16 @@ impl BodyModel<'_> {
         let within = cutoff.max(0.0);
         let mut clearance = Real::INFINITY;
         for &index in self.candidates {
+            if self.boxes_apart(index, end, within) {
+                clearance = clearance.min(within);
+                continue;
+            }
             let floor = self.gap_floor(index, end);
             if floor >= within {
                 clearance = clearance.min(floor);
                 continue;
             }
-            match self.probe(index, end, within) {
+            match self.probe_close(index, end, within) {
                 BodyProbe::Clear { gap, .. } => clearance = clearance.min(gap),
                 BodyProbe::Far => clearance = clearance.min(floor.max(within)),
                 BodyProbe::Blocked { .. } => return None,
