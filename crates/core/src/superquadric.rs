@@ -39,14 +39,9 @@ pub struct Superquadric {
     powers: Exponents,
     // The dual exponents q = p/(p-1) of the support function (the dual nested norm).
     dual_powers: Exponents,
-    // 2^(1/p) per level: `||(u, v)||_p <= 2^(1/p) max(|u|, |v|)`, for the cheap gauge bound.
+    // 2^(1/p) per level: `||(u, v)||_p <= 2^(1/p) max(|u|, |v|)`, for the cheap gauge bound
+    // (and, over sqrt 2 and into it, the cheap gauge floor's and support ceiling's factors).
     max_norm_factors: Exponents,
-    // 2^(1/p - 1/2) per level: `||(u, v)||_p >= 2^(1/p - 1/2) ||(u, v)||_2`, for the cheap
-    // gauge floor.
-    floor_factors: Exponents,
-    // 2^(1/q - 1/2) per level of the dual norm: `||(u, v)||_q <= 2^(1/q - 1/2) ||(u, v)||_2`,
-    // for the cheap support-function ceiling.
-    dual_ceiling_factors: Exponents,
     rotation_matrix: SMatrix<Real, DIM, DIM>,
     inradius: Real,
 }
@@ -184,14 +179,6 @@ impl Superquadric {
         for factor in max_norm_factors.iter_mut() {
             *factor = Real::powf(2.0, 1.0 / *factor);
         }
-        let mut floor_factors = powers;
-        for factor in floor_factors.iter_mut() {
-            *factor = Real::powf(2.0, 1.0 / *factor - 0.5);
-        }
-        let mut dual_ceiling_factors = dual_powers;
-        for factor in dual_ceiling_factors.iter_mut() {
-            *factor = Real::powf(2.0, 1.0 / *factor - 0.5);
-        }
         Ok(Self {
             pose,
             semi_axes,
@@ -200,8 +187,6 @@ impl Superquadric {
             powers,
             dual_powers,
             max_norm_factors,
-            floor_factors,
-            dual_ceiling_factors,
             rotation_matrix,
             // With every exponent <= 1 the body contains the ellipsoid of the same semi-axes,
             // so it contains the ball of the smallest semi-axis: 1/inradius bounds |grad g|.
@@ -327,20 +312,23 @@ impl Superquadric {
     /// A floor of [`gauge`](Self::gauge) without `powf`: every `p = 2/eps >= 2`, so
     /// `||(u, v)||_p` is at least both `max(|u|, |v|)` and `2^(1/p - 1/2) ||(u, v)||_2`; both
     /// floors grow with `|u|` and `|v|`, so they compose through the nesting. Exact for an
-    /// ellipse or ellipsoid (`p = 2`) up to rounding, which the last factor takes off.
+    /// ellipse or ellipsoid (`p = 2`) up to rounding (a few ulps, with the factor's), which the
+    /// last factor takes off.
     #[inline]
     pub(crate) fn gauge_floor(&self, point: &Point) -> Real {
+        use std::f64::consts::FRAC_1_SQRT_2;
         let scaled = self.local_point(point).component_mul(&self.inverse_axes);
+        // 2^(1/p - 1/2) = 2^(1/p) / sqrt 2.
         let floor = |u: Real, v: Real, factor: Real| {
             let (u, v) = (u.abs(), v.abs());
-            (factor * (u * u + v * v).sqrt()).max(u.max(v))
+            (factor * FRAC_1_SQRT_2 * (u * u + v * v).sqrt()).max(u.max(v))
         };
         #[cfg(feature = "dim2")]
-        let value = floor(scaled.x, scaled.y, self.floor_factors[0]);
+        let value = floor(scaled.x, scaled.y, self.max_norm_factors[0]);
         #[cfg(feature = "dim3")]
         let value = {
-            let inner = floor(scaled.x, scaled.y, self.floor_factors[0]);
-            floor(inner, scaled.z, self.floor_factors[1])
+            let inner = floor(scaled.x, scaled.y, self.max_norm_factors[0]);
+            floor(inner, scaled.z, self.max_norm_factors[1])
         };
         value * (1.0 - 16.0 * Real::EPSILON)
     }
@@ -352,20 +340,22 @@ impl Superquadric {
     /// `min(n . a, n . b) - support_ceiling(n)` from the obstacle.
     #[inline]
     pub(crate) fn support_ceiling(&self, direction: &Vector) -> Real {
+        use std::f64::consts::SQRT_2;
         let weighted = self
             .rotation_matrix
             .tr_mul(direction)
             .component_mul(&self.semi_axes);
+        // 2^(1/q - 1/2) = 2^(1/2 - 1/p) = sqrt 2 / 2^(1/p).
         let ceiling = |u: Real, v: Real, factor: Real| {
             let (u, v) = (u.abs(), v.abs());
-            (factor * (u * u + v * v).sqrt()).min(u + v)
+            (SQRT_2 / factor * (u * u + v * v).sqrt()).min(u + v)
         };
         #[cfg(feature = "dim2")]
-        let value = ceiling(weighted.x, weighted.y, self.dual_ceiling_factors[0]);
+        let value = ceiling(weighted.x, weighted.y, self.max_norm_factors[0]);
         #[cfg(feature = "dim3")]
         let value = {
-            let inner = ceiling(weighted.x, weighted.y, self.dual_ceiling_factors[0]);
-            ceiling(inner, weighted.z, self.dual_ceiling_factors[1])
+            let inner = ceiling(weighted.x, weighted.y, self.max_norm_factors[0]);
+            ceiling(inner, weighted.z, self.max_norm_factors[1])
         };
         let offset = direction.dot(&self.pose.translation.vector);
         // Rounding: a few ulps of the terms' sizes, added.
