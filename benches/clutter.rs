@@ -80,8 +80,10 @@ macro_rules! describe {
     }};
 }
 
+/// The moonshot (`near` false: `clutter/<rule>`, with and without the guard) or its near,
+/// untouched variant (`near` true: `near/<rule>`), each against the same body in empty space.
 macro_rules! moonshot_group {
-    ($criterion:expr, $dim:ident, $crate_name:ident, $group:literal) => {{
+    ($criterion:expr, $dim:ident, $crate_name:ident, $group:literal, $near:expr) => {{
         use hypersnake_benches::$dim as workload;
         use $crate_name::LinkStepSettings;
         let mut group = $criterion.benchmark_group($group);
@@ -90,36 +92,27 @@ macro_rules! moonshot_group {
             body_radius: 0.05 * hypersnake_benches::MEANDER_LINK,
             ..LinkStepSettings::default()
         };
+        let (name, links) = if $near {
+            ("near", NEAR_LINKS)
+        } else {
+            ("clutter", MOONSHOT_LINKS)
+        };
         for (rule, settings) in [("paper", LinkStepSettings::paper()), ("body", body)] {
-            let moonshot = workload::moonshot(MOONSHOT_LINKS, MOONSHOT_LINKS, settings, STATES);
-            describe!(format!("{} clutter/{rule}", $group), &moonshot.clutter);
+            let moonshot = if $near {
+                workload::near_clutter(links, links, settings, STATES)
+            } else {
+                workload::moonshot(links, links, settings, STATES)
+            };
+            describe!(format!("{} {name}/{rule}", $group), &moonshot.clutter);
             bench_snapshots!(group, BenchmarkId::new("empty", rule), &moonshot.empty);
-            bench_snapshots!(group, BenchmarkId::new("clutter", rule), &moonshot.clutter);
-            bench_snapshots!(
-                group,
-                BenchmarkId::new("clutter_unguarded", rule),
-                &moonshot.clutter.unguarded()
-            );
-        }
-        group.finish();
-    }};
-}
-
-macro_rules! near_group {
-    ($criterion:expr, $dim:ident, $crate_name:ident, $group:literal) => {{
-        use hypersnake_benches::$dim as workload;
-        use $crate_name::LinkStepSettings;
-        let mut group = $criterion.benchmark_group($group);
-        group.sampling_mode(SamplingMode::Flat);
-        let body = LinkStepSettings {
-            body_radius: 0.05 * hypersnake_benches::MEANDER_LINK,
-            ..LinkStepSettings::default()
-        };
-        for (rule, settings) in [("paper", LinkStepSettings::paper()), ("body", body)] {
-            let near = workload::near_clutter(NEAR_LINKS, NEAR_LINKS, settings, STATES);
-            describe!(format!("{} near/{rule}", $group), &near.clutter);
-            bench_snapshots!(group, BenchmarkId::new("empty", rule), &near.empty);
-            bench_snapshots!(group, BenchmarkId::new("near", rule), &near.clutter);
+            bench_snapshots!(group, BenchmarkId::new(name, rule), &moonshot.clutter);
+            if !$near {
+                bench_snapshots!(
+                    group,
+                    BenchmarkId::new("clutter_unguarded", rule),
+                    &moonshot.clutter.unguarded()
+                );
+            }
         }
         group.finish();
     }};
@@ -224,19 +217,19 @@ fn wavefront_3d(criterion: &mut Criterion) {
 }
 
 fn moonshot_2d(criterion: &mut Criterion) {
-    moonshot_group!(criterion, dim2, hypersnake2d, "moonshot_2d");
+    moonshot_group!(criterion, dim2, hypersnake2d, "moonshot_2d", false);
 }
 
 fn moonshot_3d(criterion: &mut Criterion) {
-    moonshot_group!(criterion, dim3, hypersnake3d, "moonshot_3d");
+    moonshot_group!(criterion, dim3, hypersnake3d, "moonshot_3d", false);
 }
 
 fn near_2d(criterion: &mut Criterion) {
-    near_group!(criterion, dim2, hypersnake2d, "near_2d");
+    moonshot_group!(criterion, dim2, hypersnake2d, "near_2d", true);
 }
 
 fn near_3d(criterion: &mut Criterion) {
-    near_group!(criterion, dim3, hypersnake3d, "near_3d");
+    moonshot_group!(criterion, dim3, hypersnake3d, "near_3d", true);
 }
 
 fn guard_2d(criterion: &mut Criterion) {

@@ -298,15 +298,7 @@ impl Superquadric {
             let ratio = u.min(v) / largest;
             largest * (1.0 + ratio * ratio).sqrt().min(factor)
         };
-        #[cfg(feature = "dim2")]
-        {
-            bound(scaled.x, scaled.y, self.max_norm_factors[0])
-        }
-        #[cfg(feature = "dim3")]
-        {
-            let inner = bound(scaled.x, scaled.y, self.max_norm_factors[0]);
-            bound(inner, scaled.z, self.max_norm_factors[1])
-        }
+        through_nesting(&scaled, &self.max_norm_factors, bound)
     }
 
     /// A floor of [`gauge`](Self::gauge) without `powf`: every `p = 2/eps >= 2`, so
@@ -323,14 +315,7 @@ impl Superquadric {
             let (u, v) = (u.abs(), v.abs());
             (factor * FRAC_1_SQRT_2 * (u * u + v * v).sqrt()).max(u.max(v))
         };
-        #[cfg(feature = "dim2")]
-        let value = floor(scaled.x, scaled.y, self.max_norm_factors[0]);
-        #[cfg(feature = "dim3")]
-        let value = {
-            let inner = floor(scaled.x, scaled.y, self.max_norm_factors[0]);
-            floor(inner, scaled.z, self.max_norm_factors[1])
-        };
-        value * (1.0 - 16.0 * Real::EPSILON)
+        through_nesting(&scaled, &self.max_norm_factors, floor) * (1.0 - 16.0 * Real::EPSILON)
     }
 
     /// A ceiling of [`support_function`](Self::support_function) without `powf`: the dual
@@ -350,13 +335,7 @@ impl Superquadric {
             let (u, v) = (u.abs(), v.abs());
             (SQRT_2 / factor * (u * u + v * v).sqrt()).min(u + v)
         };
-        #[cfg(feature = "dim2")]
-        let value = ceiling(weighted.x, weighted.y, self.max_norm_factors[0]);
-        #[cfg(feature = "dim3")]
-        let value = {
-            let inner = ceiling(weighted.x, weighted.y, self.max_norm_factors[0]);
-            ceiling(inner, weighted.z, self.max_norm_factors[1])
-        };
+        let value = through_nesting(&weighted, &self.max_norm_factors, ceiling);
         let offset = direction.dot(&self.pose.translation.vector);
         // Rounding: a few ulps of the terms' sizes, added.
         offset + value * (1.0 + 16.0 * Real::EPSILON) + 16.0 * Real::EPSILON * offset.abs()
@@ -438,6 +417,25 @@ impl crate::math::parry::shape::SupportMap for Superquadric {
     #[inline]
     fn local_support_point(&self, direction: &Vector) -> Point {
         Point::from(self.local_support(direction).1)
+    }
+}
+
+/// A bound `level(u, v, factor)` of one level's p-norm (monotone in `|u|` and `|v|`), applied
+/// through the nesting of the gauge's norm with each level's factor: 2D one level, 3D the
+/// outer level of the inner one's bound and the third component.
+#[inline]
+fn through_nesting(
+    v: &Vector,
+    factors: &Exponents,
+    level: impl Fn(Real, Real, Real) -> Real,
+) -> Real {
+    #[cfg(feature = "dim2")]
+    {
+        level(v.x, v.y, factors[0])
+    }
+    #[cfg(feature = "dim3")]
+    {
+        level(level(v.x, v.y, factors[0]), v.z, factors[1])
     }
 }
 
