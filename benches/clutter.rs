@@ -9,6 +9,11 @@
 //!   `clutter_unguarded/<rule>` the same without the tunnelling guard; rules `paper`
 //!   (`LinkStepSettings::paper()`) and `body` (whole body, radius 0.05 links). The links in
 //!   contact at each step are printed when a workload is built.
+//! - `near_2d` / `near_3d`: near, not touching: `near/<rule>` a 1,000-link body among 1,000
+//!   obstacles placed as the moonshot's but none where the body will press
+//!   (`hypersnake_benches::dim2::near_clutter`: every obstacle 0.3-2 links clear of the body's
+//!   capsule when placed, so that most links have obstacles within reach and almost none a
+//!   contact), against `empty/<rule>` the same body in empty space; rules as the moonshot's.
 //! - `guard_2d` / `guard_3d`: `<field>/guarded` and `<field>/unguarded` for the `chain_step`
 //!   benches' meander field at 1,000 links (`field`, paper rule; `field_body`, whole body),
 //!   1,000 links among 10,000 small obstacles (semi-axes 0.1-0.3 links, paper rule:
@@ -25,6 +30,7 @@
 //! ```sh
 //! cargo bench -p hypersnake-benches --bench clutter
 //! cargo bench -p hypersnake-benches --bench clutter -- 'moonshot_3d'
+//! cargo bench -p hypersnake-benches --bench clutter -- 'near_'
 //! ```
 
 use criterion::{
@@ -36,6 +42,7 @@ mod criterion_config;
 use std::hint::black_box;
 
 const MOONSHOT_LINKS: usize = 10_000;
+const NEAR_LINKS: usize = 1_000;
 const STATES: usize = 4;
 
 /// One bench: steps fresh copies of `snapshots`' chains.
@@ -73,8 +80,10 @@ macro_rules! describe {
     }};
 }
 
+/// The moonshot (`near` false: `clutter/<rule>`, with and without the guard) or its near,
+/// untouched variant (`near` true: `near/<rule>`), each against the same body in empty space.
 macro_rules! moonshot_group {
-    ($criterion:expr, $dim:ident, $crate_name:ident, $group:literal) => {{
+    ($criterion:expr, $dim:ident, $crate_name:ident, $group:literal, $near:expr) => {{
         use hypersnake_benches::$dim as workload;
         use $crate_name::LinkStepSettings;
         let mut group = $criterion.benchmark_group($group);
@@ -83,16 +92,27 @@ macro_rules! moonshot_group {
             body_radius: 0.05 * hypersnake_benches::MEANDER_LINK,
             ..LinkStepSettings::default()
         };
+        let (name, links) = if $near {
+            ("near", NEAR_LINKS)
+        } else {
+            ("clutter", MOONSHOT_LINKS)
+        };
         for (rule, settings) in [("paper", LinkStepSettings::paper()), ("body", body)] {
-            let moonshot = workload::moonshot(MOONSHOT_LINKS, MOONSHOT_LINKS, settings, STATES);
-            describe!(format!("{} clutter/{rule}", $group), &moonshot.clutter);
+            let moonshot = if $near {
+                workload::near_clutter(links, links, settings, STATES)
+            } else {
+                workload::moonshot(links, links, settings, STATES)
+            };
+            describe!(format!("{} {name}/{rule}", $group), &moonshot.clutter);
             bench_snapshots!(group, BenchmarkId::new("empty", rule), &moonshot.empty);
-            bench_snapshots!(group, BenchmarkId::new("clutter", rule), &moonshot.clutter);
-            bench_snapshots!(
-                group,
-                BenchmarkId::new("clutter_unguarded", rule),
-                &moonshot.clutter.unguarded()
-            );
+            bench_snapshots!(group, BenchmarkId::new(name, rule), &moonshot.clutter);
+            if !$near {
+                bench_snapshots!(
+                    group,
+                    BenchmarkId::new("clutter_unguarded", rule),
+                    &moonshot.clutter.unguarded()
+                );
+            }
         }
         group.finish();
     }};
@@ -203,11 +223,19 @@ fn wavefront_3d(criterion: &mut Criterion) {
 }
 
 fn moonshot_2d(criterion: &mut Criterion) {
-    moonshot_group!(criterion, dim2, hypersnake2d, "moonshot_2d");
+    moonshot_group!(criterion, dim2, hypersnake2d, "moonshot_2d", false);
 }
 
 fn moonshot_3d(criterion: &mut Criterion) {
-    moonshot_group!(criterion, dim3, hypersnake3d, "moonshot_3d");
+    moonshot_group!(criterion, dim3, hypersnake3d, "moonshot_3d", false);
+}
+
+fn near_2d(criterion: &mut Criterion) {
+    moonshot_group!(criterion, dim2, hypersnake2d, "near_2d", true);
+}
+
+fn near_3d(criterion: &mut Criterion) {
+    moonshot_group!(criterion, dim3, hypersnake3d, "near_3d", true);
 }
 
 fn guard_2d(criterion: &mut Criterion) {
@@ -221,6 +249,6 @@ fn guard_3d(criterion: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = criterion_config::config(2);
-    targets = moonshot_2d, moonshot_3d, guard_2d, guard_3d, wavefront_2d, wavefront_3d
+    targets = moonshot_2d, moonshot_3d, near_2d, near_3d, guard_2d, guard_3d, wavefront_2d, wavefront_3d
 }
 criterion_main!(benches);

@@ -56,7 +56,39 @@ macro_rules! moonshot {
             states: usize,
             sizes: [f64; 2],
         ) -> Moonshot {
-            use super::moonshot::MOONSHOT_TOUCHING;
+            clutter_touching(
+                links,
+                obstacles,
+                settings,
+                states,
+                sizes,
+                super::moonshot::MOONSHOT_TOUCHING,
+            )
+        }
+
+        /// The moonshot's clutter with none of the obstacles placed where the body will press:
+        /// every obstacle near the body (0.3-2 links clear of its capsule when placed), and
+        /// those that a run among them brings within half a body radius of a link's capsule
+        /// dropped (a few per cent), so that most links have obstacles near them and none a
+        /// contact.
+        pub fn near_clutter(
+            links: usize,
+            obstacles: usize,
+            settings: LinkStepSettings,
+            states: usize,
+        ) -> Moonshot {
+            clutter_touching(links, obstacles, settings, states, [0.3, 1.5], 0)
+        }
+
+        /// [`clutter`] with at most `touching` obstacles placed where the body will press.
+        pub fn clutter_touching(
+            links: usize,
+            obstacles: usize,
+            settings: LinkStepSettings,
+            states: usize,
+            sizes: [f64; 2],
+            touching: usize,
+        ) -> Moonshot {
             use super::{MEANDER_LINK, MEANDER_STEP};
             const WARM_UP: usize = 60;
             const SETTLE: usize = 12;
@@ -114,7 +146,7 @@ macro_rules! moonshot {
             // 12 links apart at least.
             let mut pressed: Vec<(f64, usize)> = Vec::new();
             for &(shift, joint) in inward.iter().filter(|(shift, _)| *shift > 1.5 * radius) {
-                if pressed.len() == MOONSHOT_TOUCHING.min(obstacles) {
+                if pressed.len() == touching.min(obstacles) {
                     break;
                 }
                 if pressed
@@ -195,6 +227,31 @@ macro_rules! moonshot {
                     placed.push(candidate);
                 } else {
                     assert!(touching.is_none(), "a touched obstacle could not be placed");
+                }
+            }
+            if touching == 0 {
+                // Near, none touched: the obstacles that a run among them brings a link within
+                // half a body radius of its capsule are dropped, until none is.
+                for _ in 0..4 {
+                    let scene = Scene::new(placed.clone());
+                    let mut chain = start.clone();
+                    let mut close = vec![false; placed.len()];
+                    for head in &path[next..next + SETTLE + states + 1] {
+                        chain.step(&scene, head).expect("the moonshot is feasible");
+                        for w in chain.positions().windows(2) {
+                            if let Some((k, _)) = scene.segment_within(&w[0], &w[1], 1.5 * radius) {
+                                close[k] = true;
+                            }
+                        }
+                    }
+                    if !close.contains(&true) {
+                        break;
+                    }
+                    let mut k = 0;
+                    placed.retain(|_| {
+                        k += 1;
+                        !close[k - 1]
+                    });
                 }
             }
             let scene = Scene::new(placed.clone());

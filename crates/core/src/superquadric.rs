@@ -39,7 +39,8 @@ pub struct Superquadric {
     powers: Exponents,
     // The dual exponents q = p/(p-1) of the support function (the dual nested norm).
     dual_powers: Exponents,
-    // 2^(1/p) per level: `||(u, v)||_p <= 2^(1/p) max(|u|, |v|)`, for the cheap gauge bound.
+    // 2^(1/p) per level: `||(u, v)||_p <= 2^(1/p) max(|u|, |v|)`, for the cheap gauge bound
+    // (and, over sqrt 2 and into it, the cheap gauge floor's and support ceiling's factors).
     max_norm_factors: Exponents,
     rotation_matrix: SMatrix<Real, DIM, DIM>,
     inradius: Real,
@@ -297,15 +298,47 @@ impl Superquadric {
             let ratio = u.min(v) / largest;
             largest * (1.0 + ratio * ratio).sqrt().min(factor)
         };
-        #[cfg(feature = "dim2")]
-        {
-            bound(scaled.x, scaled.y, self.max_norm_factors[0])
-        }
-        #[cfg(feature = "dim3")]
-        {
-            let inner = bound(scaled.x, scaled.y, self.max_norm_factors[0]);
-            bound(inner, scaled.z, self.max_norm_factors[1])
-        }
+        through_nesting(&scaled, &self.max_norm_factors, bound)
+    }
+
+    /// A floor of [`gauge`](Self::gauge) without `powf`: every `p = 2/eps >= 2`, so
+    /// `||(u, v)||_p` is at least both `max(|u|, |v|)` and `2^(1/p - 1/2) ||(u, v)||_2`; both
+    /// floors grow with `|u|` and `|v|`, so they compose through the nesting. Exact for an
+    /// ellipse or ellipsoid (`p = 2`) up to rounding (a few ulps, with the factor's), which the
+    /// last factor takes off.
+    #[inline]
+    pub(crate) fn gauge_floor(&self, point: &Point) -> Real {
+        use std::f64::consts::FRAC_1_SQRT_2;
+        let scaled = self.local_point(point).component_mul(&self.inverse_axes);
+        // 2^(1/p - 1/2) = 2^(1/p) / sqrt 2.
+        let floor = |u: Real, v: Real, factor: Real| {
+            let (u, v) = (u.abs(), v.abs());
+            (factor * FRAC_1_SQRT_2 * (u * u + v * v).sqrt()).max(u.max(v))
+        };
+        through_nesting(&scaled, &self.max_norm_factors, floor) * (1.0 - 16.0 * Real::EPSILON)
+    }
+
+    /// A ceiling of [`support_function`](Self::support_function) without `powf`: the dual
+    /// norm's exponents are `q = p/(p-1)` in `(1, 2]`, so `||(u, v)||_q` is at most both
+    /// `|u| + |v|` and `2^(1/q - 1/2) ||(u, v)||_2`, which compose through the nesting as the
+    /// gauge's floors do. Any unit `n` then certifies that a segment `a`-`b` keeps at least
+    /// `min(n . a, n . b) - support_ceiling(n)` from the obstacle.
+    #[inline]
+    pub(crate) fn support_ceiling(&self, direction: &Vector) -> Real {
+        use std::f64::consts::SQRT_2;
+        let weighted = self
+            .rotation_matrix
+            .tr_mul(direction)
+            .component_mul(&self.semi_axes);
+        // 2^(1/q - 1/2) = 2^(1/2 - 1/p) = sqrt 2 / 2^(1/p).
+        let ceiling = |u: Real, v: Real, factor: Real| {
+            let (u, v) = (u.abs(), v.abs());
+            (SQRT_2 / factor * (u * u + v * v).sqrt()).min(u + v)
+        };
+        let value = through_nesting(&weighted, &self.max_norm_factors, ceiling);
+        let offset = direction.dot(&self.pose.translation.vector);
+        // Rounding: a few ulps of the terms' sizes, added.
+        offset + value * (1.0 + 16.0 * Real::EPSILON) + 16.0 * Real::EPSILON * offset.abs()
     }
 
     /// The clearance `g - 1` of a point: negative inside, zero on the surface.
@@ -384,6 +417,25 @@ impl crate::math::parry::shape::SupportMap for Superquadric {
     #[inline]
     fn local_support_point(&self, direction: &Vector) -> Point {
         Point::from(self.local_support(direction).1)
+    }
+}
+
+/// A bound `level(u, v, factor)` of one level's p-norm (monotone in `|u|` and `|v|`), applied
+/// through the nesting of the gauge's norm with each level's factor: 2D one level, 3D the
+/// outer level of the inner one's bound and the third component.
+#[inline]
+fn through_nesting(
+    v: &Vector,
+    factors: &Exponents,
+    level: impl Fn(Real, Real, Real) -> Real,
+) -> Real {
+    #[cfg(feature = "dim2")]
+    {
+        level(v.x, v.y, factors[0])
+    }
+    #[cfg(feature = "dim3")]
+    {
+        level(level(v.x, v.y, factors[0]), v.z, factors[1])
     }
 }
 
@@ -826,5 +878,78 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// The cheap floor of the gauge is at most the gauge and the cheap ceiling of the support
+    /// function at least the support function, everywhere (exponents from ellipse to nearly
+    /// box, points near and far, along the axes where the floor is exact), and neither is
+    /// slack by more than the norms' equivalence constants allow.
+    #[test]
+    fn cheap_gauge_floor_and_support_ceiling_bound_the_exact_ones() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as Real / (1u64 << 53) as Real * 2.0 - 1.0
+        };
+        let mut obstacles = sample_obstacles();
+        #[cfg(feature = "dim2")]
+        obstacles.push(
+            Superquadric::superellipse(Point::new(3.0, 1.0), -0.4, [0.2, 2.5], 0.02).unwrap(),
+        );
+        #[cfg(feature = "dim3")]
+        obstacles.push(
+            Superquadric::superellipsoid(
+                Point::new(3.0, 1.0, -2.0),
+                crate::math::Rotation::from_euler_angles(-0.9, 0.2, 0.4),
+                [0.2, 2.5, 1.0],
+                [0.02, 0.7],
+            )
+            .unwrap(),
+        );
+        for obstacle in obstacles {
+            for k in 0..20_000 {
+                let direction = Vector::from_fn(|_, _| uniform());
+                let scale = [1e-3, 0.5, 1.0, 1.5, 10.0, 1e4][k % 6];
+                let point = obstacle.centre() + direction * scale;
+                let (floor, gauge) = (obstacle.gauge_floor(&point), obstacle.gauge(&point));
+                assert!(floor <= gauge, "floor {floor} > gauge {gauge} at {point:?}");
+                // Two levels of at worst 2^(1/2) each in 3D.
+                assert!(
+                    floor >= gauge / 2.0 - 1e-300,
+                    "floor {floor} slack, gauge {gauge}"
+                );
+                let normal = direction.normalize();
+                let (ceiling, support) = (
+                    obstacle.support_ceiling(&normal),
+                    obstacle.support_function(&normal),
+                );
+                assert!(ceiling >= support, "ceiling {ceiling} < support {support}");
+                let centre_part = normal.dot(&obstacle.centre().coords);
+                assert!(ceiling - centre_part <= 2.0 * (support - centre_part) + 1e-12);
+            }
+            // Exact along the local axes (up to the safety factor) and, for an ellipse, everywhere.
+            let axis = obstacle.rotation_matrix.column(0).into_owned() * obstacle.semi_axes[0];
+            let on_axis = obstacle.centre() + axis * 2.0;
+            assert!((obstacle.gauge_floor(&on_axis) - 2.0).abs() < 1e-12);
+        }
+        #[cfg(feature = "dim2")]
+        let ellipse =
+            Superquadric::superellipse(Point::new(1.0, 2.0), 0.3, [2.0, 0.5], 1.0).unwrap();
+        #[cfg(feature = "dim3")]
+        let ellipse = Superquadric::superellipsoid(
+            Point::new(1.0, 2.0, 3.0),
+            crate::math::Rotation::from_euler_angles(0.3, 0.2, 0.1),
+            [2.0, 0.5, 1.0],
+            [1.0, 1.0],
+        )
+        .unwrap();
+        let point = ellipse.centre() + Vector::from_fn(|i, _| 1.0 + i as Real);
+        let normal = Vector::from_fn(|i, _| 1.0 - i as Real).normalize();
+        assert!((ellipse.gauge_floor(&point) - ellipse.gauge(&point)).abs() < 1e-12);
+        assert!(
+            (ellipse.support_ceiling(&normal) - ellipse.support_function(&normal)).abs() < 1e-12
+        );
     }
 }

@@ -232,28 +232,44 @@ impl BodyModel<'_> {
     /// Obstacle `index` against the segment to `end`; distances beyond `radius + within` are
     /// reported [`BodyProbe::Far`].
     pub(super) fn probe(&self, index: u32, end: &Point, within: Real) -> BodyProbe {
-        let obstacle = &self.obstacles[index as usize];
+        if self.boxes_apart(index, end, within) || self.gap_floor(index, end) > within {
+            return BodyProbe::Far;
+        }
+        self.probe_close(index, end, within)
+    }
+
+    /// Whether the segment's box, loosened by the radius and `within`, misses obstacle
+    /// `index`'s box: then its gap exceeds `within`.
+    #[inline]
+    fn boxes_apart(&self, index: u32, end: &Point, within: Real) -> bool {
         let reach = self.radius + within;
         let segment_box = Aabb::new(self.anchor.inf(end), self.anchor.sup(end));
-        if !segment_box
+        !segment_box
             .loosened(reach.min(1e300))
-            .intersects(&obstacle.aabb())
-        {
-            return BodyProbe::Far;
-        }
-        if self.gap_floor(index, end) > within {
-            return BodyProbe::Far;
-        }
+            .intersects(&self.obstacles[index as usize].aabb())
+    }
+
+    /// [`probe`](Self::probe) past its box test and gap floor.
+    fn probe_close(&self, index: u32, end: &Point, within: Real) -> BodyProbe {
+        let obstacle = &self.obstacles[index as usize];
+        let reach = self.radius + within;
         // An end point inside is blocked, certified by its depth, without GJK (which would
         // have to enclose the origin to say so, and then find the same depth).
-        let end_gauge = obstacle.gauge(end);
+        let (end_gauge, end_gradient) = obstacle.gauge_and_gradient(end);
         if end_gauge < 1.0 - GAUGE_TOLERANCE {
             return BodyProbe::Blocked {
                 gap: -(self.radius + (1.0 - end_gauge) * obstacle.inradius()),
                 gradient: None,
             };
         }
-        let guess = self.normal_near(index, end);
+        let guess = self.normal_near(index, end).or_else(|| {
+            let span = end - self.anchor;
+            if obstacle.is_convex() && end_gradient.dot(&span) <= 0.0 {
+                return Some(end_gradient);
+            }
+            let (_, anchor_gradient) = obstacle.gauge_and_gradient(&self.anchor);
+            (obstacle.is_convex() && anchor_gradient.dot(&span) >= 0.0).then_some(anchor_gradient)
+        });
         // Iterated from a nearby segment's normal, most probes of a walk settle in a few
         // support points; where not, a segment that enters the obstacle is told by its gauge
         // at once, and GJK (polished by the same iteration) decides the rest. The warm
@@ -352,21 +368,19 @@ impl BodyModel<'_> {
     }
 
     /// A floor of the gap (distance less radius) of obstacle `index` from the segment to `end`,
-    /// without a gauge: a convex obstacle lies within the ball about its centre through its
-    /// box's furthest corner, so the segment is at least its distance from the centre less
-    /// that radius away; `-inf` for a mesh.
+    /// without a gauge or a `powf`, from the segment's point `p` nearest the obstacle's centre
+    /// `c`: a superquadric keeps at least `min(n . a, n . b) - h(n)` from the segment for any
+    /// unit `n` (`n = (p - c)/|p - c|` here, `h` bounded above by
+    /// `Superquadric::support_ceiling`); another convex obstacle lies within the ball about its
+    /// centre through its box's furthest corner, so the segment is at least `|p - c|` less that
+    /// radius away; `-inf` for a mesh.
     #[inline]
     pub(super) fn gap_floor(&self, index: u32, end: &Point) -> Real {
         let obstacle = &self.obstacles[index as usize];
         if !obstacle.is_convex() {
             return Real::NEG_INFINITY;
         }
-        let aabb = obstacle.aabb();
         let centre = obstacle.centre();
-        let reach = (aabb.mins - centre)
-            .abs()
-            .sup(&(aabb.maxs - centre).abs())
-            .norm();
         let span = end - self.anchor;
         let along = span.norm_squared();
         let t = if along > 0.0 {
@@ -374,19 +388,61 @@ impl BodyModel<'_> {
         } else {
             0.0
         };
-        (self.anchor + span * t - centre).norm() - reach - self.radius
+        let offset = self.anchor + span * t - centre;
+        let distance = offset.norm();
+        if let Some(superquadric) = obstacle.as_superquadric() {
+            if distance > 0.0 {
+                let normal = offset / distance;
+                let nearest = normal.dot(&self.anchor.coords).min(normal.dot(&end.coords));
+                return nearest - superquadric.support_ceiling(&normal) - self.radius;
+            }
+        }
+        let aabb = obstacle.aabb();
+        let reach = (aabb.mins - centre)
+            .abs()
+            .sup(&(aabb.maxs - centre).abs())
+            .norm();
+        distance - reach - self.radius
     }
 
     /// The certified distance of obstacle `index` from the segment to `end` (zero where they
-    /// meet): from the normal the walk found nearest `end` when there is one, so that an
-    /// outcome reports the clearance its walk certified, else GJK's (polished).
-    pub(super) fn distance(&self, index: u32, end: &Point) -> Real {
+    /// meet), or infinity where it exceeds `max_distance`: from the normal the walk found
+    /// nearest `end` when there is one, so that an outcome reports the clearance its walk
+    /// certified, else GJK's (polished).
+    pub(super) fn distance(&self, index: u32, end: &Point, max_distance: Real) -> Real {
         let obstacle = &self.obstacles[index as usize];
         let guess = self.normal_near(index, end);
-        match warm_segment_distance(obstacle, &self.anchor, end, Real::INFINITY, guess.as_ref()) {
+        match warm_segment_distance(obstacle, &self.anchor, end, max_distance, guess.as_ref()) {
             Ok((found, _, _)) => found.distance(),
-            Err(_) => segment_distance(obstacle, &self.anchor, end, Real::INFINITY).distance(),
+            Err(_) => segment_distance(obstacle, &self.anchor, end, max_distance).distance(),
         }
+    }
+
+    /// The free check and the free outcome's clearance at once: `None` when a candidate blocks
+    /// the segment to `end`; else the smallest gap of the candidates, exact below `cutoff`
+    /// (and 0), and for a candidate that stays further away a floor at or above it (its
+    /// cheap floor, or the bound its distance query stopped at), so that each candidate costs
+    /// one probe and none a second distance.
+    pub(super) fn free_clearance(&self, end: &Point, cutoff: Real) -> Option<Real> {
+        let within = cutoff.max(0.0);
+        let mut clearance = Real::INFINITY;
+        for &index in self.candidates {
+            if self.boxes_apart(index, end, within) {
+                clearance = clearance.min(within);
+                continue;
+            }
+            let floor = self.gap_floor(index, end);
+            if floor >= within {
+                clearance = clearance.min(floor);
+                continue;
+            }
+            match self.probe_close(index, end, within) {
+                BodyProbe::Clear { gap, .. } => clearance = clearance.min(gap),
+                BodyProbe::Far => clearance = clearance.min(floor.max(within)),
+                BodyProbe::Blocked { .. } => return None,
+            }
+        }
+        Some(clearance)
     }
 
     /// Keeps the normal found for obstacle `index` and the segment to `end`, replacing the
@@ -765,8 +821,17 @@ impl LinkStepSolver {
             last_exit: Cell::new(None),
         };
         let within_limit = limit.is_none_or(|l| l.allows(start));
-        if within_limit && model.most_blocking(&free_point).is_none() {
-            return self.body_outcome(&model, free_point, LinkStepStatus::Free, 0);
+        if within_limit {
+            if let Some(clearance) = model.free_clearance(&free_point, self.clearance_cutoff) {
+                return LinkStepOutcome {
+                    position: free_point,
+                    status: LinkStepStatus::Free,
+                    contacts: Default::default(),
+                    clearance,
+                    iterations: 0,
+                    at_bend_limit: false,
+                };
+            }
         }
         let mut iterations = 0;
         let mut found = self.search_limited(
@@ -829,13 +894,23 @@ impl LinkStepSolver {
         iterations: u32,
     ) -> LinkStepOutcome {
         // A candidate whose gap floor is at or above the cutoff cannot lower the smallest
-        // clearance a chain keeps: its floor is reported, without a distance.
+        // clearance a chain keeps: its floor is reported, without a distance; nor one whose
+        // distance query stops beyond the cutoff (the cutoff is reported then). Contacts are
+        // gaps below the contact tolerance: those stay exact.
+        let within = self
+            .clearance_cutoff
+            .max(self.settings.contact_tolerance)
+            .max(0.0);
         let gaps = model.candidates.iter().map(|&index| {
             let floor = model.gap_floor(index, &position);
-            if floor >= self.clearance_cutoff {
-                (index, floor)
+            if floor >= within {
+                return (index, floor);
+            }
+            let distance = model.distance(index, &position, model.radius + within);
+            if distance == Real::INFINITY && within < Real::INFINITY {
+                (index, floor.max(within))
             } else {
-                (index, model.distance(index, &position) - model.radius)
+                (index, distance - model.radius)
             }
         });
         self.collect_outcome(position, status, iterations, gaps)
