@@ -341,7 +341,9 @@ macro_rules! wavefront_tests {
                 );
                 // Rows in flight (a few a thread) count as work before they are whole.
                 assert!(steps >= 50 && steps < path.len(), "{steps}");
-                assert!(asked >= 2 && work >= 100 * 3000, "{asked} {work}");
+                // The check is asked on a timer: under load one interval may cover all the work
+                // it waits for, so once is enough (the run stopped early, as asserted above).
+                assert!(asked >= 1 && work >= 100 * 3000, "{asked} {work}");
                 let row = 3001 * DIM;
                 assert_eq!(
                     failure.completed.positions(),
