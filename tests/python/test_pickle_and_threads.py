@@ -178,7 +178,7 @@ def count_while(call):
 
 def test_gil_is_released_during_simulate(paper3d):
     scene, chain, path = paper3d
-    path = long_path(path, 1)
+    path = long_path(path, 4)
     # Another Python thread must keep making progress while simulate runs. With the GIL held
     # for the whole call, the counting loop would stall for its whole duration (it could only
     # run in the few moments before and after the call).
