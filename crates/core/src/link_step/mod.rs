@@ -38,6 +38,7 @@
 mod arc;
 mod bend_limit;
 mod body_model;
+mod body_probe;
 #[cfg(feature = "dim3")]
 mod cap_certificate;
 mod joint_model;
