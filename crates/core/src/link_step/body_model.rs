@@ -509,8 +509,8 @@ impl CapRule for BodyModel<'_> {
     }
 
     /// A ball of radius `R` about `c`, at distance `D` from the anchor: the segment comes
-    /// nearer than `r` where it meets the ball of radius `R' = R + r` (here also plus the
-    /// noise of [`gap_noise`](Self::gap_noise), well within the cap tolerance). Along a ray at angle
+    /// nearer than `r` where it meets the ball of radius `R' = R + r` (here also plus half the
+    /// contact tolerance, well within the cap tolerance). Along a ray at angle
     /// `alpha` from the unit vector `w` to `c`, that ball is entered at
     /// `D cos(alpha) - sqrt(R'^2 - D^2 sin(alpha)^2)`, which grows with `alpha`: the blocked
     /// directions are a cap about `w`, out to the tangent cone (`sin = R'/D`) where the
@@ -518,9 +518,16 @@ impl CapRule for BodyModel<'_> {
     fn blocked_cap(&self, k: u32, anchor: &Point, length: Real) -> Option<DirectionCap> {
         let index = self.candidates[k as usize];
         let (centre, radius) = self.obstacles[index as usize].as_ball()?;
-        // Out by GJK's noise, as the walk's exits are: a link that ends exactly at the radius
-        // would leave the next link's anchor where GJK cannot tell it from touching.
-        let inflated = radius + self.radius + self.gap_noise();
+        // Out by half the contact tolerance, inside the band the walk's exits land in: a link
+        // that ends exactly at the radius would leave the next link's anchor where GJK cannot
+        // tell it from touching, and one further out would no longer count as a contact.
+        let half = 0.5 * self.settings.contact_tolerance;
+        let margin = if half > 0.0 {
+            half.min(self.gap_noise())
+        } else {
+            self.gap_noise()
+        };
+        let inflated = radius + self.radius + margin;
         let offset = centre - anchor;
         let distance = offset.norm();
         if distance <= inflated {
