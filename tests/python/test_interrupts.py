@@ -80,11 +80,11 @@ CASES = {
     """,
     "simulate_on_two_threads": """
         # A long whole body between two rows of balls 0.005 clear of it, on two threads (a
-        # wavefront): about ten seconds of work.
-        balls = [hs.Ball([0.25 * k, side * 0.25], 0.08) for k in range(-130, 130) for side in (-1, 1)]
+        # wavefront): several seconds of work.
+        balls = [hs.Ball([0.25 * k, side * 0.25], 0.08) for k in range(-130, 530) for side in (-1, 1)]
         scene = hs.Scene(balls)
         chain = hs.Chain.straight([0, 0], [-1, 0], 30.0, 3000, settings=hs.LinkStepSettings(body_radius=0.165))
-        long_path = np.stack([0.01 * np.arange(1, 1001), np.zeros(1000)], axis=1)
+        long_path = np.stack([0.01 * np.arange(1, 10001), np.zeros(10000)], axis=1)
         ready()
         try:
             hs.simulate(scene, chain, long_path, threads=2)
