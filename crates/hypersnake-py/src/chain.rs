@@ -6,7 +6,7 @@ use numpy::{PyArray1, PyArray2};
 use pyo3::prelude::*;
 use pyo3::types::PyTuple;
 
-use crate::errors::{core_err, invalid, Failure};
+use crate::errors::{core_err, invalid, to_py_err, Failure};
 use crate::kinds::ChainKind;
 use crate::output::{array2, flat, flat_points, points_array, reduce, restorer};
 use crate::report::{py_report, StepReport};
@@ -478,10 +478,12 @@ impl Chain {
         #[pyo3(from_py_with = input::scene)] scene: Bound<'_, Scene>,
     ) -> PyResult<()> {
         let scene_inner = &*scene.get().inner;
-        self.read(py, |s| {
-            dims!((&s.inner, scene_inner), (c, sc) => c.check_clear(sc).map_err(|e| core_err(py, &e)),
-                _ => Err(invalid(py, format!("scene: is {}D, the chain is {}D", scene_inner.dim(), s.inner.dim()))))
-        })?
+        // The failure made into a Python exception after the lock (see `lengths`).
+        let checked = self.read(py, |s| {
+            dims!((&s.inner, scene_inner), (c, sc) => c.check_clear(sc).map_err(|e| Failure::from(&e)),
+                _ => Err(Failure::invalid(format!("scene: is {}D, the chain is {}D", scene_inner.dim(), s.inner.dim()))))
+        })?;
+        checked.map_err(|failure| to_py_err(py, failure, None))
     }
 
     /// An independent copy.

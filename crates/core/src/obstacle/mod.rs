@@ -315,9 +315,9 @@ impl Obstacle {
         }
     }
 
-    #[cfg(feature = "dim3")]
     /// The centre and radius, if this obstacle is a ball: a [`Obstacle::ball`], or a
     /// superquadric with every exponent 1 and equal semi-axes (the same set).
+    #[cfg(feature = "dim3")]
     pub(crate) fn as_ball(&self) -> Option<(Point, Real)> {
         match &self.shape {
             AnyShape::Ball(ball) => Some((self.frame.pose.translation.vector.into(), ball.radius)),
