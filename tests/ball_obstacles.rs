@@ -9,7 +9,7 @@ use hypersnake3d::{
     Clearance, LinkStepSettings, Obstacle, Point, Rotation, Scene, Superquadric, Vector,
 };
 use hypersnake_tests::dim3::brute_force_with;
-use hypersnake_tests::random::random_unit;
+use hypersnake_tests::random::{random_link, random_unit};
 use hypersnake_tests::rng;
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -31,10 +31,7 @@ fn random_ball_problem(
     body_radius: f64,
 ) -> (Vec<(Point, f64)>, Vec<Obstacle>, Point, Point, f64) {
     loop {
-        let length = rng.random_range(0.2..2.0);
-        let anchor = Point::from(random_unit(rng) * rng.random_range(0.0..1.0));
-        let d = random_unit(rng);
-        let old = anchor + d * (length * rng.random_range(0.3..2.0));
+        let (length, anchor, d, old) = random_link::<3>(rng);
         let free = anchor + d * length;
         let count = rng.random_range(1..=3);
         let mut balls = Vec::new();

@@ -1,5 +1,12 @@
-//! The paper's experiments' blocked link steps, replayed one at a time: mean time and
-//! iterations a step. `paper_blocked <2|3> [passes]`.
+//! The paper's experiments' blocked link steps (the workload of `link_step`'s
+//! `solver/paper_*` groups), replayed one at a time: mean time and iterations a step, a digest
+//! of the answers, and the steps settled in one iteration timed apart; a driver for profiling
+//! and for timing two builds against each other. With `DUMP=<file>` it writes every answer's
+//! coordinates, a line a step, to compare two builds' answers.
+//!
+//! ```sh
+//! cargo run --release -p hypersnake-benches --example paper_blocked -- 3 20
+//! ```
 use std::time::Instant;
 
 macro_rules! run {

@@ -1,6 +1,6 @@
 //! 3D references: random blocked link steps and the best clear direction of a dense sphere.
 
-use crate::random::{random_rotation3, random_unit};
+use crate::random::{random_link, random_rotation3, random_unit};
 use hypersnake3d::{Point, Superquadric, Vector};
 use rand::Rng;
 use rand_chacha::ChaCha8Rng;
@@ -9,10 +9,7 @@ use std::f64::consts::TAU;
 /// A random blocked 3D link step: (obstacles, anchor, old position, length).
 pub fn random_problem(rng: &mut ChaCha8Rng) -> (Vec<Superquadric>, Point, Point, f64) {
     loop {
-        let length = rng.random_range(0.2..2.0);
-        let anchor = Point::from(random_unit(rng) * rng.random_range(0.0..1.0));
-        let d = random_unit(rng);
-        let old = anchor + d * (length * rng.random_range(0.3..2.0));
+        let (length, anchor, d, old) = random_link::<3>(rng);
         let free = anchor + d * length;
         let count = rng.random_range(1..=4);
         let mut obstacles = Vec::new();

@@ -2,7 +2,7 @@
 //! benches and the unit tests of the core (each draws them in the same order, so a workload
 //! built from them stays the same from build to build).
 
-use nalgebra::{SVector, UnitComplex, UnitQuaternion, Vector2};
+use nalgebra::{Point, SVector, UnitComplex, UnitQuaternion, Vector2};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
@@ -36,4 +36,17 @@ pub fn random_rotation2(rng: &mut ChaCha8Rng) -> UnitComplex<f64> {
 /// A random 3D rotation: about a random axis by an angle uniform in `[0, max_angle)`.
 pub fn random_rotation3(rng: &mut ChaCha8Rng, max_angle: f64) -> UnitQuaternion<f64> {
     UnitQuaternion::from_scaled_axis(random_unit::<3>(rng) * rng.random_range(0.0..max_angle))
+}
+
+/// A random link step's geometry, of any dimension, with [`random_unit`] directions: (length
+/// in [0.2, 2), anchor within 1 of the origin, free direction, old position 0.3-2 lengths
+/// from the anchor along it).
+pub fn random_link<const D: usize>(
+    rng: &mut ChaCha8Rng,
+) -> (f64, Point<f64, D>, SVector<f64, D>, Point<f64, D>) {
+    let length = rng.random_range(0.2..2.0);
+    let anchor = Point::from(random_unit::<D>(rng) * rng.random_range(0.0..1.0));
+    let direction = random_unit::<D>(rng);
+    let old = anchor + direction * (length * rng.random_range(0.3..2.0));
+    (length, anchor, direction, old)
 }
